@@ -1,0 +1,29 @@
+// C++ spellings for ontology names: one namespace per prefix, the local name as the identifier. Keywords,
+// characters C++ does not allow and clashes are renamed deterministically, and every renaming is reported.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "ezskiros/codegen/ontology_model.hpp"
+
+namespace ezs::codegen {
+
+struct CppName {
+  std::string ns;    // the prefix, as a C++ namespace name
+  std::string name;  // the identifier inside it
+};
+
+struct CppNames {
+  std::map<std::string, CppName> entities;      // class or property IRI -> its C++ name
+  std::map<std::string, std::string> members;   // property IRI -> its member name on parameters
+  std::vector<std::string> renamings;           // human-readable, deterministic order
+};
+
+/// A valid, non-reserved C++ identifier for `raw` (keywords get a trailing '_').
+std::string cpp_identifier(const std::string& raw);
+
+CppNames assign_cpp_names(const OntologyModel& model);
+
+}  // namespace ezs::codegen

@@ -1,0 +1,38 @@
+// Errors and warnings of the readers and the generator. Every message names the file and, where the input
+// has one, the line (DESIGN.md: bad input gets a clear error naming file and line).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ezs::codegen {
+
+struct SourceLoc {
+  std::string file;
+  int line = 0;  // 0: the input format gives no line (e.g. a whole-file problem)
+  [[nodiscard]] std::string str() const;
+};
+
+/// Input that cannot be used: unreadable, not well-formed, a missing import, a subClassOf cycle.
+/// The tools exit with code 2 on it.
+class InputError : public std::runtime_error {
+ public:
+  InputError(SourceLoc where, const std::string& message);
+  [[nodiscard]] const SourceLoc& where() const { return where_; }
+
+ private:
+  SourceLoc where_;
+};
+
+/// Collects warnings (usable input with a problem worth telling) in the order they were found.
+class Diagnostics {
+ public:
+  void warn(SourceLoc where, std::string message);
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace ezs::codegen

@@ -1,0 +1,29 @@
+// Loads a set of ontology files (RDF/XML or Turtle, by extension or content) and the files their
+// owl:imports name, found among the files given or on a search path, into one OntologyModel.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/codegen/ontology_model.hpp"
+#include "ezskiros/codegen/rdf_graph.hpp"
+
+namespace ezs::codegen {
+
+struct LoadOptions {
+  std::vector<std::string> files;
+  std::vector<std::string> search_path;  // directories searched for an import's file name
+};
+
+/// Reads one file, choosing the syntax by extension (.ttl/.turtle: Turtle; .owl/.rdf/.xml: RDF/XML) or, for
+/// other names, by its first character.
+RdfGraph read_rdf_file(const std::string& path);
+
+/// All files and their imports, in a deterministic order (the given order, then imports as met).
+std::vector<RdfGraph> load_graphs(const LoadOptions& options, Diagnostics& diag);
+
+/// load_graphs + build_model.
+OntologyModel load_ontology(const LoadOptions& options, Diagnostics& diag);
+
+}  // namespace ezs::codegen

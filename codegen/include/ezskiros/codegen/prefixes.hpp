@@ -1,0 +1,19 @@
+// SkiROS2 prefixes: the last segment of a namespace IRI, lower-cased, without its file extension
+// (http://rvmi.aau.dk/ontologies/skiros.owl# -> skiros). Two namespaces that would get the same prefix are
+// told apart deterministically and the second is reported.
+#pragma once
+
+#include <string>
+
+#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/codegen/ontology_model.hpp"
+
+namespace ezs::codegen {
+
+/// The prefix SkiROS2 derives for a namespace IRI.
+std::string derive_prefix(const std::string& namespace_iri);
+
+/// Fills model.prefixes for every namespace the model's entities use.
+void assign_prefixes(OntologyModel& model, Diagnostics& diag);
+
+}  // namespace ezs::codegen

@@ -1,0 +1,118 @@
+#include "ezskiros/codegen/generate.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "ezskiros/codegen/cpp_names.hpp"
+#include "ezskiros/codegen/header_writer.hpp"
+#include "ezskiros/codegen/ontology_loader.hpp"
+
+namespace ezs::codegen {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: ezskiros gen --owl FILE... --out DIR [--name NAME] [--namespace NS] [--search-path DIR]... [--quiet]\n"
+    "  Generates DIR/NAME.hpp (NAME defaults to the first file's name) from OWL RDF/XML or Turtle files and\n"
+    "  the ontologies they import (found among the files given or on the search path).\n"
+    "  Exit 0: written; 1: usage error; 2: unusable input (nothing written).\n";
+
+/// Write to a temporary file and rename: a reader never sees half a header, and an error leaves the old one.
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError({tmp.string(), 0}, "cannot write");
+    out << text;
+    out.flush();
+    if (!out) throw InputError({tmp.string(), 0}, "cannot write");
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+int generator_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  LoadOptions load;
+  std::string out_dir, name, outer;
+  bool quiet = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* flag) -> const std::string* {
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
+        err << "ezskiros gen: " << flag << " needs a value\n" << kUsage;
+        return nullptr;
+      }
+      return &args[++i];
+    };
+    if (a == "--owl") {
+      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) load.files.push_back(args[++i]);
+    } else if (a == "--out") {
+      const auto* v = value("--out");
+      if (v == nullptr) return 1;
+      out_dir = *v;
+    } else if (a == "--name") {
+      const auto* v = value("--name");
+      if (v == nullptr) return 1;
+      name = *v;
+    } else if (a == "--namespace") {
+      const auto* v = value("--namespace");
+      if (v == nullptr) return 1;
+      outer = *v;
+    } else if (a == "--search-path") {
+      const auto* v = value("--search-path");
+      if (v == nullptr) return 1;
+      load.search_path.push_back(*v);
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else if (a == "--help" || a == "-h") {
+      out << kUsage;
+      return 0;
+    } else {
+      err << "ezskiros gen: unknown argument '" << a << "'\n" << kUsage;
+      return 1;
+    }
+  }
+  if (load.files.empty() || out_dir.empty()) {
+    err << "ezskiros gen: --owl and --out are required\n" << kUsage;
+    return 1;
+  }
+  if (name.empty()) name = fs::path(load.files.front()).stem().string();
+  if (!outer.empty() && cpp_identifier(outer) != outer) {
+    err << "ezskiros gen: --namespace '" << outer << "' is not a C++ identifier\n";
+    return 1;
+  }
+
+  Diagnostics diag;
+  try {
+    const OntologyModel model = load_ontology(load, diag);
+    const CppNames names = assign_cpp_names(model);
+    HeaderOptions options;
+    options.set_name = name;
+    options.outer_namespace = outer;
+    for (const auto& f : load.files) options.input_names.push_back(fs::path(f).filename().string());
+    const std::string header = write_header(model, names, options, diag);
+    for (const auto& w : diag.warnings()) err << w << "\n";
+    if (!quiet)
+      for (const auto& r : names.renamings) err << "ezskiros gen: renamed " << r << "\n";
+    fs::create_directories(out_dir);
+    const fs::path target = fs::path(out_dir) / (name + ".hpp");
+    write_atomically(target, header);
+    if (!quiet)
+      out << "ezskiros gen: wrote " << target.string() << " (" << model.classes.size() << " classes, "
+          << model.properties.size() << " properties)\n";
+    return 0;
+  } catch (const InputError& e) {
+    for (const auto& w : diag.warnings()) err << w << "\n";
+    err << e.what() << "\n";
+    return 2;
+  } catch (const fs::filesystem_error& e) {
+    err << "ezskiros gen: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace ezs::codegen

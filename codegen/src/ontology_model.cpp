@@ -1,0 +1,167 @@
+#include "ezskiros/codegen/ontology_model.hpp"
+
+#include <functional>
+
+namespace ezs::codegen {
+
+std::pair<std::string, std::string> split_iri(const std::string& iri) {
+  auto cut = iri.rfind('#');
+  if (cut == std::string::npos) cut = iri.rfind('/');
+  if (cut == std::string::npos) cut = iri.rfind(':');
+  if (cut == std::string::npos) return {std::string(), iri};
+  return {iri.substr(0, cut + 1), iri.substr(cut + 1)};
+}
+
+bool is_w3c_vocabulary(const std::string& iri) {
+  return iri.rfind("http://www.w3.org/", 0) == 0;
+}
+
+const std::string& OntologyModel::canonical(const std::string& iri) const {
+  const auto it = canonical_.find(iri);
+  return it == canonical_.end() ? iri : it->second;
+}
+
+void OntologyModel::finish() {
+  // Union-find over named owl:equivalentClass; the smallest IRI of a group represents it.
+  std::map<std::string, std::string> parent;
+  std::function<std::string(const std::string&)> find = [&](const std::string& x) -> std::string {
+    auto it = parent.find(x);
+    if (it == parent.end() || it->second == x) return x;
+    return it->second = find(it->second);
+  };
+  for (const auto& [iri, c] : classes) {
+    for (const auto& e : c.equivalent) {
+      const std::string a = find(iri), b = find(e);
+      if (a == b) continue;
+      parent[std::max(a, b)] = std::min(a, b);
+      parent.try_emplace(std::min(a, b), std::min(a, b));
+    }
+  }
+  canonical_.clear();
+  members_.clear();
+  for (const auto& [iri, c] : classes) {
+    const std::string root = find(iri);
+    if (root == iri) continue;
+    canonical_[iri] = root;
+    members_[root].push_back(iri);
+  }
+  ancestors_.clear();
+}
+
+const std::set<std::string>& OntologyModel::ancestors(const std::string& iri) const {
+  const std::string& self = canonical(iri);
+  if (auto it = ancestors_.find(self); it != ancestors_.end()) return it->second;
+  // Iterative DFS over the merged groups; the builder has rejected cycles, but a model built by hand may
+  // have one, so visited marks keep this finite.
+  std::set<std::string> out;
+  std::vector<std::string> stack{self};
+  while (!stack.empty()) {
+    const std::string cur = stack.back();
+    stack.pop_back();
+    if (!out.insert(cur).second) continue;
+    if (auto m = members_.find(cur); m != members_.end())
+      for (const auto& member : m->second)
+        if (auto c = classes.find(member); c != classes.end())
+          for (const auto& p : c->second.parents) stack.push_back(canonical(p));
+    if (auto c = classes.find(cur); c != classes.end())
+      for (const auto& p : c->second.parents) stack.push_back(canonical(p));
+  }
+  return ancestors_.emplace(self, std::move(out)).first->second;
+}
+
+bool OntologyModel::is_subclass(const std::string& sub, const std::string& super) const {
+  if (super == "http://www.w3.org/2002/07/owl#Thing") return true;
+  return ancestors(sub).count(canonical(super)) != 0;
+}
+
+bool OntologyModel::is_subproperty(const std::string& sub, const std::string& super) const {
+  std::set<std::string> seen;
+  std::vector<std::string> stack{sub};
+  while (!stack.empty()) {
+    const std::string cur = stack.back();
+    stack.pop_back();
+    if (cur == super) return true;
+    if (!seen.insert(cur).second) continue;
+    if (auto p = properties.find(cur); p != properties.end())
+      for (const auto& s : p->second.supers) stack.push_back(s);
+  }
+  return false;
+}
+
+bool OntologyModel::disjoint(const std::string& a, const std::string& b) const {
+  const auto& aa = ancestors(a);
+  const auto& bb = ancestors(b);
+  for (const auto& x : aa) {
+    auto c = classes.find(x);
+    if (c == classes.end()) continue;
+    for (const auto& d : c->second.disjoint)
+      if (bb.count(canonical(d)) != 0) return true;
+  }
+  for (const auto& x : bb) {
+    auto c = classes.find(x);
+    if (c == classes.end()) continue;
+    for (const auto& d : c->second.disjoint)
+      if (aa.count(canonical(d)) != 0) return true;
+  }
+  return false;
+}
+
+std::string OntologyModel::curie(const std::string& iri) const {
+  auto [ns, local] = split_iri(iri);
+  if (auto it = prefixes.find(ns); it != prefixes.end()) return it->second + ":" + local;
+  return "<" + iri + ">";
+}
+
+std::optional<std::string> OntologyModel::expand(const std::string& curie) const {
+  const auto colon = curie.find(':');
+  if (colon == std::string::npos) return std::nullopt;
+  const std::string prefix = curie.substr(0, colon);
+  for (const auto& [ns, p] : prefixes)
+    if (p == prefix) return ns + curie.substr(colon + 1);
+  return std::nullopt;
+}
+
+namespace {
+// FNV-1a, 64 bit: stable across platforms and runs, cheap, and enough to detect drift (not a security hash).
+struct Fnv {
+  std::uint64_t h = 14695981039346656037ull;
+  void add(const std::string& s) {
+    for (unsigned char c : s) {
+      h ^= c;
+      h *= 1099511628211ull;
+    }
+    h ^= 0xff;  // separator, so that ("ab","c") and ("a","bc") differ
+    h *= 1099511628211ull;
+  }
+};
+}  // namespace
+
+std::uint64_t OntologyModel::fingerprint() const {
+  Fnv f;
+  for (const auto& [iri, c] : classes) {
+    f.add("C");
+    f.add(iri);
+    f.add(canonical(iri));
+    for (const auto& p : c.parents) f.add(p);
+    f.add("|");
+    for (const auto& d : c.disjoint) f.add(d);
+  }
+  for (const auto& [iri, p] : properties) {
+    f.add(p.kind == PropertyKind::object ? "O" : "D");
+    f.add(iri);
+    f.add(p.functional ? "F" : "-");
+    for (const auto& s : p.supers) f.add(s);
+    for (const auto* tc : {&p.domain, &p.range}) {
+      f.add("|");
+      for (const auto& axiom : *tc) {
+        f.add("(");
+        for (const auto& x : axiom) f.add(x);
+      }
+    }
+    f.add("|");
+    for (const auto& i : p.inverse) f.add(i);
+  }
+  return f.h;
+}
+
+}  // namespace ezs::codegen

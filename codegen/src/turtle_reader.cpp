@@ -1,0 +1,152 @@
+#include "ezskiros/codegen/turtle_reader.hpp"
+
+#include <serd/serd.h>
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ezskiros/codegen/diagnostics.hpp"
+
+namespace ezs::codegen {
+
+namespace {
+
+std::string str(const SerdNode* n) {
+  return n == nullptr || n->buf == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(n->buf), n->n_bytes);
+}
+
+// serd reads through this source one byte at a time, so the newline count is the line of the statement
+// being emitted (serd has no cursor API).
+struct Source {
+  const std::string* text;
+  std::size_t pos = 0;
+  int line = 1;
+};
+
+extern "C" size_t read_source(void* buf, size_t size, size_t nmemb, void* stream) {
+  auto* s = static_cast<Source*>(stream);
+  const std::size_t want = size * nmemb;
+  const std::size_t n = std::min(want, s->text->size() - s->pos);
+  std::memcpy(buf, s->text->data() + s->pos, n);
+  for (std::size_t i = 0; i < n; ++i)
+    if ((*s->text)[s->pos + i] == '\n') ++s->line;
+  s->pos += n;
+  return n / (size == 0 ? 1 : size);
+}
+extern "C" int source_error(void*) { return 0; }
+
+struct Reader {
+  RdfGraph graph;
+  SerdEnv* env = nullptr;
+  Source source;
+  std::string error;
+  int error_line = 0;
+
+  Term term(const SerdNode* n) {
+    switch (n->type) {
+      case SERD_URI:
+      case SERD_CURIE: {
+        SerdNode expanded = serd_env_expand_node(env, n);
+        if (expanded.buf == nullptr) {
+          if (error.empty()) {
+            error = n->type == SERD_CURIE ? "undeclared prefix in '" + str(n) + "'" : "cannot resolve IRI <" + str(n) + ">";
+            error_line = source.line;
+          }
+          return {Term::Kind::iri, str(n), {}, {}};
+        }
+        Term t{Term::Kind::iri, str(&expanded), {}, {}};
+        serd_node_free(&expanded);
+        return t;
+      }
+      case SERD_BLANK:
+        return {Term::Kind::blank, "_:" + graph.file + "#" + str(n), {}, {}};
+      default:
+        return {Term::Kind::literal, str(n), {}, {}};
+    }
+  }
+};
+
+extern "C" SerdStatus on_base(void* handle, const SerdNode* uri) {
+  return serd_env_set_base_uri(static_cast<Reader*>(handle)->env, uri);
+}
+extern "C" SerdStatus on_prefix(void* handle, const SerdNode* name, const SerdNode* uri) {
+  return serd_env_set_prefix(static_cast<Reader*>(handle)->env, name, uri);
+}
+extern "C" SerdStatus on_statement(void* handle, SerdStatementFlags, const SerdNode*, const SerdNode* s,
+                                   const SerdNode* p, const SerdNode* o, const SerdNode* datatype,
+                                   const SerdNode* lang) {
+  auto* r = static_cast<Reader*>(handle);
+  Triple t{r->term(s), r->term(p), r->term(o), r->source.line};
+  if (t.object.is_literal()) {
+    if (datatype != nullptr) t.object.datatype = r->term(datatype).value;
+    if (lang != nullptr) t.object.lang = str(lang);
+  }
+  r->graph.triples.push_back(std::move(t));
+  return r->error.empty() ? SERD_SUCCESS : SERD_FAILURE;
+}
+extern "C" SerdStatus on_error(void* handle, const SerdError* e) {
+  auto* r = static_cast<Reader*>(handle);
+  if (!r->error.empty()) return SERD_SUCCESS;
+  char buf[512];
+  std::va_list args;
+  va_copy(args, *e->args);
+  std::vsnprintf(buf, sizeof buf, e->fmt, args);
+  va_end(args);
+  std::string msg = buf;
+  while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
+  r->error = msg;
+  r->error_line = static_cast<int>(e->line);
+  return SERD_SUCCESS;
+}
+
+std::string base_for(const std::string& name) {
+  std::error_code ec;
+  const auto abs = std::filesystem::absolute(name, ec);
+  return "file://" + (ec ? name : abs.string());
+}
+
+RdfGraph parse(const std::string& text, const std::string& name) {
+  if (text.find('\0') != std::string::npos) {
+    const auto at = text.find('\0');
+    throw InputError({name, 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'))},
+                     "not Turtle: the file contains a NUL byte (binary data?)");
+  }
+  Reader r;
+  r.graph.file = name;
+  r.source.text = &text;
+  const std::string base = base_for(name);
+  SerdNode base_node = serd_node_from_string(SERD_URI, reinterpret_cast<const uint8_t*>(base.c_str()));
+  r.env = serd_env_new(&base_node);
+  SerdReader* reader = serd_reader_new(SERD_TURTLE, &r, nullptr, on_base, on_prefix, on_statement, nullptr);
+  serd_reader_set_error_sink(reader, on_error, &r);
+  serd_reader_set_strict(reader, true);
+  SerdStatus st = serd_reader_start_source_stream(reader, read_source, source_error, &r.source,
+                                                  reinterpret_cast<const uint8_t*>(name.c_str()), 1);
+  if (st == SERD_SUCCESS) st = serd_reader_read_chunk(reader);
+  while (st == SERD_SUCCESS && r.error.empty()) st = serd_reader_read_chunk(reader);
+  serd_reader_end_stream(reader);
+  serd_reader_free(reader);
+  serd_env_free(r.env);
+  if (!r.error.empty()) throw InputError({name, r.error_line}, "not valid Turtle: " + r.error);
+  if (st != SERD_SUCCESS && st != SERD_FAILURE) throw InputError({name, r.source.line}, "not valid Turtle");
+  return std::move(r.graph);
+}
+
+}  // namespace
+
+RdfGraph read_turtle(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0}, "cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path);
+}
+
+RdfGraph read_turtle_text(const std::string& text, const std::string& name) { return parse(text, name); }
+
+}  // namespace ezs::codegen

@@ -1,0 +1,28 @@
+#!/bin/sh
+# Installs every Debian 12 package ezskiros needs to build and test; skips what is present.
+# Run as root or with sudo available. Usage: scripts/install-deps.sh [--sim] (the default installs all).
+set -eu
+
+PACKAGES="build-essential cmake ninja-build pkg-config g++ clang clangd clang-format
+libboost-dev libxml2-dev libserd-dev doctest-dev nlohmann-json3-dev libbenchmark-dev
+libeigen3-dev libode-dev libompl-dev liburdfdom-dev
+libboost-serialization-dev libboost-filesystem-dev libboost-system-dev"
+
+missing=""
+for p in $PACKAGES; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing="$missing $p"
+  fi
+done
+
+if [ -z "$missing" ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then SUDO=""; else SUDO="sudo"; fi
+echo "install-deps: installing$missing"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+# shellcheck disable=SC2086
+$SUDO apt-get install -y -qq --no-install-recommends $missing
