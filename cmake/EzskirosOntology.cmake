@@ -39,7 +39,7 @@ function(ezskiros_add_ontology target)
     DEPENDS ${owl_abs} ${gen_dep}
     COMMENT "ezskiros-gen: ${ARG_NAME}.hpp"
     VERBATIM)
-  add_custom_target(${target}_generate DEPENDS ${header})
+  add_custom_target(${target}_generate ALL DEPENDS ${header})
   add_library(${target} INTERFACE)
   add_dependencies(${target} ${target}_generate)
   target_include_directories(${target} INTERFACE ${out_dir})

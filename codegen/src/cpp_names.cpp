@@ -40,7 +40,8 @@ CppNames assign_cpp_names(const OntologyModel& model) {
   CppNames names;
   // Classes first, so that a property sharing its name with a class in the same namespace is the one renamed.
   std::map<std::string, std::set<std::string>> used;  // namespace -> identifiers taken
-  auto place = [&](const std::string& iri, const char* what, const std::string& clash_suffix) {
+  auto place = [&](std::map<std::string, CppName>& into, const std::string& iri, const char* what,
+                   const std::string& clash_suffix) {
     auto [ns_iri, local] = split_iri(iri);
     const auto p = model.prefixes.find(ns_iri);
     const std::string prefix = p != model.prefixes.end() ? p->second : "ns";
@@ -58,16 +59,16 @@ CppNames assign_cpp_names(const OntologyModel& model) {
     if (!why.empty())
       names.renamings.push_back(std::string(what) + " " + prefix + ":" + local + " is " + ns + "::" + id + " (" +
                                 why + ")");
-    names.entities[iri] = {ns, id};
+    into[iri] = {ns, id};
   };
   for (const auto& [iri, c] : model.classes)
-    place(iri, "class", "_class");
-  for (const auto& [iri, p] : model.properties) place(iri, "property", "_property");
+    place(names.classes, iri, "class", "_class");
+  for (const auto& [iri, p] : model.properties) place(names.properties, iri, "property", "_property");
 
   // Members on parameters (`Object.hasA(...)`) share one scope across all namespaces.
   std::map<std::string, std::string> member_owner;
   for (const auto& [iri, p] : model.properties) {
-    const CppName& n = names.entities[iri];
+    const CppName& n = names.properties[iri];
     std::string member = n.name;
     if (member_owner.count(member)) {
       member = n.ns + "_" + n.name;

@@ -171,6 +171,7 @@ class Builder {
         ClassInfo& c = klass(s, where);
         if (t.object.is_iri() && t.object.value != kOwl + "Thing") {
           c.parents.insert(t.object.value);
+          c.parent_where.try_emplace(t.object.value, where);
           reference_class(t.object.value, where, "a super-class of", s);
         }
       } else if (p == kOwl + "equivalentClass" && t.object.is_iri()) {
@@ -264,12 +265,12 @@ class Builder {
   void reject_subclass_cycles() {
     // Over the equivalence-merged graph: A ⊑ B ⊑ A is a cycle even though OWL would make them equivalent;
     // C++ inheritance cannot express it, and it is nearly always a mistake. Iterative: hierarchies are deep.
-    std::map<std::string, std::vector<std::pair<std::string, const ClassInfo*>>> up;
+    std::map<std::string, std::vector<std::pair<std::string, SourceLoc>>> up;
     for (const auto& [iri, c] : model_.classes)
       for (const auto& parent : c.parents) {
         const std::string& from = model_.canonical(iri);
         const std::string& to = model_.canonical(parent);
-        if (from != to) up[from].emplace_back(to, &c);
+        if (from != to) up[from].emplace_back(to, c.parent_where.count(parent) ? c.parent_where.at(parent) : c.where);
       }
     enum class Mark { none, active, done };
     std::map<std::string, Mark> mark;
@@ -297,7 +298,7 @@ class Builder {
           std::string cycle;
           auto it = std::find_if(stack.begin(), stack.end(), [&](const Frame& x) { return x.node == to; });
           for (; it != stack.end(); ++it) cycle += model_.curie(it->node) + " ⊑ ";
-          throw InputError(via->where, "cycle in rdfs:subClassOf: " + cycle + model_.curie(to));
+          throw InputError(via, "cycle in rdfs:subClassOf: " + cycle + model_.curie(to));
         }
         if (mark[to] == Mark::none) {
           mark[to] = Mark::active;

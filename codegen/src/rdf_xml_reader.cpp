@@ -7,7 +7,10 @@
 #include <libxml/tree.h>
 #include <libxml/xmlerror.h>
 
+#include <algorithm>
 #include <cstring>
+
+#include <libxml/entities.h>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -226,6 +229,25 @@ class Walker {
   }
 };
 
+/// A declared external entity is an error even though the loader already refused to fetch it: the document
+/// would silently lose the entity's text otherwise.
+void refuse_external_entities(xmlDocPtr doc, const std::string& text, const std::string& name) {
+  for (xmlDtdPtr dtd : {doc->intSubset, doc->extSubset}) {
+    if (dtd == nullptr) continue;
+    if (dtd->SystemID != nullptr || dtd->ExternalID != nullptr)
+      throw InputError({name, 1}, "external DTD '" + str(dtd->SystemID) + "' refused (ezskiros loads no external DTD)");
+    for (xmlNodePtr n = dtd->children; n != nullptr; n = n->next) {
+      if (n->type != XML_ENTITY_DECL) continue;
+      auto* e = reinterpret_cast<xmlEntityPtr>(n);
+      if (e->etype == XML_INTERNAL_GENERAL_ENTITY || e->etype == XML_INTERNAL_PREDEFINED_ENTITY) continue;
+      const std::string entity = str(e->name);
+      const auto at = text.find("<!ENTITY " + entity);
+      const int line = at == std::string::npos ? 1 : 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+      throw InputError({name, line}, "external entity '" + entity + "' refused (ezskiros loads no external entities)");
+    }
+  }
+}
+
 std::string default_base(const std::string& name) {
   std::error_code ec;
   const auto abs = std::filesystem::absolute(name, ec);
@@ -256,6 +278,7 @@ RdfGraph parse(const std::string& text, const std::string& name) {
   }
   RdfGraph graph{name, {}};
   try {
+    refuse_external_entities(doc, text, name);
     xmlNode* root = xmlDocGetRootElement(doc);
     if (root == nullptr) throw InputError({name, 0}, "not RDF/XML: no root element");
     Walker(graph, name).document(root, default_base(name));

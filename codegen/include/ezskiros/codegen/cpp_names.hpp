@@ -16,7 +16,8 @@ struct CppName {
 };
 
 struct CppNames {
-  std::map<std::string, CppName> entities;      // class or property IRI -> its C++ name
+  std::map<std::string, CppName> classes;       // class IRI -> its C++ name
+  std::map<std::string, CppName> properties;    // property IRI -> its C++ name (an IRI may be both: punning)
   std::map<std::string, std::string> members;   // property IRI -> its member name on parameters
   std::vector<std::string> renamings;           // human-readable, deterministic order
 };

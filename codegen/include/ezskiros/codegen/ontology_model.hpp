@@ -21,6 +21,7 @@ using TypeConstraint = std::vector<std::vector<std::string>>;
 struct ClassInfo {
   std::string iri;
   std::set<std::string> parents;     // named rdfs:subClassOf (restrictions are not modelled)
+  std::map<std::string, SourceLoc> parent_where;  // where each subClassOf axiom was written
   std::set<std::string> equivalent;  // named owl:equivalentClass
   std::set<std::string> disjoint;    // owl:disjointWith
   std::string comment;

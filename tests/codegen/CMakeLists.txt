@@ -1,0 +1,40 @@
+add_executable(test_codegen
+  test_rdf_xml_reader.cpp
+  test_turtle_reader.cpp
+  test_ontology_builder.cpp
+  test_ontology_loader.cpp
+  test_cpp_names.cpp
+  test_header_writer.cpp
+  test_generate.cpp
+  test_skiros2_real.cpp)
+target_link_libraries(test_codegen PRIVATE ezskiros_ontology ezs_doctest_main)
+target_compile_definitions(test_codegen PRIVATE
+  EZS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  EZS_SHARED_DIR="${EZS_SHARED_DIR}"
+  EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl")
+ezskiros_warnings(test_codegen)
+doctest_discover_tests(test_codegen TEST_PREFIX "codegen." PROPERTIES SKIP_RETURN_CODE 77)
+
+# The generated headers compile under both compilers, and their traits say what the ontology says.
+get_target_property(onto_header ezskiros_onto EZS_GENERATED_HEADER)
+get_filename_component(onto_include ${onto_header} DIRECTORY)
+get_filename_component(onto_include ${onto_include}/../.. ABSOLUTE)
+ezskiros_compile_test(NAME generated_project_ontology SOURCE generated_project_ontology.cpp EXPECT pass
+  INCLUDES ${PROJECT_SOURCE_DIR}/include ${onto_include})
+
+if(EXISTS ${EZS_SHARED_DIR}/owl/skiros.owl)
+  # All six real SkiROS2 files, given in an order that is not their import order.
+  ezskiros_add_ontology(ezs_test_skiros2_real NAME skiros2_real OWL
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/cora.owl
+    ${EZS_SHARED_DIR}/owl/skirosExtra.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/sumo.owl
+    ${EZS_SHARED_DIR}/owl/skiros.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/RParts.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/coraX.owl)
+  ezskiros_compile_test(NAME generated_skiros2_real SOURCE generated_skiros2_real.cpp EXPECT pass
+    INCLUDES ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/ezs_test_skiros2_real/include)
+else()
+  add_test(NAME compile.generated_skiros2_real.skipped
+    COMMAND ${CMAKE_COMMAND} -E echo "../shared/skiros2 is absent: skipped")
+  set_tests_properties(compile.generated_skiros2_real.skipped PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+endif()

@@ -1,0 +1,82 @@
+#include "ezskiros/codegen/header_writer.hpp"
+
+#include <doctest/doctest.h>
+
+#include "ezskiros/codegen/ontology_builder.hpp"
+#include "ezskiros/codegen/rdf_xml_reader.hpp"
+#include "ezskiros/codegen/turtle_reader.hpp"
+#include "test_support.hpp"
+
+using namespace ezs::codegen;
+
+namespace {
+std::string generate(const std::vector<RdfGraph>& graphs, HeaderOptions opt = {}) {
+  Diagnostics diag;
+  const OntologyModel m = build_model(graphs, diag);
+  return write_header(m, assign_cpp_names(m), opt, diag);
+}
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+}  // namespace
+
+TEST_CASE("classes become structs with virtual inheritance, IRI and CURIE") {
+  const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
+  CHECK(contains(h, "struct MultiTool : virtual ::base::Gadget, virtual ::base::Tool {\n"
+                    "  static constexpr std::string_view iri = \"http://example.org/base.owl#MultiTool\";\n"
+                    "  static constexpr std::string_view curie = \"base:MultiTool\";\n"));
+  CHECK(contains(h, "/// A small device.\nstruct Gadget : virtual ::base::Thing1 {"));
+  // Parents are defined before children.
+  CHECK(h.find("struct Thing1 {") < h.find("struct Gadget :"));
+  CHECK(h.find("struct Gadget :") < h.find("struct MultiTool :"));
+}
+
+TEST_CASE("properties carry domain, range, super, inverse and functional traits") {
+  const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
+  CHECK(contains(h, "struct holds : ::ezs::object_property<holds> {"));
+  CHECK(contains(h, "  using domain = ::ezs::union_of<::base::Gadget, ::base::Place>;\n"
+                    "  using range = ::base::Tool;\n"
+                    "  using super = ::ezs::type_list<>;\n"
+                    "  using inverse = ::base::heldBy;\n"
+                    "  static constexpr bool functional = false;\n"));
+  CHECK(contains(h, "  using super = ::ezs::type_list<::base::holds>;\n  using inverse = ::ezs::none;\n"
+                    "  static constexpr bool functional = true;\n"));
+  CHECK(contains(h, "struct weight : ::ezs::data_property<weight> {"));
+  CHECK(contains(h, "  using range = ::ezs::xsd::float_;\n"));
+  CHECK(contains(h, "struct label2 : ::ezs::data_property<label2> {"));
+}
+
+TEST_CASE("an equivalent class is an alias of its group's representative") {
+  const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
+  CHECK(contains(h, "using Spot = ::base::Position;\n"));
+  CHECK(contains(h, "struct Position : virtual ::base::Place {"));
+}
+
+TEST_CASE("the member surface has one member per property") {
+  const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
+  CHECK(contains(h, "  template <class Object>\n    requires ::ezs::valid_relation<::base::holds, Self, Object>\n"
+                    "  constexpr auto holds(const Object& object, const char* file = __builtin_FILE(), unsigned line = "
+                    "__builtin_LINE()) const {\n"));
+  CHECK(contains(h, "  constexpr auto weight(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const\n"
+                    "    requires ::ezs::valid_data_subject<::base::weight, Self>\n"));
+}
+
+TEST_CASE("same input, same bytes; the outer namespace wraps everything") {
+  const auto graphs = std::vector<RdfGraph>{read_rdf_xml(ezs_test::data("base.owl"))};
+  CHECK(generate(graphs) == generate(graphs));
+  HeaderOptions opt;
+  opt.outer_namespace = "lab";
+  opt.set_name = "labset";
+  const std::string h = generate(graphs, opt);
+  CHECK(contains(h, "namespace lab {\n"));
+  CHECK(contains(h, "struct Gadget : virtual ::lab::base::Thing1 {"));
+  CHECK(contains(h, "  using ezs_set = ::lab::ezs_gen_labset::set;\n"));
+}
+
+TEST_CASE("the header records the fingerprint and the renamings") {
+  Diagnostics diag;
+  const OntologyModel m = build_model({read_turtle(ezs_test::data("names.ttl"))}, diag);
+  const std::string h = write_header(m, assign_cpp_names(m), {}, diag);
+  char fp[40];
+  std::snprintf(fp, sizeof fp, "0x%016llxull", static_cast<unsigned long long>(m.fingerprint()));
+  CHECK(contains(h, std::string("static constexpr std::uint64_t fingerprint = ") + fp + ";"));
+  CHECK(contains(h, "// Renamed: property naming:operator is naming::operator_ (a C++ keyword)\n"));
+}

@@ -1,0 +1,64 @@
+// The real SkiROS2 ontology files, as users have them (../shared/skiros2; skipped when absent).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "ezskiros/codegen/ontology_loader.hpp"
+#include "test_support.hpp"
+
+using namespace ezs::codegen;
+
+namespace {
+const std::string SUMO = "http://www.inf.ufrgs.br/phi-group/ontologies/sumo.owl#";
+const std::string CORA = "http://www.inf.ufrgs.br/phi-group/ontologies/cora.owl#";
+const std::string RPARTS = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#";
+const std::string SKIROS = "http://rvmi.aau.dk/ontologies/skiros.owl#";
+
+std::vector<std::string> six() {
+  return {ezs_test::shared("owl/skiros.owl"), ezs_test::shared("owl/skirosExtra.owl"),
+          ezs_test::shared("owl/IEEE-1872-2015/RParts.owl"), ezs_test::shared("owl/IEEE-1872-2015/cora.owl"),
+          ezs_test::shared("owl/IEEE-1872-2015/coraX.owl"), ezs_test::shared("owl/IEEE-1872-2015/sumo.owl")};
+}
+}  // namespace
+
+TEST_CASE("the six SkiROS2 files load in any order into the same model, without warnings") {
+  ezs_test::require_shared();
+  auto files = six();
+  std::sort(files.begin(), files.end());
+  std::uint64_t first = 0;
+  int orders = 0;
+  do {
+    Diagnostics diag;
+    const OntologyModel m = load_ontology({files, {}}, diag);
+    CHECK(diag.warnings().empty());
+    if (orders == 0) first = m.fingerprint();
+    CHECK(m.fingerprint() == first);
+    ++orders;
+  } while (std::next_permutation(files.begin(), files.end()) && orders < 24);
+}
+
+TEST_CASE("SkiROS2: the hierarchy and the typing the skills rely on") {
+  ezs_test::require_shared();
+  Diagnostics diag;
+  const OntologyModel m = load_ontology({six(), {}}, diag);
+  CHECK(m.is_subclass(RPARTS + "GripperEffector", SUMO + "Device"));
+  CHECK(m.is_subclass(CORA + "Robot", SUMO + "Agent"));
+  CHECK(m.is_subclass(CORA + "Robot", SUMO + "Device"));
+  CHECK(m.properties.at(CORA + "robotPart").domain == TypeConstraint{{SUMO + "Device"}});
+  CHECK(m.properties.at(CORA + "robotPart").range == TypeConstraint{{CORA + "Robot"}});
+  CHECK(m.properties.at(SKIROS + "hasA").domain.empty());
+  CHECK(m.curie(SKIROS + "Product") == "skiros:Product");
+  CHECK(m.curie(RPARTS + "GripperEffector") == "rparts:GripperEffector");
+  CHECK(m.curie("http://www.inf.ufrgs.br/phi-group/ontologies/coraX.owl#PhysicalEnvironment") ==
+        "corax:PhysicalEnvironment");
+  CHECK(m.expand("skiros:Product") == SKIROS + "Product");
+}
+
+TEST_CASE("SkiROS2: skiros.owl alone resolves its imports on the search path") {
+  ezs_test::require_shared();
+  Diagnostics diag;
+  const OntologyModel m = load_ontology(
+      {{ezs_test::shared("owl/skiros.owl")}, {ezs_test::shared("owl"), ezs_test::shared("owl/IEEE-1872-2015")}}, diag);
+  CHECK(m.is_subclass(SKIROS + "Product", SUMO + "Object"));
+  CHECK(diag.warnings().empty());
+}

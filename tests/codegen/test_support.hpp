@@ -1,0 +1,49 @@
+// Shared helpers for the codegen tests.
+#pragma once
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace ezs_test {
+
+inline std::string data(const std::string& name) { return std::string(EZS_TEST_DATA) + "/" + name; }
+
+inline std::string shared(const std::string& rel) { return std::string(EZS_SHARED_DIR) + "/" + rel; }
+
+/// Tests that read ../shared skip (ctest SKIP_RETURN_CODE 77) when it is absent.
+inline void require_shared() {
+  if (!std::filesystem::exists(shared("owl/skiros.owl"))) {
+    std::fprintf(stderr, "../shared/skiros2 is absent: skipped\n");
+    std::exit(77);
+  }
+}
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// A fresh directory under the system temp dir, removed at scope exit.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& name)
+      : path(std::filesystem::temp_directory_path() / ("ezs_test_" + name + "_" + std::to_string(::getpid()))) {
+    std::filesystem::remove_all(path);
+    std::filesystem::create_directories(path);
+  }
+  ~TempDir() { std::filesystem::remove_all(path); }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  [[nodiscard]] std::string file(const std::string& name) const { return (path / name).string(); }
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path / name) << text; }
+};
+
+}  // namespace ezs_test

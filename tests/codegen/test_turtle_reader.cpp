@@ -1,0 +1,51 @@
+#include "ezskiros/codegen/turtle_reader.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "ezskiros/codegen/diagnostics.hpp"
+#include "test_support.hpp"
+
+using namespace ezs::codegen;
+
+TEST_CASE("Turtle: prefixed names expand, literals keep datatypes, statements know their line") {
+  const std::string text =
+      "@prefix ex: <http://e/#> .\n"
+      "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+      "ex:a ex:p ex:b .\n"
+      "ex:a ex:w \"2.5\"^^xsd:float .\n";
+  const RdfGraph g = read_turtle_text(text, "mem.ttl");
+  REQUIRE(g.triples.size() == 2);
+  CHECK(g.triples[0].subject.value == "http://e/#a");
+  CHECK(g.triples[0].object.value == "http://e/#b");
+  CHECK(g.triples[0].line == 3);
+  CHECK(g.triples[1].object.is_literal());
+  CHECK(g.triples[1].object.datatype == "http://www.w3.org/2001/XMLSchema#float");
+  CHECK(g.triples[1].line == 4);
+}
+
+TEST_CASE("Turtle: an undeclared prefix is an error with file and line") {
+  try {
+    (void)read_turtle(ezs_test::data("unknown_prefix.ttl"));
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == ezs_test::data("unknown_prefix.ttl") + ":5: error: not valid Turtle: undeclared prefix in 'rdfs:subClassOf'");
+  }
+}
+
+TEST_CASE("Turtle: a syntax error names the line") {
+  try {
+    (void)read_turtle_text("@prefix ex: <http://e/#> .\nex:a ex:p .\n", "bad.ttl");
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(e.where().file == "bad.ttl");
+    CHECK(e.where().line == 2);
+  }
+}
+
+TEST_CASE("Turtle: binary data is refused") {
+  const std::string text("@prefix ex: <http://e/#> .\n\0\x01\x02", 30);
+  CHECK_THROWS_WITH_AS((void)read_turtle_text(text, "bin.ttl"),
+                       "bin.ttl:2: error: not Turtle: the file contains a NUL byte (binary data?)", InputError);
+}
