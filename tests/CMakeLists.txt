@@ -9,3 +9,9 @@ add_library(ezs_doctest_main STATIC doctest_main.cpp)
 target_link_libraries(ezs_doctest_main PUBLIC doctest::doctest)
 
 add_subdirectory(codegen)
+
+# find_package(ezskiros) from an installed tree gives ezskiros::dsl, the generator and ezskiros_add_ontology().
+add_test(NAME package.find_package_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_work -DONTOLOGY=${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)

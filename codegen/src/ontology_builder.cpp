@@ -291,7 +291,9 @@ class Builder {
           stack.pop_back();
           continue;
         }
-        const auto& [to, via] = edges[f.next++];
+        const std::string to = edges[f.next].first;
+        const SourceLoc via = edges[f.next].second;
+        ++f.next;
         if (mark[to] == Mark::active) {
           Diagnostics silent;
           assign_prefixes(model_, silent);  // readable names in the message
