@@ -15,3 +15,4 @@ add_test(NAME package.find_package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_work -DONTOLOGY=${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
+add_subdirectory(dsl)

@@ -108,14 +108,16 @@ class Writer {
     char fp[32];
     std::snprintf(fp, sizeof fp, "0x%016llxull", static_cast<unsigned long long>(model_.fingerprint()));
     out_ << "namespace " << set_ns_ << " {\n"
+         << "template <class Self>\nstruct relations;\n"
          << "/// The ontology set as a whole: the launcher compares its fingerprint with the ontology loaded at launch.\n"
          << "struct set {\n"
          << "  static constexpr std::string_view name = " << quoted(opt_.set_name) << ";\n"
          << "  static constexpr std::uint64_t fingerprint = " << fp << ";\n"
          << "  static constexpr std::size_t class_count = " << model_.classes.size() << ";\n"
          << "  static constexpr std::size_t property_count = " << model_.properties.size() << ";\n"
+         << "  /// The relation members of a parameter whose class belongs to this set.\n"
+         << "  template <class Self>\n  using surface = relations<Self>;\n"
          << "};\n"
-         << "template <class Self>\nstruct relations;\n"
          << "}  // namespace " << set_ns_ << "\n\n";
   }
 
@@ -348,11 +350,12 @@ class Writer {
              << "    return static_cast<const Self&>(*this).template ezs_relate<" << q << ">(object, file, line);\n"
              << "  }\n";
       } else {
-        out_ << "  constexpr auto " << member
-             << "(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const\n"
-             << "    requires ::ezs::valid_data_subject<" << q << ", Self>\n"
-             << "  {\n"
-             << "    return static_cast<const Self&>(*this).template ezs_data<" << q << ">(file, line);\n"
+        // A template (S = Self) so that the constraint is checked at the call, when Self is complete.
+        out_ << "  template <class S = Self>\n"
+             << "    requires ::ezs::valid_data_subject<" << q << ", S>\n"
+             << "  constexpr auto " << member
+             << "(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const {\n"
+             << "    return static_cast<const S&>(*this).template ezs_data<" << q << ">(file, line);\n"
              << "  }\n";
       }
     }

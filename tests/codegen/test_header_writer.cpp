@@ -55,8 +55,8 @@ TEST_CASE("the member surface has one member per property") {
   CHECK(contains(h, "  template <class Object>\n    requires ::ezs::valid_relation<::base::holds, Self, Object>\n"
                     "  constexpr auto holds(const Object& object, const char* file = __builtin_FILE(), unsigned line = "
                     "__builtin_LINE()) const {\n"));
-  CHECK(contains(h, "  constexpr auto weight(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const\n"
-                    "    requires ::ezs::valid_data_subject<::base::weight, Self>\n"));
+  CHECK(contains(h, "  template <class S = Self>\n    requires ::ezs::valid_data_subject<::base::weight, S>\n"
+                    "  constexpr auto weight(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const {\n"));
 }
 
 TEST_CASE("same input, same bytes; the outer namespace wraps everything") {

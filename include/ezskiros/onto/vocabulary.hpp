@@ -1,14 +1,16 @@
 // The vocabulary generated ontology headers are written in: owl:Thing, unions and intersections of classes,
-// the XSD datatypes, the property kinds and their traits, and subsumption as named concepts.
+// the XSD datatypes, the property kinds and their traits, and the type-level checks as named concepts.
 //
-// Kept free of the rest of the DSL and of Boost.Hana: every generated header includes it, and its cost is
-// paid once per translation unit (DESIGN.md §6: the class lattice is plain inheritance plus concepts).
+// Kept small and free of Boost.Hana: every generated header includes it, and its cost is paid once per
+// translation unit (DESIGN.md §6: the class lattice is plain inheritance plus concepts).
 #pragma once
 
 #include <concepts>
 #include <cstdint>
 #include <string_view>
 #include <type_traits>
+
+#include <ezskiros/dsl/condition.hpp>
 
 namespace ezs {
 
@@ -32,15 +34,13 @@ struct union_of {};
 template <class... Classes>
 struct intersection_of {};
 
-/// XSD datatypes, the ranges of data properties. `value_kind` says which C++ literals a value may be.
-enum class value_kind : std::uint8_t { any, string, number, integer, boolean };
-
+/// XSD datatypes, the ranges of data properties; `values` says which C++ literals a value may be.
 namespace xsd {
-#define EZS_XSD_TYPE(cpp, local, kind)                                                   \
-  struct cpp {                                                                           \
-    static constexpr std::string_view iri = "http://www.w3.org/2001/XMLSchema#" local;   \
-    static constexpr std::string_view curie = "xsd:" local;                              \
-    static constexpr ::ezs::value_kind values = ::ezs::value_kind::kind;                 \
+#define EZS_XSD_TYPE(cpp, local, kind)                                                 \
+  struct cpp {                                                                         \
+    static constexpr std::string_view iri = "http://www.w3.org/2001/XMLSchema#" local; \
+    static constexpr std::string_view curie = "xsd:" local;                            \
+    static constexpr ::ezs::value_kind values = ::ezs::value_kind::kind;               \
   }
 EZS_XSD_TYPE(string, "string", string);
 EZS_XSD_TYPE(float_, "float", number);
@@ -63,17 +63,10 @@ struct literal {
 
 enum class property_kind : std::uint8_t { object, data };
 
-/// Base of every generated object property (`skiros::hasA`). The derived struct carries the traits.
 template <class Self>
-struct object_property {
-  static constexpr property_kind kind = property_kind::object;
-};
-
-/// Base of every generated data property (`skiros::ContainerState`).
+struct object_property;
 template <class Self>
-struct data_property {
-  static constexpr property_kind kind = property_kind::data;
-};
+struct data_property;
 
 // ---- traits --------------------------------------------------------------------------------------------
 template <class P>
@@ -96,30 +89,37 @@ concept ObjectProperty = std::derived_from<P, object_property<P>>;
 template <class P>
 concept DataProperty = std::derived_from<P, data_property<P>>;
 
-// ---- subsumption -----------------------------------------------------------------------------------
+/// A class generated from an ontology (it belongs to a generated set).
+template <class C>
+concept ontology_class = requires {
+  typename C::ezs_set;
+  C::iri;
+  C::curie;
+};
+
+// ---- subsumption ---------------------------------------------------------------------------------------
 namespace detail {
 template <class C, class Required>
-struct admits : std::bool_constant<std::derived_from<C, Required>> {};
+struct class_is_subsumed_by : std::bool_constant<std::derived_from<C, Required>> {};
 template <class C>
-struct admits<C, thing> : std::true_type {};
+struct class_is_subsumed_by<C, thing> : std::true_type {};
 template <class C, class... Rs>
-struct admits<C, union_of<Rs...>> : std::bool_constant<(admits<C, Rs>::value || ...)> {};
+struct class_is_subsumed_by<C, union_of<Rs...>> : std::bool_constant<(class_is_subsumed_by<C, Rs>::value || ...)> {};
 template <class C, class... Rs>
-struct admits<C, intersection_of<Rs...>> : std::bool_constant<(admits<C, Rs>::value && ...)> {};
+struct class_is_subsumed_by<C, intersection_of<Rs...>> : std::bool_constant<(class_is_subsumed_by<C, Rs>::value && ...)> {};
 }  // namespace detail
 
 /// `C` is subsumed by `Required` (a class, owl:Thing, a union or an intersection of classes).
 template <class C, class Required>
-concept subclass_of = detail::admits<C, Required>::value;
+concept subclass_of = detail::class_is_subsumed_by<C, Required>::value;
 
-}  // namespace ezs
-
-namespace ezs {
-
-/// The ontology class of a DSL parameter (or of anything that names one with `ezs_class`).
+/// The ontology class of a DSL parameter.
 template <class T>
 using class_of_t = typename T::ezs_class;
 
+// ---- the type-level checks (DESIGN.md §8: named concepts, printed with both types at the user's line) ----
+// EZS_NO_CHECKS compiles them out, for measuring what they cost; define it for a whole program or not at all.
+#ifndef EZS_NO_CHECKS
 /// The subject's class is in the property's rdfs:domain.
 template <class Property, class Subject>
 concept subject_in_domain = subclass_of<class_of_t<Subject>, domain_t<Property>>;
@@ -127,14 +127,40 @@ concept subject_in_domain = subclass_of<class_of_t<Subject>, domain_t<Property>>
 /// The object's class is in the property's rdfs:range.
 template <class Property, class Object>
 concept object_in_range = subclass_of<class_of_t<Object>, range_t<Property>>;
+#else
+template <class Property, class Subject>
+concept subject_in_domain = true;
+template <class Property, class Object>
+concept object_in_range = true;
+#endif
 
 /// `Subject.property(Object)` is a legal relation.
 template <class Property, class Subject, class Object>
-concept valid_relation = ObjectProperty<Property> && subject_in_domain<Property, Subject> &&
-                         object_in_range<Property, Object>;
+concept valid_relation = subject_in_domain<Property, Subject> && object_in_range<Property, Object>;
 
 /// `Subject.property()` names a data property the subject may have.
 template <class Property, class Subject>
-concept valid_data_subject = DataProperty<Property> && subject_in_domain<Property, Subject>;
+concept valid_data_subject = subject_in_domain<Property, Subject>;
+
+/// Base of every generated object property (`skiros::hasA`); the derived struct carries the traits.
+/// Constructing one from two parameters, `skiros::hasA(Object, GraspPose)`, is the free-call spelling of
+/// `Object.hasA(GraspPose)`: the same condition, the same checks.
+template <class Self>
+struct object_property : condition {
+  static constexpr property_kind kind = property_kind::object;
+
+  constexpr object_property() = default;
+  template <class Subject, class Object>
+    requires valid_relation<Self, Subject, Object>
+  constexpr object_property(const Subject& subject, const Object& object, const char* file = __builtin_FILE(),
+                            unsigned line = __builtin_LINE())
+      : condition{subject.template ezs_relate<Self>(object, file, line)} {}
+};
+
+/// Base of every generated data property (`skiros::ContainerState`).
+template <class Self>
+struct data_property {
+  static constexpr property_kind kind = property_kind::data;
+};
 
 }  // namespace ezs

@@ -1,0 +1,78 @@
+// Compile-time whole-description checks: EZS_SKILL_CHECK(Pick) (or the launcher's skill list) runs the rules of
+// description_rules.hpp on the skill's description, consteval. A violation calls the blamed parameter's
+// report_* member, which calls a non-constexpr diagnostic: the compilation fails naming the skill, the
+// parameter and the rule.
+#pragma once
+
+#include <ezskiros/dsl/description_rules.hpp>
+#include <ezskiros/dsl/skill_base.hpp>
+
+namespace ezs {
+
+namespace detail {
+
+/// Fills a description_view from a live skill object; `records` must outlive the view.
+template <std::size_t N>
+struct description_buffer {
+  param_record records[N]{};
+  description_view view{};
+
+  constexpr explicit description_buffer(const skill_base& s) {
+    for (std::size_t i = 0; i < s.param_count(); ++i) records[i] = s.param(i).ezs_record;
+    view.params = records;
+    view.param_count = s.param_count();
+    const condition_set* sets[3] = {&s.pre, &s.hold, &s.post};
+    for (int k = 0; k < 3; ++k) {
+      view.sets[k] = sets[k]->begin();
+      view.set_sizes[k] = sets[k]->size();
+    }
+  }
+};
+
+/// The compile-time reporter: blames the parameter, which stops the compilation.
+struct compile_time_reporter {
+  const skill_base& skill;
+  const description_view& view;
+
+  constexpr void duplicate_name(int p, int /*first*/) { skill.param(static_cast<std::size_t>(p)).report_duplicate_name(); }
+  constexpr void unlinked_inferred(int p) {
+    skill.param(static_cast<std::size_t>(p)).report_unlinked_inferred_parameter();
+  }
+  constexpr void contradiction(condition_set_id set, int /*first*/, int second) {
+    skill.param(static_cast<std::size_t>(subject(set, second))).report_contradiction();
+  }
+  constexpr void functional_conflict(condition_set_id set, int /*first*/, int second) {
+    skill.param(static_cast<std::size_t>(subject(set, second))).report_functional_conflict();
+  }
+  [[nodiscard]] constexpr int subject(condition_set_id set, int i) const {
+    return view.sets[static_cast<int>(set)][i].subject;
+  }
+};
+
+}  // namespace detail
+
+/// A skill description type: derived from ezs::Skill (directly or through another skill), with a name and a
+/// constexpr description().
+template <class S>
+concept skill_description = std::derived_from<S, skill_base> && requires(S& s) {
+  { S::name } -> std::convertible_to<std::string_view>;
+  s.description();
+};
+
+/// Runs every whole-description rule on S at compile time; true when S is clean.
+template <skill_description S>
+consteval bool check_description() {
+#ifndef EZS_NO_CHECKS
+  S skill;  // named `skill`: clang prints the blamed parameter as '&skill.GraspPose'
+  skill.description();
+  detail::description_buffer<skill_base::max_params> buffer(skill);
+  detail::compile_time_reporter report{skill, buffer.view};
+  rules::all(buffer.view, report);
+#endif
+  return true;
+}
+
+}  // namespace ezs
+
+/// Checks a skill description at compile time (whole-description rules; type-level rules always apply).
+#define EZS_SKILL_CHECK(S) static_assert(::ezs::check_description<S>(), "ezskiros: " #S " has a description error")

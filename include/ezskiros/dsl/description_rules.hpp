@@ -1,0 +1,136 @@
+// The whole-description rules, written once as constexpr functions over trace records (DESIGN.md §1): the
+// compiler runs them on every skill at compile time; the launcher runs them on traces at launch. Each rule
+// tells a Reporter what it found; the reporter decides what that means at its stage.
+#pragma once
+
+#include <cstddef>
+
+#include <ezskiros/dsl/records.hpp>
+
+namespace ezs {
+
+enum class condition_set_id : std::uint8_t { pre, hold, post };
+
+/// A view of one skill's description: its parameters and its three condition sets.
+struct description_view {
+  const param_record* params;
+  std::size_t param_count;
+  const condition_record* sets[3];
+  std::size_t set_sizes[3];
+};
+
+namespace rules {
+
+/// Negations fold into polarity so that `x == v` and `x != v`, `x < v` and `x >= v` compare as opposites.
+struct normalized {
+  compare_op op;
+  bool positive;
+};
+constexpr normalized normalize(const condition_record& c) {
+  switch (c.op) {
+    case compare_op::ne: return {compare_op::eq, !c.positive};
+    case compare_op::ge: return {compare_op::lt, !c.positive};
+    case compare_op::gt: return {compare_op::le, !c.positive};
+    default: return {c.op, c.positive};
+  }
+}
+
+constexpr bool same_statement(const condition_record& a, const condition_record& b) {
+  if (a.kind != b.kind || a.subject != b.subject) return false;
+  switch (a.kind) {
+    case condition_kind::relation: return a.property_iri == b.property_iri && a.object == b.object;
+    case condition_kind::data:
+      return a.property_iri == b.property_iri && normalize(a).op == normalize(b).op && a.value == b.value;
+    case condition_kind::has_property: return a.property_iri == b.property_iri;
+    case condition_kind::is_specified: return true;
+    case condition_kind::on_type: return a.type_iri == b.type_iri;
+    case condition_kind::any_of: return false;
+  }
+  return false;
+}
+
+constexpr bool polarity(const condition_record& c) {
+  return c.kind == condition_kind::data ? normalize(c).positive : c.positive;
+}
+
+/// Calls f(index) for each top-level record of a set (the alternatives of an any_of are skipped).
+template <class F>
+constexpr void for_each_top_level(const condition_record* set, std::size_t n, F&& f) {
+  for (std::size_t i = 0; i < n; ++i) {
+    f(i);
+    if (set[i].kind == condition_kind::any_of) i += set[i].alternatives;
+  }
+}
+
+/// A parameter name declared twice (a derived skill redeclaring a base skill's parameter).
+template <class Reporter>
+constexpr void duplicate_names(const description_view& d, Reporter& report) {
+  for (std::size_t i = 0; i < d.param_count; ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (d.params[i].name == d.params[j].name) {
+        report.duplicate_name(static_cast<int>(i), static_cast<int>(j));
+        break;
+      }
+}
+
+/// An inferred parameter must be connected, through positive relations of the pre-conditions (directly or via
+/// other parameters), to a required or optional one: otherwise grounding has nothing to start from.
+template <class Reporter>
+constexpr void unlinked_inferred(const description_view& d, Reporter& report) {
+  int group[64]{};
+  const std::size_t n = d.param_count < 64 ? d.param_count : 64;
+  for (std::size_t i = 0; i < n; ++i) group[i] = static_cast<int>(i);
+  auto find = [&](int x) {
+    while (group[x] != x) x = group[x] = group[group[x]];
+    return x;
+  };
+  const condition_record* pre = d.sets[0];
+  for_each_top_level(pre, d.set_sizes[0], [&](std::size_t i) {
+    const condition_record& c = pre[i];
+    if (c.kind != condition_kind::relation || !c.positive || c.subject < 0 || c.object < 0) return;
+    group[find(c.subject)] = find(c.object);
+  });
+  bool anchored[64]{};
+  for (std::size_t i = 0; i < n; ++i)
+    if (d.params[i].kind != param_kind::inferred) anchored[find(static_cast<int>(i))] = true;
+  for (std::size_t i = 0; i < n; ++i)
+    if (d.params[i].kind == param_kind::inferred && !anchored[find(static_cast<int>(i))])
+      report.unlinked_inferred(static_cast<int>(i));
+}
+
+/// The same condition asserted and negated in one set, and two values of a functional property for one
+/// subject in one set.
+template <class Reporter>
+constexpr void contradictions(const description_view& d, Reporter& report) {
+  for (int s = 0; s < 3; ++s) {
+    const condition_record* set = d.sets[s];
+    const std::size_t n = d.set_sizes[s];
+    for_each_top_level(set, n, [&](std::size_t i) {
+      for_each_top_level(set, i, [&](std::size_t j) {
+        const condition_record& a = set[i];
+        const condition_record& b = set[j];
+        if (same_statement(a, b) && polarity(a) != polarity(b)) {
+          report.contradiction(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
+          return;
+        }
+        const bool functional_pair = a.functional && b.functional && a.positive && b.positive &&
+                                     a.kind == b.kind && a.subject == b.subject && a.property_iri == b.property_iri;
+        if (!functional_pair) return;
+        const bool differ =
+            (a.kind == condition_kind::relation && a.object != b.object) ||
+            (a.kind == condition_kind::data && a.op == compare_op::eq && b.op == compare_op::eq && !(a.value == b.value));
+        if (differ) report.functional_conflict(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
+      });
+    });
+  }
+}
+
+template <class Reporter>
+constexpr void all(const description_view& d, Reporter& report) {
+  duplicate_names(d, report);
+  unlinked_inferred(d, report);
+  contradictions(d, report);
+}
+
+}  // namespace rules
+}  // namespace ezs

@@ -1,0 +1,176 @@
+// Skill parameters: EZS_REQUIRED / EZS_INFERRED / EZS_OPTIONAL(Type, Name) declare a member `Name` whose type
+// carries the parameter's name (a tag type), its ontology class and its kind. The members that write
+// conditions (`Gripper.at(StartPose)`, `Gripper.ContainerState() == "Empty"`) come from the generated
+// ontology header's relation surface.
+#pragma once
+
+#include <string_view>
+#include <type_traits>
+
+#include <ezskiros/dsl/skill_base.hpp>
+#include <ezskiros/onto/vocabulary.hpp>
+
+namespace ezs {
+
+namespace detail {
+template <class V>
+constexpr value_kind kind_of_value() {
+  using T = std::remove_cvref_t<V>;
+  if constexpr (std::is_same_v<T, bool>) return value_kind::boolean;
+  else if constexpr (std::is_integral_v<T>) return value_kind::integer;
+  else if constexpr (std::is_floating_point_v<T>) return value_kind::number;
+  else return value_kind::string;
+}
+template <class V>
+concept literal_like = std::is_arithmetic_v<std::remove_cvref_t<V>> || std::is_convertible_v<const V&, std::string_view>;
+}  // namespace detail
+
+/// A value of C++ type `V` may be written for a data property whose range is `Datatype`: a string literal for
+/// xsd:string, a number for xsd:float (an integer too), an integer for xsd:int, bool for xsd:boolean.
+#ifndef EZS_NO_CHECKS
+template <class V, class Datatype>
+concept value_of_datatype =
+    detail::literal_like<V> &&
+    (Datatype::values == value_kind::any || detail::kind_of_value<V>() == Datatype::values ||
+     (Datatype::values == value_kind::number && detail::kind_of_value<V>() == value_kind::integer));
+
+/// <, <=, >, >= need a numeric datatype.
+template <class Datatype>
+concept ordered_datatype = Datatype::values == value_kind::number || Datatype::values == value_kind::integer ||
+                           Datatype::values == value_kind::any;
+#else
+template <class V, class Datatype>
+concept value_of_datatype = detail::literal_like<V>;
+template <class Datatype>
+concept ordered_datatype = true;
+#endif
+
+template <class V>
+constexpr literal_value to_literal(const V& v) {
+  literal_value out;
+  out.kind = detail::kind_of_value<V>();
+  if constexpr (std::is_same_v<std::remove_cvref_t<V>, bool>) out.boolean = v;
+  else if constexpr (std::is_arithmetic_v<std::remove_cvref_t<V>>) out.number = static_cast<double>(v);
+  else out.text = std::string_view(v);
+  return out;
+}
+
+/// A literal written for a data property whose range is `Datatype`. The converting constructor is where the
+/// value's C++ type is checked: a mismatch reads "no known conversion from 'int' to
+/// 'typed_value<ezs::xsd::string>'", naming both types.
+template <class Datatype>
+struct typed_value {
+  literal_value value;
+  template <class V>
+    requires value_of_datatype<V, Datatype>
+  constexpr typed_value(const V& v) : value(to_literal(v)) {}  // NOLINT(google-explicit-constructor): literals
+};
+
+/// `Subject.Property()`: a data property of a parameter, to compare with a literal. The operators are
+/// non-templates, so that a wrong value type is one clear candidate, not a list of templates.
+template <class Property>
+struct data_ref {
+  using value_type = typed_value<range_t<Property>>;
+  int subject;
+  source_line at;
+
+  constexpr condition compare(compare_op op, const literal_value& v) const {
+    condition_record r{};
+    r.kind = condition_kind::data;
+    r.property = Property::curie;
+    r.property_iri = Property::iri;
+    r.functional = Property::functional;
+    r.subject = subject;
+    r.op = op;
+    r.value = v;
+    r.at = at;
+    return {r};
+  }
+
+  // Members rather than hidden friends: a member operator== gets no reversed C++20 candidate, which g++ 12
+  // would report instead of the real one.
+  constexpr condition operator==(value_type v) const { return compare(compare_op::eq, v.value); }
+  constexpr condition operator!=(value_type v) const { return compare(compare_op::ne, v.value); }
+  constexpr condition operator<(value_type v) const
+    requires ordered_datatype<range_t<Property>>
+  {
+    return compare(compare_op::lt, v.value);
+  }
+  constexpr condition operator<=(value_type v) const
+    requires ordered_datatype<range_t<Property>>
+  {
+    return compare(compare_op::le, v.value);
+  }
+  constexpr condition operator>(value_type v) const
+    requires ordered_datatype<range_t<Property>>
+  {
+    return compare(compare_op::gt, v.value);
+  }
+  constexpr condition operator>=(value_type v) const
+    requires ordered_datatype<range_t<Property>>
+  {
+    return compare(compare_op::ge, v.value);
+  }
+};
+
+/// A parameter of kind `Kind`, named by `Tag::name`, whose values are elements of ontology class `Class`.
+template <class Tag, class Class, param_kind Kind>
+  requires ontology_class<Class>
+class param final : public param_base, public Class::ezs_set::template surface<param<Tag, Class, Kind>> {
+ public:
+  using ezs_class = Class;
+  using ezs_tag = Tag;
+  static constexpr param_kind ezs_kind = Kind;
+
+  constexpr param(skill_base* owner, const char* file, unsigned line)
+      : param_base(owner, param_record{Tag::name, Kind, Class::curie, Class::iri, {file, line}}) {}
+
+  /// Used by the generated relation members: `Subject.property(object)`.
+  template <class Property, class Object>
+  constexpr condition ezs_relate(const Object& object, const char* file, unsigned line) const {
+    condition_record r{};
+    r.kind = condition_kind::relation;
+    r.property = Property::curie;
+    r.property_iri = Property::iri;
+    r.functional = Property::functional;
+    r.subject = ezs_index;
+    r.object = object.ezs_index;
+    r.at = {file, line};
+    return {r};
+  }
+  /// Used by the generated data members: `Subject.property()`.
+  template <class Property>
+  constexpr data_ref<Property> ezs_data(const char* file, unsigned line) const {
+    return {ezs_index, {file, line}};
+  }
+
+  // Blame this parameter (DESIGN.md §8). g++ prints the Tag (`Pick::ezs_param_GraspPose`), clang the object.
+  constexpr void report_unlinked_inferred_parameter() const override {
+    diagnostic::inferred_parameter_is_not_linked_to_a_required_or_optional_one__see_troubleshooting_md_unlinked_inferred();
+  }
+  constexpr void report_contradiction() const override {
+    diagnostic::condition_is_both_asserted_and_negated__see_troubleshooting_md_contradiction();
+  }
+  constexpr void report_functional_conflict() const override {
+    diagnostic::functional_property_has_two_values_for_one_subject__see_troubleshooting_md_functional_conflict();
+  }
+  constexpr void report_duplicate_name() const override {
+    diagnostic::parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter();
+  }
+};
+
+}  // namespace ezs
+
+/// Declares a parameter. The name is written once: it names the member, the tag type and the string.
+#define EZS_PARAM_(kind, Type, Name)                         \
+  struct ezs_param_##Name {                                  \
+    static constexpr ::std::string_view name = #Name;        \
+  };                                                         \
+  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name { this, __builtin_FILE(), __builtin_LINE() }
+
+/// A parameter the caller must bind.
+#define EZS_REQUIRED(Type, Name) EZS_PARAM_(required, Type, Name)
+/// A parameter the caller may bind.
+#define EZS_OPTIONAL(Type, Name) EZS_PARAM_(optional, Type, Name)
+/// A parameter the skill manager grounds from the pre-conditions (SkiROS2 auto-parametrisation).
+#define EZS_INFERRED(Type, Name) EZS_PARAM_(inferred, Type, Name)

@@ -1,0 +1,74 @@
+// What every skill has, whatever its parameters: the parameter table the parameter macros fill, and the
+// condition sets `pre`, `hold`, `post` that description() fills.
+#pragma once
+
+#include <cstddef>
+
+#include <ezskiros/dsl/condition.hpp>
+
+namespace ezs {
+
+class skill_base;
+
+/// The part of a parameter the checks see. Its virtual report_* members are how a compile-time check
+/// blames the parameter: the compiler prints the parameter object and its type (DESIGN.md §8).
+class param_base {
+ public:
+  param_record ezs_record;
+  int ezs_index;
+
+  constexpr param_base(skill_base* owner, param_record record);
+  param_base(const param_base&) = delete;
+  param_base& operator=(const param_base&) = delete;
+
+  constexpr virtual void report_unlinked_inferred_parameter() const = 0;
+  constexpr virtual void report_contradiction() const = 0;
+  constexpr virtual void report_functional_conflict() const = 0;
+  constexpr virtual void report_duplicate_name() const = 0;
+
+ protected:
+  constexpr ~param_base() = default;
+};
+
+class skill_base {
+ public:
+  static constexpr std::size_t max_params = 32;
+
+  condition_set pre;   // must hold before the skill starts (inferred parameters are grounded from these)
+  condition_set hold;  // must hold on every tick while it runs
+  condition_set post;  // holds after success
+
+  skill_base(const skill_base&) = delete;  // parameters point at their owner
+  skill_base& operator=(const skill_base&) = delete;
+
+  [[nodiscard]] constexpr std::size_t param_count() const { return param_count_; }
+  [[nodiscard]] constexpr const param_base& param(std::size_t i) const { return *params_[i]; }
+
+  /// Called by each parameter's constructor, in declaration order: the index is the parameter's identity in
+  /// condition records.
+  constexpr int ezs_register(const param_base* p) {
+    if (param_count_ == max_params) {
+      if (__builtin_is_constant_evaluated()) diagnostic::too_many_parameters_in_one_skill__see_troubleshooting_md_capacity();
+      throw capacity_exceeded{"more than 32 parameters in one skill"};
+    }
+    params_[param_count_] = p;
+    return static_cast<int>(param_count_++);
+  }
+
+ protected:
+  constexpr skill_base() = default;
+  constexpr ~skill_base() = default;
+
+ private:
+  const param_base* params_[max_params]{};
+  std::size_t param_count_ = 0;
+};
+
+constexpr param_base::param_base(skill_base* owner, param_record record)
+    : ezs_record(record), ezs_index(owner->ezs_register(this)) {}
+
+/// The CRTP base of a skill description: `struct Pick : ezs::Skill<Pick> { ... }`.
+template <class Self>
+struct Skill : skill_base {};
+
+}  // namespace ezs
