@@ -259,9 +259,10 @@ class Writer {
   }
 
   std::string datatype(const PropertyInfo& p) const {
-    if (p.range.empty()) return "::ezs::xsd::literal";
+    const TypeConstraint range = model_.effective_range(p.iri);
+    if (range.empty()) return "::ezs::xsd::literal";
     std::set<std::string> types;
-    for (const auto& axiom : p.range)
+    for (const auto& axiom : range)
       for (const auto& dt : axiom) {
         auto [ns, local] = split_iri(dt);
         auto it = xsd_types().find(local);
@@ -311,14 +312,14 @@ class Writer {
     const CppName& n = names_.properties.at(p.iri);
     const bool data = p.kind == PropertyKind::data;
     out_ << doc_line(p.comment, "");
-    out_ << "/// " << (data ? "Data" : "Object") << " property: domain " << describe(p.domain, false) << ", range "
-         << describe(p.range, data) << ".\n";
+    out_ << "/// " << (data ? "Data" : "Object") << " property: domain " << describe(model_.effective_domain(p.iri), false)
+         << ", range " << describe(model_.effective_range(p.iri), data) << ".\n";
     out_ << "struct " << n.name << " : ::ezs::" << (data ? "data" : "object") << "_property<" << n.name << "> {\n"
          << "  using " << (data ? "data" : "object") << "_property::" << (data ? "data" : "object") << "_property;\n"
          << "  static constexpr std::string_view iri = " << quoted(p.iri) << ";\n"
          << "  static constexpr std::string_view curie = " << quoted(model_.curie(p.iri)) << ";\n"
-         << "  using domain = " << class_constraint(p.domain) << ";\n"
-         << "  using range = " << (data ? datatype(p) : class_constraint(p.range)) << ";\n"
+         << "  using domain = " << class_constraint(model_.effective_domain(p.iri)) << ";\n"
+         << "  using range = " << (data ? datatype(p) : class_constraint(model_.effective_range(p.iri))) << ";\n"
          << "  using super = ::ezs::type_list<";
     const char* sep = "";
     for (const auto& s : p.supers) {
@@ -340,8 +341,8 @@ class Writer {
     for (const auto& [member, iri] : members) {
       const PropertyInfo& p = model_.properties.at(iri);
       const std::string q = qualified(iri);
-      out_ << "  /// " << model_.curie(iri) << ": " << describe(p.domain, false) << " -> "
-           << describe(p.range, p.kind == PropertyKind::data) << "\n";
+      out_ << "  /// " << model_.curie(iri) << ": " << describe(model_.effective_domain(iri), false) << " -> "
+           << describe(model_.effective_range(iri), p.kind == PropertyKind::data) << "\n";
       if (p.kind == PropertyKind::object) {
         out_ << "  template <class Object>\n"
              << "    requires ::ezs::valid_relation<" << q << ", Self, Object>\n"

@@ -1,5 +1,6 @@
 #include "ezskiros/codegen/ontology_model.hpp"
 
+#include <algorithm>
 #include <functional>
 
 namespace ezs::codegen {
@@ -86,6 +87,69 @@ bool OntologyModel::is_subproperty(const std::string& sub, const std::string& su
       for (const auto& s : p->second.supers) stack.push_back(s);
   }
   return false;
+}
+
+namespace {
+std::vector<std::string> super_properties_closure(const OntologyModel& m, const std::string& p) {
+  std::vector<std::string> order;
+  std::set<std::string> seen;
+  std::vector<std::string> stack{p};
+  while (!stack.empty()) {
+    const std::string cur = stack.back();
+    stack.pop_back();
+    if (!seen.insert(cur).second) continue;
+    order.push_back(cur);
+    if (auto it = m.properties.find(cur); it != m.properties.end())
+      for (auto s = it->second.supers.rbegin(); s != it->second.supers.rend(); ++s) stack.push_back(*s);
+  }
+  return order;  // p first, then its ancestors depth-first
+}
+}  // namespace
+
+namespace {
+/// The axioms of a property and its super-properties (`field` is &PropertyInfo::domain or ::range).
+TypeConstraint inherited_axioms(const OntologyModel& m, const std::string& property,
+                                TypeConstraint PropertyInfo::*field) {
+  TypeConstraint all;
+  for (const auto& p : super_properties_closure(m, property))
+    if (auto it = m.properties.find(p); it != m.properties.end())
+      for (const auto& axiom : it->second.*field)
+        if (std::find(all.begin(), all.end(), axiom) == all.end()) all.push_back(axiom);
+  return all;
+}
+
+/// Drops an axiom another one implies: {A} implies {B} when A ⊑ B, and implies a union with a member B ⊒ A.
+TypeConstraint without_implied(const OntologyModel& m, const TypeConstraint& all) {
+  TypeConstraint kept;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    bool implied = false;
+    for (std::size_t j = 0; j < all.size() && !implied; ++j) {
+      if (i == j || all[j].size() != 1) continue;
+      const bool covers = std::any_of(all[i].begin(), all[i].end(),
+                                      [&](const std::string& b) { return m.is_subclass(all[j][0], b); });
+      const bool equivalent = all[i].size() == 1 && m.is_subclass(all[i][0], all[j][0]);
+      implied = covers && !(equivalent && i < j);  // of two equivalent axioms, keep the first
+    }
+    if (!implied) kept.push_back(all[i]);
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+}  // namespace
+
+TypeConstraint OntologyModel::effective_domain(const std::string& property) const {
+  return without_implied(*this, inherited_axioms(*this, property, &PropertyInfo::domain));
+}
+
+TypeConstraint OntologyModel::effective_range(const std::string& property) const {
+  auto it = properties.find(property);
+  if (it == properties.end()) return {};
+  if (it->second.kind == PropertyKind::data) {
+    for (const auto& p : super_properties_closure(*this, property))
+      if (auto q = properties.find(p); q != properties.end() && !q->second.range.empty()) return q->second.range;
+    return {};
+  }
+  return without_implied(*this, inherited_axioms(*this, property, &PropertyInfo::range));
 }
 
 bool OntologyModel::disjoint(const std::string& a, const std::string& b) const {

@@ -162,11 +162,12 @@ class param final : public param_base, public Class::ezs_set::template surface<p
 }  // namespace ezs
 
 /// Declares a parameter. The name is written once: it names the member, the tag type and the string.
+/// __FILE__/__LINE__, not __builtin_LINE(): in a default member initializer the latter is the constructor's line.
 #define EZS_PARAM_(kind, Type, Name)                         \
   struct ezs_param_##Name {                                  \
     static constexpr ::std::string_view name = #Name;        \
   };                                                         \
-  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name { this, __builtin_FILE(), __builtin_LINE() }
+  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name { this, __FILE__, __LINE__ }
 
 /// A parameter the caller must bind.
 #define EZS_REQUIRED(Type, Name) EZS_PARAM_(required, Type, Name)

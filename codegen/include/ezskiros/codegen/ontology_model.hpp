@@ -71,6 +71,12 @@ class OntologyModel {
   [[nodiscard]] const std::set<std::string>& ancestors(const std::string& iri) const;
   /// Reflexive, transitive rdfs:subPropertyOf.
   [[nodiscard]] bool is_subproperty(const std::string& sub, const std::string& super) const;
+  /// The domain (or range) a property's values must satisfy: its own axioms and those of every
+  /// super-property (P ⊑ Q and Q's domain D: P(x, y) makes x a D), without axioms implied by others
+  /// (cora:robotPart: sumo:Device, not sumo:Device and sumo:Object). For data properties, the range is
+  /// the property's own datatype if it has one, else the nearest super-property's.
+  [[nodiscard]] TypeConstraint effective_domain(const std::string& property) const;
+  [[nodiscard]] TypeConstraint effective_range(const std::string& property) const;
   /// Classes declared disjoint (directly or through super-classes).
   [[nodiscard]] bool disjoint(const std::string& a, const std::string& b) const;
 
