@@ -9,11 +9,11 @@ foreach(candidate g++ clang++)
   endif()
 endforeach()
 
-# ezskiros_compile_test(NAME <n> SOURCE <file> EXPECT pass|fail [PATTERNS <regex>...] [INCLUDES <dir>...]
+# ezskiros_compile_test(NAME <n> SOURCE <file> EXPECT pass|fail [LINK] [PATTERNS <regex>...] [INCLUDES <dir>...]
 #                       [DEPENDS <target>...] [DEFINES <d>...])
 # One ctest test per compiler: tests/compile/<n>.<compiler>.
 function(ezskiros_compile_test)
-  cmake_parse_arguments(ARG "" "NAME;SOURCE;EXPECT" "PATTERNS;INCLUDES;DEPENDS;DEFINES" ${ARGN})
+  cmake_parse_arguments(ARG "LINK" "NAME;SOURCE;EXPECT" "PATTERNS;INCLUDES;DEPENDS;DEFINES" ${ARGN})
   get_filename_component(src ${ARG_SOURCE} ABSOLUTE)
   foreach(compiler IN LISTS EZS_TEST_COMPILERS)
     get_filename_component(cname ${compiler} NAME)
@@ -31,6 +31,7 @@ function(ezskiros_compile_test)
       COMMAND ${CMAKE_COMMAND}
         -DCOMPILER=${compiler} -DSOURCE=${src} -DEXPECT=${ARG_EXPECT}
         "-DINCLUDES=${ARG_INCLUDES}" "-DDEFINES=${ARG_DEFINES}" -DPATTERN_FILE=${pattern_file}
+        $<$<BOOL:${ARG_LINK}>:-DLINK_TO=${CMAKE_CURRENT_BINARY_DIR}/${ARG_NAME}.${cname}.out>
         -P ${PROJECT_SOURCE_DIR}/cmake/CompileCheck.cmake)
     set_tests_properties(${test_name} PROPERTIES LABELS compile)
   endforeach()

@@ -16,3 +16,4 @@ add_test(NAME package.find_package_consumer
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_work -DONTOLOGY=${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
 add_subdirectory(dsl)
+add_subdirectory(docs)

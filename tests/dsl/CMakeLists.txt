@@ -23,3 +23,6 @@ add_executable(test_dsl test_trace.cpp)
 target_link_libraries(test_dsl PRIVATE ezskiros_onto ezs_doctest_main)
 ezskiros_warnings(test_dsl)
 doctest_discover_tests(test_dsl TEST_PREFIX "dsl.")
+
+ezskiros_compile_test(NAME dsl_links_without_libraries SOURCE links_without_libraries.cpp EXPECT pass LINK
+  INCLUDES ${EZS_DSL_TEST_INCLUDES})

@@ -1,0 +1,13 @@
+# Every ```cpp example in README.md and docs/ compiles, under each compiler.
+add_executable(doc_examples doc_examples.cpp)
+ezskiros_warnings(doc_examples)
+file(GLOB doc_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+get_target_property(onto_header ezskiros_onto EZS_GENERATED_HEADER)
+get_filename_component(onto_include ${onto_header} DIRECTORY)
+get_filename_component(onto_include ${onto_include}/../.. ABSOLUTE)
+foreach(compiler IN LISTS EZS_TEST_COMPILERS)
+  get_filename_component(cname ${compiler} NAME)
+  add_test(NAME docs.examples.${cname}
+    COMMAND doc_examples ${compiler} ${CMAKE_CURRENT_BINARY_DIR}/examples_${cname}
+            -I${PROJECT_SOURCE_DIR}/include -I${onto_include} -- ${PROJECT_SOURCE_DIR}/README.md ${doc_files})
+endforeach()
