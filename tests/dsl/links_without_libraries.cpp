@@ -19,5 +19,5 @@ EZS_SKILL_CHECK(Place);
 
 int main() {
   const ezs::skill_trace t = ezs::trace_of<Place>();
-  return t.params.size() == 3 && t.post.size() == 2 && t.post[0].property == "skiros:contain" ? 0 : 1;
+  return t.params.size() == 3 && t.post.size() == 2 && t.post[0].property->curie == "skiros:contain" ? 0 : 1;
 }

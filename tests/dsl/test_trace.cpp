@@ -80,7 +80,7 @@ TEST_CASE("conditions: kind, property, subject and object, polarity, value, sour
   REQUIRE(t.pre.size() == 8);  // 5 plain, then an or-condition of 2 (a header and its alternatives)
   const auto& contain = t.pre[0];
   CHECK(contain.kind == ezs::condition_kind::relation);
-  CHECK(contain.property == "skiros:contain");
+  CHECK(contain.property->curie == "skiros:contain");
   CHECK(contain.subject == t.param_index("ObjectLocation"));
   CHECK(contain.object == t.param_index("Object"));
   CHECK(contain.positive);
@@ -88,20 +88,20 @@ TEST_CASE("conditions: kind, property, subject and object, polarity, value, sour
   CHECK_FALSE(t.pre[2].positive);
   const auto& state = t.pre[3];
   CHECK(state.kind == ezs::condition_kind::data);
-  CHECK(state.property == "skiros:ContainerState");
+  CHECK(state.property->curie == "skiros:ContainerState");
   CHECK(state.op == ezs::compare_op::eq);
   CHECK(state.value.kind == ezs::value_kind::string);
   CHECK(state.value.text == "Empty");
   CHECK(state.functional);
-  CHECK(t.pre[4].property == "skiros:at");  // the free-call form records the same relation
+  CHECK(t.pre[4].property->curie == "skiros:at");  // the free-call form records the same relation
   CHECK(t.pre[4].subject == t.param_index("Robot"));
   CHECK(t.pre[4].at.line == kPreLine + 4);
   CHECK(t.pre[5].kind == ezs::condition_kind::any_of);
   CHECK(t.pre[5].alternatives == 2);
   CHECK(t.pre[6].kind == ezs::condition_kind::is_specified);
-  CHECK(t.pre[7].property == "skiros:hasA");
+  CHECK(t.pre[7].property->curie == "skiros:hasA");
   REQUIRE(t.hold.size() == 1);
-  CHECK(t.hold[0].property == "skiros:at");
+  CHECK(t.hold[0].property->curie == "skiros:at");
   REQUIRE(t.post.size() == 1);
   CHECK(t.post[0].positive);
 }

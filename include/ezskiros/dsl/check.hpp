@@ -11,23 +11,13 @@ namespace ezs {
 
 namespace detail {
 
-/// Fills a description_view from a live skill object; `records` must outlive the view.
-template <std::size_t N>
-struct description_buffer {
-  param_record records[N]{};
-  description_view view{};
-
-  constexpr explicit description_buffer(const skill_base& s) {
-    for (std::size_t i = 0; i < s.param_count(); ++i) records[i] = s.param(i).ezs_record;
-    view.params = records;
-    view.param_count = s.param_count();
-    const condition_set* sets[3] = {&s.pre, &s.hold, &s.post};
-    for (int k = 0; k < 3; ++k) {
-      view.sets[k] = sets[k]->begin();
-      view.set_sizes[k] = sets[k]->size();
-    }
-  }
-};
+/// The rules' view of a live skill object.
+constexpr description_view view_of(const skill_base& s) {
+  return {s.param_records(),
+          s.param_count(),
+          {s.pre.begin(), s.hold.begin(), s.post.begin()},
+          {s.pre.size(), s.hold.size(), s.post.size()}};
+}
 
 /// The compile-time reporter: blames the parameter, which stops the compilation.
 struct compile_time_reporter {
@@ -65,9 +55,9 @@ consteval bool check_description() {
 #ifndef EZS_NO_CHECKS
   S skill;  // named `skill`: clang prints the blamed parameter as '&skill.GraspPose'
   skill.description();
-  detail::description_buffer<skill_base::max_params> buffer(skill);
-  detail::compile_time_reporter report{skill, buffer.view};
-  rules::all(buffer.view, report);
+  const description_view view = detail::view_of(skill);
+  detail::compile_time_reporter report{skill, view};
+  rules::all(view, report);
 #endif
   return true;
 }
@@ -76,3 +66,11 @@ consteval bool check_description() {
 
 /// Checks a skill description at compile time (whole-description rules; type-level rules always apply).
 #define EZS_SKILL_CHECK(S) static_assert(::ezs::check_description<S>(), "ezskiros: " #S " has a description error")
+
+namespace ezs {
+/// Checks several skills at once (the launcher's skill list does this): true when all are clean.
+template <skill_description... S>
+consteval bool check_descriptions() {
+  return (check_description<S>() && ...);
+}
+}  // namespace ezs

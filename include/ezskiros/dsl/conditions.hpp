@@ -23,8 +23,7 @@ constexpr condition has_property(const Subject& subject, const char* file = __bu
                                  unsigned line = __builtin_LINE()) {
   condition_record r{};
   r.kind = condition_kind::has_property;
-  r.property = Property::curie;
-  r.property_iri = Property::iri;
+  r.property = &names_of<Property>;
   r.subject = subject.ezs_index;
   r.at = {file, line};
   return {r};
@@ -48,8 +47,7 @@ constexpr condition on_type(const Subject& subject, const char* file = __builtin
                             unsigned line = __builtin_LINE()) {
   condition_record r{};
   r.kind = condition_kind::on_type;
-  r.type_curie = Type::curie;
-  r.type_iri = Type::iri;
+  r.type = &names_of<Type>;
   r.subject = subject.ezs_index;
   r.at = {file, line};
   return {r};

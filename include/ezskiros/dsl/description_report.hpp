@@ -25,11 +25,11 @@ inline std::string describe(const skill_trace& t, const condition_record& c) {
   auto param = [&](int i) { return i >= 0 && static_cast<std::size_t>(i) < t.params.size() ? std::string(t.params[static_cast<std::size_t>(i)].name) : std::string("?"); };
   std::string s = c.positive ? "" : "~";
   switch (c.kind) {
-    case condition_kind::relation: return s + param(c.subject) + "." + std::string(c.property) + "(" + param(c.object) + ")";
-    case condition_kind::data: return s + param(c.subject) + "." + std::string(c.property) + "()";
-    case condition_kind::has_property: return s + "has_property<" + std::string(c.property) + ">(" + param(c.subject) + ")";
+    case condition_kind::relation: return s + param(c.subject) + "." + std::string(c.property->curie) + "(" + param(c.object) + ")";
+    case condition_kind::data: return s + param(c.subject) + "." + std::string(c.property->curie) + "()";
+    case condition_kind::has_property: return s + "has_property<" + std::string(c.property->curie) + ">(" + param(c.subject) + ")";
     case condition_kind::is_specified: return s + "is_specified(" + param(c.subject) + ")";
-    case condition_kind::on_type: return s + "on_type<" + std::string(c.type_curie) + ">(" + param(c.subject) + ")";
+    case condition_kind::on_type: return s + "on_type<" + std::string(c.type->curie) + ">(" + param(c.subject) + ")";
     case condition_kind::any_of: return "any_of(...)";
   }
   return "?";
@@ -65,7 +65,7 @@ class description_reporter {
     const condition_record& a = trace_.set(s)[static_cast<std::size_t>(first)];
     const condition_record& b = trace_.set(s)[static_cast<std::size_t>(second)];
     add("functional-conflict", b.at,
-        "skill '" + std::string(trace_.name) + "': " + std::string(b.property) +
+        "skill '" + std::string(trace_.name) + "': " + std::string(b.property->curie) +
             " is functional, but the " + detail::set_name(s) + "-conditions give parameter '" +
             std::string(param(b.subject).name) + "' two values: " + detail::describe(trace_, a) + " (line " +
             std::to_string(a.at.line) + ") and " + detail::describe(trace_, b));

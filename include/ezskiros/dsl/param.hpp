@@ -77,8 +77,7 @@ struct data_ref {
   constexpr condition compare(compare_op op, const literal_value& v) const {
     condition_record r{};
     r.kind = condition_kind::data;
-    r.property = Property::curie;
-    r.property_iri = Property::iri;
+    r.property = &names_of<Property>;
     r.functional = Property::functional;
     r.subject = subject;
     r.op = op;
@@ -130,8 +129,7 @@ class param final : public param_base, public Class::ezs_set::template surface<p
   constexpr condition ezs_relate(const Object& object, const char* file, unsigned line) const {
     condition_record r{};
     r.kind = condition_kind::relation;
-    r.property = Property::curie;
-    r.property_iri = Property::iri;
+    r.property = &names_of<Property>;
     r.functional = Property::functional;
     r.subject = ezs_index;
     r.object = object.ezs_index;

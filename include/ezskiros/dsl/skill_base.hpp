@@ -43,6 +43,7 @@ class skill_base {
 
   [[nodiscard]] constexpr std::size_t param_count() const { return param_count_; }
   [[nodiscard]] constexpr const param_base& param(std::size_t i) const { return *params_[i]; }
+  [[nodiscard]] constexpr const param_record* param_records() const { return records_; }
 
   /// Called by each parameter's constructor, in declaration order: the index is the parameter's identity in
   /// condition records.
@@ -52,6 +53,7 @@ class skill_base {
       throw capacity_exceeded{"more than 32 parameters in one skill"};
     }
     params_[param_count_] = p;
+    records_[param_count_] = p->ezs_record;
     return static_cast<int>(param_count_++);
   }
 
@@ -61,6 +63,7 @@ class skill_base {
 
  private:
   const param_base* params_[max_params]{};
+  param_record records_[max_params]{};
   std::size_t param_count_ = 0;
 };
 
