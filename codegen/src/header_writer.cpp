@@ -209,7 +209,18 @@ class Writer {
       }
       out_ << " {\n  static constexpr std::string_view iri = " << quoted(iri) << ";\n"
            << "  static constexpr std::string_view curie = " << quoted(model_.curie(iri)) << ";\n"
-           << "  using ezs_set = " << outer_ << "::" << set_ns_ << "::set;\n};\n";
+           << "  using ezs_set = " << outer_ << "::" << set_ns_ << "::set;\n";
+      if (!parents.empty()) {
+        // The same parents as data, for subsumption over trace records (ezs::class_node_of).
+        out_ << "  using ezs_parents = ::ezs::type_list<";
+        const char* comma = "";
+        for (const auto& p : parents) {
+          out_ << comma << p;
+          comma = ", ";
+        }
+        out_ << ">;\n";
+      }
+      out_ << "};\n";
     }
     leave();
     out_ << "\n";

@@ -22,7 +22,9 @@ TEST_CASE("classes become structs with virtual inheritance, IRI and CURIE") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
   CHECK(contains(h, "struct MultiTool : virtual ::base::Gadget, virtual ::base::Tool {\n"
                     "  static constexpr std::string_view iri = \"http://example.org/base.owl#MultiTool\";\n"
-                    "  static constexpr std::string_view curie = \"base:MultiTool\";\n"));
+                    "  static constexpr std::string_view curie = \"base:MultiTool\";\n"
+                    "  using ezs_set = ::ezs_gen_ontology::set;\n"
+                    "  using ezs_parents = ::ezs::type_list<::base::Gadget, ::base::Tool>;\n};\n"));
   CHECK(contains(h, "/// A small device.\nstruct Gadget : virtual ::base::Thing1 {"));
   // Parents are defined before children.
   CHECK(h.find("struct Thing1 {") < h.find("struct Gadget :"));

@@ -64,8 +64,8 @@ TEST_CASE("parameters: name, kind, class CURIE and IRI, source line, in declarat
   REQUIRE(t.params.size() == 6);
   CHECK(t.params[0].name == "Robot");
   CHECK(t.params[0].kind == ezs::param_kind::inferred);
-  CHECK(t.params[0].class_curie == "cora:Robot");
-  CHECK(t.params[0].class_iri == "http://www.inf.ufrgs.br/phi-group/ontologies/cora.owl#Robot");
+  CHECK(t.params[0].cls->curie == "cora:Robot");
+  CHECK(t.params[0].cls->iri == "http://www.inf.ufrgs.br/phi-group/ontologies/cora.owl#Robot");
   CHECK(t.params[3].name == "Object");
   CHECK(t.params[3].kind == ezs::param_kind::required);
   CHECK(t.params[5].kind == ezs::param_kind::optional);

@@ -51,7 +51,7 @@ class description_reporter {
     const param_record& r = param(p);
     add("unlinked-inferred", r.at,
         "skill '" + std::string(trace_.name) + "': inferred parameter '" + std::string(r.name) + "' (" +
-            std::string(r.class_curie) +
+            std::string(r.cls->curie) +
             ") is not linked to a required or optional parameter by any pre-condition; it cannot be grounded");
   }
   void contradiction(condition_set_id s, int first, int second) {

@@ -112,17 +112,62 @@ struct data_ref {
   }
 };
 
-/// A parameter of kind `Kind`, named by `Tag::name`, whose values are elements of ontology class `Class`.
-template <class Tag, class Class, param_kind Kind>
+/// Parameters whose values are ontology terms rather than world-model elements (SkiROS2's WmSetRelation takes
+/// the relation to set as a parameter): `EZS_REQUIRED(ezs::property_term, Relation)`.
+struct property_term {
+  static constexpr std::string_view iri = "http://www.w3.org/2002/07/owl#ObjectProperty";
+  static constexpr std::string_view curie = "owl:ObjectProperty";
+};
+struct class_term {
+  static constexpr std::string_view iri = "http://www.w3.org/2002/07/owl#Class";
+  static constexpr std::string_view curie = "owl:Class";
+};
+
+template <class T>
+concept xsd_datatype = requires {
+  T::values;
+  T::curie;
+};
+
+/// What a parameter may be declared as: an ontology class (its values are elements), an XSD datatype (its
+/// values are literals), ezs::class_term or ezs::property_term.
+template <class T>
+concept parameter_type = ontology_class<T> || xsd_datatype<T> || std::same_as<T, class_term> ||
+                         std::same_as<T, property_term>;
+
+template <class T>
+constexpr param_type param_type_of() {
+  if constexpr (ontology_class<T>) return param_type::element;
+  else if constexpr (xsd_datatype<T>) return param_type::literal;
+  else if constexpr (std::same_as<T, class_term>) return param_type::class_term;
+  else return param_type::property_term;
+}
+
+namespace detail {
+struct no_relations {};
+template <class Self, class Class>
+struct relations_of {
+  using type = no_relations;
+};
+template <class Self, class Class>
   requires ontology_class<Class>
-class param final : public param_base, public Class::ezs_set::template surface<param<Tag, Class, Kind>> {
+struct relations_of<Self, Class> {
+  using type = typename Class::ezs_set::template surface<Self>;
+};
+}  // namespace detail
+
+/// A parameter of kind `Kind`, named by `Tag::name`, whose values are elements of ontology class `Class` (or
+/// literals of an XSD datatype, or ontology terms).
+template <class Tag, class Class, param_kind Kind>
+  requires parameter_type<Class>
+class param final : public param_base, public detail::relations_of<param<Tag, Class, Kind>, Class>::type {
  public:
   using ezs_class = Class;
   using ezs_tag = Tag;
   static constexpr param_kind ezs_kind = Kind;
 
   constexpr param(skill_base* owner, const char* file, unsigned line)
-      : param_base(owner, param_record{Tag::name, Kind, Class::curie, Class::iri, {file, line}}) {}
+      : param_base(owner, param_record{Tag::name, Kind, param_type_of<Class>(), &class_node_of<Class>, {file, line}}) {}
 
   /// Used by the generated relation members: `Subject.property(object)`.
   template <class Property, class Object>
@@ -155,16 +200,39 @@ class param final : public param_base, public Class::ezs_set::template surface<p
   constexpr void report_duplicate_name() const override {
     diagnostic::parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter();
   }
+  constexpr void report_bound_twice() const override {
+    diagnostic::child_parameter_bound_twice__see_troubleshooting_md_bound_twice();
+  }
+  constexpr void report_remap_onto_existing_name() const override {
+    diagnostic::remap_makes_two_child_parameters_share_one_parent_parameter__see_troubleshooting_md_remap_clash();
+  }
+  constexpr void report_required_not_provided() const override {
+    diagnostic::required_child_parameter_is_not_provided__see_troubleshooting_md_unprovided_parameter();
+  }
+  constexpr void report_incompatible_with_parent() const override {
+    diagnostic::parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes();
+  }
+  constexpr void report_pre_contradicts_earlier_post() const override {
+    diagnostic::pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction();
+  }
 };
+
+/// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by the line it was declared on.
+template <unsigned Line>
+struct line_tag {};
 
 }  // namespace ezs
 
 /// Declares a parameter. The name is written once: it names the member, the tag type and the string.
 /// __FILE__/__LINE__, not __builtin_LINE(): in a default member initializer the latter is the constructor's line.
-#define EZS_PARAM_(kind, Type, Name)                         \
-  struct ezs_param_##Name {                                  \
-    static constexpr ::std::string_view name = #Name;        \
-  };                                                         \
+/// ezs_param_tag(line_tag<__LINE__>) lets compile-time checks name a parameter they found in a trace (one
+/// parameter per line).
+#define EZS_PARAM_(kind, Type, Name)                                                                          \
+  struct ezs_param_##Name {                                                                                   \
+    static constexpr ::std::string_view name = #Name;                                                         \
+    using type = Type;                                                                                        \
+  };                                                                                                          \
+  static auto ezs_param_tag(::ezs::line_tag<__LINE__>)->ezs_param_##Name;                                     \
   ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name { this, __FILE__, __LINE__ }
 
 /// A parameter the caller must bind.

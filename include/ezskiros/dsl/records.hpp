@@ -2,6 +2,7 @@
 // launcher checks at launch, and what the skill manager executes. Literal types only, no allocation.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -19,11 +20,32 @@ struct source_line {
   unsigned line = 0;
 };
 
+/// A class of the compiled ontology as data: its names and its direct super-classes. Records point at these,
+/// so subsumption over records (at compile time and at launch) walks the same lattice the C++ types encode.
+struct class_node {
+  std::string_view curie;
+  std::string_view iri;
+  const class_node* const* parents = nullptr;
+  std::size_t parent_count = 0;
+};
+
+/// Reflexive, transitive subsumption over class nodes (identity by address, or by IRI across sets).
+constexpr bool is_subclass(const class_node* sub, const class_node* super) {
+  if (sub == nullptr || super == nullptr) return false;
+  if (sub == super || sub->iri == super->iri) return true;
+  for (std::size_t i = 0; i < sub->parent_count; ++i)
+    if (is_subclass(sub->parents[i], super)) return true;
+  return false;
+}
+
+/// What a parameter's values are: elements of the world model, literals, or terms of the ontology.
+enum class param_type : std::uint8_t { element, literal, class_term, property_term };
+
 struct param_record {
   std::string_view name;
   param_kind kind = param_kind::required;
-  std::string_view class_curie;
-  std::string_view class_iri;
+  param_type type = param_type::element;
+  const class_node* cls = nullptr;  // element: its class; literal: its XSD datatype
   source_line at;
 };
 

@@ -113,6 +113,44 @@ struct class_is_subsumed_by<C, intersection_of<Rs...>> : std::bool_constant<(cla
 template <class C, class Required>
 concept subclass_of = detail::class_is_subsumed_by<C, Required>::value;
 
+/// class_node_of<C>: the class as data (records point at it). Lazy: only classes a skill uses, and their
+/// ancestors, are instantiated; a generated class lists its direct parents as `using ezs_parents = type_list<...>`.
+namespace detail {
+template <class C>
+struct parent_list {
+  using type = type_list<>;
+};
+template <class C>
+  requires requires { typename C::ezs_parents; }
+struct parent_list<C> {
+  using type = typename C::ezs_parents;
+};
+template <class L>
+struct parent_nodes;
+template <class C>
+constexpr class_node make_class_node();
+}  // namespace detail
+template <class C>
+inline constexpr class_node class_node_of = detail::make_class_node<C>();
+namespace detail {
+template <>
+struct parent_nodes<type_list<>> {
+  static constexpr const class_node* const* data = nullptr;
+  static constexpr std::size_t size = 0;
+};
+template <class... Ps>
+struct parent_nodes<type_list<Ps...>> {
+  static constexpr const class_node* nodes[] = {&class_node_of<Ps>...};
+  static constexpr const class_node* const* data = nodes;
+  static constexpr std::size_t size = sizeof...(Ps);
+};
+template <class C>
+constexpr class_node make_class_node() {
+  using parents = parent_nodes<typename parent_list<C>::type>;
+  return {C::curie, C::iri, parents::data, parents::size};
+}
+}  // namespace detail
+
 /// The ontology class of a DSL parameter.
 template <class T>
 using class_of_t = typename T::ezs_class;

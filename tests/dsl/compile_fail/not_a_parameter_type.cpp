@@ -1,9 +1,10 @@
-// A parameter's type must be a class of a generated ontology.
-// EXPECT-ALL: ontology_class
-// EXPECT-GCC: not_an_ontology_class.cpp:16:3: note: in expansion of macro 'EZS_REQUIRED'
-// EXPECT-GCC: template constraint failure for 'template<class Tag, class Class, ezs::param_kind Kind>  requires  ontology_class<Class> class ezs::param'
+// A parameter's type must be a class of a generated ontology, an XSD datatype or an ontology-term type.
+// EXPECT-ALL: parameter_type
+// EXPECT-GCC: not_a_parameter_type.cpp:17:3: note: in expansion of macro 'EZS_REQUIRED'
+// EXPECT-GCC: requires  parameter_type<Class> class ezs::param'
+// EXPECT-GCC: required for the satisfaction of 'parameter_type<Class>' .with Class = int.
 // EXPECT-CLANG: constraints not satisfied for class template 'param' .with Tag = Lift::ezs_param_Count, Class = int
-// EXPECT-CLANG: because 'int' does not satisfy 'ontology_class'
+// EXPECT-CLANG: because 'int' does not satisfy 'parameter_type'
 // EXPECT-CLANGD: Line [0-9]+: constraints not satisfied for class template 'param'
 #include <ezskiros/ezskiros.hpp>
 #include <ezskiros/onto/skiros.hpp>
