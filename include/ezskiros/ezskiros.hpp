@@ -7,4 +7,5 @@
 #include <ezskiros/dsl/conditions.hpp>
 #include <ezskiros/dsl/param.hpp>
 #include <ezskiros/dsl/skill_base.hpp>
+#include <ezskiros/dsl/tree.hpp>
 #include <ezskiros/onto/vocabulary.hpp>

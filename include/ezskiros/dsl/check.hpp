@@ -6,6 +6,7 @@
 
 #include <ezskiros/dsl/description_rules.hpp>
 #include <ezskiros/dsl/skill_base.hpp>
+#include <ezskiros/dsl/tree_rules.hpp>
 
 namespace ezs {
 
@@ -39,15 +40,24 @@ struct compile_time_reporter {
   }
 };
 
-}  // namespace detail
+/// The compile-time reporter of tree rules: blames the child's parameter, through the child's skill_info.
+struct tree_compile_time_reporter {
+  const tree_view& tree;
 
-/// A skill description type: derived from ezs::Skill (directly or through another skill), with a name and a
-/// constexpr description().
-template <class S>
-concept skill_description = std::derived_from<S, skill_base> && requires(S& s) {
-  { S::name } -> std::convertible_to<std::string_view>;
-  s.description();
+  constexpr void blame(int node, int child_param, blame_kind kind) {
+    tree.nodes[node].skill->blame(child_param, kind);
+  }
+  constexpr void unknown_child_param(int, int) {}  // rejected where it is written (child_checks.hpp)
+  constexpr void bound_twice(int node, int p) { blame(node, p, blame_kind::bound_twice); }
+  constexpr void remap_clash(int node, int p) { blame(node, p, blame_kind::remap_clash); }
+  constexpr void unprovided(int node, int p) { blame(node, p, blame_kind::unprovided); }
+  constexpr void incompatible(int node, int p, int /*parent*/) { blame(node, p, blame_kind::incompatible); }
+  constexpr void sibling_contradiction(int node, int p, int, int, int) {
+    blame(node, p, blame_kind::sibling_contradiction);
+  }
 };
+
+}  // namespace detail
 
 /// Runs every whole-description rule on S at compile time; true when S is clean.
 template <skill_description S>
@@ -58,6 +68,12 @@ consteval bool check_description() {
   const description_view view = detail::view_of(skill);
   detail::compile_time_reporter report{skill, view};
   rules::all(view, report);
+  if constexpr (static_compound<S>) {
+    const auto t = skill.expand();
+    const tree_view tv = view_of(t);
+    detail::tree_compile_time_reporter tree_report{tv};
+    rules::tree(view, tv, tree_report);
+  }
 #endif
   return true;
 }

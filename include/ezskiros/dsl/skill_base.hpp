@@ -2,7 +2,9 @@
 // condition sets `pre`, `hold`, `post` that description() fills.
 #pragma once
 
+#include <concepts>
 #include <cstddef>
+#include <string_view>
 
 #include <ezskiros/dsl/condition.hpp>
 
@@ -78,5 +80,13 @@ constexpr param_base::param_base(skill_base* owner, param_record record)
 /// The CRTP base of a skill description: `struct Pick : ezs::Skill<Pick> { ... }`.
 template <class Self>
 struct Skill : skill_base {};
+
+/// A skill description type: derived from ezs::Skill (directly or through another skill), with a name and a
+/// constexpr description().
+template <class S>
+concept skill_description = std::derived_from<S, skill_base> && requires(S& s) {
+  { S::name } -> std::convertible_to<std::string_view>;
+  s.description();
+};
 
 }  // namespace ezs

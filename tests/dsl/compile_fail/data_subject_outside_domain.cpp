@@ -1,7 +1,7 @@
 // ContainerState's domain is EndEffector or Container; a Robot has none.
 // EXPECT-ALL: ContainerState
 // EXPECT-GCC: no matching function for call to .*::ContainerState\(\)
-// EXPECT-GCC: C = cora::Robot; Required = ezs::union_of<rparts::EndEffector, skiros::Container>
+// EXPECT-GCC: C = cora::Robot. Required = ezs::union_of<rparts::EndEffector, skiros::Container>
 // EXPECT-CLANG: no matching member function for call to 'ContainerState'
 // EXPECT-CLANG: class_is_subsumed_by<Robot, union_of<EndEffector, Container> >::value' evaluated to false
 // EXPECT-CLANGD: Line [0-9]+: no matching member function for call to 'ContainerState'

@@ -1,7 +1,7 @@
 // skiros::hasA(Object, Gripper) is Object.hasA(Gripper): the same check.
 // EXPECT-ALL: hasA
 // EXPECT-GCC: no matching function for call to 'skiros::hasA::hasA\(ezs::param<Pick::ezs_param_Object, skiros::Product, ezs::param_kind::required>&, ezs::param<Pick::ezs_param_Gripper, rparts::GripperEffector
-// EXPECT-GCC: C = rparts::GripperEffector; Required = skiros::TransformationPose
+// EXPECT-GCC: C = rparts::GripperEffector. Required = skiros::TransformationPose
 // EXPECT-CLANG: no matching constructor for initialization of 'skiros::hasA'
 // EXPECT-CLANG: class_is_subsumed_by<GripperEffector, TransformationPose>::value' evaluated to false
 // EXPECT-CLANGD: Line [0-9]+: no matching constructor for initialization of 'skiros::hasA'

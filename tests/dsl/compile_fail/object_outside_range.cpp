@@ -2,7 +2,7 @@
 // EXPECT-ALL: hasA
 // EXPECT-GCC: no matching function for call to .*::hasA\(ezs::param<Pick::ezs_param_Gripper, rparts::GripperEffector
 // EXPECT-GCC: object_in_range<Property, Object>
-// EXPECT-GCC: C = rparts::GripperEffector; Required = skiros::TransformationPose
+// EXPECT-GCC: C = rparts::GripperEffector. Required = skiros::TransformationPose
 // EXPECT-CLANG: no matching member function for call to 'hasA'
 // EXPECT-CLANG: because 'object_in_range<skiros::hasA, ezs::param<Pick::ezs_param_Gripper, rparts::GripperEffector
 // EXPECT-CLANG: class_is_subsumed_by<GripperEffector, TransformationPose>::value' evaluated to false

@@ -2,7 +2,7 @@
 // EXPECT-ALL: contain
 // EXPECT-GCC: no matching function for call to .*::contain\(ezs::param<Pick::ezs_param_Gripper
 // EXPECT-GCC: subject_in_domain<Property, Subject>
-// EXPECT-GCC: C = skiros::Product; Required = ezs::union_of<cora::Robot, rparts::EndEffector, skiros::Location, skiros::Scene>
+// EXPECT-GCC: C = skiros::Product. Required = ezs::union_of<cora::Robot, rparts::EndEffector, skiros::Location, skiros::Scene>
 // EXPECT-CLANG: no matching member function for call to 'contain'
 // EXPECT-CLANG: because 'subject_in_domain<skiros::contain, ezs::param<Pick::ezs_param_Object, skiros::Product
 // EXPECT-CLANG: class_is_subsumed_by<Product, union_of<Robot, EndEffector, Location, Scene>

@@ -1,0 +1,180 @@
+// The checks of a child's remaps and specifies, where they are written (`ezs::child<Place>(...)`): the name
+// must be one of the child's parameters (the diagnostic names the closest one and lists them all), and the
+// value must fit that parameter (classes that can hold for one element, the right datatype or term).
+#pragma once
+
+#include <string_view>
+#include <type_traits>
+#include <utility>
+
+#include <ezskiros/dsl/fixed_string.hpp>
+#include <ezskiros/dsl/param.hpp>
+#include <ezskiros/dsl/skill_info.hpp>
+
+namespace ezs {
+
+namespace detail {
+
+constexpr std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::size_t row[64]{};
+  if (b.size() >= 64) return a == b ? 0 : 64;
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const bool same = (a[i - 1] | 0x20) == (b[j - 1] | 0x20);  // case-insensitive
+      const std::size_t best = diagonal + (same ? 0 : 1);
+      row[j] = best < row[j - 1] + 1 ? (best < up + 1 ? best : up + 1) : (row[j - 1] + 1 < up + 1 ? row[j - 1] + 1 : up + 1);
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+/// The index of the parameter of `info` whose name is closest to `name` (-1 if it has none).
+constexpr int closest_param(const skill_info& info, std::string_view name) {
+  int best = -1;
+  std::size_t best_distance = ~std::size_t{0};
+  for (std::size_t i = 0; i < info.param_count; ++i) {
+    const std::size_t d = edit_distance(name, info.params[i].name);
+    if (d < best_distance) {
+      best_distance = d;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+/// The tag type (`Place::ezs_param_PlacingLocation`) of parameter `I` of `Child`, found by its line.
+template <class Child, int I>
+struct param_tag {
+  using type = none;
+};
+template <class Child, int I>
+  requires(I >= 0) && requires { Child::ezs_param_tag(line_tag<skill_info_v<Child>.params[I].at.line>{}); }
+struct param_tag<Child, I> {
+  using type = decltype(Child::ezs_param_tag(line_tag<skill_info_v<Child>.params[I].at.line>{}));
+};
+
+template <class Child, std::size_t... I>
+type_list<typename param_tag<Child, static_cast<int>(I)>::type...> tags_of(std::index_sequence<I...>);
+
+template <class V>
+using specify_value_t = std::decay_t<V>;
+
+}  // namespace detail
+
+/// All of `Child`'s parameters, as their tag types.
+template <class Child>
+using param_tags_t = decltype(detail::tags_of<Child>(std::make_index_sequence<skill_info_v<Child>.param_count>{}));
+
+/// The parameter of `Child` named closest to `Name`.
+template <class Child, fixed_string Name>
+using closest_param_t = typename detail::param_tag<Child, detail::closest_param(skill_info_v<Child>, Name.view())>::type;
+
+/// The lookup of a remap's or specify's name among a child's parameters. Its template arguments are the
+/// diagnostic when the name is unknown: the name written, the child, the closest parameter, all of them.
+template <fixed_string Name, class Child, class ClosestParameter, class AllParameters>
+struct child_parameter_lookup {
+  static constexpr bool found = skill_info_v<Child>.param_index(Name.view()) >= 0;
+};
+
+/// See docs/troubleshooting.md#names_a_parameter_of.
+template <fixed_string Name, class Child, class ClosestParameter, class AllParameters>
+concept parameter_named = child_parameter_lookup<Name, Child, ClosestParameter, AllParameters>::found;
+
+/// `Name` is a parameter of `Child`.
+template <class Child, fixed_string Name>
+concept names_a_parameter_of = parameter_named<Name, Child, closest_param_t<Child, Name>, param_tags_t<Child>>;
+
+/// The declared type of `Child`'s parameter `Name` (an ontology class, XSD datatype or term type).
+template <class Child, fixed_string Name>
+using child_param_type_t =
+    typename detail::param_tag<Child, skill_info_v<Child>.param_index(Name.view())>::type::type;
+
+/// What a remap or specify binds, as a type (printed by name in diagnostics): a parameter (checked by its
+/// class), a class, a property, or a literal.
+struct binds_a_parameter {};
+struct binds_a_class {};
+struct binds_a_property {};
+struct binds_a_literal {};
+
+namespace detail {
+template <class V>
+struct bound_value_of {
+  using type = binds_a_literal;
+};
+template <class V>
+  requires requires { typename V::ezs_tag; }
+struct bound_value_of<V> {
+  using type = binds_a_parameter;
+};
+template <class V>
+  requires requires { typename V::ezs_term; }
+struct bound_value_of<V> {
+  using type = binds_a_class;
+};
+template <class V>
+  requires(ObjectProperty<V> || DataProperty<V>)
+struct bound_value_of<V> {
+  using type = binds_a_property;
+};
+/// The type the bound value is checked as: a parameter's class, else the value's own type.
+template <class V>
+struct checked_type {
+  using type = V;
+};
+template <class V>
+  requires requires { typename V::ezs_tag; }
+struct checked_type<V> {
+  using type = class_of_t<V>;
+};
+
+template <class Kind, class Value, class ChildParameterType>
+struct binding_check;
+template <class ParentClass, class ChildClass>
+struct binding_check<binds_a_parameter, ParentClass, ChildClass> {
+  // An element can belong to both classes: one is a subclass of the other.
+  static constexpr bool fits = std::derived_from<ParentClass, ChildClass> || std::derived_from<ChildClass, ParentClass>;
+};
+template <class Class, class ChildType>
+struct binding_check<binds_a_class, Class, ChildType> {
+  static constexpr bool fits = std::same_as<ChildType, class_term>;
+};
+template <class Property, class ChildType>
+struct binding_check<binds_a_property, Property, ChildType> {
+  static constexpr bool fits = std::same_as<ChildType, property_term>;
+};
+template <class V, class ChildType>
+struct binding_check<binds_a_literal, V, ChildType> {
+  static constexpr bool fits = value_of_datatype<V, ChildType>;
+};
+}  // namespace detail
+
+/// The bound value fits the child's parameter: a parameter whose class can coincide with the child's (one is
+/// a subclass of the other), a class for an ezs::class_term, a property for an ezs::property_term, a literal
+/// of its datatype. See docs/troubleshooting.md#binding_fits.
+template <class Kind, class Value, class ChildParameterType>
+concept binding_fits = detail::binding_check<Kind, Value, ChildParameterType>::fits;
+
+template <class Arg, class Child>
+concept binding_value_fits =
+    binding_fits<typename detail::bound_value_of<typename Arg::value_type>::type, typename detail::checked_type<typename Arg::value_type>::type,
+                 child_param_type_t<Child, Arg::name>>;
+
+namespace detail {
+template <class Arg>
+concept binding_argument = requires {
+  Arg::child_param;
+  Arg::name;
+};
+}  // namespace detail
+
+/// A remap or specify that is valid for `Child`.
+template <class Arg, class Child>
+concept child_argument_of =
+    detail::binding_argument<Arg> && names_a_parameter_of<Child, Arg::name> && binding_value_fits<Arg, Child>;
+
+}  // namespace ezs

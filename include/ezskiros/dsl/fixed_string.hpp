@@ -1,0 +1,18 @@
+// A string usable as a template argument: `ezs::remap<"PlacingLocation">(Target)`.
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+
+namespace ezs {
+
+template <std::size_t N>
+struct fixed_string {
+  char data[N]{};
+  constexpr fixed_string(const char (&s)[N]) {  // NOLINT(google-explicit-constructor): written as a literal
+    for (std::size_t i = 0; i < N; ++i) data[i] = s[i];
+  }
+  [[nodiscard]] constexpr std::string_view view() const { return {data, N - 1}; }
+};
+
+}  // namespace ezs

@@ -1,0 +1,300 @@
+// Compound skills: `constexpr auto expand() const` returns a behaviour tree of processors and children,
+// built by the functions below. The tree is a constant (checked at compile time by tree_rules.hpp), a
+// run-time structure for the executor, and trace records for the launch checker: the same records.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <ezskiros/dsl/child_checks.hpp>
+#include <ezskiros/dsl/fixed_string.hpp>
+#include <ezskiros/dsl/skill_info.hpp>
+
+namespace ezs {
+
+/// SkiROS2's processors, and a skill node.
+enum class node_kind : std::uint8_t {
+  sequence,       // Serial: children in order, stops at the first failure
+  sequence_star,  // SerialStar: as sequence, resuming at the running child
+  selector,       // Selector: the first child that succeeds
+  selector_star,  // SelectorStar
+  parallel_ff,    // ParallelFf: all at once, fails at the first failure
+  parallel_fs,    // ParallelFs: all at once, succeeds at the first success
+  retry_on_fail,  // RetryOnFail(n): its child, retried up to n times
+  no_fail,        // NoFail: its child, failure reported as success
+  skill           // a child skill
+};
+
+enum class binding_kind : std::uint8_t { remap, specify_param, specify_term, specify_literal };
+
+/// One remap or specify of a child: `remap<"PlacingLocation">(Target)`, `specify<"Relation">(skiros::at{})`.
+struct binding_record {
+  std::string_view child_param;
+  binding_kind kind = binding_kind::remap;
+  int parent_param = -1;                 // remap, specify_param: the parent's parameter index
+  const entity_names* term = nullptr;    // specify_term: the class or property
+  param_type term_type = param_type::element;  // specify_term: class_term or property_term
+  literal_value value;                   // specify_literal
+  source_line at;
+};
+
+struct node_record {
+  node_kind kind = node_kind::skill;
+  int retries = 0;                       // retry_on_fail
+  const skill_info* skill = nullptr;     // skill
+  int first_binding = 0;
+  int binding_count = 0;
+  int first_child = -1;                  // pre-order layout: the first child follows its parent
+  int next_sibling = -1;
+  source_line at;
+};
+
+/// A tree of N nodes and B bindings, root at 0.
+template <std::size_t N, std::size_t B>
+struct tree {
+  static constexpr std::size_t node_count = N;
+  static constexpr std::size_t binding_count = B;
+  node_record nodes[N]{};
+  binding_record bindings[B == 0 ? 1 : B]{};
+};
+
+template <class T>
+inline constexpr bool is_tree_v = false;
+template <std::size_t N, std::size_t B>
+inline constexpr bool is_tree_v<tree<N, B>> = true;
+template <class T>
+concept tree_node = is_tree_v<T>;
+
+/// A read-only view of any tree's records: what the rules and the executor walk.
+struct tree_view {
+  const node_record* nodes = nullptr;
+  std::size_t node_count = 0;
+  const binding_record* bindings = nullptr;
+  std::size_t binding_count = 0;
+};
+template <std::size_t N, std::size_t B>
+constexpr tree_view view_of(const tree<N, B>& t) {
+  return {t.nodes, N, t.bindings, B};
+}
+
+// ---- bindings ------------------------------------------------------------------------------------------
+template <fixed_string Name, class ParentParam>
+struct remap_arg {
+  static constexpr fixed_string name = Name;
+  static constexpr std::string_view child_param = Name.view();
+  using value_type = ParentParam;
+  binding_record record;
+};
+template <fixed_string Name, class Value>
+struct specify_arg {
+  static constexpr fixed_string name = Name;
+  static constexpr std::string_view child_param = Name.view();
+  using value_type = Value;
+  binding_record record;
+};
+
+/// The child's parameter `Name` is the parent's parameter `p` (SkiROS2 remap).
+template <fixed_string Name, class P>
+  requires requires { typename P::ezs_tag; }
+constexpr remap_arg<Name, P> remap(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  binding_record r{};
+  r.child_param = Name.view();
+  r.kind = binding_kind::remap;
+  r.parent_param = p.ezs_index;
+  r.at = {file, line};
+  return {r};
+}
+
+/// The class `C` as a value, for specify of an ezs::class_term parameter: `specify<"Type">(ezs::type<skiros::Product>)`.
+template <class C>
+struct class_value {
+  using ezs_term = C;
+};
+template <class C>
+inline constexpr class_value<C> type{};
+
+/// The child's parameter `Name` is fixed to `v`: a parent parameter, a class (ezs::type<C>), a property
+/// (`skiros::at{}`), or a literal of the child parameter's datatype.
+template <fixed_string Name, class V>
+constexpr specify_arg<Name, detail::specify_value_t<V>> specify(const V& v, const char* file = __builtin_FILE(),
+                                                                unsigned line = __builtin_LINE()) {
+  binding_record r{};
+  r.child_param = Name.view();
+  r.at = {file, line};
+  using T = detail::specify_value_t<V>;
+  if constexpr (requires { typename T::ezs_tag; }) {
+    r.kind = binding_kind::specify_param;
+    r.parent_param = v.ezs_index;
+  } else if constexpr (requires { typename T::ezs_term; }) {
+    r.kind = binding_kind::specify_term;
+    r.term = &names_of<typename T::ezs_term>;
+    r.term_type = param_type::class_term;
+  } else if constexpr (ObjectProperty<T> || DataProperty<T>) {
+    r.kind = binding_kind::specify_term;
+    r.term = &names_of<T>;
+    r.term_type = param_type::property_term;
+  } else {
+    r.kind = binding_kind::specify_literal;
+    r.value = to_literal(v);
+  }
+  return {r};
+}
+
+// ---- nodes ---------------------------------------------------------------------------------------------
+namespace detail {
+template <class Child, class... Args>
+constexpr tree<1, sizeof...(Args)> make_child(const Args&... args) {
+  tree<1, sizeof...(Args)> t{};
+  t.nodes[0].kind = node_kind::skill;
+  t.nodes[0].skill = &skill_info_v<Child>;
+  t.nodes[0].binding_count = static_cast<int>(sizeof...(Args));
+  std::size_t i = 0;
+  ((t.bindings[i++] = args.record), ...);
+  if constexpr (sizeof...(Args) > 0) t.nodes[0].at = t.bindings[0].at;
+  return t;
+}
+}  // namespace detail
+
+/// A child skill with its remaps and specifies. Each argument is checked against the child's parameters
+/// where it is written (child_checks.hpp): an unknown name, an incompatible class, a wrong value. One
+/// overload per arity rather than a pack: a constraint on a pack is a fold, which g++ does not explain.
+template <skill_description Child>
+constexpr tree<1, 0> child() {
+  return detail::make_child<Child>();
+}
+template <skill_description Child, class A1>
+  requires child_argument_of<A1, Child>
+constexpr tree<1, 1> child(const A1& a1) {
+  return detail::make_child<Child>(a1);
+}
+template <skill_description Child, class A1, class A2>
+  requires child_argument_of<A1, Child> && child_argument_of<A2, Child>
+constexpr tree<1, 2> child(const A1& a1, const A2& a2) {
+  return detail::make_child<Child>(a1, a2);
+}
+template <skill_description Child, class A1, class A2, class A3>
+  requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child>
+constexpr tree<1, 3> child(const A1& a1, const A2& a2, const A3& a3) {
+  return detail::make_child<Child>(a1, a2, a3);
+}
+template <skill_description Child, class A1, class A2, class A3, class A4>
+  requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
+           child_argument_of<A4, Child>
+constexpr tree<1, 4> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4) {
+  return detail::make_child<Child>(a1, a2, a3, a4);
+}
+template <skill_description Child, class A1, class A2, class A3, class A4, class A5>
+  requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
+           child_argument_of<A4, Child> && child_argument_of<A5, Child>
+constexpr tree<1, 5> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5) {
+  return detail::make_child<Child>(a1, a2, a3, a4, a5);
+}
+template <skill_description Child, class A1, class A2, class A3, class A4, class A5, class A6>
+  requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
+           child_argument_of<A4, Child> && child_argument_of<A5, Child> && child_argument_of<A6, Child>
+constexpr tree<1, 6> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5, const A6& a6) {
+  return detail::make_child<Child>(a1, a2, a3, a4, a5, a6);
+}
+
+namespace detail {
+template <std::size_t N, std::size_t B, std::size_t CN, std::size_t CB>
+constexpr void append(tree<N, B>& out, std::size_t& n, std::size_t& b, int& previous, const tree<CN, CB>& c) {
+  const int offset = static_cast<int>(n);
+  for (std::size_t i = 0; i < CN; ++i) {
+    node_record r = c.nodes[i];
+    r.first_binding += static_cast<int>(b);
+    if (r.first_child >= 0) r.first_child += offset;
+    if (r.next_sibling >= 0) r.next_sibling += offset;
+    out.nodes[n + i] = r;
+  }
+  for (std::size_t i = 0; i < CB; ++i) out.bindings[b + i] = c.bindings[i];
+  if (previous >= 0) out.nodes[static_cast<std::size_t>(previous)].next_sibling = offset;
+  previous = offset;
+  n += CN;
+  b += CB;
+}
+
+template <node_kind Kind, tree_node... Children>
+constexpr auto processor(int retries, source_line at, const Children&... children) {
+  constexpr std::size_t N = 1 + (Children::node_count + ... + 0);
+  constexpr std::size_t B = (Children::binding_count + ... + 0);
+  tree<N, B> out{};
+  out.nodes[0].kind = Kind;
+  out.nodes[0].retries = retries;
+  out.nodes[0].at = at;
+  out.nodes[0].first_child = sizeof...(Children) > 0 ? 1 : -1;
+  std::size_t n = 1, b = 0;
+  int previous = -1;
+  (append(out, n, b, previous, children), ...);
+  return out;
+}
+}  // namespace detail
+
+#define EZS_PROCESSOR_(fn, kind)                                                                \
+  template <tree_node... Children>                                                              \
+  constexpr auto fn(const Children&... children) {                                              \
+    return detail::processor<node_kind::kind>(0, {}, children...);                              \
+  }
+EZS_PROCESSOR_(sequence, sequence)
+EZS_PROCESSOR_(sequence_star, sequence_star)
+EZS_PROCESSOR_(selector, selector)
+EZS_PROCESSOR_(selector_star, selector_star)
+EZS_PROCESSOR_(parallel_ff, parallel_ff)
+EZS_PROCESSOR_(parallel_fs, parallel_fs)
+#undef EZS_PROCESSOR_
+
+/// Its child, retried up to `n` times after a failure.
+template <tree_node Child>
+constexpr auto retry_on_fail(int n, const Child& c) {
+  return detail::processor<node_kind::retry_on_fail>(n, {}, c);
+}
+/// Its child; a failure is reported as success.
+template <tree_node Child>
+constexpr auto no_fail(const Child& c) {
+  return detail::processor<node_kind::no_fail>(0, {}, c);
+}
+
+// ---- trees that depend on launch configuration -----------------------------------------------------------
+/// Launch configuration values (key, value), as strings: what `expand(const ezs::LaunchConfig&)` reads.
+class LaunchConfig {
+ public:
+  LaunchConfig() = default;
+  LaunchConfig(std::initializer_list<std::pair<std::string, std::string>> values) : values_(values) {}
+  void set(std::string key, std::string value) { values_.emplace_back(std::move(key), std::move(value)); }
+  /// The value of `key`, or `fallback`.
+  [[nodiscard]] std::string get(std::string_view key, std::string_view fallback = {}) const {
+    for (auto it = values_.rbegin(); it != values_.rend(); ++it)
+      if (it->first == key) return it->second;
+    return std::string(fallback);
+  }
+
+ private:
+  std::vector<std::pair<std::string, std::string>> values_;
+};
+
+/// A tree of any size, at run time: what `expand(const LaunchConfig&)` returns, since its shape depends on
+/// values the compiler does not have.
+struct any_tree {
+  std::vector<node_record> nodes;
+  std::vector<binding_record> bindings;
+
+  any_tree() = default;
+  template <std::size_t N, std::size_t B>
+  any_tree(const tree<N, B>& t)  // NOLINT(google-explicit-constructor): any tree converts
+      : nodes(t.nodes, t.nodes + N), bindings(t.bindings, t.bindings + B) {}
+  [[nodiscard]] tree_view view() const { return {nodes.data(), nodes.size(), bindings.data(), bindings.size()}; }
+};
+
+/// A compound skill whose tree is known at compile time.
+template <class S>
+concept static_compound = requires(const S& s) {
+  { s.expand() } -> tree_node;
+};
+/// A compound skill whose tree depends on launch configuration.
+template <class S>
+concept configured_compound = requires(const S& s, const LaunchConfig& c) { s.expand(c); };
+
+}  // namespace ezs

@@ -1,0 +1,170 @@
+// The rules over a compound skill's tree, written once (DESIGN.md §1): the compiler runs them on
+// `expand() const` at compile time, the launcher on task files and on `expand(const LaunchConfig&)` traces.
+// Each finding goes to a Reporter, as for description_rules.hpp.
+#pragma once
+
+#include <ezskiros/dsl/description_rules.hpp>
+#include <ezskiros/dsl/skill_info.hpp>
+#include <ezskiros/dsl/tree.hpp>
+
+namespace ezs::rules {
+
+/// What a child's parameter is bound to in the parent: a parent parameter (index >= 0), a constant (specify of a
+/// term or literal: -2), or nothing (-1).
+inline constexpr int kConstant = -2;
+inline constexpr int kUnbound = -1;
+
+constexpr const binding_record* binding_for(const tree_view& t, const node_record& n, std::string_view child_param) {
+  for (int i = 0; i < n.binding_count; ++i) {
+    const binding_record& b = t.bindings[n.first_binding + i];
+    if (b.child_param == child_param) return &b;
+  }
+  return nullptr;
+}
+
+constexpr int parent_param_named(const description_view& parent, std::string_view name) {
+  for (std::size_t i = 0; i < parent.param_count; ++i)
+    if (parent.params[i].name == name) return static_cast<int>(i);
+  return kUnbound;
+}
+
+/// The parent parameter a child parameter stands for: its remap/specify, or the parent's parameter of the same
+/// name (SkiROS2 matches names unless remapped).
+constexpr int parent_of(const description_view& parent, const tree_view& t, const node_record& n, int child_param) {
+  const param_record& p = n.skill->params[child_param];
+  if (const binding_record* b = binding_for(t, n, p.name)) {
+    if (b->kind == binding_kind::remap || b->kind == binding_kind::specify_param) return b->parent_param;
+    return kConstant;
+  }
+  return parent_param_named(parent, p.name);
+}
+
+constexpr bool is_sequence(node_kind k) { return k == node_kind::sequence || k == node_kind::sequence_star; }
+
+/// The parent node of `node` (pre-order layout: scan), or -1 for the root.
+constexpr int parent_node(const tree_view& t, int node) {
+  for (std::size_t i = 0; i < t.node_count; ++i)
+    for (int c = t.nodes[i].first_child; c >= 0; c = t.nodes[c].next_sibling)
+      if (c == node) return static_cast<int>(i);
+  return -1;
+}
+
+/// Calls f(skill node index) for every skill node in the subtree rooted at `node`.
+template <class F>
+constexpr void for_each_skill_in(const tree_view& t, int node, F&& f) {
+  if (t.nodes[node].kind == node_kind::skill) {
+    f(node);
+    return;
+  }
+  for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) for_each_skill_in(t, c, f);
+}
+
+/// Some earlier sibling (in an enclosing sequence) grounds a parameter named `name`: it has it as an inferred
+/// parameter of its own, so the value is shared with the siblings that follow.
+constexpr bool provided_by_earlier_sibling(const tree_view& t, int node, std::string_view name) {
+  for (int at = node, up = parent_node(t, node); up >= 0; at = up, up = parent_node(t, up)) {
+    if (!is_sequence(t.nodes[up].kind)) continue;
+    for (int c = t.nodes[up].first_child; c >= 0 && c != at; c = t.nodes[c].next_sibling) {
+      bool found = false;
+      for_each_skill_in(t, c, [&](int s) {
+        const skill_info& info = *t.nodes[s].skill;
+        const int i = info.param_index(name);
+        found = found || (i >= 0 && info.params[i].kind == param_kind::inferred && !binding_for(t, t.nodes[s], name));
+      });
+      if (found) return true;
+    }
+  }
+  return false;
+}
+
+/// A child's statement in the parent's terms: subject and object as parent parameters (or unbound).
+constexpr condition_record in_parent_terms(const description_view& parent, const tree_view& t, const node_record& n,
+                                           const condition_record& c) {
+  condition_record out = c;
+  out.subject = c.subject >= 0 ? parent_of(parent, t, n, c.subject) : c.subject;
+  out.object = c.object >= 0 ? parent_of(parent, t, n, c.object) : c.object;
+  return out;
+}
+
+template <class Reporter>
+constexpr void check_child_bindings(const description_view& parent, const tree_view& t, int node, Reporter& report) {
+  const node_record& n = t.nodes[node];
+  const skill_info& child = *n.skill;
+  for (int i = 0; i < n.binding_count; ++i) {
+    const binding_record& b = t.bindings[n.first_binding + i];
+    const int target = child.param_index(b.child_param);
+    if (target < 0) {
+      report.unknown_child_param(node, i);
+      continue;
+    }
+    // The same child parameter bound twice.
+    for (int j = 0; j < i; ++j)
+      if (t.bindings[n.first_binding + j].child_param == b.child_param) report.bound_twice(node, target);
+    if (b.kind != binding_kind::remap && b.kind != binding_kind::specify_param) continue;
+    // Two of the child's parameters would bind this parent parameter: another binding to it, or the child's own
+    // parameter of the parent parameter's name left to name matching (remaps of one child apply together).
+    const std::string_view parent_name = parent.params[b.parent_param].name;
+    const int same_name = child.param_index(parent_name);
+    if (same_name >= 0 && same_name != target && !binding_for(t, n, parent_name)) report.remap_clash(node, same_name);
+    for (int j = 0; j < i; ++j) {
+      const binding_record& other = t.bindings[n.first_binding + j];
+      if ((other.kind == binding_kind::remap || other.kind == binding_kind::specify_param) &&
+          other.parent_param == b.parent_param && other.child_param != b.child_param)
+        report.remap_clash(node, target);
+    }
+  }
+  for (std::size_t p = 0; p < child.param_count; ++p) {
+    const param_record& cp = child.params[p];
+    const int bound = parent_of(parent, t, n, static_cast<int>(p));
+    if (bound == kUnbound && cp.kind == param_kind::required && !provided_by_earlier_sibling(t, node, cp.name))
+      report.unprovided(node, static_cast<int>(p));
+    if (bound >= 0 && cp.type == param_type::element && parent.params[bound].type == param_type::element &&
+        !is_subclass(parent.params[bound].cls, cp.cls) && !is_subclass(cp.cls, parent.params[bound].cls))
+      report.incompatible(node, static_cast<int>(p), bound);
+  }
+}
+
+/// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement
+/// guarantees false in its post-conditions.
+template <class Reporter>
+constexpr void check_sibling_contradictions(const description_view& parent, const tree_view& t, int seq,
+                                            Reporter& report) {
+  for (int later = t.nodes[seq].first_child; later >= 0; later = t.nodes[later].next_sibling) {
+    if (t.nodes[later].kind != node_kind::skill) continue;
+    const node_record& ln = t.nodes[later];
+    for (std::size_t k = 0; k < ln.skill->set_sizes[0]; ++k) {
+      const condition_record pre = in_parent_terms(parent, t, ln, ln.skill->sets[0][k]);
+      if (pre.kind == condition_kind::any_of || pre.subject < 0) continue;
+      int verdict_node = -1;
+      std::size_t verdict_post = 0;
+      for (int earlier = t.nodes[seq].first_child; earlier >= 0 && earlier != later;
+           earlier = t.nodes[earlier].next_sibling) {
+        if (t.nodes[earlier].kind != node_kind::skill) continue;
+        const node_record& en = t.nodes[earlier];
+        for (std::size_t q = 0; q < en.skill->set_sizes[2]; ++q) {
+          const condition_record post = in_parent_terms(parent, t, en, en.skill->sets[2][q]);
+          if (post.subject >= 0 && same_statement(pre, post)) {
+            verdict_node = earlier;
+            verdict_post = q;
+          }
+        }
+      }
+      if (verdict_node < 0) continue;
+      const node_record& en = t.nodes[verdict_node];
+      const condition_record post = in_parent_terms(parent, t, en, en.skill->sets[2][verdict_post]);
+      if (polarity(post) != polarity(pre))
+        report.sibling_contradiction(later, ln.skill->sets[0][k].subject, verdict_node, static_cast<int>(k),
+                                     static_cast<int>(verdict_post));
+    }
+  }
+}
+
+template <class Reporter>
+constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
+  for (std::size_t i = 0; i < t.node_count; ++i) {
+    if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, static_cast<int>(i), report);
+    if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(parent, t, static_cast<int>(i), report);
+  }
+}
+
+}  // namespace ezs::rules

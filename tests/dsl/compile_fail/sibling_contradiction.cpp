@@ -1,0 +1,22 @@
+// In a sequence, Lift needs the gripper to hold the object, which Release, just before it, guarantees false.
+// EXPECT-ALL: pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction
+// EXPECT-GCC: in 'constexpr' expansion of 'ezs::check_description<Juggle>\(\)'
+// EXPECT-GCC: Tag = Lift::ezs_param_Gripper
+// EXPECT-CLANG: in call to '&child.Gripper->report_pre_contradicts_earlier_post\(\)'
+// EXPECT-CLANGD: static_assert expression is not an integral constant expression
+#include "wm_skills.hpp"
+
+struct Juggle : ezs::Skill<Juggle> {
+  static constexpr std::string_view name = "juggle";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() { pre += Gripper.contain(Object); }
+  constexpr auto expand() const {
+#ifdef EZS_CLEAN_TWIN
+    return ezs::sequence(ezs::child<Lift>(), ezs::child<Release>());
+#else
+    return ezs::sequence(ezs::child<Release>(), ezs::child<Lift>());
+#endif
+  }
+};
+EZS_SKILL_CHECK(Juggle);
