@@ -33,8 +33,10 @@ constexpr std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-/// The index of the parameter of `info` whose name is closest to `name` (-1 if it has none).
+/// The index of the parameter of `info` whose name is closest to `name` (-1 if it has none); the exact match
+/// is found first, so the edit distances are only computed for a name that is wrong.
 constexpr int closest_param(const skill_info& info, std::string_view name) {
+  if (const int exact = info.param_index(name); exact >= 0) return exact;
   int best = -1;
   std::size_t best_distance = ~std::size_t{0};
   for (std::size_t i = 0; i < info.param_count; ++i) {
@@ -172,9 +174,14 @@ concept binding_argument = requires {
 };
 }  // namespace detail
 
-/// A remap or specify that is valid for `Child`.
+/// A remap or specify that is valid for `Child` (with EZS_NO_CHECKS: any remap or specify).
+#ifndef EZS_NO_CHECKS
 template <class Arg, class Child>
 concept child_argument_of =
     detail::binding_argument<Arg> && names_a_parameter_of<Child, Arg::name> && binding_value_fits<Arg, Child>;
+#else
+template <class Arg, class Child>
+concept child_argument_of = detail::binding_argument<Arg>;
+#endif
 
 }  // namespace ezs

@@ -4,10 +4,7 @@
 #pragma once
 
 #include <cstddef>
-#include <string>
 #include <string_view>
-#include <utility>
-#include <vector>
 
 #include <ezskiros/dsl/child_checks.hpp>
 #include <ezskiros/dsl/fixed_string.hpp>
@@ -258,35 +255,9 @@ constexpr auto no_fail(const Child& c) {
 }
 
 // ---- trees that depend on launch configuration -----------------------------------------------------------
-/// Launch configuration values (key, value), as strings: what `expand(const ezs::LaunchConfig&)` reads.
-class LaunchConfig {
- public:
-  LaunchConfig() = default;
-  LaunchConfig(std::initializer_list<std::pair<std::string, std::string>> values) : values_(values) {}
-  void set(std::string key, std::string value) { values_.emplace_back(std::move(key), std::move(value)); }
-  /// The value of `key`, or `fallback`.
-  [[nodiscard]] std::string get(std::string_view key, std::string_view fallback = {}) const {
-    for (auto it = values_.rbegin(); it != values_.rend(); ++it)
-      if (it->first == key) return it->second;
-    return std::string(fallback);
-  }
-
- private:
-  std::vector<std::pair<std::string, std::string>> values_;
-};
-
-/// A tree of any size, at run time: what `expand(const LaunchConfig&)` returns, since its shape depends on
-/// values the compiler does not have.
-struct any_tree {
-  std::vector<node_record> nodes;
-  std::vector<binding_record> bindings;
-
-  any_tree() = default;
-  template <std::size_t N, std::size_t B>
-  any_tree(const tree<N, B>& t)  // NOLINT(google-explicit-constructor): any tree converts
-      : nodes(t.nodes, t.nodes + N), bindings(t.bindings, t.bindings + B) {}
-  [[nodiscard]] tree_view view() const { return {nodes.data(), nodes.size(), bindings.data(), bindings.size()}; }
-};
+// Declared here, defined in launch_tree.hpp (std::string and std::vector stay out of the DSL's include cost).
+class LaunchConfig;
+struct any_tree;
 
 /// A compound skill whose tree is known at compile time.
 template <class S>

@@ -41,13 +41,17 @@ constexpr int parent_of(const description_view& parent, const tree_view& t, cons
 
 constexpr bool is_sequence(node_kind k) { return k == node_kind::sequence || k == node_kind::sequence_star; }
 
-/// The parent node of `node` (pre-order layout: scan), or -1 for the root.
-constexpr int parent_node(const tree_view& t, int node) {
-  for (std::size_t i = 0; i < t.node_count; ++i)
-    for (int c = t.nodes[i].first_child; c >= 0; c = t.nodes[c].next_sibling)
-      if (c == node) return static_cast<int>(i);
-  return -1;
-}
+/// The parent node of each node (-1 for the root), computed once per tree.
+struct parent_nodes {
+  static constexpr std::size_t capacity = 512;
+  int of[capacity]{};
+  constexpr explicit parent_nodes(const tree_view& t) {
+    for (std::size_t i = 0; i < t.node_count && i < capacity; ++i) of[i] = -1;
+    for (std::size_t i = 0; i < t.node_count && i < capacity; ++i)
+      for (int c = t.nodes[i].first_child; c >= 0; c = t.nodes[c].next_sibling)
+        if (static_cast<std::size_t>(c) < capacity) of[c] = static_cast<int>(i);
+  }
+};
 
 /// Calls f(skill node index) for every skill node in the subtree rooted at `node`.
 template <class F>
@@ -61,8 +65,9 @@ constexpr void for_each_skill_in(const tree_view& t, int node, F&& f) {
 
 /// Some earlier sibling (in an enclosing sequence) grounds a parameter named `name`: it has it as an inferred
 /// parameter of its own, so the value is shared with the siblings that follow.
-constexpr bool provided_by_earlier_sibling(const tree_view& t, int node, std::string_view name) {
-  for (int at = node, up = parent_node(t, node); up >= 0; at = up, up = parent_node(t, up)) {
+constexpr bool provided_by_earlier_sibling(const tree_view& t, const parent_nodes& parents, int node,
+                                           std::string_view name) {
+  for (int at = node, up = parents.of[node]; up >= 0; at = up, up = parents.of[up]) {
     if (!is_sequence(t.nodes[up].kind)) continue;
     for (int c = t.nodes[up].first_child; c >= 0 && c != at; c = t.nodes[c].next_sibling) {
       bool found = false;
@@ -87,7 +92,8 @@ constexpr condition_record in_parent_terms(const description_view& parent, const
 }
 
 template <class Reporter>
-constexpr void check_child_bindings(const description_view& parent, const tree_view& t, int node, Reporter& report) {
+constexpr void check_child_bindings(const description_view& parent, const tree_view& t, const parent_nodes& parents,
+                                    int node, Reporter& report) {
   const node_record& n = t.nodes[node];
   const skill_info& child = *n.skill;
   for (int i = 0; i < n.binding_count; ++i) {
@@ -116,7 +122,7 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
   for (std::size_t p = 0; p < child.param_count; ++p) {
     const param_record& cp = child.params[p];
     const int bound = parent_of(parent, t, n, static_cast<int>(p));
-    if (bound == kUnbound && cp.kind == param_kind::required && !provided_by_earlier_sibling(t, node, cp.name))
+    if (bound == kUnbound && cp.kind == param_kind::required && !provided_by_earlier_sibling(t, parents, node, cp.name))
       report.unprovided(node, static_cast<int>(p));
     if (bound >= 0 && cp.type == param_type::element && parent.params[bound].type == param_type::element &&
         !is_subclass(parent.params[bound].cls, cp.cls) && !is_subclass(cp.cls, parent.params[bound].cls))
@@ -161,8 +167,9 @@ constexpr void check_sibling_contradictions(const description_view& parent, cons
 
 template <class Reporter>
 constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
+  const parent_nodes parents(t);
   for (std::size_t i = 0; i < t.node_count; ++i) {
-    if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, static_cast<int>(i), report);
+    if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, static_cast<int>(i), report);
     if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(parent, t, static_cast<int>(i), report);
   }
 }

@@ -1,0 +1,119 @@
+// Compound skills at run time: the tree as records, a tree that depends on launch configuration, and the
+// same tree rules the compiler runs, reporting through messages.
+#include <doctest/doctest.h>
+
+#include <ezskiros/dsl/launch_tree.hpp>
+#include <ezskiros/dsl/tree_report.hpp>
+#include <ezskiros/ezskiros.hpp>
+#include <ezskiros/onto/skiros.hpp>
+
+namespace {
+
+struct MoveArm : ezs::Skill<MoveArm> {
+  static constexpr std::string_view name = "move_arm";
+  EZS_REQUIRED(rparts::ArmDevice, Arm);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+};
+struct Grasp : ezs::Skill<Grasp> {
+  static constexpr std::string_view name = "grasp";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {
+    pre += ~Gripper.contain(Object);
+    post += Gripper.contain(Object);
+  }
+};
+struct Drop : ezs::Skill<Drop> {
+  static constexpr std::string_view name = "drop";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {
+    pre += Gripper.contain(Object);
+    post += ~Gripper.contain(Object);
+  }
+};
+
+struct Fetch : ezs::Skill<Fetch> {
+  static constexpr std::string_view name = "fetch";
+  EZS_REQUIRED(rparts::ArmDevice, Arm);
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  EZS_REQUIRED(skiros::GraspingPose, GraspPose);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<MoveArm>(ezs::remap<"Target">(GraspPose)),
+                         ezs::retry_on_fail(3, ezs::child<Grasp>()), ezs::no_fail(ezs::child<Drop>()));
+  }
+};
+EZS_SKILL_CHECK(Fetch);
+
+// The tree depends on configuration: careful mode grasps twice, which contradicts itself in a sequence.
+struct Configured : ezs::Skill<Configured> {
+  static constexpr std::string_view name = "configured";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::LaunchConfig& config) const {
+    if (config.get("mode") == "careful") return ezs::sequence(ezs::child<Grasp>(), ezs::child<Grasp>());
+    if (config.get("mode") == "sloppy") return ezs::sequence(ezs::child<MoveArm>());
+    return ezs::sequence(ezs::child<Grasp>(), ezs::child<Drop>());
+  }
+};
+EZS_SKILL_CHECK(Configured);  // its tree is not known here: checked at launch
+
+}  // namespace
+
+TEST_CASE("the tree as records: processors, pre-order layout, skills and bindings") {
+  const ezs::any_tree t = ezs::tree_of<Fetch>();
+  REQUIRE(t.nodes.size() == 6);
+  CHECK(t.nodes[0].kind == ezs::node_kind::sequence);
+  CHECK(t.nodes[0].first_child == 1);
+  CHECK(t.nodes[1].kind == ezs::node_kind::skill);
+  CHECK(t.nodes[1].skill->name == "move_arm");
+  CHECK(t.nodes[1].next_sibling == 2);
+  CHECK(t.nodes[2].kind == ezs::node_kind::retry_on_fail);
+  CHECK(t.nodes[2].retries == 3);
+  CHECK(t.nodes[3].skill->name == "grasp");
+  CHECK(t.nodes[2].next_sibling == 4);
+  CHECK(t.nodes[4].kind == ezs::node_kind::no_fail);
+  CHECK(t.nodes[5].skill->name == "drop");
+  REQUIRE(t.bindings.size() == 1);
+  CHECK(t.bindings[0].child_param == "Target");
+  CHECK(t.bindings[0].kind == ezs::binding_kind::remap);
+  CHECK(t.bindings[0].parent_param == ezs::trace_of<Fetch>().param_index("GraspPose"));
+  CHECK(ezs::check_tree(ezs::trace_of<Fetch>(), t.view()).empty());
+}
+
+TEST_CASE("a tree that depends on launch configuration is checked at launch, with the same rules") {
+  const auto parent = ezs::trace_of<Configured>();
+  CHECK(ezs::check_tree(parent, ezs::tree_of<Configured>().view()).empty());
+
+  ezs::LaunchConfig careful{{"mode", "careful"}};
+  const auto careful_tree = ezs::tree_of<Configured>(careful);
+  const auto problems = ezs::check_tree(parent, careful_tree.view());
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].code == "sibling-contradiction");
+  CHECK(problems[0].message.rfind("skill 'configured': child 'grasp' pre-condition 1 (on 'Gripper', line ", 0) == 0);
+  CHECK(problems[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
+
+  ezs::LaunchConfig sloppy{{"mode", "sloppy"}};
+  const auto sloppy_problems = ezs::check_tree(parent, ezs::tree_of<Configured>(sloppy).view());
+  REQUIRE(sloppy_problems.size() == 2);
+  CHECK(sloppy_problems[0].message ==
+        "skill 'configured': child 'move_arm' required parameter 'Arm' is not provided: the parent has no parameter "
+        "of that name, and no remap, specify or earlier sibling provides it [docs/troubleshooting.md#unprovided-parameter]");
+  CHECK(sloppy_problems[1].code == "unprovided-parameter");
+}
+
+TEST_CASE("launch-time trees may name parameters that do not exist: did-you-mean and the list") {
+  // As a task file would: a binding record built at run time.
+  ezs::any_tree t = ezs::tree_of<Fetch>();
+  t.bindings[0].child_param = "Targt";
+  const auto problems = ezs::check_tree(ezs::trace_of<Fetch>(), t.view());
+  REQUIRE(problems.size() == 2);
+  CHECK(problems[0].message ==
+        "skill 'fetch': child 'move_arm' has no parameter 'Targt' (did you mean 'Target'?); its parameters: Arm, "
+        "Target [docs/troubleshooting.md#unknown-child-parameter]");
+  CHECK(problems[1].code == "unprovided-parameter");  // and Target is then not provided
+}
