@@ -51,6 +51,10 @@ struct parent_nodes {
       for (int c = t.nodes[i].first_child; c >= 0; c = t.nodes[c].next_sibling)
         if (static_cast<std::size_t>(c) < capacity) of[c] = static_cast<int>(i);
   }
+  /// Beyond the capacity a node's parent is unknown (-1): a tree that large is reported (capacity) by its builder.
+  [[nodiscard]] constexpr int operator[](int node) const {
+    return node >= 0 && static_cast<std::size_t>(node) < capacity ? of[node] : -1;
+  }
 };
 
 /// Calls f(skill node index) for every skill node in the subtree rooted at `node`.
@@ -67,7 +71,7 @@ constexpr void for_each_skill_in(const tree_view& t, int node, F&& f) {
 /// parameter of its own, so the value is shared with the siblings that follow.
 constexpr bool provided_by_earlier_sibling(const tree_view& t, const parent_nodes& parents, int node,
                                            std::string_view name) {
-  for (int at = node, up = parents.of[node]; up >= 0; at = up, up = parents.of[up]) {
+  for (int at = node, up = parents[node]; up >= 0; at = up, up = parents[up]) {
     if (!is_sequence(t.nodes[up].kind)) continue;
     for (int c = t.nodes[up].first_child; c >= 0 && c != at; c = t.nodes[c].next_sibling) {
       bool found = false;
