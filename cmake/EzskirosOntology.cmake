@@ -33,13 +33,14 @@ function(ezskiros_add_ontology target)
     get_filename_component(abs ${d} ABSOLUTE)
     list(APPEND extra --search-path ${abs})
   endforeach()
+  set(digest ${out_dir}/ezskiros/onto/${ARG_NAME}_digest.hpp)
   add_custom_command(
-    OUTPUT ${header}
+    OUTPUT ${header} ${digest}
     COMMAND ${gen} --owl ${owl_abs} --out ${out_dir}/ezskiros/onto --name ${ARG_NAME} --quiet ${extra}
     DEPENDS ${owl_abs} ${gen_dep}
     COMMENT "ezskiros-gen: ${ARG_NAME}.hpp"
     VERBATIM)
-  add_custom_target(${target}_generate ALL DEPENDS ${header})
+  add_custom_target(${target}_generate ALL DEPENDS ${header} ${digest})
   add_library(${target} INTERFACE)
   add_dependencies(${target} ${target}_generate)
   target_include_directories(${target} INTERFACE ${out_dir})

@@ -1,1 +1,3 @@
+add_subdirectory(runtime)
+add_subdirectory(library)
 add_subdirectory(app)

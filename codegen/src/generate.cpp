@@ -101,6 +101,7 @@ int generator_main(const std::vector<std::string>& args, std::ostream& out, std:
     fs::create_directories(out_dir);
     const fs::path target = fs::path(out_dir) / (name + ".hpp");
     write_atomically(target, header);
+    write_atomically(fs::path(out_dir) / (name + "_digest.hpp"), write_digest(model, options));
     if (!quiet)
       out << "ezskiros gen: wrote " << target.string() << " (" << model.classes.size() << " classes, "
           << model.properties.size() << " properties)\n";

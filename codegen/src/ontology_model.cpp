@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <functional>
 
+#include "ezskiros/codegen/rdf_graph.hpp"
+
 namespace ezs::codegen {
 
 std::pair<std::string, std::string> split_iri(const std::string& iri) {
@@ -152,6 +154,39 @@ TypeConstraint OntologyModel::effective_range(const std::string& property) const
   return without_implied(*this, inherited_axioms(*this, property, &PropertyInfo::range));
 }
 
+std::string OntologyModel::typing(const std::string& iri, bool curies) const {
+  auto name = [&](const std::string& x) { return curies ? curie(x) : x; };
+  auto constraint = [&](const TypeConstraint& tc) {
+    if (tc.empty()) return std::string("-");
+    std::string out;
+    for (const auto& axiom : tc) {
+      if (!out.empty()) out += " and ";
+      std::string u;
+      for (const auto& c : axiom) u += (u.empty() ? "" : " or ") + name(c);
+      out += u;
+    }
+    return out;
+  };
+  if (auto c = classes.find(iri); c != classes.end()) {
+    std::set<std::string> parents;
+    for (const auto& p : c->second.parents) parents.insert(name(canonical(p)));
+    std::string out = "class; parents:";
+    for (const auto& p : parents) out += " " + p;
+    if (parents.empty()) out += " -";
+    return out;
+  }
+  if (auto p = properties.find(iri); p != properties.end()) {
+    std::string out = p->second.kind == PropertyKind::object ? "object property" : "data property";
+    if (p->second.functional) out += ", functional";
+    out += "; super:";
+    for (const auto& s : p->second.supers) out += " " + name(s);
+    if (p->second.supers.empty()) out += " -";
+    out += "; domain: " + constraint(effective_domain(iri)) + "; range: " + constraint(effective_range(iri));
+    return out;
+  }
+  return {};
+}
+
 bool OntologyModel::disjoint(const std::string& a, const std::string& b) const {
   const auto& aa = ancestors(a);
   const auto& bb = ancestors(b);
@@ -173,6 +208,9 @@ bool OntologyModel::disjoint(const std::string& a, const std::string& b) const {
 std::string OntologyModel::curie(const std::string& iri) const {
   auto [ns, local] = split_iri(iri);
   if (auto it = prefixes.find(ns); it != prefixes.end()) return it->second + ":" + local;
+  static const std::map<std::string, std::string> standard = {
+      {vocab::rdf, "rdf"}, {vocab::rdfs, "rdfs"}, {vocab::owl, "owl"}, {vocab::xsd, "xsd"}};
+  if (auto it = standard.find(ns); it != standard.end()) return it->second + ":" + local;
   return "<" + iri + ">";
 }
 

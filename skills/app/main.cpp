@@ -1,14 +1,19 @@
-// The `ezskiros` command. Subcommands dispatch to the libraries that own them.
+// The `ezskiros` command, with the skill library built in. Subcommands dispatch to the libraries that own them.
+#include <ezskiros/library/registry.hpp>
+#include <ezskiros/onto/skiros_digest.hpp>
+
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include "ezskiros/codegen/generate.hpp"
+#include "ezskiros/runtime/check_command.hpp"
 
 namespace {
 constexpr const char* kUsage =
     "usage: ezskiros <command> [options]\n"
-    "  gen   --owl FILE... --out DIR    generate C++ headers from OWL/Turtle ontologies\n"
+    "  gen    --owl FILE... --out DIR                    generate C++ headers from OWL/Turtle ontologies\n"
+    "  check  --scene FILE --task FILE [--ontology F...] launch-time checks only (exit 0 clean, 1 problems, 2 bad input)\n"
     "Run 'ezskiros <command> --help' for a command's options.\n";
 }
 
@@ -20,6 +25,11 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   if (command == "gen") return ezs::codegen::generator_main(args, std::cout, std::cerr);
+  if (command == "check") {
+    const ezs::runtime::CompiledOntology compiled{ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest,
+                                                  std::size(ezs_gen_skiros::digest)};
+    return ezs::runtime::check_main(args, ezs::library::registry(), compiled, EZS_DEFAULT_ONTOLOGY, std::cout, std::cerr);
+  }
   if (command == "--help" || command == "-h") {
     std::cout << kUsage;
     return 0;

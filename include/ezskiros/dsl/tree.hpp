@@ -25,7 +25,13 @@ enum class node_kind : std::uint8_t {
   skill           // a child skill
 };
 
-enum class binding_kind : std::uint8_t { remap, specify_param, specify_term, specify_literal };
+enum class binding_kind : std::uint8_t {
+  remap,            // the child's parameter is a parent parameter
+  specify_param,    // the same, written as specify
+  specify_term,     // fixed to a class or property
+  specify_literal,  // fixed to a literal
+  specify_element   // fixed to a world-model element (task files: Object="skiros:Product-3")
+};
 
 /// One remap or specify of a child: `remap<"PlacingLocation">(Target)`, `specify<"Relation">(skiros::at{})`.
 struct binding_record {
@@ -35,6 +41,7 @@ struct binding_record {
   const entity_names* term = nullptr;    // specify_term: the class or property
   param_type term_type = param_type::element;  // specify_term: class_term or property_term
   literal_value value;                   // specify_literal
+  std::string_view element;              // specify_element: the element id as written
   source_line at;
 };
 

@@ -25,8 +25,10 @@ any_tree tree_of(const LaunchConfig& config = {}) {
 /// Collects the findings of the tree rules as messages naming the parent, the child and the parameter.
 class tree_reporter {
  public:
-  tree_reporter(std::string_view parent_name, const description_view& parent, const tree_view& t)
-      : parent_name_(parent_name), parent_(parent), tree_(t) {}
+  /// `parent_kind` is "skill" for a compound skill's tree, "task" for a task file's.
+  tree_reporter(std::string_view parent_name, const description_view& parent, const tree_view& t,
+                std::string_view parent_kind = "skill")
+      : parent_name_(parent_name), parent_kind_(parent_kind), parent_(parent), tree_(t) {}
 
   void unknown_child_param(int node, int binding) {
     const node_record& n = tree_.nodes[node];
@@ -50,14 +52,14 @@ class tree_reporter {
   void unprovided(int node, int p) {
     add("unprovided-parameter", at(node),
         where(node) + "required parameter '" + name(node, p) +
-            "' is not provided: the parent has no parameter of that name, and no remap, specify or earlier "
-            "sibling provides it");
+            "' is not provided: the " + std::string(parent_kind_) +
+            " has no parameter of that name, and no remap, specify or earlier sibling provides it");
   }
   void incompatible(int node, int p, int parent_param) {
     const node_record& n = tree_.nodes[node];
     add("incompatible-classes", at(node),
         where(node) + "parameter '" + name(node, p) + "' (" + std::string(n.skill->params[p].cls->curie) +
-            ") is bound to the parent's '" + std::string(parent_.params[parent_param].name) + "' (" +
+            ") is bound to the " + std::string(parent_kind_) + "'s '" + std::string(parent_.params[parent_param].name) + "' (" +
             std::string(parent_.params[parent_param].cls->curie) + "); no element can be both");
   }
   void sibling_contradiction(int node, int p, int earlier, int pre, int post) {
@@ -74,12 +76,14 @@ class tree_reporter {
 
  private:
   std::string_view parent_name_;
+  std::string_view parent_kind_;
   const description_view& parent_;
   const tree_view& tree_;
   std::vector<description_problem> problems_;
 
   std::string where(int node) const {
-    return "skill '" + std::string(parent_name_) + "': child '" + std::string(tree_.nodes[node].skill->name) + "' ";
+    return std::string(parent_kind_) + " '" + std::string(parent_name_) + "': child '" +
+           std::string(tree_.nodes[node].skill->name) + "' ";
   }
   std::string name(int node, int p) const { return std::string(tree_.nodes[node].skill->params[p].name); }
   source_line at(int node) const { return tree_.nodes[node].at; }

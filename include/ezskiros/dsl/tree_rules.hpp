@@ -76,6 +76,7 @@ constexpr bool provided_by_earlier_sibling(const tree_view& t, const parent_node
     for (int c = t.nodes[up].first_child; c >= 0 && c != at; c = t.nodes[c].next_sibling) {
       bool found = false;
       for_each_skill_in(t, c, [&](int s) {
+        if (t.nodes[s].skill == nullptr) return;
         const skill_info& info = *t.nodes[s].skill;
         const int i = info.param_index(name);
         found = found || (i >= 0 && info.params[i].kind == param_kind::inferred && !binding_for(t, t.nodes[s], name));
@@ -140,7 +141,7 @@ template <class Reporter>
 constexpr void check_sibling_contradictions(const description_view& parent, const tree_view& t, int seq,
                                             Reporter& report) {
   for (int later = t.nodes[seq].first_child; later >= 0; later = t.nodes[later].next_sibling) {
-    if (t.nodes[later].kind != node_kind::skill) continue;
+    if (t.nodes[later].kind != node_kind::skill || t.nodes[later].skill == nullptr) continue;
     const node_record& ln = t.nodes[later];
     for (std::size_t k = 0; k < ln.skill->set_sizes[0]; ++k) {
       const condition_record pre = in_parent_terms(parent, t, ln, ln.skill->sets[0][k]);
@@ -149,7 +150,7 @@ constexpr void check_sibling_contradictions(const description_view& parent, cons
       std::size_t verdict_post = 0;
       for (int earlier = t.nodes[seq].first_child; earlier >= 0 && earlier != later;
            earlier = t.nodes[earlier].next_sibling) {
-        if (t.nodes[earlier].kind != node_kind::skill) continue;
+        if (t.nodes[earlier].kind != node_kind::skill || t.nodes[earlier].skill == nullptr) continue;
         const node_record& en = t.nodes[earlier];
         for (std::size_t q = 0; q < en.skill->set_sizes[2]; ++q) {
           const condition_record post = in_parent_terms(parent, t, en, en.skill->sets[2][q]);
@@ -173,7 +174,8 @@ template <class Reporter>
 constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
   const parent_nodes parents(t);
   for (std::size_t i = 0; i < t.node_count; ++i) {
-    if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, static_cast<int>(i), report);
+    if (t.nodes[i].kind == node_kind::skill && t.nodes[i].skill != nullptr)
+      check_child_bindings(parent, t, parents, static_cast<int>(i), report);
     if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(parent, t, static_cast<int>(i), report);
   }
 }

@@ -21,4 +21,7 @@ struct HeaderOptions {
 std::string write_header(const OntologyModel& model, const CppNames& names, const HeaderOptions& options,
                          Diagnostics& diag);
 
+/// The digest header (<ezskiros/onto/NAME_digest.hpp>): every entity's typing, for the launcher's drift check.
+std::string write_digest(const OntologyModel& model, const HeaderOptions& options);
+
 }  // namespace ezs::codegen

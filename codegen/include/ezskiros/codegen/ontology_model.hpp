@@ -85,6 +85,10 @@ class OntologyModel {
   /// A hash of everything the generated types depend on; equal models give equal fingerprints.
   [[nodiscard]] std::uint64_t fingerprint() const;
 
+  /// An entity's typing as one line, for drift checks: the class's parents, or the property's kind,
+  /// functional flag, super-properties, domain and range. IRIs (`curies` false) or CURIEs.
+  [[nodiscard]] std::string typing(const std::string& iri, bool curies) const;
+
   // Filled by finish(): equivalence groups and the ancestor closure.
   void finish();
 

@@ -1,0 +1,21 @@
+# The run-time side: world model and scenes, task files, grounding, the launch checker.
+find_package(LibXml2 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+add_library(ezskiros_runtime STATIC
+  src/world_model.cpp
+  src/scene_io.cpp
+  src/class_lattice.cpp
+  src/task_reader.cpp
+  src/condition_eval.cpp
+  src/grounding.cpp
+  src/literals.cpp
+  src/report.cpp
+  src/launch_checker.cpp
+  src/drift_checks.cpp
+  src/scene_checks.cpp
+  src/task_checks.cpp
+  src/check_command.cpp)
+add_library(ezskiros::runtime ALIAS ezskiros_runtime)
+target_include_directories(ezskiros_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ezskiros_runtime PUBLIC ezskiros_ontology ezskiros::dsl PRIVATE LibXml2::LibXml2 nlohmann_json::nlohmann_json)
+ezskiros_warnings(ezskiros_runtime)

@@ -1,0 +1,29 @@
+// The ontology loaded at launch as ezs::class_node objects, so that the rules written over records
+// (tree_rules.hpp) reason with it exactly as they do with the compiled lattice.
+#pragma once
+
+#include <deque>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <ezskiros/dsl/records.hpp>
+
+#include "ezskiros/codegen/ontology_model.hpp"
+
+namespace ezs::runtime {
+
+class ClassLattice {
+ public:
+  explicit ClassLattice(const codegen::OntologyModel& model);
+  /// The node of a class IRI (nullptr if the ontology has no such class).
+  [[nodiscard]] const class_node* find(const std::string& iri) const;
+
+ private:
+  std::deque<std::string> strings_;
+  std::deque<class_node> nodes_;
+  std::deque<std::vector<const class_node*>> parents_;
+  std::map<std::string, const class_node*> by_iri_;
+};
+
+}  // namespace ezs::runtime

@@ -1,0 +1,28 @@
+// Conditions of a description evaluated against the world model, with parameters bound to elements: what
+// grounding filters by, and what the skill manager checks before, during and after a skill.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <ezskiros/dsl/records.hpp>
+
+#include "ezskiros/runtime/world_model.hpp"
+
+namespace ezs::runtime {
+
+/// Element IRIs by parameter index ("" for unbound); term and literal parameters hold their value text.
+using Binding = std::vector<std::string>;
+
+enum class Truth { yes, no, unknown };  // unknown: a parameter it needs is unbound
+
+/// Evaluates `set[i]` (an any_of evaluates its alternatives, which follow it).
+Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t i, const Binding& binding);
+
+/// Human-readable form of a condition with parameter names: "Gripper.skiros:contain(Object)".
+std::string describe_condition(const condition_record& c, const param_record* params, std::size_t param_count);
+
+/// Parses a literal for comparison: a number, a boolean or a string, as the condition's value says.
+bool compare_literal(const Literal& have, compare_op op, const literal_value& want);
+
+}  // namespace ezs::runtime

@@ -1,0 +1,46 @@
+// The launch-time residual checks (DESIGN.md §4), in one pass before anything moves: drift between the
+// compiled and the loaded ontology, scene typing, task files and configuration-dependent trees, with the
+// rules the compiler runs. Every problem is reported, not just the first.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <ezskiros/onto/digest.hpp>
+
+#include "ezskiros/runtime/report.hpp"
+#include "ezskiros/runtime/skill_registry.hpp"
+#include "ezskiros/runtime/task.hpp"
+#include "ezskiros/runtime/world_model.hpp"
+
+namespace ezs::runtime {
+
+/// The ontology the skills were compiled against (from the generated digest header).
+struct CompiledOntology {
+  std::uint64_t fingerprint = 0;
+  const entity_digest* digest = nullptr;
+  std::size_t size = 0;
+};
+
+struct LaunchInputs {
+  const SkillRegistry* skills = nullptr;
+  CompiledOntology compiled;
+  const codegen::OntologyModel* loaded = nullptr;  // the ontology files plus the scene's own schema
+  const WorldModel* scene = nullptr;
+  std::string scene_file;
+  const Task* task = nullptr;  // optional
+  LaunchConfig config;
+};
+
+Report check_launch(const LaunchInputs& in);
+
+// The parts, each appending to the report.
+void check_drift(const LaunchInputs& in, Report& report);
+void check_scene(const WorldModel& scene, const std::string& file, Report& report);
+void check_task(const LaunchInputs& in, Report& report);
+void check_configured_trees(const LaunchInputs& in, Report& report);
+
+/// The name among `candidates` closest to `name` (for did-you-mean), or empty.
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates);
+
+}  // namespace ezs::runtime

@@ -1,0 +1,30 @@
+#include "ezskiros/runtime/launch_checker.hpp"
+
+#include <ezskiros/dsl/child_checks.hpp>
+
+namespace ezs::runtime {
+
+std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+  std::string best;
+  std::size_t best_distance = ~std::size_t{0};
+  for (const auto& c : candidates) {
+    const std::size_t d = detail::edit_distance(name, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  // Too far off to be a typo: say nothing rather than something misleading.
+  return best_distance <= std::max<std::size_t>(2, name.size() / 3) ? best : std::string();
+}
+
+Report check_launch(const LaunchInputs& in) {
+  Report report;
+  check_drift(in, report);
+  if (in.scene != nullptr) check_scene(*in.scene, in.scene_file, report);
+  check_configured_trees(in, report);
+  if (in.task != nullptr) check_task(in, report);
+  return report;
+}
+
+}  // namespace ezs::runtime

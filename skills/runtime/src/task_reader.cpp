@@ -1,0 +1,160 @@
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/runtime/task.hpp"
+
+namespace ezs::runtime {
+
+namespace {
+
+struct Errors {
+  std::string message;
+  int line = 0;
+};
+extern "C" void collect(void* ctx, xmlErrorPtr e) {
+  auto* errors = static_cast<Errors*>(ctx);
+  if (e == nullptr || e->level < XML_ERR_ERROR || !errors->message.empty()) return;
+  errors->message = e->message != nullptr ? e->message : "malformed XML";
+  while (!errors->message.empty() && (errors->message.back() == '\n' || errors->message.back() == ' '))
+    errors->message.pop_back();
+  errors->line = e->line;
+}
+extern "C" xmlParserInputPtr no_external(const char*, const char*, xmlParserCtxtPtr) { return nullptr; }
+
+std::string str(const xmlChar* s) { return s == nullptr ? std::string() : reinterpret_cast<const char*>(s); }
+
+const std::map<std::string, node_kind>& processors() {
+  static const std::map<std::string, node_kind> p = {
+      {"sequence", node_kind::sequence},           {"sequence_star", node_kind::sequence_star},
+      {"selector", node_kind::selector},           {"selector_star", node_kind::selector_star},
+      {"parallel_ff", node_kind::parallel_ff},     {"parallel_fs", node_kind::parallel_fs},
+      {"retry_on_fail", node_kind::retry_on_fail}, {"no_fail", node_kind::no_fail}};
+  return p;
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  Task task(xmlNode* root) {
+    Task t;
+    t.file = file_;
+    t.line = line(root);
+    if (str(root->name) != "task") fail(root, "the root element is <" + str(root->name) + ">, not <task>");
+    t.name = attr(root, "name");
+    if (t.name.empty()) fail(root, "<task> needs a name attribute");
+    std::vector<xmlNode*> body;
+    for (xmlNode* c = root->children; c != nullptr; c = c->next) {
+      if (c->type != XML_ELEMENT_NODE) continue;
+      if (str(c->name) == "param") {
+        TaskParam p{attr(c, "name"), attr(c, "type"), attr(c, "value"), line(c)};
+        if (p.name.empty() || p.value.empty()) fail(c, "<param> needs name and value attributes");
+        t.params.push_back(p);
+      } else {
+        body.push_back(c);
+      }
+    }
+    if (body.size() != 1) fail(root, "<task> must hold exactly one tree (a processor or a <skill>), it holds " + std::to_string(body.size()));
+    t.root = node(body.front(), 0);
+    return t;
+  }
+
+ private:
+  std::string file_;
+
+  [[noreturn]] void fail(const xmlNode* n, const std::string& message) const {
+    throw codegen::InputError({file_, line(n)}, message);
+  }
+  static int line(const xmlNode* n) { return static_cast<int>(xmlGetLineNo(n)); }
+  static std::string attr(xmlNode* n, const char* name) {
+    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
+    std::string s = str(v);
+    xmlFree(v);
+    return s;
+  }
+
+  TaskNode node(xmlNode* n, int depth) {
+    if (depth > 64) fail(n, "the tree is nested more than 64 levels deep");
+    TaskNode out;
+    out.line = line(n);
+    const std::string name = str(n->name);
+    if (name == "skill") {
+      out.kind = node_kind::skill;
+      for (xmlAttr* a = n->properties; a != nullptr; a = a->next) {
+        xmlChar* v = xmlNodeListGetString(n->doc, a->children, 1);
+        const std::string key = str(a->name), value = str(v);
+        xmlFree(v);
+        if (key == "type") out.skill = value;
+        else out.args.push_back({key, value, out.line});
+      }
+      if (out.skill.empty()) fail(n, "<skill> needs a type attribute (the skill's name)");
+      for (xmlNode* c = n->children; c != nullptr; c = c->next)
+        if (c->type == XML_ELEMENT_NODE) fail(c, "<skill> holds no elements; a compound skill's tree is its own");
+      return out;
+    }
+    auto it = processors().find(name);
+    if (it == processors().end()) {
+      fail(n, "unknown element <" + name +
+                  ">; expected <skill> or a processor (sequence, sequence_star, selector, selector_star, parallel_ff, "
+                  "parallel_fs, retry_on_fail, no_fail)");
+    }
+    out.kind = it->second;
+    if (out.kind == node_kind::retry_on_fail) {
+      const std::string count = attr(n, "n");
+      char* end = nullptr;
+      const long v = std::strtol(count.c_str(), &end, 10);
+      if (count.empty() || *end != '\0' || v < 0 || v > 1000) fail(n, "<retry_on_fail> needs n=\"<0..1000>\"");
+      out.retries = static_cast<int>(v);
+    }
+    for (xmlNode* c = n->children; c != nullptr; c = c->next)
+      if (c->type == XML_ELEMENT_NODE) out.children.push_back(node(c, depth + 1));
+    if ((out.kind == node_kind::retry_on_fail || out.kind == node_kind::no_fail) && out.children.size() != 1)
+      fail(n, "<" + name + "> holds exactly one child");
+    return out;
+  }
+};
+
+}  // namespace
+
+Task read_task_text(const std::string& text, const std::string& name) {
+  Errors errors;
+  xmlSetStructuredErrorFunc(&errors, collect);
+  const xmlExternalEntityLoader previous = xmlGetExternalEntityLoader();
+  xmlSetExternalEntityLoader(no_external);
+  xmlDocPtr doc = nullptr;
+  if (text.size() < static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    doc = xmlReadMemory(text.data(), static_cast<int>(text.size()), name.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOWARNING);
+  xmlSetExternalEntityLoader(previous);
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  if (doc == nullptr || !errors.message.empty()) {
+    if (doc != nullptr) xmlFreeDoc(doc);
+    throw codegen::InputError({name, errors.line}, "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
+  }
+  try {
+    xmlNode* root = xmlDocGetRootElement(doc);
+    if (root == nullptr) throw codegen::InputError({name, 0}, "no root element");
+    Task t = Reader(name).task(root);
+    xmlFreeDoc(doc);
+    return t;
+  } catch (...) {
+    xmlFreeDoc(doc);
+    throw;
+  }
+}
+
+Task read_task(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw codegen::InputError({path, 0}, "cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return read_task_text(s.str(), path);
+}
+
+}  // namespace ezs::runtime
