@@ -17,3 +17,4 @@ add_test(NAME package.find_package_consumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
 add_subdirectory(dsl)
 add_subdirectory(docs)
+add_subdirectory(runtime)

@@ -100,8 +100,9 @@ class Builder {
                  is_w3c_vocabulary(type)) {
         if (type == kOwl + "NamedIndividual") individual(s, where);
       } else {
+        // An individual's class is not a class reference of the ontology: a scene's unknown class is reported
+        // by the scene checks, not silently added here.
         individual(s, where).types.insert(type);
-        reference_class(type, where, "the type of individual", s);
       }
     }
   }

@@ -101,7 +101,7 @@ TEST_CASE("a tree that depends on launch configuration is checked at launch, wit
   const auto sloppy_problems = ezs::check_tree(parent, ezs::tree_of<Configured>(sloppy).view());
   REQUIRE(sloppy_problems.size() == 2);
   CHECK(sloppy_problems[0].message ==
-        "skill 'configured': child 'move_arm' required parameter 'Arm' is not provided: the parent has no parameter "
+        "skill 'configured': child 'move_arm' required parameter 'Arm' is not provided: the skill has no parameter "
         "of that name, and no remap, specify or earlier sibling provides it [docs/troubleshooting.md#unprovided-parameter]");
   CHECK(sloppy_problems[1].code == "unprovided-parameter");
 }

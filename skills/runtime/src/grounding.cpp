@@ -54,6 +54,7 @@ class Grounder {
 
   int failed_param_ = -1;
   int failed_condition_ = -1;
+  mutable bool by_class_ = false;  // the failing relation found elements, all of another class
 
  private:
   const skill_info& skill_;
@@ -82,6 +83,7 @@ class Grounder {
   std::vector<std::string> candidates(int p, const Binding& b, int& empty_by) const {
     const std::string cls(skill_.params[p].cls->iri);
     std::optional<std::vector<std::string>> set;
+    int last_relation = -1;
     for (std::size_t i : top_level_) {
       const condition_record& c = pre_[i];
       if (c.kind != condition_kind::relation || !c.positive) continue;
@@ -92,6 +94,7 @@ class Grounder {
         found = world_.objects(b[static_cast<std::size_t>(c.subject)], std::string(c.property->iri));
       else
         continue;
+      last_relation = static_cast<int>(i);
       if (!set) {
         set = std::move(found);
       } else {
@@ -110,7 +113,10 @@ class Grounder {
       const Element* e = world_.find(id);
       if (e != nullptr && world_.is_a(*e, cls)) out.push_back(id);
     }
-    if (out.empty() && !set->empty() && empty_by < 0) empty_by = -2;  // related elements exist, of another class
+    if (out.empty() && !set->empty() && empty_by < 0) {
+      empty_by = last_relation;  // related elements exist, of another class
+      by_class_ = true;
+    }
     return out;
   }
 };
@@ -143,9 +149,7 @@ GroundingResult ground(const skill_info& skill, const WorldModel& world, Binding
   if (r.failed_condition >= 0) {
     const condition_record& c = skill.sets[0][r.failed_condition];
     r.message = what + " satisfies " + describe_condition(c, skill.params, skill.param_count) + " (line " +
-                std::to_string(c.at.line) + ")";
-  } else if (r.failed_condition == -2) {
-    r.message = what + ": the related elements are of other classes";
+                std::to_string(c.at.line) + ")" + (g.by_class_ ? ": the elements it relates to are of other classes" : "");
   } else {
     r.message = what + ": the world model has no element of that class";
   }

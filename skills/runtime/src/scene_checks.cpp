@@ -38,14 +38,17 @@ void check_scene(const WorldModel& w, const std::string& file, Report& report) {
   const codegen::OntologyModel& m = w.ontology();
   for (const auto& [id, e] : w.elements()) {
     const std::string who = w.curie(id);
+    bool known = true;
     for (const std::string* t : [&] {
            std::vector<const std::string*> all{&e.type};
            for (const auto& o : e.other_types) all.push_back(&o);
            return all;
          }()) {
       auto c = m.classes.find(*t);
-      if (c == m.classes.end() || !c->second.declared)
+      if (c == m.classes.end() || !c->second.declared) {
         report.error("unknown-class", file, e.line, who + " is of class " + m.curie(*t) + ", which the ontology does not declare");
+        known = false;
+      }
     }
     // Data values: known data property, domain, datatype, functional.
     std::map<std::string, int> data_count;
@@ -60,7 +63,7 @@ void check_scene(const WorldModel& w, const std::string& file, Report& report) {
         continue;
       }
       const TypeConstraint domain = m.effective_domain(d.property);
-      if (!satisfies(w, e, domain))
+      if (known && !satisfies(w, e, domain))
         report.error("scene-domain", file, d.line,
                      who + " (" + m.curie(e.type) + ") is outside the domain of " + m.curie(d.property) + " (" + describe(m, domain) + ")");
       for (const auto& axiom : m.effective_range(d.property))
@@ -88,7 +91,7 @@ void check_scene(const WorldModel& w, const std::string& file, Report& report) {
         continue;
       }
       const TypeConstraint domain = m.effective_domain(r->property);
-      if (!satisfies(w, e, domain))
+      if (known && !satisfies(w, e, domain))
         report.error("scene-domain", file, r->line,
                      who + " (" + m.curie(e.type) + ") is outside the domain of " + m.curie(r->property) + " (" + describe(m, domain) + ")");
       const Element* o = w.find(r->object);
@@ -97,7 +100,9 @@ void check_scene(const WorldModel& w, const std::string& file, Report& report) {
                        who + " " + m.curie(r->property) + " " + m.curie(r->object) + ": the object is not an element of the scene");
       } else {
         const TypeConstraint range = m.effective_range(r->property);
-        if (!satisfies(w, *o, range))
+        const auto oc = m.classes.find(o->type);
+        const bool object_known = oc != m.classes.end() && oc->second.declared;  // else reported as unknown-class
+        if (object_known && !satisfies(w, *o, range))
           report.error("scene-range", file, r->line,
                        w.curie(o->id) + " (" + m.curie(o->type) + ") is outside the range of " + m.curie(r->property) + " (" +
                            describe(m, range) + "), as the object of " + who);

@@ -3,6 +3,7 @@
 // expanded). The ontology is the one loaded at launch.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <map>
 #include <set>
@@ -34,8 +35,14 @@ struct Element {
   std::string label;
   std::vector<DataValue> data;
   int line = 0;  // where it was declared in the scene file
+  /// The same element: data values compare as a set (their order is not part of the model).
   friend bool operator==(const Element& a, const Element& b) {
-    return a.id == b.id && a.type == b.type && a.other_types == b.other_types && a.label == b.label && a.data == b.data;
+    if (a.id != b.id || a.type != b.type || a.other_types != b.other_types || a.label != b.label ||
+        a.data.size() != b.data.size())
+      return false;
+    for (const auto& d : a.data)
+      if (std::count(a.data.begin(), a.data.end(), d) != std::count(b.data.begin(), b.data.end(), d)) return false;
+    return true;
   }
 };
 

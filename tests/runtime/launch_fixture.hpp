@@ -1,0 +1,76 @@
+// Runs the launch checks on scene and task texts (the demo workcell with one seeded mistake each).
+#pragma once
+
+#include <ezskiros/library/registry.hpp>
+#include <ezskiros/onto/skiros_digest.hpp>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "../codegen/test_support.hpp"
+#include "ezskiros/runtime/check_command.hpp"
+
+namespace ezs_test {
+
+inline std::string demo_scene() { return slurp(std::string(EZS_DEMO_DIR) + "/workcell.turtle"); }
+inline std::string demo_task() { return slurp(std::string(EZS_DEMO_DIR) + "/pick_and_place.xml"); }
+
+/// `text` with the first occurrence of `from` replaced (the test fails loudly if it is not there).
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("fixture: '" + from + "' not found");
+  return text.replace(at, from.size(), to);
+}
+
+inline ezs::runtime::CompiledOntology compiled() {
+  return {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
+}
+
+struct LaunchRun {
+  ezs::runtime::Report report;
+  std::string scene_file, task_file;
+  /// The one problem with this code (the test fails if there is not exactly one).
+  [[nodiscard]] const ezs::runtime::Problem& only(const std::string& code) const {
+    const ezs::runtime::Problem* found = nullptr;
+    int n = 0;
+    for (const auto& p : report.problems)
+      if (p.code == code) {
+        found = &p;
+        ++n;
+      }
+    if (n != 1) throw std::runtime_error("expected one '" + code + "' problem, found " + std::to_string(n) + ":\n" +
+                                         ezs::runtime::format_text(report));
+    return *found;
+  }
+};
+
+inline LaunchRun run_checks(const std::string& scene, const std::string& task, const std::string& tag,
+                            ezs::LaunchConfig config = {}) {
+  static int counter = 0;
+  const std::string dir = std::filesystem::temp_directory_path() / ("ezs_launch_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  LaunchRun r;
+  r.scene_file = dir + "/" + tag + std::to_string(++counter) + ".turtle";
+  r.task_file = dir + "/" + tag + std::to_string(counter) + ".xml";
+  std::ofstream(r.scene_file) << scene;
+  std::ofstream(r.task_file) << task;
+  ezs::runtime::LaunchOptions o;
+  o.scene = r.scene_file;
+  o.task = r.task_file;
+  o.config = config;
+  auto loaded = ezs::runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  static const ezs::runtime::SkillRegistry skills = ezs::library::registry();
+  ezs::runtime::LaunchInputs in;
+  in.skills = &skills;
+  in.compiled = compiled();
+  in.loaded = &loaded.ontology;
+  in.scene = loaded.scene.get();
+  in.scene_file = r.scene_file;
+  in.task = &*loaded.task;
+  in.config = config;
+  r.report = ezs::runtime::check_launch(in);
+  return r;
+}
+
+}  // namespace ezs_test
