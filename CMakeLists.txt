@@ -37,6 +37,9 @@ if(EZS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(EZS_BUILD_BENCH OR EZS_BUILD_TESTS)
+  add_subdirectory(bench)
+endif()
 
 # Installable package: find_package(ezskiros) gives ezskiros::dsl, ezskiros::gen and ezskiros_add_ontology().
 include(CMakePackageConfigHelpers)

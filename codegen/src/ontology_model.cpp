@@ -42,6 +42,8 @@ void OntologyModel::finish() {
   }
   canonical_.clear();
   members_.clear();
+  domain_cache_.clear();
+  range_cache_.clear();
   for (const auto& [iri, c] : classes) {
     const std::string root = find(iri);
     if (root == iri) continue;
@@ -140,10 +142,16 @@ TypeConstraint without_implied(const OntologyModel& m, const TypeConstraint& all
 }  // namespace
 
 TypeConstraint OntologyModel::effective_domain(const std::string& property) const {
-  return without_implied(*this, inherited_axioms(*this, property, &PropertyInfo::domain));
+  if (auto c = domain_cache_.find(property); c != domain_cache_.end()) return c->second;
+  return domain_cache_[property] = without_implied(*this, inherited_axioms(*this, property, &PropertyInfo::domain));
 }
 
 TypeConstraint OntologyModel::effective_range(const std::string& property) const {
+  if (auto c = range_cache_.find(property); c != range_cache_.end()) return c->second;
+  return range_cache_[property] = effective_range_uncached(property);
+}
+
+TypeConstraint OntologyModel::effective_range_uncached(const std::string& property) const {
   auto it = properties.find(property);
   if (it == properties.end()) return {};
   if (it->second.kind == PropertyKind::data) {

@@ -64,7 +64,7 @@ inline LaunchRun run_checks(const std::string& scene, const std::string& task, c
   ezs::runtime::LaunchInputs in;
   in.skills = &skills;
   in.compiled = compiled();
-  in.loaded = &loaded.ontology;
+  in.loaded = loaded.ontology.get();
   in.scene = loaded.scene.get();
   in.scene_file = r.scene_file;
   in.task = &*loaded.task;

@@ -22,7 +22,7 @@ struct Grounded {
     LaunchOptions o;
     o.scene = dir.file("s.turtle");
     auto l = load_launch(o, EZS_PROJECT_ONTOLOGY);
-    onto = std::move(l.ontology);
+    onto = std::move(*l.ontology);
     world = std::make_unique<WorldModel>(onto);
     add_scene_graph(*world, ezs::codegen::read_turtle(o.scene));
   }

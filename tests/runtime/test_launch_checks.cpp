@@ -151,3 +151,12 @@ TEST_CASE("every problem is reported, not just the first") {
   CHECK(text.find(r.scene_file + "\n  " + r.scene_file + ":54: error: ") != std::string::npos);
   CHECK(text.find(r.task_file + "\n  " + r.task_file + ":5: error: unknown skill 'plcae'") != std::string::npos);
 }
+
+TEST_CASE("a 100,000-element scene loads and is checked without a crash") {
+  std::string scene = demo_scene();
+  std::string extra;
+  for (int i = 0; i < 100000; ++i)
+    extra += "skiros:Product-" + std::to_string(1000 + i) + " a skiros:Product ; skiros:Weight \"0.1\"^^xsd:float .\n";
+  const auto r = run_checks(scene + extra, demo_task(), "huge");
+  CHECK(r.report.problems.empty());
+}

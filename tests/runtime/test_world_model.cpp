@@ -20,7 +20,7 @@ struct Demo {
     LaunchOptions o;
     o.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
     auto l = load_launch(o, EZS_PROJECT_ONTOLOGY);
-    onto = std::move(l.ontology);
+    onto = std::move(*l.ontology);
     world = std::make_unique<WorldModel>(onto);
     add_scene_graph(*world, ezs::codegen::read_turtle(o.scene));
   }

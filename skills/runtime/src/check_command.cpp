@@ -55,8 +55,8 @@ LoadedLaunch load_launch(const LaunchOptions& o, const std::string& default_onto
   std::vector<codegen::RdfGraph> graphs = codegen::load_graphs(lo, diag);
   codegen::RdfGraph scene_graph = codegen::read_rdf_file(o.scene);
   graphs.push_back(scene_graph);
-  l.ontology = codegen::build_model(graphs, diag);
-  l.scene = std::make_unique<WorldModel>(l.ontology);
+  l.ontology = std::make_unique<codegen::OntologyModel>(codegen::build_model(graphs, diag));
+  l.scene = std::make_unique<WorldModel>(*l.ontology);
   l.scene_file = o.scene;
   add_scene_graph(*l.scene, scene_graph);
   if (!o.task.empty()) l.task = read_task(o.task);
@@ -81,7 +81,7 @@ int check_main(const std::vector<std::string>& args, const SkillRegistry& skills
     LaunchInputs in;
     in.skills = &skills;
     in.compiled = compiled;
-    in.loaded = &l.ontology;
+    in.loaded = l.ontology.get();
     in.scene = l.scene.get();
     in.scene_file = l.scene_file;
     in.task = l.task ? &*l.task : nullptr;

@@ -23,20 +23,24 @@ class Grounder {
   }
 
   bool search(Binding& b) {
-    // The unbound inferred parameter with the fewest candidates.
+    // The unbound inferred parameter with the fewest candidates, among those a relation links to a bound
+    // parameter; a parameter linked to none (all elements of its class) only when no other is left.
     int best = -1;
     std::vector<std::string> best_candidates;
     int best_empty_by = -1;
-    for (std::size_t p = 0; p < skill_.param_count; ++p) {
-      if (skill_.params[p].kind != param_kind::inferred || !b[p].empty()) continue;
-      int empty_by = -1;
-      std::vector<std::string> c = candidates(static_cast<int>(p), b, empty_by);
-      if (best < 0 || c.size() < best_candidates.size()) {
-        best = static_cast<int>(p);
-        best_candidates = std::move(c);
-        best_empty_by = empty_by;
+    for (int pass = 0; pass < 2 && best < 0; ++pass) {
+      for (std::size_t p = 0; p < skill_.param_count; ++p) {
+        if (skill_.params[p].kind != param_kind::inferred || !b[p].empty()) continue;
+        if ((pass == 0) != linked(static_cast<int>(p), b)) continue;
+        int empty_by = -1;
+        std::vector<std::string> c = candidates(static_cast<int>(p), b, empty_by);
+        if (best < 0 || c.size() < best_candidates.size()) {
+          best = static_cast<int>(p);
+          best_candidates = std::move(c);
+          best_empty_by = empty_by;
+        }
+        if (best_candidates.empty()) break;
       }
-      if (best_candidates.empty()) break;
     }
     if (best < 0) return true;  // every inferred parameter is bound, and no condition failed on the way
     if (best_candidates.empty()) return fail(best, best_empty_by);
@@ -67,6 +71,17 @@ class Grounder {
     if (failed_param_ < 0) {
       failed_param_ = p;
       failed_condition_ = condition;
+    }
+    return false;
+  }
+
+  /// A positive relation of the pre-conditions links `p` to a bound parameter.
+  bool linked(int p, const Binding& b) const {
+    for (std::size_t i : top_level_) {
+      const condition_record& c = pre_[i];
+      if (c.kind != condition_kind::relation || !c.positive) continue;
+      if (c.subject == p && c.object >= 0 && !b[static_cast<std::size_t>(c.object)].empty()) return true;
+      if (c.object == p && c.subject >= 0 && !b[static_cast<std::size_t>(c.subject)].empty()) return true;
     }
     return false;
   }

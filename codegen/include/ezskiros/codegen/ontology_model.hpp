@@ -93,8 +93,10 @@ class OntologyModel {
   void finish();
 
  private:
+  [[nodiscard]] TypeConstraint effective_range_uncached(const std::string& property) const;
   std::map<std::string, std::string> canonical_;
   std::map<std::string, std::vector<std::string>> members_;  // canonical -> the other members of its group
+  mutable std::map<std::string, TypeConstraint> domain_cache_, range_cache_;
   mutable std::map<std::string, std::set<std::string>> ancestors_;
 };
 

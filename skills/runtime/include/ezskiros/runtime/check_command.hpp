@@ -12,8 +12,9 @@
 namespace ezs::runtime {
 
 /// Everything a launch needs, loaded: what `check` checks and `run` executes.
+/// Movable: the world model points at the ontology, which therefore lives on the heap.
 struct LoadedLaunch {
-  codegen::OntologyModel ontology;
+  std::unique_ptr<codegen::OntologyModel> ontology;
   std::unique_ptr<WorldModel> scene;
   std::string scene_file;
   std::optional<Task> task;

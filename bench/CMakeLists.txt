@@ -1,0 +1,12 @@
+# Benchmarks: not part of the test suite's pass/fail, but smoke-tested so they cannot silently break.
+find_package(benchmark REQUIRED)
+add_executable(bench_launch launch/bench_launch.cpp)
+target_link_libraries(bench_launch PRIVATE ezskiros_runtime ezskiros_library benchmark::benchmark)
+target_compile_definitions(bench_launch PRIVATE
+  EZS_DEMO_DIR="${PROJECT_SOURCE_DIR}/skills/app/demo"
+  EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl"
+  EZS_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared/skiros2")
+ezskiros_warnings(bench_launch)
+if(EZS_BUILD_TESTS)
+  add_test(NAME bench.launch.smoke COMMAND bench_launch --benchmark_filter=/100/ --benchmark_min_time=0.01)
+endif()

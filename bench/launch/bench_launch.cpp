@@ -1,0 +1,99 @@
+// Launch-time cost (Google Benchmark): the check pass over task trees against scenes, grounding, loading the
+// SkiROS2 ontology set. Run by bench/run.sh; smoke-tested by ctest (bench.launch.smoke).
+#include <benchmark/benchmark.h>
+
+#include <ezskiros/library/registry.hpp>
+#include <ezskiros/onto/skiros_digest.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ezskiros/codegen/ontology_loader.hpp"
+#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/runtime/check_command.hpp"
+#include "ezskiros/runtime/grounding.hpp"
+#include "ezskiros/runtime/scene_io.hpp"
+#include "scene_gen.hpp"
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Fixture {
+  std::string dir;
+  ezs::runtime::LoadedLaunch loaded;
+  ezs::runtime::SkillRegistry skills = ezs::library::registry();
+  Fixture(int elements, int instances) {
+    dir = std::filesystem::temp_directory_path() / ("ezs_bench_" + std::to_string(elements) + "_" + std::to_string(instances));
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/scene.turtle") << ezs_bench::scene_text(slurp(std::string(EZS_DEMO_DIR) + "/workcell.turtle"), elements);
+    std::ofstream(dir + "/task.xml") << ezs_bench::task_text(instances);
+    ezs::runtime::LaunchOptions o;
+    o.scene = dir + "/scene.turtle";
+    o.task = dir + "/task.xml";
+    loaded = ezs::runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  }
+  ezs::runtime::Report check() const {
+    ezs::runtime::LaunchInputs in;
+    in.skills = &skills;
+    in.compiled = {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
+    in.loaded = loaded.ontology.get();
+    in.scene = loaded.scene.get();
+    in.scene_file = dir + "/scene.turtle";
+    in.task = &*loaded.task;
+    return ezs::runtime::check_launch(in);
+  }
+};
+
+void BM_LaunchChecks(benchmark::State& state) {
+  const Fixture f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    auto report = f.check();
+    if (report.has_errors()) state.SkipWithError("the generated scene or task has errors");
+    benchmark::DoNotOptimize(report);
+  }
+  state.counters["elements"] = static_cast<double>(f.loaded.scene->size());
+}
+BENCHMARK(BM_LaunchChecks)->Args({100, 100})->Args({10000, 100})->Args({10000, 1000})->Args({100000, 1000})->Unit(benchmark::kMillisecond);
+
+void BM_GroundPick(benchmark::State& state) {
+  const Fixture f(static_cast<int>(state.range(0)), 2);
+  const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
+  ezs::runtime::Binding b(pick.param_count);
+  b[static_cast<std::size_t>(pick.param_index("Object"))] = "http://rvmi.aau.dk/ontologies/skiros.owl#Product-9";
+  b[static_cast<std::size_t>(pick.param_index("Gripper"))] = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  for (auto _ : state) {
+    auto r = ezs::runtime::ground(pick, *f.loaded.scene, b);
+    if (!r.ok) state.SkipWithError("grounding failed");
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["elements"] = static_cast<double>(f.loaded.scene->size());
+}
+BENCHMARK(BM_GroundPick)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+void BM_LoadSkirosOntology(benchmark::State& state) {
+  const std::string owl = EZS_SHARED_DIR "/owl";
+  if (!std::filesystem::exists(owl + "/skiros.owl")) {
+    state.SkipWithError("../shared/skiros2 is absent");
+    return;
+  }
+  ezs::codegen::LoadOptions o;
+  o.files = {owl + "/skiros.owl", owl + "/skirosExtra.owl", owl + "/IEEE-1872-2015/RParts.owl", owl + "/IEEE-1872-2015/cora.owl",
+             owl + "/IEEE-1872-2015/coraX.owl", owl + "/IEEE-1872-2015/sumo.owl"};
+  for (auto _ : state) {
+    ezs::codegen::Diagnostics d;
+    auto m = ezs::codegen::load_ontology(o, d);
+    benchmark::DoNotOptimize(m);
+  }
+}
+BENCHMARK(BM_LoadSkirosOntology)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
