@@ -18,3 +18,6 @@ add_test(NAME package.find_package_consumer
 add_subdirectory(dsl)
 add_subdirectory(docs)
 add_subdirectory(runtime)
+if(EZS_BUILD_SIM)
+  add_subdirectory(sim)
+endif()

@@ -1,0 +1,13 @@
+# Kinematics (Eigen, URDF via urdfdom), OMPL planning in joint space, time parameterisation. Eigen stays in
+# these few .cpp files (DESIGN.md §2): its decompositions cost seconds of compile time per translation unit.
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(ompl REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
+add_library(ezskiros_planner STATIC src/arm_model.cpp src/trajectory.cpp src/motion_planner.cpp)
+add_library(ezskiros::planner ALIAS ezskiros_planner)
+target_include_directories(ezskiros_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# OMPL 1.5's package gives variables, not targets.
+target_include_directories(ezskiros_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(ezskiros_planner PUBLIC Eigen3::Eigen PRIVATE ${OMPL_LIBRARIES} urdfdom::urdfdom_model Boost::serialization Boost::filesystem Boost::system)
+ezskiros_warnings(ezskiros_planner)

@@ -1,0 +1,86 @@
+// The arm as the planner sees it: a serial chain of revolute joints read from URDF (urdfdom), with each
+// link's primitive collision shapes, joint limits, forward kinematics, the geometric Jacobian, and inverse
+// kinematics for a pose of the tool centre point.
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace ezs::planner {
+
+struct Shape {
+  enum class Kind { box, cylinder, sphere };
+  Kind kind = Kind::box;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: x y z; cylinder: radius, length, -; sphere: radius
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
+};
+
+struct Link {
+  std::string name;
+  std::vector<Shape> shapes;
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity();
+  int parent = -1;  // index of the parent link (-1 for the base)
+  /// The joint between parent and this link: which arm joint moves it (-1 fixed), or which gripper finger.
+  int arm_joint = -1;
+  int finger = -1;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // the joint origin in the parent link frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+};
+
+struct JointLimits {
+  std::string name;
+  double lower = 0, upper = 0;
+  double velocity = 0;      // rad/s, from URDF
+  double acceleration = 0;  // rad/s^2: URDF has none; ArmModel::kDefaultAcceleration unless set
+  double effort = 0;
+};
+
+using Joints = Eigen::Matrix<double, 6, 1>;
+
+struct IkResult {
+  std::optional<Joints> q;
+  std::string reason;  // why there is no solution
+  int attempts = 0;
+};
+
+class ArmModel {
+ public:
+  static constexpr double kDefaultAcceleration = 3.0;  // rad/s^2 (URDF gives velocity limits only)
+
+  /// Reads `path`; throws std::runtime_error naming the file when it is not a 6-joint serial arm.
+  static ArmModel from_urdf(const std::string& path, const std::string& tip = "tcp");
+
+  [[nodiscard]] const std::vector<Link>& links() const { return links_; }
+  [[nodiscard]] const std::vector<JointLimits>& limits() const { return limits_; }
+  [[nodiscard]] const std::vector<JointLimits>& finger_limits() const { return finger_limits_; }
+  [[nodiscard]] int tip_link() const { return tip_; }
+  [[nodiscard]] bool within_limits(const Joints& q) const;
+
+  /// The frame of every link in the base frame, for joint values q and finger opening (0: closed).
+  [[nodiscard]] std::vector<Eigen::Isometry3d> link_frames(const Joints& q, double finger = 0) const;
+  /// The tip (tcp) pose.
+  [[nodiscard]] Eigen::Isometry3d fk(const Joints& q) const;
+  /// 6x6 geometric Jacobian of the tip: rows 0-2 linear, 3-5 angular velocity, in the base frame.
+  [[nodiscard]] Eigen::Matrix<double, 6, 6> jacobian(const Joints& q) const;
+  /// Inverse kinematics (damped least squares from `seed`, then from random seeds until `attempts` are used),
+  /// joint limits respected. Position tolerance 1e-5 m, orientation 1e-4 rad.
+  [[nodiscard]] IkResult ik(const Eigen::Isometry3d& target, const Joints& seed, std::mt19937_64& rng,
+                            int attempts = 20) const;
+  /// Adjacent links (parent and child, or both children of one link) do not collide with each other.
+  [[nodiscard]] bool adjacent(int a, int b) const;
+
+ private:
+  std::vector<Link> links_;
+  std::vector<JointLimits> limits_;
+  std::vector<JointLimits> finger_limits_;
+  int tip_ = -1;
+  std::optional<Joints> solve_from(const Eigen::Isometry3d& target, Joints q) const;
+};
+
+}  // namespace ezs::planner

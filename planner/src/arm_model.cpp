@@ -1,0 +1,220 @@
+#include "ezskiros/planner/arm_model.hpp"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Dense>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace ezs::planner {
+
+namespace {
+
+Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  t.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
+  return t;
+}
+
+std::optional<Shape> to_shape(const urdf::Collision& c) {
+  Shape s;
+  s.origin = to_eigen(c.origin);
+  if (!c.geometry) return std::nullopt;
+  switch (c.geometry->type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+      s.kind = Shape::Kind::box;
+      s.size = {b.dim.x, b.dim.y, b.dim.z};
+      return s;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
+      s.kind = Shape::Kind::cylinder;
+      s.size = {cy.radius, cy.length, 0};
+      return s;
+    }
+    case urdf::Geometry::SPHERE: {
+      const auto& sp = static_cast<const urdf::Sphere&>(*c.geometry);
+      s.kind = Shape::Kind::sphere;
+      s.size = {sp.radius, 0, 0};
+      return s;
+    }
+    default: return std::nullopt;  // meshes: not supported (primitive shapes only)
+  }
+}
+
+}  // namespace
+
+ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the robot description");
+  std::ostringstream text;
+  text << in.rdbuf();
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model) throw std::runtime_error(path + ": not a valid URDF robot description");
+  urdf::LinkConstSharedPtr tip_link = model->getLink(tip);
+  if (!tip_link) throw std::runtime_error(path + ": no link '" + tip + "' (the tool centre point)");
+
+  // The chain base -> tip, then every other link hanging off it (the fingers).
+  std::vector<urdf::LinkConstSharedPtr> chain;
+  for (urdf::LinkConstSharedPtr l = tip_link; l; l = l->getParent()) chain.insert(chain.begin(), l);
+  ArmModel arm;
+  std::map<std::string, int> index;
+  auto add_link = [&](const urdf::LinkConstSharedPtr& l) {
+    Link link;
+    link.name = l->name;
+    for (const auto& c : l->collision_array)
+      if (auto s = to_shape(*c)) link.shapes.push_back(*s);
+    if (l->collision && l->collision_array.empty())
+      if (auto s = to_shape(*l->collision)) link.shapes.push_back(*s);
+    if (l->inertial) {
+      link.mass = l->inertial->mass;
+      link.com = to_eigen(l->inertial->origin).translation();
+      link.inertia << l->inertial->ixx, l->inertial->ixy, l->inertial->ixz, l->inertial->ixy, l->inertial->iyy,
+          l->inertial->iyz, l->inertial->ixz, l->inertial->iyz, l->inertial->izz;
+    }
+    if (const urdf::JointConstSharedPtr j = l->parent_joint) {
+      link.parent = index.at(j->parent_link_name);
+      link.origin = to_eigen(j->parent_to_joint_origin_transform);
+      link.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      JointLimits lim{j->name, j->limits ? j->limits->lower : 0, j->limits ? j->limits->upper : 0,
+                      j->limits ? j->limits->velocity : 0, kDefaultAcceleration, j->limits ? j->limits->effort : 0};
+      if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
+        link.arm_joint = static_cast<int>(arm.limits_.size());
+        if (j->type == urdf::Joint::CONTINUOUS) {
+          lim.lower = -3.14159265358979;
+          lim.upper = 3.14159265358979;
+        }
+        arm.limits_.push_back(lim);
+      } else if (j->type == urdf::Joint::PRISMATIC) {
+        link.finger = static_cast<int>(arm.finger_limits_.size());
+        arm.finger_limits_.push_back(lim);
+      }
+    }
+    index[l->name] = static_cast<int>(arm.links_.size());
+    arm.links_.push_back(link);
+  };
+  for (const auto& l : chain) add_link(l);
+  arm.tip_ = index.at(tip);
+  // Side branches of the chain (gripper fingers), breadth first.
+  for (std::size_t i = 0; i < chain.size(); ++i)
+    for (const auto& child : chain[i]->child_links)
+      if (!index.count(child->name)) {
+        add_link(child);
+        for (const auto& grandchild : child->child_links)
+          if (!index.count(grandchild->name)) add_link(grandchild);
+      }
+  if (arm.limits_.size() != 6)
+    throw std::runtime_error(path + ": the chain to '" + tip + "' has " + std::to_string(arm.limits_.size()) +
+                             " revolute joints; ezskiros plans for 6");
+  return arm;
+}
+
+bool ArmModel::within_limits(const Joints& q) const {
+  for (int i = 0; i < 6; ++i)
+    if (q[i] < limits_[static_cast<std::size_t>(i)].lower - 1e-9 || q[i] > limits_[static_cast<std::size_t>(i)].upper + 1e-9)
+      return false;
+  return true;
+}
+
+std::vector<Eigen::Isometry3d> ArmModel::link_frames(const Joints& q, double finger) const {
+  std::vector<Eigen::Isometry3d> frames(links_.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const Link& l = links_[i];
+    if (l.parent < 0) continue;
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    if (l.arm_joint >= 0) motion.linear() = Eigen::AngleAxisd(q[l.arm_joint], l.axis).toRotationMatrix();
+    if (l.finger >= 0) motion.translation() = l.axis * finger;
+    frames[i] = frames[static_cast<std::size_t>(l.parent)] * l.origin * motion;
+  }
+  return frames;
+}
+
+Eigen::Isometry3d ArmModel::fk(const Joints& q) const { return link_frames(q)[static_cast<std::size_t>(tip_)]; }
+
+Eigen::Matrix<double, 6, 6> ArmModel::jacobian(const Joints& q) const {
+  const auto frames = link_frames(q);
+  const Eigen::Vector3d p_tip = frames[static_cast<std::size_t>(tip_)].translation();
+  Eigen::Matrix<double, 6, 6> jac = Eigen::Matrix<double, 6, 6>::Zero();
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    const Link& l = links_[i];
+    if (l.arm_joint < 0) continue;
+    // The joint axis in the base frame, through the joint origin (the child link frame's origin).
+    const Eigen::Vector3d z = frames[i].linear() * l.axis;
+    const Eigen::Vector3d p = frames[i].translation();
+    jac.block<3, 1>(0, l.arm_joint) = z.cross(p_tip - p);
+    jac.block<3, 1>(3, l.arm_joint) = z;
+  }
+  return jac;
+}
+
+bool ArmModel::adjacent(int a, int b) const {
+  if (a == b) return true;
+  const Link& la = links_[static_cast<std::size_t>(a)];
+  const Link& lb = links_[static_cast<std::size_t>(b)];
+  if (la.parent == b || lb.parent == a) return true;
+  if (la.parent >= 0 && la.parent == lb.parent) return true;  // siblings (the two fingers)
+  // Links joined by a fixed joint are one body: their neighbours are neighbours too.
+  auto fixed_parent = [&](const Link& l) { return l.arm_joint < 0 && l.finger < 0 ? l.parent : -1; };
+  if (fixed_parent(la) >= 0 && adjacent(fixed_parent(la), b)) return true;
+  if (fixed_parent(lb) >= 0 && adjacent(a, fixed_parent(lb))) return true;
+  return false;
+}
+
+std::optional<Joints> ArmModel::solve_from(const Eigen::Isometry3d& target, Joints q) const {
+  double lambda = 0.05;
+  double last_error = 1e300;
+  for (int iter = 0; iter < 400; ++iter) {
+    const Eigen::Isometry3d now = fk(q);
+    Eigen::Matrix<double, 6, 1> err;
+    err.head<3>() = target.translation() - now.translation();
+    const Eigen::AngleAxisd rot(target.linear() * now.linear().transpose());
+    err.tail<3>() = rot.axis() * rot.angle();
+    if (err.head<3>().norm() < 1e-5 && err.tail<3>().norm() < 1e-4) return q;
+    // Levenberg-Marquardt style damping: less near the solution (fast convergence), more when it got worse.
+    const double e = err.norm();
+    lambda = e < last_error ? std::max(1e-4, lambda * 0.5) : std::min(1.0, lambda * 4.0);
+    last_error = e;
+    const Eigen::Matrix<double, 6, 6> j = jacobian(q);
+    // Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
+    const Eigen::Matrix<double, 6, 6> jjt = j * j.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
+    Joints dq = j.transpose() * jjt.ldlt().solve(err);
+    const double step = dq.cwiseAbs().maxCoeff();
+    if (step > 0.3) dq *= 0.3 / step;
+    q += dq;
+    for (int i = 0; i < 6; ++i) {
+      const auto& lim = limits_[static_cast<std::size_t>(i)];
+      q[i] = std::clamp(q[i], lim.lower, lim.upper);
+    }
+  }
+  return std::nullopt;
+}
+
+IkResult ArmModel::ik(const Eigen::Isometry3d& target, const Joints& seed, std::mt19937_64& rng, int attempts) const {
+  IkResult r;
+  // Beyond the arm's reach no seed helps: say so at once.
+  double reach = 0;
+  for (const auto& l : links_) reach += l.origin.translation().norm();
+  if ((target.translation() - links_[0].origin.translation()).norm() > reach)
+    return {std::nullopt, "the target is out of reach (" + std::to_string(target.translation().norm()) + " m from the base, reach " +
+                              std::to_string(reach) + " m)", 0};
+  Joints q = seed;
+  for (r.attempts = 1; r.attempts <= attempts; ++r.attempts) {
+    if (auto sol = solve_from(target, q)) {
+      r.q = sol;
+      return r;
+    }
+    for (int i = 0; i < 6; ++i) {
+      const auto& lim = limits_[static_cast<std::size_t>(i)];
+      q[i] = std::uniform_real_distribution<double>(lim.lower, lim.upper)(rng);
+    }
+  }
+  r.attempts = attempts;
+  r.reason = "no joint configuration within the limits reaches the target (" + std::to_string(attempts) + " seeds tried)";
+  return r;
+}
+
+}  // namespace ezs::planner

@@ -1,0 +1,89 @@
+#include "ezskiros/sim/ode_collision_checker.hpp"
+
+namespace ezs::sim {
+
+OdeCollisionChecker::OdeCollisionChecker(const planner::ArmModel& arm, const SceneSpec& scene, double finger_opening)
+    : arm_(arm), scene_(scene), finger_(finger_opening) {
+  ensure_ode();
+  space_ = dSimpleSpaceCreate(nullptr);  // simple space: a deterministic pair order
+  for (std::size_t l = 0; l < arm.links().size(); ++l)
+    for (const auto& shape : arm.links()[l].shapes) {
+      dGeomID g = make_geom(space_, shape);
+      owners_.push_back({GeomOwner::Kind::arm, static_cast<int>(l), -1, arm.links()[l].name});
+      dGeomSetData(g, &owners_.back());
+      arm_geoms_.emplace_back(g, shape);
+      arm_geom_link_.push_back(static_cast<int>(l));
+    }
+  for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
+    dGeomID g = make_geom(space_, scene_.objects[o].shape);
+    place_geom(g, scene_.objects[o].shape.origin);
+    owners_.push_back({GeomOwner::Kind::object, -1, static_cast<int>(o), scene_.objects[o].id});
+    dGeomSetData(g, &owners_.back());
+    object_geoms_.push_back(g);
+  }
+}
+
+OdeCollisionChecker::~OdeCollisionChecker() { dSpaceDestroy(space_); }
+
+void OdeCollisionChecker::update_object(const std::string& id, const Eigen::Isometry3d& pose, bool present) {
+  for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
+    if (scene_.objects[o].id != id) continue;
+    scene_.objects[o].shape.origin = pose;
+    place_geom(object_geoms_[o], pose);
+    if (present) dGeomEnable(object_geoms_[o]);
+    else dGeomDisable(object_geoms_[o]);
+  }
+}
+
+void OdeCollisionChecker::hold(std::optional<std::string> id, const Eigen::Isometry3d& in_tcp) {
+  held_ = -1;
+  held_in_tcp_ = in_tcp;
+  if (!id) return;
+  for (std::size_t o = 0; o < scene_.objects.size(); ++o)
+    if (scene_.objects[o].id == *id) held_ = static_cast<int>(o);
+}
+
+void OdeCollisionChecker::place(const planner::Joints& q) const {
+  const auto frames = arm_.link_frames(q, finger_);
+  for (std::size_t i = 0; i < arm_geoms_.size(); ++i)
+    place_geom(arm_geoms_[i].first, frames[static_cast<std::size_t>(arm_geom_link_[i])] * arm_geoms_[i].second.origin);
+  if (held_ >= 0) place_geom(object_geoms_[static_cast<std::size_t>(held_)], frames[static_cast<std::size_t>(arm_.tip_link())] * held_in_tcp_);
+}
+
+std::pair<const GeomOwner*, const GeomOwner*> OdeCollisionChecker::first_contact(const planner::Joints& q) const {
+  place(q);
+  struct Search {
+    const OdeCollisionChecker* self;
+    std::pair<const GeomOwner*, const GeomOwner*> found{nullptr, nullptr};
+  } search{this};
+  dSpaceCollide(space_, &search, [](void* data, dGeomID a, dGeomID b) {
+    auto* s = static_cast<Search*>(data);
+    if (s->found.first != nullptr) return;
+    const auto* oa = static_cast<const GeomOwner*>(dGeomGetData(a));
+    const auto* ob = static_cast<const GeomOwner*>(dGeomGetData(b));
+    const bool arm_a = oa->kind == GeomOwner::Kind::arm, arm_b = ob->kind == GeomOwner::Kind::arm;
+    const int held = s->self->held_;
+    const bool held_a = !arm_a && oa->object == held, held_b = !arm_b && ob->object == held;
+    if (!arm_a && !arm_b && !held_a && !held_b) return;          // the world against itself
+    if (arm_a && arm_b && s->self->arm_.adjacent(oa->link, ob->link)) return;
+    // The held object against the gripper holding it.
+    auto gripper = [&](const GeomOwner* o) {
+      const auto& l = s->self->arm_.links()[static_cast<std::size_t>(o->link)];
+      return o->kind == GeomOwner::Kind::arm && (l.finger >= 0 || o->link == s->self->arm_.links()[static_cast<std::size_t>(s->self->arm_.tip_link())].parent);
+    };
+    if ((held_a && arm_b && gripper(ob)) || (held_b && arm_a && gripper(oa))) return;
+    dContactGeom contact;
+    if (dCollide(a, b, 1, &contact, sizeof(dContactGeom)) > 0) s->found = {oa, ob};
+  });
+  return search.found;
+}
+
+bool OdeCollisionChecker::in_collision(const planner::Joints& q) const { return first_contact(q).first != nullptr; }
+
+std::string OdeCollisionChecker::describe(const planner::Joints& q) const {
+  const auto [a, b] = first_contact(q);
+  if (a == nullptr) return {};
+  return a->name + " touches " + b->name;
+}
+
+}  // namespace ezs::sim
