@@ -36,14 +36,14 @@ std::string describe(const codegen::OntologyModel& m, const TypeConstraint& tc) 
 
 void check_scene(const WorldModel& w, const std::string& file, Report& report) {
   const codegen::OntologyModel& m = w.ontology();
-  for (const auto& [id, e] : w.elements()) {
+  for (const auto& entry : w.elements()) {
+    const std::string& id = entry.first;
+    const Element& e = entry.second;
     const std::string who = w.curie(id);
     bool known = true;
-    for (const std::string* t : [&] {
-           std::vector<const std::string*> all{&e.type};
-           for (const auto& o : e.other_types) all.push_back(&o);
-           return all;
-         }()) {
+    std::vector<const std::string*> types{&e.type};
+    for (const auto& o : e.other_types) types.push_back(&o);
+    for (const std::string* t : types) {
       auto c = m.classes.find(*t);
       if (c == m.classes.end() || !c->second.declared) {
         report.error("unknown-class", file, e.line, who + " is of class " + m.curie(*t) + ", which the ontology does not declare");

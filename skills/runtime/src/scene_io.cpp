@@ -128,7 +128,7 @@ std::string escape_iri(const std::string& iri) {
 
 class TurtleWriter {
  public:
-  explicit TurtleWriter(const codegen::OntologyModel& onto) : onto_(onto) {
+  explicit TurtleWriter(const codegen::OntologyModel& onto) {
     prefixes_ = {{kRdf, "rdf"}, {kRdfs, "rdfs"}, {kOwl, "owl"}, {codegen::vocab::xsd, "xsd"}};
     for (const auto& [ns, p] : onto.prefixes) prefixes_.emplace(ns, p);
   }
@@ -156,7 +156,6 @@ class TurtleWriter {
   }
 
  private:
-  const codegen::OntologyModel& onto_;
   std::map<std::string, std::string> prefixes_;
   std::set<std::string> used_;
 };
