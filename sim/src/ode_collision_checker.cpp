@@ -17,7 +17,8 @@ OdeCollisionChecker::OdeCollisionChecker(const planner::ArmModel& arm, const Sce
   for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
     dGeomID g = make_geom(space_, scene_.objects[o].shape);
     place_geom(g, scene_.objects[o].shape.origin);
-    owners_.push_back({GeomOwner::Kind::object, -1, static_cast<int>(o), scene_.objects[o].id});
+    owners_.push_back({GeomOwner::Kind::object, -1, static_cast<int>(o),
+                       scene_.objects[o].label.empty() ? scene_.objects[o].id : scene_.objects[o].label});
     dGeomSetData(g, &owners_.back());
     object_geoms_.push_back(g);
   }
@@ -35,12 +36,29 @@ void OdeCollisionChecker::update_object(const std::string& id, const Eigen::Isom
   }
 }
 
+namespace {
+/// A held object is checked a little smaller than it is: it starts resting on its support, and touching that
+/// support is not a collision the plan must avoid.
+void resize(dGeomID g, const planner::Shape& s, double shrink) {
+  switch (s.kind) {
+    case planner::Shape::Kind::box:
+      dGeomBoxSetLengths(g, s.size.x() - 2 * shrink, s.size.y() - 2 * shrink, s.size.z() - 2 * shrink);
+      break;
+    case planner::Shape::Kind::cylinder: dGeomCylinderSetParams(g, s.size.x() - shrink, s.size.y() - 2 * shrink); break;
+    case planner::Shape::Kind::sphere: dGeomSphereSetRadius(g, s.size.x() - shrink); break;
+  }
+}
+constexpr double kHeldMargin = 0.004;
+}  // namespace
+
 void OdeCollisionChecker::hold(std::optional<std::string> id, const Eigen::Isometry3d& in_tcp) {
+  if (held_ >= 0) resize(object_geoms_[static_cast<std::size_t>(held_)], scene_.objects[static_cast<std::size_t>(held_)].shape, 0);
   held_ = -1;
   held_in_tcp_ = in_tcp;
   if (!id) return;
   for (std::size_t o = 0; o < scene_.objects.size(); ++o)
     if (scene_.objects[o].id == *id) held_ = static_cast<int>(o);
+  if (held_ >= 0) resize(object_geoms_[static_cast<std::size_t>(held_)], scene_.objects[static_cast<std::size_t>(held_)].shape, kHeldMargin);
 }
 
 void OdeCollisionChecker::place(const planner::Joints& q) const {

@@ -1,6 +1,10 @@
 # `ezskiros`: the project's launcher with the skill library built in (gen, check, run, demo).
 add_executable(ezskiros main.cpp)
 target_link_libraries(ezskiros PRIVATE ezskiros_ontology ezskiros_runtime ezskiros_library)
+if(EZS_BUILD_SIM)
+  target_link_libraries(ezskiros PRIVATE ezskiros_library_sim)
+  target_compile_definitions(ezskiros PRIVATE EZS_WITH_SIM)
+endif()
 # The ontology loaded at launch unless --ontology says otherwise: installed next to the binary's share dir.
 target_compile_definitions(ezskiros PRIVATE
   EZS_DEFAULT_ONTOLOGY="$<IF:$<BOOL:${EZS_INSTALLED_ONTOLOGY}>,${CMAKE_INSTALL_FULL_DATADIR}/ezskiros/ezskiros.ttl,${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl>")

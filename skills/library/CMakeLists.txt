@@ -1,5 +1,16 @@
-# The skill library: descriptions (header-only, checked at compile time) over the project ontology.
+# The skill library: descriptions (header-only, checked at compile time) over the project ontology, and, with
+# the simulation, the primitives' implementations and the `run`/`demo` sessions.
 add_library(ezskiros_library INTERFACE)
 add_library(ezskiros::library ALIAS ezskiros_library)
 target_include_directories(ezskiros_library INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ezskiros_library INTERFACE ezskiros::dsl ezskiros_onto)
+
+if(EZS_BUILD_SIM)
+  add_library(ezskiros_library_sim STATIC src/sim_environment.cpp src/primitives.cpp src/recorder.cpp src/run_session.cpp)
+  target_link_libraries(ezskiros_library_sim PUBLIC ezskiros_library ezskiros_runtime ezskiros_sim)
+  target_compile_definitions(ezskiros_library_sim PUBLIC EZS_DEMO_DIR="${PROJECT_SOURCE_DIR}/skills/app/demo"
+    PRIVATE EZS_DEFAULT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl")
+  find_package(nlohmann_json REQUIRED)
+  target_link_libraries(ezskiros_library_sim PRIVATE nlohmann_json::nlohmann_json)
+  ezskiros_warnings(ezskiros_library_sim)
+endif()

@@ -14,7 +14,8 @@ add_library(ezskiros_runtime STATIC
   src/drift_checks.cpp
   src/scene_checks.cpp
   src/task_checks.cpp
-  src/check_command.cpp)
+  src/check_command.cpp
+  src/executor.cpp)
 add_library(ezskiros::runtime ALIAS ezskiros_runtime)
 target_include_directories(ezskiros_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ezskiros_runtime PUBLIC ezskiros_ontology ezskiros::dsl PRIVATE LibXml2::LibXml2 nlohmann_json::nlohmann_json)

@@ -15,14 +15,14 @@ inline ezs::planner::Shape box(double x, double y, double z, Eigen::Vector3d at)
 
 inline ezs::sim::SceneSpec workcell(bool with_cup = true) {
   ezs::sim::SceneSpec scene;
-  scene.objects.push_back({"table", box(1.2, 0.8, 0.05, {0.5, 0, -0.025}), 0});
-  scene.objects.push_back({"wall", box(0.3, 0.04, 0.4, {0.45, 0, 0.2}), 0});
+  scene.objects.push_back({"table", box(1.2, 0.8, 0.05, {0.5, 0, -0.025}), 0, ""});
+  scene.objects.push_back({"wall", box(0.3, 0.04, 0.4, {0.45, 0, 0.2}), 0, ""});
   if (with_cup) {
     ezs::planner::Shape cup;
     cup.kind = ezs::planner::Shape::Kind::cylinder;
     cup.size = {0.03, 0.1, 0};
     cup.origin.translation() = Eigen::Vector3d(0.45, 0.3, 0.05);
-    scene.objects.push_back({"cup", cup, 0.2});
+    scene.objects.push_back({"cup", cup, 0.2, ""});
   }
   return scene;
 }

@@ -48,6 +48,8 @@ class SimWorld {
   /// Finger opening target: 0.04 open, 0 closed (it stops on an object).
   void set_gripper(double opening);
   [[nodiscard]] double gripper_opening() const;
+  /// The gripper was last told to close (it holds, or tries to).
+  [[nodiscard]] bool closing() const { return close_requested_; }
 
   [[nodiscard]] planner::Joints joints() const;
   [[nodiscard]] Eigen::Isometry3d tcp_pose() const;

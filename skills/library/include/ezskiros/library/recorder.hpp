@@ -1,0 +1,58 @@
+// The run as data (docs/record-format.md): tree events, planned trajectories, world-model changes, and the
+// arm's joints and the objects' poses sampled over time. Also prints progress unless quiet.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "ezskiros/planner/motion_planner.hpp"
+#include "ezskiros/runtime/executor.hpp"
+#include "ezskiros/sim/sim_world.hpp"
+
+namespace ezs::library {
+
+class Recorder : public runtime::ExecutionObserver {
+ public:
+  Recorder(std::ostream* progress, bool quiet) : progress_(progress), quiet_(quiet) {}
+
+  void on_state(double time, const std::string& path, runtime::Status s, const std::string& detail) override;
+  void on_world_change(double time, const std::string& what) override;
+  void on_message(double time, const std::string& path, const std::string& text) override;
+  void on_plan(double time, const planner::PlanResult& r);
+  /// Joints, gripper and object poses at the simulation's current time.
+  void sample(const sim::SimWorld& sim);
+
+  [[nodiscard]] std::string json(std::uint64_t seed, const std::string& outcome) const;
+  void save(const std::string& path, std::uint64_t seed, const std::string& outcome) const;
+
+ private:
+  struct Event {
+    double t;
+    std::string path, state, detail;
+  };
+  struct Change {
+    double t;
+    std::string what;
+  };
+  struct Plan {
+    double t, planning_ms, duration;
+    std::vector<std::vector<double>> waypoints;
+  };
+  struct Sample {
+    double t;
+    std::vector<double> joints;
+    double gripper;
+    std::vector<std::pair<std::string, std::vector<double>>> objects;  // id -> x y z qx qy qz qw
+    std::string held;
+  };
+  std::ostream* progress_;
+  bool quiet_;
+  std::vector<Event> events_;
+  std::vector<Change> changes_;
+  std::vector<Plan> plans_;
+  std::vector<Sample> samples_;
+  std::vector<std::pair<double, std::string>> messages_;
+};
+
+}  // namespace ezs::library

@@ -1,0 +1,69 @@
+// The simulated workcell as the executor's environment: the scene's shapes from the world model, the arm from
+// URDF, ODE stepping per tick, the planner for move_arm, and perception of what the skills did not cause (an
+// object knocked out of a closed gripper) written back into the world model.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ezskiros/planner/motion_planner.hpp"
+#include "ezskiros/runtime/executor.hpp"
+#include "ezskiros/sim/ode_collision_checker.hpp"
+#include "ezskiros/sim/sim_world.hpp"
+
+namespace ezs::library {
+
+/// Shapes of the scene elements that have one (skiros:Shape, SizeX/Y/Z, PositionX/Y/Z; Weight gives a mass to
+/// manipulatable objects; the rest is static).
+sim::SceneSpec scene_from_world(const runtime::WorldModel& world);
+
+/// The pose of an element: its PositionX/Y/Z and, if given, OrientationX/Y/Z/W; else the tool pointing down.
+Eigen::Isometry3d element_pose(const runtime::WorldModel& world, const std::string& id);
+
+struct Disturbance {
+  double at = 0;  // simulated seconds
+  Eigen::Vector3d impulse = Eigen::Vector3d(0, 0.4, 0);
+};
+
+class SimEnvironment : public runtime::Environment {
+ public:
+  SimEnvironment(const runtime::WorldModel& world, const std::string& arm_id, std::uint64_t seed);
+
+  void advance() override;
+  [[nodiscard]] double time() const override { return sim_->time(); }
+  void perceive(runtime::WorldModel& world, runtime::ExecutionObserver& observer) override;
+
+  [[nodiscard]] const planner::ArmModel& arm() const { return arm_; }
+  sim::SimWorld& sim() { return *sim_; }
+  /// Plans a move of the tcp to `target` from where the arm is, around what is where it is now.
+  planner::PlanResult plan_to(const Eigen::Isometry3d& target);
+  void schedule(Disturbance d) { disturbance_ = d; }
+  [[nodiscard]] std::uint64_t seed() const { return seed_; }
+  [[nodiscard]] const sim::SceneSpec& scene() const { return scene_; }
+  [[nodiscard]] int plans() const { return plans_; }
+
+  static constexpr double kTick = 0.02;  // seconds of simulation per executor tick
+
+  /// Called after every tick and every plan (the recorder samples here).
+  std::function<void(const sim::SimWorld&)> after_tick;
+  std::function<void(double, const planner::PlanResult&)> after_plan;
+
+ private:
+  planner::ArmModel arm_;
+  sim::SceneSpec scene_;
+  std::unique_ptr<sim::SimWorld> sim_;
+  std::unique_ptr<sim::OdeCollisionChecker> checker_;
+  std::unique_ptr<planner::MotionPlanner> planner_;
+  std::uint64_t seed_;
+  int plans_ = 0;
+  std::optional<Disturbance> disturbance_;
+  std::optional<std::string> last_held_;
+};
+
+/// The primitives of the library, for the executor.
+std::map<std::string, runtime::PrimitiveFactory> primitives();
+
+}  // namespace ezs::library
