@@ -45,6 +45,9 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
   dWorldSetCFM(world_, 1e-6);
   space_ = dSimpleSpaceCreate(nullptr);
   contacts_ = dJointGroupCreate(0);
+  // The floor, a table's height below the table top: what falls off the table lands somewhere.
+  floor_owner_ = {GeomOwner::Kind::object, -1, -1, "floor"};
+  dGeomSetData(dCreatePlane(space_, 0, 0, 1, options_.floor_height), &floor_owner_);
 
   // The arm: a body per link that has mass, placed at q0 (the body origin is the link frame).
   const double opening = 0.04;
@@ -154,6 +157,7 @@ bool SimWorld::moving() const {
 void SimWorld::set_gripper(double opening) {
   finger_target_ = std::clamp(opening, 0.0, 0.04);
   close_requested_ = finger_target_ < 0.02;
+  if (!close_requested_) grip_lost_ = false;
 }
 
 double SimWorld::gripper_opening() const {
@@ -198,9 +202,15 @@ void SimWorld::knock_out(const Eigen::Vector3d& impulse) {
   dJointDestroy(grasp_);
   grasp_ = nullptr;
   grasped_ = -1;
-  set_gripper(0.04);  // the fingers open: nothing to hold any more
+  grip_lost_ = true;  // still told to close, but it slipped: no re-grasp until the gripper opens again
   dMass mass;
   dBodyGetMass(b, &mass);
+  // Out of the fingers' reach first (a knock, not a push the fingers would still pinch against).
+  if (impulse.norm() > 0) {
+    const dReal* p = dBodyGetPosition(b);
+    const Eigen::Vector3d out = impulse.normalized() * 0.08;
+    dBodySetPosition(b, p[0] + out.x(), p[1] + out.y(), p[2] + out.z());
+  }
   const dReal* v = dBodyGetLinearVel(b);
   dBodySetLinearVel(b, v[0] + impulse.x() / mass.mass, v[1] + impulse.y() / mass.mass, v[2] + impulse.z() / mass.mass);
 }
@@ -240,7 +250,7 @@ void SimWorld::collide() {
     for (const auto& [arm, obj] : {std::pair{oa, ob}, std::pair{ob, oa}}) {
       if (arm->kind != GeomOwner::Kind::arm || obj->kind != GeomOwner::Kind::object) continue;
       const int finger = self->arm_.links()[static_cast<std::size_t>(arm->link)].finger;
-      if (finger >= 0) self->finger_touches_[obj->object] |= 1 << finger;
+      if (finger >= 0 && obj->object >= 0) self->finger_touches_[obj->object] |= 1 << finger;
     }
     for (int i = 0; i < n; ++i) {
       contact[i].surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
@@ -260,7 +270,7 @@ void SimWorld::update_grasp() {
     grasp_ = nullptr;
     grasped_ = -1;
   }
-  if (grasped_ < 0 && closing) {
+  if (grasped_ < 0 && closing && !grip_lost_) {
     for (const auto& [object, mask] : finger_touches_) {
       if (mask != 3 || object_body_[static_cast<std::size_t>(object)] == nullptr) continue;
       const int tool = arm_.links()[static_cast<std::size_t>(arm_.tip_link())].parent;

@@ -70,6 +70,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   runtime::Executor executor(skills, primitives(), *l.scene, env, recorder);
   outcome.simulated = true;
   outcome.result = executor.run(*l.task);
+  if (outcome.result.status != runtime::Status::success) env.settle(*l.scene, recorder);
   recorder.sample(env.sim());
   const bool ok = outcome.result.status == runtime::Status::success;
   char summary[256];

@@ -111,35 +111,58 @@ planner::PlanResult SimEnvironment::plan_to(const Eigen::Isometry3d& target) {
   return r;
 }
 
+std::string SimEnvironment::support_of(const runtime::WorldModel& world, const std::string& object) const {
+  const Eigen::Vector3d p = sim_->object_pose(object).translation();
+  // The nearest location under it (a table spot), else a workstation whose top it lies on, else the scene.
+  std::string best;
+  double best_d = 0.08;
+  for (const runtime::Element* l : world.of_class(S + "Location")) {
+    if (world.is_a(*l, S + "TransformationPose") || world.is_a(*l, S + "Workstation")) continue;
+    const Eigen::Vector3d lp = element_pose(world, l->id).translation();
+    const double d = std::hypot(lp.x() - p.x(), lp.y() - p.y());
+    if (d < best_d && std::abs(lp.z() - p.z()) < 0.15) {
+      best_d = d;
+      best = l->id;
+    }
+  }
+  if (!best.empty()) return best;
+  for (const runtime::Element* l : world.of_class(S + "Workstation")) {
+    const Eigen::Vector3d c = element_pose(world, l->id).translation();
+    const double hx = number(world, *l, "SizeX").value_or(0) / 2, hy = number(world, *l, "SizeY").value_or(0) / 2;
+    if (std::abs(p.x() - c.x()) <= hx && std::abs(p.y() - c.y()) <= hy && p.z() > c.z() && p.z() < c.z() + 0.3) return l->id;
+  }
+  const auto scenes = world.of_class(S + "Scene");
+  return scenes.empty() ? std::string() : scenes.front()->id;
+}
+
+void SimEnvironment::relocate(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object,
+                              const char* why) {
+  const std::string support = support_of(world, object);
+  for (const auto& c : world.subjects(S + "contain", object)) {
+    if (c == support) continue;
+    if (world.unrelate(c, S + "contain", object))
+      observer.on_world_change(time(), "- " + world.curie(c) + " skiros:contain " + world.curie(object) + " (" + why + ")");
+  }
+  if (!support.empty() && world.relate(support, S + "contain", object))
+    observer.on_world_change(time(), "+ " + world.curie(support) + " skiros:contain " + world.curie(object) + " (" + why + ")");
+}
+
 void SimEnvironment::perceive(runtime::WorldModel& world, runtime::ExecutionObserver& observer) {
   // Only what the skills did not cause: an object that left a gripper still told to hold it.
   const auto held = sim_->held();
-  if (last_held_ && !held && sim_->closing() && world.find(*last_held_) != nullptr) {
-    const std::string cup = *last_held_;
-    const Eigen::Vector3d p = sim_->object_pose(cup).translation();
-    for (const auto& g : world.subjects(S + "contain", cup))
-      if (world.unrelate(g, S + "contain", cup))
-        observer.on_world_change(time(), "- " + world.curie(g) + " skiros:contain " + world.curie(cup) + " (perceived: dropped)");
-    // Where it lies now: the nearest location under it, else the scene.
-    std::string best;
-    double best_d = 0.08;
-    for (const runtime::Element* l : world.of_class(S + "Location")) {
-      if (world.is_a(*l, S + "TransformationPose")) continue;
-      const Eigen::Vector3d lp = element_pose(world, l->id).translation();
-      const double d = std::hypot(lp.x() - p.x(), lp.y() - p.y());
-      if (d < best_d && std::abs(lp.z() - p.z()) < 0.15) {
-        best_d = d;
-        best = l->id;
-      }
-    }
-    if (best.empty()) {
-      const auto scenes = world.of_class(S + "Scene");
-      if (!scenes.empty()) best = scenes.front()->id;
-    }
-    if (!best.empty() && world.relate(best, S + "contain", cup))
-      observer.on_world_change(time(), "+ " + world.curie(best) + " skiros:contain " + world.curie(cup) + " (perceived)");
-  }
+  if (last_held_ && !held && sim_->closing() && world.find(*last_held_) != nullptr)
+    relocate(world, observer, *last_held_, "perceived: dropped");
   last_held_ = held;
+}
+
+void SimEnvironment::settle(runtime::WorldModel& world, runtime::ExecutionObserver& observer, double seconds) {
+  // After a failure: let what fell come to rest, then say where it lies.
+  sim_->run_for(seconds);
+  const auto held = sim_->held();
+  for (const auto& o : scene_.objects) {
+    if (o.mass <= 0 || (held && *held == o.id) || world.find(o.id) == nullptr) continue;
+    relocate(world, observer, o.id, "perceived at rest");
+  }
 }
 
 }  // namespace ezs::library

@@ -27,6 +27,7 @@ struct SimOptions {
   double gravity = -9.81;   // m/s^2 along z
   double friction = 1.0;    // Coulomb mu
   double position_gain = 20.0;  // 1/s: the motors' correction of position error
+  double floor_height = -0.75;  // m: a floor plane below the tables
 };
 
 class SimWorld {
@@ -57,7 +58,8 @@ class SimWorld {
   [[nodiscard]] Eigen::Isometry3d object_pose(const std::string& id) const;
   /// The object attached to the gripper, if any.
   [[nodiscard]] std::optional<std::string> held() const;
-  /// Detaches the held object and pushes it (a disturbance: knocks the cup out of the gripper).
+  /// Detaches the held object and pushes it (a disturbance: knocks the cup out of the gripper). The gripper
+  /// stays closed and does not grasp again until it is opened.
   void knock_out(const Eigen::Vector3d& impulse);
   [[nodiscard]] std::vector<std::string> object_ids() const;
 
@@ -75,10 +77,12 @@ class SimWorld {
   std::vector<dGeomID> object_geom_;
   std::vector<std::string> object_id_;
   std::deque<GeomOwner> owners_;
+  GeomOwner floor_owner_;
   planner::Trajectory trajectory_;
   double trajectory_start_ = 0;
   double finger_target_ = 0.04;
-  bool close_requested_ = false;  // the gripper was told to close (its target then stops where it holds)
+  bool close_requested_ = false;
+  bool grip_lost_ = false;  // the gripper was told to close (its target then stops where it holds)
   double time_ = 0;
   dJointID grasp_ = nullptr;
   int grasped_ = -1;

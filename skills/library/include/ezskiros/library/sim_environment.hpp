@@ -41,6 +41,8 @@ class SimEnvironment : public runtime::Environment {
   /// Plans a move of the tcp to `target` from where the arm is, around what is where it is now.
   planner::PlanResult plan_to(const Eigen::Isometry3d& target);
   void schedule(Disturbance d) { disturbance_ = d; }
+  /// After a failed run: lets loose objects come to rest and writes where they lie into the world model.
+  void settle(runtime::WorldModel& world, runtime::ExecutionObserver& observer, double seconds = 2.0);
   [[nodiscard]] std::uint64_t seed() const { return seed_; }
   [[nodiscard]] const sim::SceneSpec& scene() const { return scene_; }
   [[nodiscard]] int plans() const { return plans_; }
@@ -60,6 +62,8 @@ class SimEnvironment : public runtime::Environment {
   std::uint64_t seed_;
   int plans_ = 0;
   std::optional<Disturbance> disturbance_;
+  [[nodiscard]] std::string support_of(const runtime::WorldModel& world, const std::string& object) const;
+  void relocate(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object, const char* why);
   std::optional<std::string> last_held_;
 };
 

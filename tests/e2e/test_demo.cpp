@@ -1,0 +1,96 @@
+// End to end: the demo in the simulated workcell, a task refused at launch, a disturbance that preempts place.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "ezskiros/library/run_session.hpp"
+
+using namespace ezs;
+
+namespace {
+const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
+const std::string R = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#";
+const std::string kScene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
+const std::string kTask = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
+
+library::RunOptions demo(std::uint64_t seed) {
+  library::RunOptions o;
+  o.launch.scene = kScene;
+  o.launch.task = kTask;
+  o.seed = seed;
+  o.quiet = true;
+  return o;
+}
+}  // namespace
+
+TEST_CASE("the demo succeeds for 10 seeds: the cup ends on spot_b, upright, and the world model says so") {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    CAPTURE(seed);
+    std::ostringstream out, err;
+    const auto r = library::run_session(demo(seed), out, err);
+    const std::string log = out.str() + err.str();
+    REQUIRE_MESSAGE(r.exit_code == 0, log);
+    const Eigen::Isometry3d cup = r.environment->sim().object_pose(S + "Product-9");
+    CHECK((cup.translation() - Eigen::Vector3d(0.45, -0.3, 0.05)).norm() < 0.02);
+    CHECK((cup.linear() * Eigen::Vector3d::UnitZ()).z() > std::cos(10.0 * M_PI / 180.0));  // upright
+    CHECK_FALSE(r.environment->sim().held().has_value());
+    const auto& world = *r.loaded->scene;
+    CHECK(world.holds(S + "TableSpot-7", S + "contain", S + "Product-9"));
+    CHECK_FALSE(world.holds(S + "TableSpot-6", S + "contain", S + "Product-9"));
+    CHECK_FALSE(world.holds(R + "GripperEffector-5", S + "contain", S + "Product-9"));
+    CHECK(world.holds(R + "ArmDevice-3", S + "at", S + "ApproachPose-11"));
+  }
+}
+
+TEST_CASE("a task whose Object does not exist is refused at launch: exit 1, nothing simulated") {
+  const std::string dir = std::filesystem::temp_directory_path() / "ezs_e2e_refused";
+  std::filesystem::create_directories(dir);
+  {
+    std::ifstream in(kTask);
+    std::stringstream s;
+    s << in.rdbuf();
+    std::string text = s.str();
+    text.replace(text.find("Object=\"skiros:Product-9\""), 25, "Object=\"skiros:Product-99\"");
+    std::ofstream(dir + "/task.xml") << text;
+  }
+  auto o = demo(1);
+  o.launch.task = dir + "/task.xml";
+  std::ostringstream out, err;
+  const auto r = library::run_session(o, out, err);
+  CHECK(r.exit_code == 1);
+  CHECK_FALSE(r.simulated);
+  CHECK(r.environment == nullptr);
+  CHECK(out.str().find("skill 'pick' parameter 'Object' is skiros:Product-99, which is not in the scene [missing-element]") !=
+        std::string::npos);
+  CHECK(out.str().find("ezskiros run: refused: problems found at launch; nothing moved") != std::string::npos);
+}
+
+TEST_CASE("the cup knocked out of the gripper mid-motion preempts place and leaves the world model matching the simulation") {
+  auto o = demo(1);
+  o.disturbance = library::Disturbance{5.0, Eigen::Vector3d(0, 0.04, 0)};  // during place's first move
+  std::ostringstream out, err;
+  const auto r = library::run_session(o, out, err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.result.status == runtime::Status::failure);
+  CHECK(r.result.failure.find("/place@5") != std::string::npos);
+  CHECK(r.result.failure.find("preempted: hold-condition Gripper.skiros:contain(Object) violated") != std::string::npos);
+  const auto& world = *r.loaded->scene;
+  auto& sim = r.environment->sim();
+  CHECK_FALSE(sim.held().has_value());
+  CHECK_FALSE(world.holds(R + "GripperEffector-5", S + "contain", S + "Product-9"));
+  // The cup came to rest on the table, and the world model has it there, in one place.
+  CHECK(sim.object_pose(S + "Product-9").translation().z() < 0.1);
+  const auto containers = world.subjects(S + "contain", S + "Product-9");
+  REQUIRE(containers.size() == 1);
+  const std::string at = world.curie(containers.front());
+  CAPTURE(at);
+  CAPTURE(sim.object_pose(S + "Product-9").translation().transpose());
+  CHECK((at == "skiros:Workstation-1" || at == "skiros:TableSpot-6" || at == "skiros:TableSpot-7"));
+  // And the arm stopped: no trajectory is running any more.
+  r.environment->sim().run_for(1.0);
+  const auto q1 = sim.joints();
+  sim.run_for(0.5);
+  CHECK((sim.joints() - q1).cwiseAbs().maxCoeff() < 1e-3);
+}
