@@ -9,6 +9,7 @@ if(EZS_BUILD_SIM)
   add_library(ezskiros_library_sim STATIC src/sim_environment.cpp src/primitives.cpp src/recorder.cpp src/run_session.cpp)
   target_link_libraries(ezskiros_library_sim PUBLIC ezskiros_library ezskiros_runtime ezskiros_sim)
   target_compile_definitions(ezskiros_library_sim PUBLIC EZS_DEMO_DIR="${PROJECT_SOURCE_DIR}/skills/app/demo"
+    EZS_LAUNCH_DEFAULT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl"
     PRIVATE EZS_DEFAULT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl")
   find_package(nlohmann_json REQUIRED)
   target_link_libraries(ezskiros_library_sim PRIVATE nlohmann_json::nlohmann_json)

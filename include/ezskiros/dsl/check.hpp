@@ -84,9 +84,24 @@ consteval bool check_description() {
 #define EZS_SKILL_CHECK(S) static_assert(::ezs::check_description<S>(), "ezskiros: " #S " has a description error")
 
 namespace ezs {
-/// Checks several skills at once (the launcher's skill list does this): true when all are clean.
+namespace detail {
+template <class... S>
+consteval bool names_unique() {
+  constexpr std::string_view names[] = {std::string_view(S::name)...};
+  bool clash = false;
+  for (std::size_t i = 0; i < sizeof...(S); ++i)
+    for (std::size_t j = 0; j < i; ++j) clash = clash || names[i] == names[j];
+  return !clash;
+}
+}  // namespace detail
+
+/// Checks several skills at once (the launcher's skill list does this): true when all are clean, and no two
+/// share a name.
 template <skill_description... S>
 consteval bool check_descriptions() {
+  if constexpr (sizeof...(S) > 1) {
+    if (!detail::names_unique<S...>()) diagnostic::two_skills_share_a_name__see_troubleshooting_md_duplicate_skill();
+  }
   return (check_description<S>() && ...);
 }
 }  // namespace ezs

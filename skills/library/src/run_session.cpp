@@ -23,7 +23,8 @@ runtime::CompiledOntology compiled() {
 
 RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostream& err) {
   RunOutcome outcome;
-  static const runtime::SkillRegistry skills = registry();
+  static const runtime::SkillRegistry library_skills = registry();
+  const runtime::SkillRegistry& skills = options.skills != nullptr ? *options.skills : library_skills;
   try {
     outcome.loaded = std::make_unique<runtime::LoadedLaunch>(runtime::load_launch(options.launch, EZS_DEFAULT_ONTOLOGY));
   } catch (const codegen::InputError& e) {
@@ -117,8 +118,10 @@ int parse_run(const std::vector<std::string>& args, RunOptions& o, std::ostream&
 }
 }  // namespace
 
-int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+             const runtime::SkillRegistry* skills) {
   RunOptions o;
+  o.skills = skills;
   if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
     out << kRunUsage;
     return 0;

@@ -19,6 +19,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   bool quiet = false;
   std::optional<Disturbance> disturbance;  // for tests: knock the held object out at a time
+  const runtime::SkillRegistry* skills = nullptr;  // the skills the task may use (default: the library)
 };
 
 struct RunOutcome {
@@ -32,7 +33,8 @@ struct RunOutcome {
 
 RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostream& err);
 
-int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+             const runtime::SkillRegistry* skills = nullptr);
 int demo_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace ezs::library

@@ -1,0 +1,97 @@
+#!/bin/sh
+# The benchmark suite in one command: builds what it needs, measures side by side in one run, and writes
+# docs/benchmarks.md. Usage: bench/run.sh [BUILD_DIR]   (about 5 minutes on 2 cores)
+set -eu
+cd "$(dirname "$0")/.."
+BUILD=${1:-build-bench}
+cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_BENCH=ON > /dev/null
+cmake --build "$BUILD" --parallel 2 > /dev/null
+GEN="$BUILD/codegen/ezskiros-gen"
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+OUT=docs/benchmarks.md
+R=3
+
+best() {  # best wall time (s) and its peak memory (KB) of R runs of a command
+  for _ in $(seq "$R"); do /usr/bin/time -f "%e %M" "$@" 2>&1 >/dev/null | tail -1; done | sort -n | head -1
+}
+ratio() { echo "scale=2; $1 / $2" | bc; }
+slope() {  # least-squares slope of log(y) against log(x) over "x y" lines on stdin
+  awk '{ x = log($1); y = log($2); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
+       END { if (n < 2 || n * sxx - sx * sx == 0) print "n/a"; else printf "%.2f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }'
+}
+inc="-Iinclude -I$WORK/inc"
+mkdir -p "$WORK/inc/ezskiros/onto"
+
+{
+echo "# Benchmarks"
+echo
+echo "Produced by \`bench/run.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo),"
+echo "$(g++ --version | head -1), $(clang++ --version | head -1). Times are the best of $R runs; ratios are measured"
+echo "side by side in this one run. Benchmarks are not part of the tests' pass/fail (a smoke test runs them)."
+echo
+echo "## Compile time of the checks, against the ontology size N (K = 20 skills x M = 10 conditions)"
+echo
+echo "| N classes | gen (s) | header alone, g++ (s) | g++ checked (s) | g++ EZS_NO_CHECKS (s) | ratio | clang++ checked (s) | clang++ unchecked (s) | ratio | g++ peak MB |"
+echo "|---|---|---|---|---|---|---|---|---|---|"
+} > "$OUT"
+: > "$WORK/n_fit"
+for N in 100 1000 10000; do
+  bench/compile/make_ontology.sh "$N" > "$WORK/syn.ttl"
+  g=$(best "$GEN" --owl "$WORK/syn.ttl" --out "$WORK/inc/ezskiros/onto" --name synthetic --quiet)
+  echo '#include <ezskiros/ezskiros.hpp>
+#include <ezskiros/onto/synthetic.hpp>' > "$WORK/header.cpp"
+  h=$(best g++ -std=c++20 -fsyntax-only $inc "$WORK/header.cpp")
+  bench/compile/make_synthetic_skills.sh "$N" 20 10 > "$WORK/skills.cpp"
+  gc=$(best g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+  gu=$(best g++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
+  cc=$(best clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+  cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
+  echo "| $N | ${g% *} | ${h% *} | ${gc% *} | ${gu% *} | $(ratio ${gc% *} ${gu% *}) | ${cc% *} | ${cu% *} | $(ratio ${cc% *} ${cu% *}) | $(( ${gc#* } / 1024 )) |" >> "$OUT"
+  echo "$N ${gc% *}" >> "$WORK/n_fit"
+done
+{
+echo
+echo "Fitted exponent of g++ checked time against N: **$(slope < "$WORK/n_fit")** (1 = linear)."
+echo
+echo "## Compile time against the description size K x M (N = 1000)"
+echo
+echo "| K x M | g++ checked (s) | g++ unchecked (s) | ratio | clang++ checked (s) | clang++ unchecked (s) | ratio |"
+echo "|---|---|---|---|---|---|---|"
+} >> "$OUT"
+bench/compile/make_ontology.sh 1000 > "$WORK/syn.ttl"
+"$GEN" --owl "$WORK/syn.ttl" --out "$WORK/inc/ezskiros/onto" --name synthetic --quiet
+: > "$WORK/km_fit"
+for KM in "10 10" "100 10" "1000 10"; do
+  set -- $KM
+  bench/compile/make_synthetic_skills.sh 1000 "$1" "$2" > "$WORK/skills.cpp"
+  gc=$(best g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+  gu=$(best g++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
+  cc=$(best clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+  cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
+  echo "| $(( $1 * $2 )) | ${gc% *} | ${gu% *} | $(ratio ${gc% *} ${gu% *}) | ${cc% *} | ${cu% *} | $(ratio ${cc% *} ${cu% *}) |" >> "$OUT"
+  echo "$(( $1 * $2 )) ${gc% *}" >> "$WORK/km_fit"
+done
+{
+echo
+echo "Fitted exponent of g++ checked time against K x M: **$(slope < "$WORK/km_fit")**."
+echo
+echo "## Fixed points"
+echo
+echo '```text'
+bench/compile/dsl_overhead.sh "$BUILD" 20 10 "$R" 50
+echo '```'
+echo
+echo "## Launch time, grounding, ontology loading (Google Benchmark, one core)"
+echo
+echo '```text'
+"$BUILD/bench/bench_launch" --benchmark_min_time=0.3 2>/dev/null | grep -E '^BM_'
+echo '```'
+echo
+echo "## Planning and simulation"
+echo
+echo '```text'
+"$BUILD/bench/bench_planning" 50
+echo '```'
+} >> "$OUT"
+echo "wrote $OUT"
