@@ -3,3 +3,11 @@
 function(ezskiros_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
 endfunction()
+
+# EZS_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on every project target (the test suite's
+# sanitizer run; any report fails the test that triggered it).
+option(EZS_SANITIZE "Build with ASan and UBSan" OFF)
+if(EZS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -38,12 +38,12 @@ constexpr normalized normalize(const condition_record& c) {
 constexpr bool same_statement(const condition_record& a, const condition_record& b) {
   if (a.kind != b.kind || a.subject != b.subject) return false;
   switch (a.kind) {
-    case condition_kind::relation: return a.property == b.property && a.object == b.object;
+    case condition_kind::relation: return same_entity(a.property, b.property) && a.object == b.object;
     case condition_kind::data:
-      return a.property == b.property && normalize(a).op == normalize(b).op && a.value == b.value;
-    case condition_kind::has_property: return a.property == b.property;
+      return same_entity(a.property, b.property) && normalize(a).op == normalize(b).op && a.value == b.value;
+    case condition_kind::has_property: return same_entity(a.property, b.property);
     case condition_kind::is_specified: return true;
-    case condition_kind::on_type: return a.type == b.type;
+    case condition_kind::on_type: return same_entity(a.type, b.type);
     case condition_kind::any_of: return false;
   }
   return false;
@@ -114,7 +114,7 @@ constexpr void contradictions(const description_view& d, Reporter& report) {
           return;
         }
         const bool functional_pair = a.functional && b.functional && a.positive && b.positive &&
-                                     a.kind == b.kind && a.subject == b.subject && a.property == b.property;
+                                     a.kind == b.kind && a.subject == b.subject && same_entity(a.property, b.property);
         if (!functional_pair) return;
         const bool differ =
             (a.kind == condition_kind::relation && a.object != b.object) ||

@@ -29,10 +29,9 @@ struct class_node {
   std::size_t parent_count = 0;
 };
 
-/// Reflexive, transitive subsumption over class nodes (identity by address, or by IRI across sets).
+/// Reflexive, transitive subsumption over class nodes (both non-null), by IRI (see same_entity).
 constexpr bool is_subclass(const class_node* sub, const class_node* super) {
-  if (sub == nullptr || super == nullptr) return false;
-  if (sub == super || sub->iri == super->iri) return true;
+  if (sub->iri == super->iri) return true;
   for (std::size_t i = 0; i < sub->parent_count; ++i)
     if (is_subclass(sub->parents[i], super)) return true;
   return false;
@@ -57,6 +56,10 @@ struct entity_names {
 };
 template <class T>
 inline constexpr entity_names names_of{T::curie, T::iri};
+
+/// The same class or property (both non-null). By IRI, not by address: under -fsanitize=address g++ does not
+/// fold comparisons of inline variables' addresses (not even with null) in constant expressions.
+constexpr bool same_entity(const entity_names* a, const entity_names* b) { return a->iri == b->iri; }
 
 enum class condition_kind : std::uint8_t { relation, data, has_property, is_specified, on_type, any_of };
 enum class compare_op : std::uint8_t { eq, ne, lt, le, gt, ge };

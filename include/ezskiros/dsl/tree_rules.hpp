@@ -1,6 +1,7 @@
 // The rules over a compound skill's tree, written once (DESIGN.md §1): the compiler runs them on
 // `expand() const` at compile time, the launcher on task files and on `expand(const LaunchConfig&)` traces.
-// Each finding goes to a Reporter, as for description_rules.hpp.
+// Each finding goes to a Reporter, as for description_rules.hpp. Every skill node has its skill_info (a task's
+// unknown skill becomes an empty no_fail node, reported by the task checks).
 #pragma once
 
 #include <ezskiros/dsl/description_rules.hpp>
@@ -76,7 +77,6 @@ constexpr bool provided_by_earlier_sibling(const tree_view& t, const parent_node
     for (int c = t.nodes[up].first_child; c >= 0 && c != at; c = t.nodes[c].next_sibling) {
       bool found = false;
       for_each_skill_in(t, c, [&](int s) {
-        if (t.nodes[s].skill == nullptr) return;
         const skill_info& info = *t.nodes[s].skill;
         const int i = info.param_index(name);
         found = found || (i >= 0 && info.params[i].kind == param_kind::inferred && !binding_for(t, t.nodes[s], name));
@@ -141,7 +141,7 @@ template <class Reporter>
 constexpr void check_sibling_contradictions(const description_view& parent, const tree_view& t, int seq,
                                             Reporter& report) {
   for (int later = t.nodes[seq].first_child; later >= 0; later = t.nodes[later].next_sibling) {
-    if (t.nodes[later].kind != node_kind::skill || t.nodes[later].skill == nullptr) continue;
+    if (t.nodes[later].kind != node_kind::skill) continue;
     const node_record& ln = t.nodes[later];
     for (std::size_t k = 0; k < ln.skill->set_sizes[0]; ++k) {
       const condition_record pre = in_parent_terms(parent, t, ln, ln.skill->sets[0][k]);
@@ -150,7 +150,7 @@ constexpr void check_sibling_contradictions(const description_view& parent, cons
       std::size_t verdict_post = 0;
       for (int earlier = t.nodes[seq].first_child; earlier >= 0 && earlier != later;
            earlier = t.nodes[earlier].next_sibling) {
-        if (t.nodes[earlier].kind != node_kind::skill || t.nodes[earlier].skill == nullptr) continue;
+        if (t.nodes[earlier].kind != node_kind::skill) continue;
         const node_record& en = t.nodes[earlier];
         for (std::size_t q = 0; q < en.skill->set_sizes[2]; ++q) {
           const condition_record post = in_parent_terms(parent, t, en, en.skill->sets[2][q]);
@@ -174,7 +174,7 @@ template <class Reporter>
 constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
   const parent_nodes parents(t);
   for (std::size_t i = 0; i < t.node_count; ++i) {
-    if (t.nodes[i].kind == node_kind::skill && t.nodes[i].skill != nullptr)
+    if (t.nodes[i].kind == node_kind::skill)
       check_child_bindings(parent, t, parents, static_cast<int>(i), report);
     if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(parent, t, static_cast<int>(i), report);
   }

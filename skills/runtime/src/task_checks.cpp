@@ -89,6 +89,11 @@ class TaskChecker {
         report_.error("unknown-skill", file_, n.line,
                       "unknown skill '" + n.skill + "'" + (guess.empty() ? std::string() : " (did you mean '" + guess + "'?)"));
       }
+      if (r.skill == nullptr) {
+        r.kind = node_kind::no_fail;  // reported above; an empty placeholder for the tree rules
+        c.nodes[static_cast<std::size_t>(index)] = r;
+        return index;
+      }
       r.first_binding = static_cast<int>(c.bindings.size());
       for (const auto& a : n.args) c.bindings.push_back(binding(a, r.skill));
       r.binding_count = static_cast<int>(n.args.size());
