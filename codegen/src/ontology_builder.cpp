@@ -21,6 +21,7 @@ class Builder {
   Builder(const std::vector<RdfGraph>& graphs, Diagnostics& diag) : graphs_(graphs), diag_(diag) {}
 
   OntologyModel run() {
+    for (const auto& g : graphs_) reject_oversized(g);
     for (const auto& g : graphs_) index_blanks(g);
     for (const auto& g : graphs_) declarations(g);
     for (const auto& g : graphs_) axioms(g);
@@ -45,6 +46,16 @@ class Builder {
   };
   std::map<std::string, Reference> class_refs_;
   std::set<std::string> data_declared_, object_declared_;
+
+  /// An IRI longer than this names nothing a person wrote; refusing it keeps names and generated headers sane.
+  static constexpr std::size_t kMaxIri = 8192;
+  static void reject_oversized(const RdfGraph& g) {
+    for (const auto& t : g.triples)
+      for (const Term* term : {&t.subject, &t.predicate, &t.object})
+        if (!term->is_literal() && term->value.size() > kMaxIri)
+          throw InputError({g.file, t.line}, "an IRI of " + std::to_string(term->value.size()) +
+                                                 " bytes is longer than ezskiros accepts (" + std::to_string(kMaxIri) + ")");
+  }
 
   void index_blanks(const RdfGraph& g) {
     for (const auto& t : g.triples)

@@ -238,7 +238,7 @@ Status Executor::tick_skill(Node& n) {
             return child_binding(world_, *r.skill, tree->bindings.data() + r.first_binding, r.binding_count, parent->skill,
                                  parent->binding, parent->shared);
           };
-          c->write_back = [parent, tree, i](const Node& done) {
+          c->write_back = [parent](const Node& done) {
             // What the child grounded becomes available to later siblings under the child's parameter names.
             for (std::size_t p = 0; p < done.skill->param_count; ++p)
               if (!done.binding[p].empty()) parent->shared[std::string(done.skill->params[p].name)] = done.binding[p];

@@ -1,0 +1,37 @@
+#!/bin/sh
+# Builds the libFuzzer targets (clang++, ASan + UBSan) and runs each for SECONDS (default 600), two at a time,
+# from seed corpora of the project's own files; a crash leaves its input in build-fuzz/findings/.
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+set -eu
+cd "$(dirname "$0")/.."
+SECONDS_EACH=${1:-600}
+[ $# -gt 0 ] && shift
+TARGETS=${*:-"rdf_xml turtle task launch"}
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEZS_BUILD_FUZZ=ON \
+  -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_SIM=OFF > /dev/null
+cmake --build build-fuzz --parallel 2 --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done)
+mkdir -p build-fuzz/findings
+seed() {
+  d=build-fuzz/corpus/$1
+  mkdir -p "$d"
+  case $1 in
+    rdf_xml) cp tests/codegen/data/*.owl tests/codegen/data/search/*.owl "$d"/ ;;
+    turtle) cp tests/codegen/data/*.ttl ontologies/*.ttl skills/app/demo/*.turtle "$d"/ ;;
+    task) cp skills/app/demo/*.xml "$d"/ ;;
+    launch) { sed '/^@prefix/d' skills/app/demo/workcell.turtle; printf '\0'; cat skills/app/demo/pick_and_place.xml; } > "$d"/demo ;;
+  esac
+  echo "$d"
+}
+pids=""
+for t in $TARGETS; do
+  corpus=$(seed "$t")
+  ( cd build-fuzz/findings && ../tests/fuzz/fuzz_"$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -timeout=10 \
+      -print_final_stats=1 "../../$corpus" > "../fuzz_$t.log" 2>&1; echo "fuzz_$t exit $?" >> "../fuzz_$t.log" ) &
+  pids="$pids $!"
+  if [ "$(echo $pids | wc -w)" -ge 2 ]; then wait $pids; pids=""; fi
+done
+wait $pids 2>/dev/null || true
+for t in $TARGETS; do
+  echo "== fuzz_$t"
+  grep -E "^#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|stat::average_exec_per_sec|cov:|ERROR|exit" build-fuzz/fuzz_$t.log | tail -4
+done

@@ -1,0 +1,10 @@
+# libFuzzer targets (clang++ only): configure a separate build with -DEZS_BUILD_FUZZ=ON (scripts/fuzz.sh does).
+foreach(target rdf_xml turtle task)
+  add_executable(fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(fuzz_${target} PRIVATE ezskiros_ontology ezskiros_runtime)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()
+add_executable(fuzz_launch fuzz_launch.cpp)
+target_link_libraries(fuzz_launch PRIVATE ezskiros_runtime ezskiros_library)
+target_link_options(fuzz_launch PRIVATE -fsanitize=fuzzer)
+target_compile_definitions(fuzz_launch PRIVATE EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl")

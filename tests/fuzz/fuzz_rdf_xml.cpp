@@ -1,0 +1,20 @@
+// libFuzzer: the OWL RDF/XML reader, then the ontology builder and the header writer on what it read.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "ezskiros/codegen/cpp_names.hpp"
+#include "ezskiros/codegen/header_writer.hpp"
+#include "ezskiros/codegen/ontology_builder.hpp"
+#include "ezskiros/codegen/rdf_xml_reader.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    ezs::codegen::Diagnostics diag;
+    const auto model = ezs::codegen::build_model({ezs::codegen::read_rdf_xml_text(text, "fuzz.owl")}, diag);
+    (void)ezs::codegen::write_header(model, ezs::codegen::assign_cpp_names(model), {}, diag);
+  } catch (const ezs::codegen::InputError&) {
+  }
+  return 0;
+}
