@@ -94,4 +94,13 @@ echo '```text'
 "$BUILD/bench/bench_planning" 50
 echo '```'
 } >> "$OUT"
+# Plots of compile time against N and K x M (gnuplot, when installed).
+if command -v gnuplot > /dev/null; then
+  for fit in n km; do
+    gnuplot -e "set terminal png size 640,400; set output 'docs/bench_${fit}.png'; set logscale xy; set grid;
+      set xlabel '$( [ $fit = n ] && echo 'N classes' || echo 'K x M conditions')'; set ylabel 'g++ -fsyntax-only, checked (s)';
+      plot '$WORK/${fit}_fit' using 1:2 with linespoints title 'ezskiros checks'"
+  done
+  { echo; echo "![compile time against N](bench_n.png) ![compile time against K x M](bench_km.png)"; } >> "$OUT"
+fi
 echo "wrote $OUT"

@@ -6,7 +6,8 @@ set -eu
 PACKAGES="build-essential cmake ninja-build pkg-config g++ clang clangd clang-format
 libboost-dev libxml2-dev libserd-dev doctest-dev nlohmann-json3-dev libbenchmark-dev
 libeigen3-dev libode-dev libompl-dev liburdfdom-dev
-libboost-serialization-dev libboost-filesystem-dev libboost-system-dev"
+libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+bc time gnuplot-nox"
 
 missing=""
 for p in $PACKAGES; do

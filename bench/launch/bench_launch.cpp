@@ -77,6 +77,59 @@ void BM_GroundPick(benchmark::State& state) {
 }
 BENCHMARK(BM_GroundPick)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 
+/// The pick's pre-conditions evaluated with the grounded binding, as the skill manager does before it starts.
+void BM_EvaluatePickPre(benchmark::State& state) {
+  const Fixture f(static_cast<int>(state.range(0)), 2);
+  const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
+  ezs::runtime::Binding b(pick.param_count);
+  b[static_cast<std::size_t>(pick.param_index("Object"))] = "http://rvmi.aau.dk/ontologies/skiros.owl#Product-9";
+  b[static_cast<std::size_t>(pick.param_index("Gripper"))] = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  const auto g = ezs::runtime::ground(pick, *f.loaded.scene, b);
+  for (auto _ : state) {
+    int holds = 0;
+    for (std::size_t i = 0; i < pick.set_sizes[0]; ++i)
+      holds += ezs::runtime::evaluate(*f.loaded.scene, pick.sets[0], i, g.binding) == ezs::runtime::Truth::yes;
+    benchmark::DoNotOptimize(holds);
+  }
+  state.counters["elements"] = static_cast<double>(f.loaded.scene->size());
+}
+BENCHMARK(BM_EvaluatePickPre)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+/// The same conditions checked the way SkiROS2's Python world model does per condition: CURIEs resolved by
+/// string, the subject's class checked by a subclass query, the subject's relations scanned for the property.
+void BM_EvaluatePickPreStringBaseline(benchmark::State& state) {
+  const Fixture f(static_cast<int>(state.range(0)), 2);
+  const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
+  ezs::runtime::Binding b(pick.param_count);
+  b[static_cast<std::size_t>(pick.param_index("Object"))] = "http://rvmi.aau.dk/ontologies/skiros.owl#Product-9";
+  b[static_cast<std::size_t>(pick.param_index("Gripper"))] = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  const auto g = ezs::runtime::ground(pick, *f.loaded.scene, b);
+  const auto& world = *f.loaded.scene;
+  const auto& onto = *f.loaded.ontology;
+  std::vector<std::string> curies(g.binding.size());
+  for (std::size_t i = 0; i < g.binding.size(); ++i) curies[i] = world.curie(g.binding[i]);
+  for (auto _ : state) {
+    int holds = 0;
+    for (std::size_t i = 0; i < pick.set_sizes[0]; ++i) {
+      const auto& c = pick.sets[0][i];
+      if (c.kind != ezs::condition_kind::relation) continue;
+      const std::string subject = onto.expand(curies[static_cast<std::size_t>(c.subject)]).value_or("");
+      const std::string object = onto.expand(curies[static_cast<std::size_t>(c.object)]).value_or("");
+      const std::string property = onto.expand(std::string(c.property->curie)).value_or("");
+      const auto* e = world.find(subject);
+      if (e == nullptr || !onto.is_subclass(e->type, std::string(pick.params[c.subject].cls->iri))) continue;
+      for (const auto& r : world.relations())  // no index: a scan, as a triple-store query without one would
+        if (r.subject == subject && r.object == object && onto.is_subproperty(r.property, property)) {
+          ++holds;
+          break;
+        }
+    }
+    benchmark::DoNotOptimize(holds);
+  }
+  state.counters["elements"] = static_cast<double>(world.size());
+}
+BENCHMARK(BM_EvaluatePickPreStringBaseline)->Arg(100)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
 void BM_LoadSkirosOntology(benchmark::State& state) {
   const std::string owl = EZS_SHARED_DIR "/owl";
   if (!std::filesystem::exists(owl + "/skiros.owl")) {
