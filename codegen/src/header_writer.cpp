@@ -83,8 +83,15 @@ class Writer {
 
   std::string qualified(const CppName& n) const { return outer_ + "::" + n.ns + "::" + n.name; }
   std::string qualified(const std::string& property_iri) const { return qualified(names_.properties.at(property_iri)); }
+  /// A class's C++ name. A typing axiom that names something the model has no class for (only a malformed
+  /// input gets here: the builder turns every referenced class into one) constrains nothing.
   std::string qualified_class(const std::string& iri) const {
-    return qualified(names_.classes.at(model_.canonical(iri)));
+    auto it = names_.classes.find(model_.canonical(iri));
+    if (it == names_.classes.end()) {
+      diag_.warn({}, "<" + iri + "> is used as a class but is none; it constrains nothing");
+      return "::ezs::thing";
+    }
+    return qualified(it->second);
   }
 
   void banner() {

@@ -6,7 +6,10 @@
 #include <string>
 
 #include "../codegen/test_support.hpp"
+#include "ezskiros/codegen/generate.hpp"
 #include "ezskiros/codegen/ontology_loader.hpp"
+
+#include <sstream>
 #include "ezskiros/codegen/rdf_xml_reader.hpp"
 #include "ezskiros/codegen/turtle_reader.hpp"
 #include "ezskiros/runtime/task.hpp"
@@ -63,5 +66,17 @@ TEST_CASE("huge literals load; 1 MB identifiers are refused") {
   CHECK(g.triples[0].object.value.size() == big.size());
   ezs_test::TempDir dir("long_iri");
   dir.write("long.ttl", "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n<http://e/#" + big + "> a owl:Class .\n");
-  CHECK(load_error({dir.file("long.ttl")}) == dir.file("long.ttl") + ":2: error: an IRI of 1048587 bytes is longer than ezskiros accepts (8192)");
+  CHECK(load_error({dir.file("long.ttl")}) == dir.file("long.ttl") + ":2: error: an IRI of 1048586 bytes is longer than ezskiros accepts (8192)");
+}
+
+TEST_CASE("fuzz regression: a typing axiom naming a W3C IRI that is no class (mangled namespaces)") {
+  // Found by fuzz_rdf_xml: the owl: and xsd: namespaces mangled, so a range named no class the model had and
+  // the header writer threw std::out_of_range. Now: a warning, and the axiom constrains nothing.
+  ezs_test::TempDir dir("fuzz_w3c");
+  const std::string out = dir.path.string();
+  std::ostringstream o, e;
+  const int rc = ezs::codegen::generator_main({"--owl", bad("fuzz/rdf_xml_domain_not_a_class.owl"), "--out", out, "--quiet"}, o, e);
+  CHECK(rc == 0);
+  CHECK(e.str().find("warning: <http://www.w3.org/2000/XMLSchema#float> is used as a class but is none; it constrains nothing") !=
+        std::string::npos);
 }
