@@ -51,6 +51,15 @@ struct Fixture {
   }
 };
 
+/// The demo's pick, with Object and Gripper bound as the task binds them.
+ezs::runtime::Binding pick_binding() {
+  const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
+  ezs::runtime::Binding b(pick.param_count);
+  b[static_cast<std::size_t>(pick.param_index("Object"))] = "http://rvmi.aau.dk/ontologies/skiros.owl#Product-9";
+  b[static_cast<std::size_t>(pick.param_index("Gripper"))] = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  return b;
+}
+
 void BM_LaunchChecks(benchmark::State& state) {
   const Fixture f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) {
@@ -65,9 +74,7 @@ BENCHMARK(BM_LaunchChecks)->Args({100, 100})->Args({10000, 100})->Args({10000, 1
 void BM_GroundPick(benchmark::State& state) {
   const Fixture f(static_cast<int>(state.range(0)), 2);
   const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
-  ezs::runtime::Binding b(pick.param_count);
-  b[static_cast<std::size_t>(pick.param_index("Object"))] = "http://rvmi.aau.dk/ontologies/skiros.owl#Product-9";
-  b[static_cast<std::size_t>(pick.param_index("Gripper"))] = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  const ezs::runtime::Binding b = pick_binding();
   for (auto _ : state) {
     auto r = ezs::runtime::ground(pick, *f.loaded.scene, b);
     if (!r.ok) state.SkipWithError("grounding failed");
@@ -81,9 +88,7 @@ BENCHMARK(BM_GroundPick)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark::kMi
 void BM_EvaluatePickPre(benchmark::State& state) {
   const Fixture f(static_cast<int>(state.range(0)), 2);
   const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
-  ezs::runtime::Binding b(pick.param_count);
-  b[static_cast<std::size_t>(pick.param_index("Object"))] = "http://rvmi.aau.dk/ontologies/skiros.owl#Product-9";
-  b[static_cast<std::size_t>(pick.param_index("Gripper"))] = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  const ezs::runtime::Binding b = pick_binding();
   const auto g = ezs::runtime::ground(pick, *f.loaded.scene, b);
   for (auto _ : state) {
     int holds = 0;
@@ -100,9 +105,7 @@ BENCHMARK(BM_EvaluatePickPre)->Arg(100)->Arg(10000)->Arg(100000)->Unit(benchmark
 void BM_EvaluatePickPreStringBaseline(benchmark::State& state) {
   const Fixture f(static_cast<int>(state.range(0)), 2);
   const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
-  ezs::runtime::Binding b(pick.param_count);
-  b[static_cast<std::size_t>(pick.param_index("Object"))] = "http://rvmi.aau.dk/ontologies/skiros.owl#Product-9";
-  b[static_cast<std::size_t>(pick.param_index("Gripper"))] = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  const ezs::runtime::Binding b = pick_binding();
   const auto g = ezs::runtime::ground(pick, *f.loaded.scene, b);
   const auto& world = *f.loaded.scene;
   const auto& onto = *f.loaded.ontology;
