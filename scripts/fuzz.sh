@@ -31,7 +31,18 @@ for t in $TARGETS; do
   if [ "$(echo $pids | wc -w)" -ge 2 ]; then wait $pids; pids=""; fi
 done
 wait $pids 2>/dev/null || true
+status=0
 for t in $TARGETS; do
-  echo "== fuzz_$t"
-  grep -E "^#[0-9]+.*(DONE|pulse)|stat::number_of_executed_units|stat::average_exec_per_sec|cov:|ERROR|exit" build-fuzz/fuzz_$t.log | tail -4
+  log=build-fuzz/fuzz_$t.log
+  runs=$(grep -E "stat::number_of_executed_units" "$log" | awk '{print $2}')
+  rate=$(grep -E "stat::average_exec_per_sec" "$log" | awk '{print $2}')
+  cov=$(grep -E "^#[0-9]+" "$log" | tail -n 1 | grep -oE "cov: [0-9]+ ft: [0-9]+" || true)
+  if grep -qE "ERROR: |deadly signal" "$log"; then
+    echo "fuzz_$t: FOUND A PROBLEM (see $log and build-fuzz/findings/)"
+    grep -E "ERROR: " "$log" | head -3
+    status=1
+  else
+    echo "fuzz_$t: clean, ${runs:-?} runs, ${rate:-?} exec/s, ${cov:-?}"
+  fi
 done
+exit $status

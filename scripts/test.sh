@@ -1,7 +1,8 @@
 #!/bin/sh
 # The whole test suite, from a fresh clone: install what is missing; build with g++ and run every test; build
 # with clang++ (warnings are errors there too) and run its tests; build with AddressSanitizer and
-# UndefinedBehaviorSanitizer and run the tests again (a sanitizer report fails the test).
+# UndefinedBehaviorSanitizer and run the tests again (a sanitizer report fails the test); a 30-second smoke run
+# of each fuzz target.
 set -eu
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -21,3 +22,5 @@ CTEST_EXTRA="-LE compile"
 run build-test-clang "clang++: the run-time tests" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   run build-test-asan "g++ with ASan + UBSan: the run-time tests" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=g++ -DEZS_SANITIZE=ON
+echo "== fuzz smoke: 30 s per target"
+scripts/fuzz.sh 30
