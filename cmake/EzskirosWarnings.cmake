@@ -2,6 +2,11 @@
 # Applied per target so that users of the installed package never inherit -Werror.
 function(ezskiros_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  # g++ 12 at -O3 (Release) reports -Wrestrict inside std::string's operator+ (GCC bug 105329, a false
+  # positive in libstdc++ itself).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 # EZS_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on every project target (the test suite's
