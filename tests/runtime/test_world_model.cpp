@@ -2,6 +2,10 @@
 // SkiROS2 scenes in and out.
 #include <doctest/doctest.h>
 
+#include <sys/wait.h>
+
+#include <csignal>
+
 #include "ezskiros/codegen/ontology_loader.hpp"
 #include "ezskiros/codegen/turtle_reader.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
@@ -121,4 +125,44 @@ TEST_CASE("the real SkiROS2 scenes load (and round-trip)") {
     add_scene_graph(again, ezs::codegen::read_turtle(dir.file("s.turtle")));
     CHECK(again == w);
   }
+}
+
+TEST_CASE("a writer killed mid-save leaves the previous scene intact") {
+  Demo d;
+  ezs_test::TempDir dir("scene_kill");
+  const std::string path = dir.file("scene.turtle");
+  save_scene(*d.world, path);
+  const std::string before = ezs_test::slurp(path);
+  // A much larger world, so that saving takes a while; the child saves it and is killed while it does.
+  for (int i = 0; i < 200000; ++i) {
+    Element e;
+    e.type = S + "Product";
+    e.label = "filler";
+    d.world->add(e);
+  }
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    save_scene(*d.world, path);
+    ::_exit(0);
+  }
+  // Kill it while it writes: once its temporary file exists (or after 10 s, whichever comes first).
+  const std::string tmp = path + ".tmp." + std::to_string(child);
+  for (int i = 0; i < 10000 && !std::filesystem::exists(tmp); ++i) ::usleep(1000);
+  const bool caught_writing = std::filesystem::exists(tmp);
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  // Either the save finished before the kill (a whole new scene) or the old file is untouched: never half of one.
+  const std::string after = ezs_test::slurp(path);
+  if (after != before) {
+    WorldModel again(d.onto);
+    add_scene_graph(again, ezs::codegen::read_turtle(path));
+    CHECK(again == *d.world);
+  } else {
+    CHECK(after == before);
+  }
+  const std::string when = caught_writing ? "while writing its temporary file" : "before it wrote";
+  const std::string message = "the writer was killed " + when;
+  MESSAGE(message);
 }
