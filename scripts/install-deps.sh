@@ -3,7 +3,7 @@
 # Run as root or with sudo available. Usage: scripts/install-deps.sh [--sim] (the default installs all).
 set -eu
 
-PACKAGES="build-essential cmake ninja-build pkg-config g++ clang clangd clang-format
+PACKAGES="build-essential cmake ninja-build pkg-config g++ clang clangd clang-format libclang-rt-14-dev
 libboost-dev libxml2-dev libserd-dev doctest-dev nlohmann-json3-dev libbenchmark-dev
 libeigen3-dev libode-dev libompl-dev liburdfdom-dev
 libboost-serialization-dev libboost-filesystem-dev libboost-system-dev

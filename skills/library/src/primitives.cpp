@@ -27,7 +27,6 @@ class MoveArm : public runtime::Primitive {
     std::snprintf(msg, sizeof msg, "planned to %s in %.1f ms: %zu waypoints, %.2f s", c.world.curie(c.param("Target")).c_str(),
                   r.planning_seconds * 1000, r.path.size(), r.trajectory.duration());
     c.observer.on_message(c.environment.time(), c.path, msg);
-    trajectory_ = r.trajectory;
     env(c).sim().follow(r.trajectory);
     return Status::running;
   }
@@ -51,7 +50,6 @@ class MoveArm : public runtime::Primitive {
 
  private:
   Eigen::Isometry3d target_;
-  planner::Trajectory trajectory_;
 };
 
 class GripperOpen : public runtime::Primitive {

@@ -132,15 +132,6 @@ Binding child_binding(const WorldModel& world, const skill_info& child, const bi
 }
 }  // namespace
 
-std::unique_ptr<Executor::Node> Executor::build_skill(const skill_info& s, Binding binding, const std::string& path) {
-  auto n = std::make_unique<Node>();
-  n->kind = node_kind::skill;
-  n->skill = &s;
-  n->path = path;
-  n->resolve = [binding] { return binding; };
-  return n;
-}
-
 std::unique_ptr<Executor::Node> Executor::build_task_node(const Task& task, const TaskNode& tn, const std::string& path) {
   auto n = std::make_unique<Node>();
   n->kind = tn.kind;

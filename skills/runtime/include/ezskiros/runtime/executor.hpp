@@ -99,7 +99,6 @@ class Executor {
   std::string first_failure_;  // the first node that failed with a reason, and the reason
 
   std::unique_ptr<Node> build_task_node(const Task& task, const TaskNode& n, const std::string& path);
-  std::unique_ptr<Node> build_skill(const skill_info& s, Binding binding, const std::string& path);
   Status tick(Node& n);
   Status tick_skill(Node& n);
   Status tick_processor(Node& n);
