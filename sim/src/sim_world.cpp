@@ -28,9 +28,15 @@ Eigen::Isometry3d body_pose(dBodyID b) {
 void set_mass(dBodyID b, const planner::Shape& shape, double mass) {
   dMass m;
   switch (shape.kind) {
-    case planner::Shape::Kind::box: dMassSetBoxTotal(&m, mass, shape.size.x(), shape.size.y(), shape.size.z()); break;
-    case planner::Shape::Kind::cylinder: dMassSetCylinderTotal(&m, mass, 3, shape.size.x(), shape.size.y()); break;
-    case planner::Shape::Kind::sphere: dMassSetSphereTotal(&m, mass, shape.size.x()); break;
+    case planner::Shape::Kind::box:
+      dMassSetBoxTotal(&m, mass, shape.size.x(), shape.size.y(), shape.size.z());
+      break;
+    case planner::Shape::Kind::cylinder:
+      dMassSetCylinderTotal(&m, mass, 3, shape.size.x(), shape.size.y());
+      break;
+    case planner::Shape::Kind::sphere:
+      dMassSetSphereTotal(&m, mass, shape.size.x());
+      break;
   }
   dBodySetMass(b, &m);
 }
@@ -58,8 +64,8 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
     if (link.mass <= 0 && link.shapes.empty()) continue;
     dBodyID b = dBodyCreate(world_);
     dMass m;
-    dMassSetParameters(&m, std::max(link.mass, 0.01), 0, 0, 0, link.inertia(0, 0), link.inertia(1, 1), link.inertia(2, 2),
-                       link.inertia(0, 1), link.inertia(0, 2), link.inertia(1, 2));
+    dMassSetParameters(&m, std::max(link.mass, 0.01), 0, 0, 0, link.inertia(0, 0), link.inertia(1, 1),
+                       link.inertia(2, 2), link.inertia(0, 1), link.inertia(0, 2), link.inertia(1, 2));
     dBodySetMass(b, &m);
     set_body_pose(b, frames[l]);
     link_body_[l] = b;
@@ -172,7 +178,14 @@ planner::Joints SimWorld::joints() const {
   return q;
 }
 
-Eigen::Isometry3d SimWorld::tcp_pose() const { return arm_.fk(joints()); }
+Eigen::Isometry3d SimWorld::tcp_pose() const {
+  return arm_.fk(joints());
+}
+
+std::optional<Eigen::Isometry3d> SimWorld::link_pose(std::size_t link) const {
+  if (link >= link_body_.size() || link_body_[link] == nullptr) return std::nullopt;
+  return body_pose(link_body_[link]);
+}
 
 Eigen::Isometry3d SimWorld::object_pose(const std::string& id) const {
   for (std::size_t o = 0; o < object_id_.size(); ++o) {
@@ -194,7 +207,9 @@ std::optional<std::string> SimWorld::held() const {
   return object_id_[static_cast<std::size_t>(grasped_)];
 }
 
-std::vector<std::string> SimWorld::object_ids() const { return object_id_; }
+std::vector<std::string> SimWorld::object_ids() const {
+  return object_id_;
+}
 
 void SimWorld::knock_out(const Eigen::Vector3d& impulse) {
   if (grasped_ < 0) return;
@@ -217,8 +232,9 @@ void SimWorld::knock_out(const Eigen::Vector3d& impulse) {
 
 void SimWorld::drive() {
   // Arm: the trajectory's velocity plus a correction of the position error, within 1.5x the joint limit.
-  const planner::TrajectoryPoint target =
-      trajectory_.empty() ? planner::TrajectoryPoint{hold_q_, planner::Joints::Zero()} : trajectory_.at(time_ - trajectory_start_);
+  const planner::TrajectoryPoint target = trajectory_.empty()
+                                              ? planner::TrajectoryPoint{hold_q_, planner::Joints::Zero()}
+                                              : trajectory_.at(time_ - trajectory_start_);
   const planner::Joints q = joints();
   for (int i = 0; i < 6; ++i) {
     const double vmax = arm_.limits()[static_cast<std::size_t>(i)].velocity * 1.5;

@@ -5,6 +5,10 @@ if(EZS_BUILD_SIM)
   target_link_libraries(ezskiros PRIVATE ezskiros_library_sim)
   target_compile_definitions(ezskiros PRIVATE EZS_WITH_SIM)
 endif()
+if(EZS_HAVE_VIEWER)
+  target_link_libraries(ezskiros PRIVATE ezskiros_viewer)
+  target_compile_definitions(ezskiros PRIVATE EZS_WITH_VIEWER)
+endif()
 # The ontology loaded at launch unless --ontology says otherwise: installed next to the binary's share dir.
 target_compile_definitions(ezskiros PRIVATE
   EZS_DEFAULT_ONTOLOGY="$<IF:$<BOOL:${EZS_INSTALLED_ONTOLOGY}>,${CMAKE_INSTALL_FULL_DATADIR}/ezskiros/ezskiros.ttl,${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl>")

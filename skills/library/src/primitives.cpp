@@ -12,7 +12,9 @@ const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
 using runtime::PrimitiveContext;
 using runtime::Status;
 
-SimEnvironment& env(PrimitiveContext& c) { return dynamic_cast<SimEnvironment&>(c.environment); }
+SimEnvironment& env(PrimitiveContext& c) {
+  return dynamic_cast<SimEnvironment&>(c.environment);
+}
 
 class MoveArm : public runtime::Primitive {
  public:
@@ -24,8 +26,9 @@ class MoveArm : public runtime::Primitive {
       return Status::failure;
     }
     char msg[160];
-    std::snprintf(msg, sizeof msg, "planned to %s in %.1f ms: %zu waypoints, %.2f s", c.world.curie(c.param("Target")).c_str(),
-                  r.planning_seconds * 1000, r.path.size(), r.trajectory.duration());
+    std::snprintf(msg, sizeof msg, "planned to %s in %.1f ms: %zu waypoints, %.2f s",
+                  c.world.curie(c.param("Target")).c_str(), r.planning_seconds * 1000, r.path.size(),
+                  r.trajectory.duration());
     c.observer.on_message(c.environment.time(), c.path, msg);
     env(c).sim().follow(r.trajectory);
     return Status::running;
@@ -96,8 +99,10 @@ class WmSetRelation : public runtime::Primitive {
  public:
   Status execute(PrimitiveContext& c) override {
     const bool set = c.param("RelationState") != "false" && c.param("RelationState") != "0";
-    if (set) c.relate(c.param("Src"), c.param("Relation"), c.param("Dst"));
-    else c.unrelate(c.param("Src"), c.param("Relation"), c.param("Dst"));
+    if (set)
+      c.relate(c.param("Src"), c.param("Relation"), c.param("Dst"));
+    else
+      c.unrelate(c.param("Src"), c.param("Relation"), c.param("Dst"));
     return Status::success;
   }
 };
@@ -118,9 +123,12 @@ runtime::PrimitiveFactory factory() {
 }  // namespace
 
 std::map<std::string, runtime::PrimitiveFactory> primitives() {
-  return {{"move_arm", factory<MoveArm>()},           {"gripper_open", factory<GripperOpen>()},
-          {"gripper_close", factory<GripperClose>()}, {"wm_move_object", factory<WmMoveObject>()},
-          {"wm_set_relation", factory<WmSetRelation>()}, {"wm_set_properties", factory<WmSetProperties>()}};
+  return {{"move_arm", factory<MoveArm>()},
+          {"gripper_open", factory<GripperOpen>()},
+          {"gripper_close", factory<GripperClose>()},
+          {"wm_move_object", factory<WmMoveObject>()},
+          {"wm_set_relation", factory<WmSetRelation>()},
+          {"wm_set_properties", factory<WmSetProperties>()}};
 }
 
 }  // namespace ezs::library

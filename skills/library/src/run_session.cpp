@@ -16,6 +16,18 @@ constexpr const char* kRunUsage =
     "  The launch-time checks, then the task in the simulated workcell. Exit 0: the task succeeded; 1: refused at\n"
     "  launch or the task failed; 2: unusable input.\n";
 
+void save_record(const Recorder& recorder, const RunOptions& options, const std::string& outcome, std::ostream& out,
+                 std::ostream& err) {
+  if (options.record.empty()) return;
+  try {
+    recorder.save(options.record, options.seed, outcome);
+    out << "record written to " << options.record << "\n";
+    if (options.on_record) options.on_record(options.record);
+  } catch (const codegen::InputError& e) {
+    err << e.what() << "\n";
+  }
+}
+
 runtime::CompiledOntology compiled() {
   return {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
 }
@@ -26,7 +38,8 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   static const runtime::SkillRegistry library_skills = registry();
   const runtime::SkillRegistry& skills = options.skills != nullptr ? *options.skills : library_skills;
   try {
-    outcome.loaded = std::make_unique<runtime::LoadedLaunch>(runtime::load_launch(options.launch, EZS_DEFAULT_ONTOLOGY));
+    outcome.loaded =
+        std::make_unique<runtime::LoadedLaunch>(runtime::load_launch(options.launch, EZS_DEFAULT_ONTOLOGY));
   } catch (const codegen::InputError& e) {
     err << e.what() << "\n";
     return outcome;
@@ -46,8 +59,11 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   in.config = options.launch.config;
   outcome.report = runtime::check_launch(in);
   if (!outcome.report.problems.empty()) out << runtime::format_text(outcome.report);
+  Recorder recorder(&out, options.quiet);
+  if (!outcome.report.problems.empty()) recorder.set_report(outcome.report);
   if (outcome.report.has_errors()) {
     out << "ezskiros run: refused: problems found at launch; nothing moved\n";
+    save_record(recorder, options, "refused at launch", out, err);
     outcome.exit_code = 1;
     return outcome;
   }
@@ -61,7 +77,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   outcome.environment = std::make_unique<SimEnvironment>(*l.scene, arms.front()->id, options.seed);
   SimEnvironment& env = *outcome.environment;
   if (options.disturbance) env.schedule(*options.disturbance);
-  Recorder recorder(&out, options.quiet);
+  recorder.describe(env.arm(), env.scene());
   int ticks = 0;
   env.after_tick = [&](const sim::SimWorld& s) {
     if (ticks++ % 5 == 0) recorder.sample(s);
@@ -75,17 +91,11 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   recorder.sample(env.sim());
   const bool ok = outcome.result.status == runtime::Status::success;
   char summary[256];
-  std::snprintf(summary, sizeof summary, "task '%s' %s after %.2f s simulated (%d plans, seed %llu)", l.task->name.c_str(),
-                ok ? "succeeded" : "failed", outcome.result.time, env.plans(), static_cast<unsigned long long>(options.seed));
+  std::snprintf(summary, sizeof summary, "task '%s' %s after %.2f s simulated (%d plans, seed %llu)",
+                l.task->name.c_str(), ok ? "succeeded" : "failed", outcome.result.time, env.plans(),
+                static_cast<unsigned long long>(options.seed));
   out << summary << (ok ? "" : ": " + outcome.result.failure) << "\n";
-  if (!options.record.empty()) {
-    try {
-      recorder.save(options.record, options.seed, ok ? "success" : "failure: " + outcome.result.failure);
-      out << "record written to " << options.record << "\n";
-    } catch (const codegen::InputError& e) {
-      err << e.what() << "\n";
-    }
-  }
+  save_record(recorder, options, ok ? "success" : "failure: " + outcome.result.failure, out, err);
   outcome.exit_code = ok ? 0 : 1;
   return outcome;
 }
@@ -134,9 +144,12 @@ int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostre
   return run_session(o, out, err).exit_code;
 }
 
-int demo_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int demo_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+              const RecordWritten& on_record) {
   RunOptions o;
   if (const int rc = parse_run(args, o, err); rc != 0) return rc;
+  if (o.record.empty()) o.record = "demo-record.json";
+  o.on_record = on_record;
   if (o.launch.scene.empty()) o.launch.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
   if (o.launch.task.empty()) o.launch.task = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
   out << "ezskiros demo: pick the cup from spot_a and place it on spot_b, past the wall\n  scene " << o.launch.scene

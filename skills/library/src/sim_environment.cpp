@@ -129,22 +129,25 @@ std::string SimEnvironment::support_of(const runtime::WorldModel& world, const s
   for (const runtime::Element* l : world.of_class(S + "Workstation")) {
     const Eigen::Vector3d c = element_pose(world, l->id).translation();
     const double hx = number(world, *l, "SizeX").value_or(0) / 2, hy = number(world, *l, "SizeY").value_or(0) / 2;
-    if (std::abs(p.x() - c.x()) <= hx && std::abs(p.y() - c.y()) <= hy && p.z() > c.z() && p.z() < c.z() + 0.3) return l->id;
+    if (std::abs(p.x() - c.x()) <= hx && std::abs(p.y() - c.y()) <= hy && p.z() > c.z() && p.z() < c.z() + 0.3)
+      return l->id;
   }
   const auto scenes = world.of_class(S + "Scene");
   return scenes.empty() ? std::string() : scenes.front()->id;
 }
 
-void SimEnvironment::relocate(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object,
-                              const char* why) {
+void SimEnvironment::relocate(runtime::WorldModel& world, runtime::ExecutionObserver& observer,
+                              const std::string& object, const char* why) {
   const std::string support = support_of(world, object);
   for (const auto& c : world.subjects(S + "contain", object)) {
     if (c == support) continue;
     if (world.unrelate(c, S + "contain", object))
-      observer.on_world_change(time(), "- " + world.curie(c) + " skiros:contain " + world.curie(object) + " (" + why + ")");
+      observer.on_world_change(time(),
+                               "- " + world.curie(c) + " skiros:contain " + world.curie(object) + " (" + why + ")");
   }
   if (!support.empty() && world.relate(support, S + "contain", object))
-    observer.on_world_change(time(), "+ " + world.curie(support) + " skiros:contain " + world.curie(object) + " (" + why + ")");
+    observer.on_world_change(time(),
+                             "+ " + world.curie(support) + " skiros:contain " + world.curie(object) + " (" + why + ")");
 }
 
 void SimEnvironment::perceive(runtime::WorldModel& world, runtime::ExecutionObserver& observer) {

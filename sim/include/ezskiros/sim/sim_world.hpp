@@ -23,9 +23,9 @@
 namespace ezs::sim {
 
 struct SimOptions {
-  double dt = 0.002;        // s
-  double gravity = -9.81;   // m/s^2 along z
-  double friction = 1.0;    // Coulomb mu
+  double dt = 0.002;            // s
+  double gravity = -9.81;       // m/s^2 along z
+  double friction = 1.0;        // Coulomb mu
   double position_gain = 20.0;  // 1/s: the motors' correction of position error
   double floor_height = -0.75;  // m: a floor plane below the tables
 };
@@ -54,6 +54,9 @@ class SimWorld {
 
   [[nodiscard]] planner::Joints joints() const;
   [[nodiscard]] Eigen::Isometry3d tcp_pose() const;
+  /// The simulated pose of link `link` (an index into the arm's links), or nothing for a link without a body
+  /// (a frame such as the tcp). What the viewer draws: the physics, not the planner's forward kinematics.
+  [[nodiscard]] std::optional<Eigen::Isometry3d> link_pose(std::size_t link) const;
   /// The pose of scene object `id` (static ones never move).
   [[nodiscard]] Eigen::Isometry3d object_pose(const std::string& id) const;
   /// The object attached to the gripper, if any.
@@ -69,11 +72,11 @@ class SimWorld {
   dWorldID world_ = nullptr;
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
-  std::vector<dBodyID> link_body_;          // per link (nullptr: no body, e.g. the tcp frame)
-  std::vector<dJointID> arm_joints_;        // hinge per arm joint
-  std::vector<double> joint_offset_;        // q at creation (ODE measures from there)
-  std::vector<dJointID> finger_joints_;     // slider per finger
-  std::vector<dBodyID> object_body_;        // per scene object (nullptr: static)
+  std::vector<dBodyID> link_body_;       // per link (nullptr: no body, e.g. the tcp frame)
+  std::vector<dJointID> arm_joints_;     // hinge per arm joint
+  std::vector<double> joint_offset_;     // q at creation (ODE measures from there)
+  std::vector<dJointID> finger_joints_;  // slider per finger
+  std::vector<dBodyID> object_body_;     // per scene object (nullptr: static)
   std::vector<dGeomID> object_geom_;
   std::vector<std::string> object_id_;
   std::deque<GeomOwner> owners_;

@@ -35,13 +35,13 @@ struct Pick : ezs::Skill<Pick> {
   }
 
   constexpr auto expand() const {
-    return ezs::sequence(ezs::child<GripperOpen>(),                                   //
-                         ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),      //
-                         ezs::child<MoveArm>(ezs::remap<"Target">(GraspPose)),         //
-                         ezs::child<GripperClose>(),                                   //
-                         ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),      //
-                         ezs::child<WmMoveObject>(ezs::remap<"StartLocation">(ObjectLocation),
-                                                  ezs::remap<"TargetLocation">(Gripper)));
+    return ezs::sequence(
+        ezs::child<GripperOpen>(),                                //
+        ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),  //
+        ezs::child<MoveArm>(ezs::remap<"Target">(GraspPose)),     //
+        ezs::child<GripperClose>(),                               //
+        ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),  //
+        ezs::child<WmMoveObject>(ezs::remap<"StartLocation">(ObjectLocation), ezs::remap<"TargetLocation">(Gripper)));
   }
 };
 
@@ -67,12 +67,12 @@ struct Place : ezs::Skill<Place> {
   }
 
   constexpr auto expand() const {
-    return ezs::sequence(ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),      //
-                         ezs::child<MoveArm>(ezs::remap<"Target">(PlacingPose)),       //
-                         ezs::child<GripperOpen>(),                                    //
-                         ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),      //
-                         ezs::child<WmMoveObject>(ezs::remap<"StartLocation">(Gripper),
-                                                  ezs::remap<"TargetLocation">(PlacingLocation)));
+    return ezs::sequence(
+        ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),  //
+        ezs::child<MoveArm>(ezs::remap<"Target">(PlacingPose)),   //
+        ezs::child<GripperOpen>(),                                //
+        ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),  //
+        ezs::child<WmMoveObject>(ezs::remap<"StartLocation">(Gripper), ezs::remap<"TargetLocation">(PlacingLocation)));
   }
 };
 

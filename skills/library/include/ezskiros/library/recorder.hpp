@@ -1,13 +1,17 @@
-// The run as data (docs/record-format.md): tree events, planned trajectories, world-model changes, and the
-// arm's joints and the objects' poses sampled over time. Also prints progress unless quiet.
+// The run as data (docs/record-format.md): the launch report, the arm's and the scene's shapes, tree events,
+// planned trajectories, world-model changes, and the arm's joints, links and the objects' poses sampled over
+// time. Also prints progress unless quiet.
 #pragma once
 
 #include <iosfwd>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "ezskiros/planner/motion_planner.hpp"
 #include "ezskiros/runtime/executor.hpp"
+#include "ezskiros/runtime/report.hpp"
 #include "ezskiros/sim/sim_world.hpp"
 
 namespace ezs::library {
@@ -19,6 +23,10 @@ class Recorder : public runtime::ExecutionObserver {
   void on_state(double time, const std::string& path, runtime::Status s, const std::string& detail) override;
   void on_world_change(double time, const std::string& what) override;
   void on_message(double time, const std::string& path, const std::string& text) override;
+  /// The shapes the simulation was built from; `arm` must outlive the recorder (plans' tcp paths use it).
+  void describe(const planner::ArmModel& arm, const sim::SceneSpec& scene);
+  /// The launch-time check report (recorded when it has problems, also when the run was refused).
+  void set_report(const runtime::Report& report);
   void on_plan(double time, const planner::PlanResult& r);
   /// Joints, gripper and object poses at the simulation's current time.
   void sample(const sim::SimWorld& sim);
@@ -36,14 +44,18 @@ class Recorder : public runtime::ExecutionObserver {
     std::string what;
   };
   struct Plan {
-    double t, planning_ms, duration;
+    double t;
+    std::string node;  // the move that planned it
+    double planning_ms, duration;
     std::vector<std::vector<double>> waypoints;
+    std::vector<Eigen::Vector3d> tcp_path;  // the tcp along the path (straight in joint space between waypoints)
   };
   struct Sample {
     double t;
     std::vector<double> joints;
     double gripper;
-    std::vector<std::pair<std::string, std::vector<double>>> objects;  // id -> x y z qx qy qz qw
+    std::vector<std::pair<std::string, Eigen::Isometry3d>> objects;  // every scene object's pose
+    std::vector<Eigen::Isometry3d> links;                            // recorded_links_' poses
     std::string held;
   };
   std::ostream* progress_;
@@ -53,6 +65,11 @@ class Recorder : public runtime::ExecutionObserver {
   std::vector<Plan> plans_;
   std::vector<Sample> samples_;
   std::vector<std::pair<double, std::string>> messages_;
+  const planner::ArmModel* arm_ = nullptr;
+  std::string last_started_;
+  nlohmann::ordered_json scene_;
+  nlohmann::ordered_json report_;
+  std::vector<std::size_t> recorded_links_;
 };
 
 }  // namespace ezs::library

@@ -2,6 +2,7 @@
 // progress on the terminal and, with --record, the run as data.
 #pragma once
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -18,8 +19,9 @@ struct RunOptions {
   std::string record;  // a JSON file to write the run to (docs/record-format.md), or empty
   std::uint64_t seed = 1;
   bool quiet = false;
-  std::optional<Disturbance> disturbance;  // for tests: knock the held object out at a time
-  const runtime::SkillRegistry* skills = nullptr;  // the skills the task may use (default: the library)
+  std::optional<Disturbance> disturbance;             // for tests: knock the held object out at a time
+  const runtime::SkillRegistry* skills = nullptr;     // the skills the task may use (default: the library)
+  std::function<void(const std::string&)> on_record;  // after the record was written
 };
 
 struct RunOutcome {
@@ -35,6 +37,11 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
 
 int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
              const runtime::SkillRegistry* skills = nullptr);
-int demo_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// Called with the record's path after it was written (the app writes the replay page next to it).
+using RecordWritten = std::function<void(const std::string& record_path)>;
+
+/// The demo always records: to --record FILE, default `demo-record.json` in the working directory.
+int demo_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+              const RecordWritten& on_record = {});
 
 }  // namespace ezs::library

@@ -63,7 +63,8 @@ class SimEnvironment : public runtime::Environment {
   int plans_ = 0;
   std::optional<Disturbance> disturbance_;
   [[nodiscard]] std::string support_of(const runtime::WorldModel& world, const std::string& object) const;
-  void relocate(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object, const char* why);
+  void relocate(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object,
+                const char* why);
   std::optional<std::string> last_held_;
 };
 
