@@ -7,7 +7,14 @@ PACKAGES="build-essential cmake ninja-build pkg-config g++ clang clangd clang-fo
 libboost-dev libxml2-dev libserd-dev doctest-dev nlohmann-json3-dev libbenchmark-dev
 libeigen3-dev libode-dev libompl-dev liburdfdom-dev
 libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-bc time gnuplot-nox"
+bc time gnuplot-nox
+chromium chromium-driver"
+
+# The viewer's build bundles three.js with npm; a Node.js from elsewhere (nodesource) brings its own npm, and
+# Debian's npm package would conflict with it: ask for Debian's only when there is no npm at all.
+if ! command -v npm > /dev/null 2>&1; then
+  PACKAGES="$PACKAGES nodejs npm"
+fi
 
 missing=""
 for p in $PACKAGES; do

@@ -15,6 +15,8 @@ run() {  # run <build dir> <description> <cmake args...>
   cmake --build "$dir" --parallel 2
   ctest --test-dir "$dir" --output-on-failure --parallel 2 $CTEST_EXTRA
 }
+# The browser test of the viewer skips where Chromium is missing; here it was just installed, so it must run.
+export EZS_REQUIRE_BROWSER=1
 CTEST_EXTRA=""
 run build-test "g++, RelWithDebInfo: every test" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++
 # The compile-time tests already ran under both compilers; here clang++ builds and runs the rest.

@@ -1,5 +1,6 @@
 add_executable(test_e2e test_demo.cpp)
-target_link_libraries(test_e2e PRIVATE ezskiros_library_sim ezs_doctest_main)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(test_e2e PRIVATE ezskiros_library_sim ezs_doctest_main nlohmann_json::nlohmann_json)
 ezskiros_warnings(test_e2e)
 doctest_discover_tests(test_e2e TEST_PREFIX "e2e.")
 

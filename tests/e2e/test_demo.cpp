@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "ezskiros/library/run_session.hpp"
 
 using namespace ezs;
@@ -62,12 +64,81 @@ TEST_CASE("a task whose Object does not exist is refused at launch: exit 1, noth
   CHECK(r.exit_code == 1);
   CHECK_FALSE(r.simulated);
   CHECK(r.environment == nullptr);
-  CHECK(out.str().find("skill 'pick' parameter 'Object' is skiros:Product-99, which is not in the scene [missing-element]") !=
+  CHECK(out.str().find(
+            "skill 'pick' parameter 'Object' is skiros:Product-99, which is not in the scene [missing-element]") !=
         std::string::npos);
   CHECK(out.str().find("ezskiros run: refused: problems found at launch; nothing moved") != std::string::npos);
 }
 
-TEST_CASE("the cup knocked out of the gripper mid-motion preempts place and leaves the world model matching the simulation") {
+TEST_CASE("a refused run still writes its record: the launch report, no scene, no samples") {
+  const std::string dir = std::filesystem::temp_directory_path() / "ezs_e2e_refused_record";
+  std::filesystem::create_directories(dir);
+  {
+    std::ifstream in(kTask);
+    std::stringstream s;
+    s << in.rdbuf();
+    std::string text = s.str();
+    text.replace(text.find("Object=\"skiros:Product-9\""), 25, "Object=\"skiros:Product-99\"");
+    std::ofstream(dir + "/task.xml") << text;
+  }
+  auto o = demo(1);
+  o.launch.task = dir + "/task.xml";
+  o.record = dir + "/refused.json";
+  std::ostringstream out, err;
+  CHECK(library::run_session(o, out, err).exit_code == 1);
+  const auto j = nlohmann::json::parse(std::ifstream(o.record));
+  CHECK(j["outcome"] == "refused at launch");
+  CHECK(j["scene"].is_null());
+  CHECK(j["samples"].empty());
+  CHECK(j["report"]["errors"] == 1);
+  CHECK(j["report"]["problems"][0]["code"] == "missing-element");
+  CHECK(j["report"]["problems"][0]["file"] == o.launch.task);
+}
+
+TEST_CASE("the record describes the scene as simulated and the run: link poses per sample, tcp paths per plan") {
+  const std::string path = (std::filesystem::temp_directory_path() / "ezs_e2e_record.json").string();
+  auto o = demo(1);
+  o.record = path;
+  std::ostringstream out, err;
+  const auto r = library::run_session(o, out, err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(std::ifstream(path));
+  CHECK(j["format"] == "ezskiros-record/2");
+  CHECK(j["report"].is_null());  // a clean launch
+  const auto& links = j["scene"]["links"];
+  REQUIRE(links.size() == 10);  // the URDF's links with shapes: base to wrist_3, tool0, two fingers
+  CHECK(links[0]["name"] == "base_link");
+  CHECK(links[8]["finger"] == true);
+  CHECK(j["scene"]["joints"].size() == 6);
+  CHECK(j["scene"]["objects"].size() == 3);
+  for (const auto& s : j["samples"]) CHECK(s["links"].size() == links.size());
+  // The last sample's tool0 pose is the simulated flange's.
+  const auto& env = *r.environment;
+  const auto& last = j["samples"].back();
+  std::size_t tool0 = 0;
+  while (links[tool0]["name"] != "tool0") ++tool0;
+  const auto& p = last["links"][tool0];
+  std::size_t tool0_link = 0;
+  while (env.arm().links()[tool0_link].name != "tool0") ++tool0_link;
+  const Eigen::Isometry3d flange = r.environment->sim().link_pose(tool0_link).value();
+  CHECK(std::abs(p[0].get<double>() - flange.translation().x()) < 1e-3);
+  CHECK(std::abs(p[2].get<double>() - flange.translation().z()) < 1e-3);
+  // Each plan's drawn tcp path starts where the tcp was and ends at the planned goal's tcp.
+  REQUIRE(j["trajectories"].size() == 6);
+  for (const auto& t : j["trajectories"]) {
+    CHECK(t["node"].get<std::string>().find("/move_arm#") != std::string::npos);
+    const auto& last_q = t["waypoints"].back();
+    planner::Joints goal;
+    for (int k = 0; k < 6; ++k) goal[k] = last_q[static_cast<std::size_t>(k)].get<double>();
+    const Eigen::Vector3d end = env.arm().fk(goal).translation();
+    const auto& drawn = t["tcp_path"].back();
+    CHECK((Eigen::Vector3d(drawn[0], drawn[1], drawn[2]) - end).norm() < 1e-3);
+    CHECK(t["tcp_path"].size() >= t["waypoints"].size());
+  }
+}
+
+TEST_CASE(
+    "the cup knocked out of the gripper mid-motion preempts place and leaves the world model matching the simulation") {
   auto o = demo(1);
   o.disturbance = library::Disturbance{5.0, Eigen::Vector3d(0, 0.04, 0)};  // during place's first move
   std::ostringstream out, err;
@@ -75,7 +146,8 @@ TEST_CASE("the cup knocked out of the gripper mid-motion preempts place and leav
   CHECK(r.exit_code == 1);
   CHECK(r.result.status == runtime::Status::failure);
   CHECK(r.result.failure.find("/place@5") != std::string::npos);
-  CHECK(r.result.failure.find("preempted: hold-condition Gripper.skiros:contain(Object) violated") != std::string::npos);
+  CHECK(r.result.failure.find("preempted: hold-condition Gripper.skiros:contain(Object) violated") !=
+        std::string::npos);
   const auto& world = *r.loaded->scene;
   auto& sim = r.environment->sim();
   CHECK_FALSE(sim.held().has_value());

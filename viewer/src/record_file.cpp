@@ -27,10 +27,13 @@ struct Scanner {
       ++at;
     }
   }
-  std::string string_token() {  // at the opening quote; returns the raw (escaped) contents
+  std::string string_token() {  // at the opening quote; returns the contents, \" \\ \/ unescaped (others kept)
     std::string out;
     for (++at; at < s.size() && s[at] != '"'; ++at) {
-      if (s[at] == '\\') out += s[at++];
+      if (s[at] == '\\' && at + 1 < s.size()) {
+        const char next = s[++at];
+        if (next != '"' && next != '\\' && next != '/') out += '\\';
+      }
       out += s[at];
     }
     ++at;

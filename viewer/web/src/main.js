@@ -133,7 +133,11 @@ function start() {
         t,
         held: state.held,
         view: workcell.viewName,
-        object: { id: objectId, ...describe(workcell.objects.get(objectId)) },
+        object: {
+          id: objectId,
+          shape: (record.scene.objects.find((o) => o.id === objectId) || {}).shape,
+          ...describe(workcell.objects.get(objectId)),
+        },
         fingers: workcell.fingers.map(describe),
       };
     },

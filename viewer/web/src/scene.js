@@ -126,14 +126,25 @@ export class WorkcellScene {
       const across = b.clone().sub(a).setZ(0);
       const side = new THREE.Vector3(-across.y, across.x, 0).normalize();
       if (side.lengthSq() < 0.5) side.set(0, -1, 0);
-      if (side.y > 0) side.negate(); // from the front of the workcell
+      if (side.y > 0) side.negate(); // from the front of the workcell, unless something is in the way
+      const lift = new THREE.Vector3(0, 0, 0.12);
+      const eye = (direction) => centre.clone().addScaledVector(direction, 0.45).add(lift);
+      if (this.blocked(centre, eye(side))) side.negate();
       this.controls.target.copy(centre);
-      this.camera.position.copy(centre).addScaledVector(side, 0.32).add(new THREE.Vector3(0, 0, 0.06));
+      this.camera.position.copy(eye(side));
     } else {
       this.controls.target.set(0.45, 0.0, 0.1);
       this.camera.position.set(0.9, -1.6, 1.1);
     }
     this.controls.update();
+  }
+
+  /** Whether a static scene object (a wall, a table) lies between `from` and `to`. */
+  blocked(from, to) {
+    const statics = this.record.scene.objects.filter((o) => !o.dynamic).map((o) => this.objects.get(o.id));
+    const direction = to.clone().sub(from);
+    const ray = new THREE.Raycaster(from, direction.clone().normalize(), 0, direction.length());
+    return ray.intersectObjects(statics, true).length > 0;
   }
 
   resize(width, height) {
