@@ -7,6 +7,10 @@ target_compile_definitions(test_viewer PRIVATE EZS_VIEWER_TEST_DIR="${CMAKE_CURR
 ezskiros_warnings(test_viewer)
 doctest_discover_tests(test_viewer TEST_PREFIX "viewer.")
 
+# The page's record-over-time functions, under Node's test runner.
+find_program(EZS_NODE_FOR_TESTS node)
+add_test(NAME viewer.timeline COMMAND ${EZS_NODE_FOR_TESTS} --test ${CMAKE_CURRENT_SOURCE_DIR}/timeline.test.mjs)
+
 if(EZS_BUILD_SIM)
   # The demo writes its record and the page next to it, and says where.
   set(work ${CMAKE_CURRENT_BINARY_DIR}/browser)
@@ -16,7 +20,6 @@ if(EZS_BUILD_SIM)
     PASS_REGULAR_EXPRESSION "record written to demo-record.json\nviewer written to demo-record.html")
   file(MAKE_DIRECTORY ${work})
   # The grasp, seen in Chromium: skipped (exit 77) where Chromium or chromedriver is not installed.
-  find_program(EZS_NODE_FOR_TESTS node)
   add_test(NAME viewer.browser.cup_between_fingers
     COMMAND ${EZS_NODE_FOR_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_grasp.mjs ${work}/demo-record.html ${work}/grasp.png)
   set_tests_properties(viewer.browser.cup_between_fingers PROPERTIES FIXTURES_REQUIRED viewer_page SKIP_RETURN_CODE 77
