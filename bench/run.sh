@@ -1,6 +1,6 @@
 #!/bin/sh
 # The benchmark suite in one command: builds what it needs, measures side by side in one run, and writes
-# docs/benchmarks.md. Usage: bench/run.sh [BUILD_DIR]   (about 5 minutes on 2 cores)
+# docs/benchmarks.md. Usage: bench/run.sh [BUILD_DIR]   (about 12 minutes on 2 cores)
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
@@ -12,8 +12,17 @@ trap 'rm -rf "$WORK"' EXIT
 OUT=docs/benchmarks.md
 R=3
 
-best() {  # best wall time (s) and its peak memory (KB) of R runs of a command
-  for _ in $(seq "$R"); do /usr/bin/time -f "%e %M" "$@" 2>&1 >/dev/null | tail -1; done | sort -n | head -1
+best() {  # best wall time (s) and its peak memory (KB) of R runs of a command; a failing command stops the run
+  : > "$WORK/times"
+  for _ in $(seq "$R"); do
+    if ! /usr/bin/time -o "$WORK/time" -f "%e %M" "$@" > /dev/null 2> "$WORK/err"; then
+      echo "bench: this command failed, nothing measured: $*" >&2
+      head -20 "$WORK/err" >&2
+      return 1
+    fi
+    tail -1 "$WORK/time" >> "$WORK/times"
+  done
+  sort -n "$WORK/times" | head -1
 }
 ratio() { echo "scale=2; $1 / $2" | bc; }
 slope() {  # least-squares slope of log(y) against log(x) over "x y" lines on stdin
@@ -80,12 +89,29 @@ echo "## Fixed points"
 echo
 echo '```text'
 bench/compile/dsl_overhead.sh "$BUILD" 20 10 "$R" 50
+bench/compile/fixed_points.sh "$BUILD" "$R"
 echo '```'
+echo
+echo "skills_20x10: 20 skills of 10 conditions over the project ontology; tree_50_children: a compound skill of 50"
+echo "children; skiros2_real_*: the six real SkiROS2 files (../shared/skiros2/owl) generated, the header alone, and"
+echo "pick and place written against them (bench/compile/skiros2_real_skills.cpp); skill_library: the project's nine"
+echo "skills, every description checked (bench/compile/skill_library.cpp)."
 echo
 echo "## Launch time, grounding, ontology loading (Google Benchmark, one core)"
 echo
 echo '```text'
 "$BUILD/bench/bench_launch" --benchmark_min_time=0.3 2>/dev/null | grep -E '^BM_'
+echo '```'
+echo
+echo "## SkiROS2's back end (rdflib) on the same ontology set and queries"
+echo
+echo '```text'
+if /usr/bin/python3 -c "import rdflib" 2> /dev/null; then
+  /usr/bin/python3 bench/rdflib/skiros2_backend.py ../shared/skiros2/owl "$R"
+  "$BUILD/bench/bench_launch" --benchmark_filter='BM_(LoadSkirosOntology|SkirosSubclassQuery)' --benchmark_min_time=0.3 2>/dev/null | grep -E '^BM_'
+else
+  echo "python3-rdflib is not installed here (Debian: apt install python3-rdflib): skipped"
+fi
 echo '```'
 echo
 echo "## Planning and simulation"

@@ -11,12 +11,22 @@ T=${5:-50}
 here=$(dirname "$0")
 src=$(mktemp --suffix=.cpp)
 tree=$(mktemp --suffix=.cpp)
-trap 'rm -f "$src" "$tree"' EXIT
+work=$(mktemp -d)
+trap 'rm -f "$src" "$tree"; rm -rf "$work"' EXIT
 "$here/make_skills.sh" "$K" "$M" > "$src"
 "$here/make_tree.sh" "$T" > "$tree"
 inc="-I$here/../../include -I$BUILD/ontologies/ezskiros_onto/include"
-best() {
-  for _ in $(seq "$R"); do /usr/bin/time -f "%e %M" "$@" 2>&1 >/dev/null | tail -1; done | sort -n | head -1
+best() {  # best wall time (s) and its peak memory (KB) of R runs of a command; a failing command stops the run
+  : > "$work/times"
+  for _ in $(seq "$R"); do
+    if ! /usr/bin/time -o "$work/time" -f "%e %M" "$@" > /dev/null 2> "$work/err"; then
+      echo "bench: this command failed, nothing measured: $*" >&2
+      head -20 "$work/err" >&2
+      return 1
+    fi
+    tail -1 "$work/time" >> "$work/times"
+  done
+  sort -n "$work/times" | head -1
 }
 printf "%-22s %-8s %-10s %-10s %-8s %-10s\n" case compiler checked_s baseline_s ratio peak_MB
 for case in "skills_${K}x${M}:$src" "tree_${T}_children:$tree"; do

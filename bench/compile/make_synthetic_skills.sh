@@ -18,7 +18,7 @@ awk -v n="$N" -v k="$K" -v m="$M" 'BEGIN {
       p = (s * m + c) % int(n / 2)
       d = p % n
       r = (p * 7) % n
-      decl = decl sprintf("  EZS_REQUIRED(syn::C%d, A%d);\n  EZS_REQUIRED(syn::C%d, B%d);\n", d, c, r, c)
+      decl = decl sprintf("  EZS_REQUIRED(synthetic::C%d, A%d);\n  EZS_REQUIRED(synthetic::C%d, B%d);\n", d, c, r, c)
       body = body sprintf("    pre += A%d.p%d(B%d);\n", c, p, c)
     }
     printf "%s  }\n%s};\nEZS_SKILL_CHECK(S%d);\n", body, decl, s

@@ -12,6 +12,7 @@
 #include "ezskiros/codegen/ontology_loader.hpp"
 #include "ezskiros/codegen/turtle_reader.hpp"
 #include "ezskiros/runtime/check_command.hpp"
+#include "ezskiros/runtime/class_lattice.hpp"
 #include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 #include "scene_gen.hpp"
@@ -30,9 +31,11 @@ struct Fixture {
   ezs::runtime::LoadedLaunch loaded;
   ezs::runtime::SkillRegistry skills = ezs::library::registry();
   Fixture(int elements, int instances) {
-    dir = std::filesystem::temp_directory_path() / ("ezs_bench_" + std::to_string(elements) + "_" + std::to_string(instances));
+    dir = std::filesystem::temp_directory_path() /
+          ("ezs_bench_" + std::to_string(elements) + "_" + std::to_string(instances));
     std::filesystem::create_directories(dir);
-    std::ofstream(dir + "/scene.turtle") << ezs_bench::scene_text(slurp(std::string(EZS_DEMO_DIR) + "/workcell.turtle"), elements);
+    std::ofstream(dir + "/scene.turtle") << ezs_bench::scene_text(slurp(std::string(EZS_DEMO_DIR) + "/workcell.turtle"),
+                                                                  elements);
     std::ofstream(dir + "/task.xml") << ezs_bench::task_text(instances);
     ezs::runtime::LaunchOptions o;
     o.scene = dir + "/scene.turtle";
@@ -56,7 +59,8 @@ ezs::runtime::Binding pick_binding() {
   const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
   ezs::runtime::Binding b(pick.param_count);
   b[static_cast<std::size_t>(pick.param_index("Object"))] = "http://rvmi.aau.dk/ontologies/skiros.owl#Product-9";
-  b[static_cast<std::size_t>(pick.param_index("Gripper"))] = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  b[static_cast<std::size_t>(pick.param_index("Gripper"))] =
+      "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
   return b;
 }
 
@@ -69,7 +73,12 @@ void BM_LaunchChecks(benchmark::State& state) {
   }
   state.counters["elements"] = static_cast<double>(f.loaded.scene->size());
 }
-BENCHMARK(BM_LaunchChecks)->Args({100, 100})->Args({10000, 100})->Args({10000, 1000})->Args({100000, 1000})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LaunchChecks)
+    ->Args({100, 100})
+    ->Args({10000, 100})
+    ->Args({10000, 1000})
+    ->Args({100000, 1000})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_GroundPick(benchmark::State& state) {
   const Fixture f(static_cast<int>(state.range(0)), 2);
@@ -140,8 +149,12 @@ void BM_LoadSkirosOntology(benchmark::State& state) {
     return;
   }
   ezs::codegen::LoadOptions o;
-  o.files = {owl + "/skiros.owl", owl + "/skirosExtra.owl", owl + "/IEEE-1872-2015/RParts.owl", owl + "/IEEE-1872-2015/cora.owl",
-             owl + "/IEEE-1872-2015/coraX.owl", owl + "/IEEE-1872-2015/sumo.owl"};
+  o.files = {owl + "/skiros.owl",
+             owl + "/skirosExtra.owl",
+             owl + "/IEEE-1872-2015/RParts.owl",
+             owl + "/IEEE-1872-2015/cora.owl",
+             owl + "/IEEE-1872-2015/coraX.owl",
+             owl + "/IEEE-1872-2015/sumo.owl"};
   for (auto _ : state) {
     ezs::codegen::Diagnostics d;
     auto m = ezs::codegen::load_ontology(o, d);
@@ -149,6 +162,45 @@ void BM_LoadSkirosOntology(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LoadSkirosOntology)->Unit(benchmark::kMillisecond);
+
+/// The subclass queries of bench/rdflib/skiros2_backend.py (rdflib, SkiROS2's back end) on the same set: every
+/// class of the six SkiROS2 files against five common superclasses, through the launch-time lattice.
+void BM_SkirosSubclassQuery(benchmark::State& state) {
+  const std::string owl = EZS_SHARED_DIR "/owl";
+  if (!std::filesystem::exists(owl + "/skiros.owl")) {
+    state.SkipWithError("../shared/skiros2 is absent");
+    return;
+  }
+  ezs::codegen::LoadOptions o;
+  o.files = {owl + "/skiros.owl",
+             owl + "/skirosExtra.owl",
+             owl + "/IEEE-1872-2015/RParts.owl",
+             owl + "/IEEE-1872-2015/cora.owl",
+             owl + "/IEEE-1872-2015/coraX.owl",
+             owl + "/IEEE-1872-2015/sumo.owl"};
+  ezs::codegen::Diagnostics d;
+  const auto model = ezs::codegen::load_ontology(o, d);
+  const ezs::runtime::ClassLattice lattice(model);
+  const char* supers[] = {"http://www.inf.ufrgs.br/phi-group/ontologies/sumo.owl#Entity",
+                          "http://www.inf.ufrgs.br/phi-group/ontologies/sumo.owl#Device",
+                          "http://rvmi.aau.dk/ontologies/skiros.owl#Location",
+                          "http://rvmi.aau.dk/ontologies/skiros.owl#Product",
+                          "http://www.inf.ufrgs.br/phi-group/ontologies/cora.owl#Robot"};
+  std::vector<std::pair<std::string, std::string>> pairs;  // by IRI: a query starts from strings, as rdflib's do
+  for (const auto& [iri, c] : model.classes)
+    for (const char* super : supers) pairs.emplace_back(iri, super);
+  int true_answers = 0;
+  for (auto _ : state) {
+    true_answers = 0;
+    for (const auto& [sub, super] : pairs) true_answers += ezs::is_subclass(lattice.find(sub), lattice.find(super));
+    benchmark::DoNotOptimize(true_answers);
+  }
+  state.counters["queries"] = static_cast<double>(pairs.size());
+  state.counters["true"] = true_answers;
+  state.counters["per_query"] = benchmark::Counter(
+      static_cast<double>(pairs.size()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_SkirosSubclassQuery)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -40,14 +40,26 @@ std::string doc_line(const std::string& text, const std::string& indent) {
 }
 
 const std::map<std::string, std::string>& xsd_types() {
-  static const std::map<std::string, std::string> m = {
-      {"string", "string"},     {"normalizedString", "string"}, {"token", "string"},
-      {"float", "float_"},      {"double", "double_"},          {"decimal", "decimal"},
-      {"int", "int_"},          {"integer", "integer"},         {"long", "long_"},
-      {"short", "integer"},     {"byte", "integer"},            {"nonNegativeInteger", "integer"},
-      {"positiveInteger", "integer"}, {"negativeInteger", "integer"}, {"nonPositiveInteger", "integer"},
-      {"unsignedInt", "integer"}, {"unsignedLong", "integer"},  {"boolean", "boolean"},
-      {"dateTime", "date_time"}, {"anyURI", "any_uri"}};
+  static const std::map<std::string, std::string> m = {{"string", "string"},
+                                                       {"normalizedString", "string"},
+                                                       {"token", "string"},
+                                                       {"float", "float_"},
+                                                       {"double", "double_"},
+                                                       {"decimal", "decimal"},
+                                                       {"int", "int_"},
+                                                       {"integer", "integer"},
+                                                       {"long", "long_"},
+                                                       {"short", "integer"},
+                                                       {"byte", "integer"},
+                                                       {"nonNegativeInteger", "integer"},
+                                                       {"positiveInteger", "integer"},
+                                                       {"negativeInteger", "integer"},
+                                                       {"nonPositiveInteger", "integer"},
+                                                       {"unsignedInt", "integer"},
+                                                       {"unsignedLong", "integer"},
+                                                       {"boolean", "boolean"},
+                                                       {"dateTime", "date_time"},
+                                                       {"anyURI", "any_uri"}};
   return m;
 }
 
@@ -116,7 +128,8 @@ class Writer {
     std::snprintf(fp, sizeof fp, "0x%016llxull", static_cast<unsigned long long>(model_.fingerprint()));
     out_ << "namespace " << set_ns_ << " {\n"
          << "template <class Self>\nstruct relations;\n"
-         << "/// The ontology set as a whole: the launcher compares its fingerprint with the ontology loaded at launch.\n"
+         << "/// The ontology set as a whole: the launcher compares its fingerprint with the ontology loaded at "
+            "launch.\n"
          << "struct set {\n"
          << "  static constexpr std::string_view name = " << quoted(opt_.set_name) << ";\n"
          << "  static constexpr std::uint64_t fingerprint = " << fp << ";\n"
@@ -330,8 +343,9 @@ class Writer {
     const CppName& n = names_.properties.at(p.iri);
     const bool data = p.kind == PropertyKind::data;
     out_ << doc_line(p.comment, "");
-    out_ << "/// " << (data ? "Data" : "Object") << " property: domain " << describe(model_.effective_domain(p.iri), false)
-         << ", range " << describe(model_.effective_range(p.iri), data) << ".\n";
+    out_ << "/// " << (data ? "Data" : "Object") << " property: domain "
+         << describe(model_.effective_domain(p.iri), false) << ", range "
+         << describe(model_.effective_range(p.iri), data) << ".\n";
     out_ << "struct " << n.name << " : ::ezs::" << (data ? "data" : "object") << "_property<" << n.name << "> {\n"
          << "  using " << (data ? "data" : "object") << "_property::" << (data ? "data" : "object") << "_property;\n"
          << "  static constexpr std::string_view iri = " << quoted(p.iri) << ";\n"
@@ -349,8 +363,9 @@ class Writer {
   }
 
   void surface() {
-    // One member per property on every parameter whose class belongs to this set. The requires-clause makes
-    // the compiler reject an illegal relation at the user's line and print the concept and both types.
+    // One member per property, inherited by every parameter whose class belongs to this set through
+    // ezs::subject<Class> (one instantiation per class, not per parameter). The requires-clause makes the
+    // compiler reject an illegal relation at the user's line and print the concept and both types.
     out_ << "namespace " << set_ns_ << " {\n"
          << "template <class Self>\nstruct relations {\n";
     std::vector<std::pair<std::string, std::string>> members;  // member name, iri
@@ -362,12 +377,13 @@ class Writer {
       out_ << "  /// " << model_.curie(iri) << ": " << describe(model_.effective_domain(iri), false) << " -> "
            << describe(model_.effective_range(iri), p.kind == PropertyKind::data) << "\n";
       if (p.kind == PropertyKind::object) {
-        out_ << "  template <class Object>\n"
-             << "    requires ::ezs::valid_relation<" << q << ", Self, Object>\n"
-             << "  constexpr auto " << member
-             << "(const Object& object, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const {\n"
-             << "    return static_cast<const Self&>(*this).template ezs_relate<" << q << ">(object, file, line);\n"
-             << "  }\n";
+        out_
+            << "  template <class Object>\n"
+            << "    requires ::ezs::valid_relation<" << q << ", Self, Object>\n"
+            << "  constexpr auto " << member
+            << "(const Object& object, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const {\n"
+            << "    return static_cast<const Self&>(*this).template ezs_relate<" << q << ">(object, file, line);\n"
+            << "  }\n";
       } else {
         // A template (S = Self) so that the constraint is checked at the call, when Self is complete.
         out_ << "  template <class S = Self>\n"
@@ -395,8 +411,8 @@ std::string write_digest(const OntologyModel& model, const HeaderOptions& option
   out << "namespace " << ns << " {\ninline constexpr unsigned long long digest_fingerprint = " << fp << ";\n"
       << "inline constexpr ::ezs::entity_digest digest[] = {\n";
   auto entry = [&](const std::string& iri) {
-    out << "    {" << quoted(iri) << ", " << quoted(model.curie(iri)) << ", " << quoted(model.typing(iri, false)) << ", "
-        << quoted(model.typing(iri, true)) << "},\n";
+    out << "    {" << quoted(iri) << ", " << quoted(model.curie(iri)) << ", " << quoted(model.typing(iri, false))
+        << ", " << quoted(model.typing(iri, true)) << "},\n";
   };
   for (const auto& [iri, c] : model.classes) entry(iri);
   for (const auto& [iri, p] : model.properties) entry(iri);

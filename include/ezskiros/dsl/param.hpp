@@ -16,21 +16,25 @@ namespace detail {
 template <class V>
 constexpr value_kind kind_of_value() {
   using T = std::remove_cvref_t<V>;
-  if constexpr (std::is_same_v<T, bool>) return value_kind::boolean;
-  else if constexpr (std::is_integral_v<T>) return value_kind::integer;
-  else if constexpr (std::is_floating_point_v<T>) return value_kind::number;
-  else return value_kind::string;
+  if constexpr (std::is_same_v<T, bool>)
+    return value_kind::boolean;
+  else if constexpr (std::is_integral_v<T>)
+    return value_kind::integer;
+  else if constexpr (std::is_floating_point_v<T>)
+    return value_kind::number;
+  else
+    return value_kind::string;
 }
 template <class V>
-concept literal_like = std::is_arithmetic_v<std::remove_cvref_t<V>> || std::is_convertible_v<const V&, std::string_view>;
+concept literal_like =
+    std::is_arithmetic_v<std::remove_cvref_t<V>> || std::is_convertible_v<const V&, std::string_view>;
 }  // namespace detail
 
 /// A value of C++ type `V` may be written for a data property whose range is `Datatype`: a string literal for
 /// xsd:string, a number for xsd:float (an integer too), an integer for xsd:int, bool for xsd:boolean.
 #ifndef EZS_NO_CHECKS
 template <class V, class Datatype>
-concept value_of_datatype =
-    detail::literal_like<V> &&
+concept value_of_datatype = detail::literal_like<V> &&
     (Datatype::values == value_kind::any || detail::kind_of_value<V>() == Datatype::values ||
      (Datatype::values == value_kind::number && detail::kind_of_value<V>() == value_kind::integer));
 
@@ -49,9 +53,12 @@ template <class V>
 constexpr literal_value to_literal(const V& v) {
   literal_value out;
   out.kind = detail::kind_of_value<V>();
-  if constexpr (std::is_same_v<std::remove_cvref_t<V>, bool>) out.boolean = v;
-  else if constexpr (std::is_arithmetic_v<std::remove_cvref_t<V>>) out.number = static_cast<double>(v);
-  else out.text = std::string_view(v);
+  if constexpr (std::is_same_v<std::remove_cvref_t<V>, bool>)
+    out.boolean = v;
+  else if constexpr (std::is_arithmetic_v<std::remove_cvref_t<V>>)
+    out.number = static_cast<double>(v);
+  else
+    out.text = std::string_view(v);
   return out;
 }
 
@@ -62,7 +69,7 @@ template <class Datatype>
 struct typed_value {
   literal_value value;
   template <class V>
-    requires value_of_datatype<V, Datatype>
+  requires value_of_datatype<V, Datatype>
   constexpr typed_value(const V& v) : value(to_literal(v)) {}  // NOLINT(google-explicit-constructor): literals
 };
 
@@ -90,24 +97,16 @@ struct data_ref {
   // would report instead of the real one.
   constexpr condition operator==(value_type v) const { return compare(compare_op::eq, v.value); }
   constexpr condition operator!=(value_type v) const { return compare(compare_op::ne, v.value); }
-  constexpr condition operator<(value_type v) const
-    requires ordered_datatype<range_t<Property>>
-  {
+  constexpr condition operator<(value_type v) const requires ordered_datatype<range_t<Property>> {
     return compare(compare_op::lt, v.value);
   }
-  constexpr condition operator<=(value_type v) const
-    requires ordered_datatype<range_t<Property>>
-  {
+  constexpr condition operator<=(value_type v) const requires ordered_datatype<range_t<Property>> {
     return compare(compare_op::le, v.value);
   }
-  constexpr condition operator>(value_type v) const
-    requires ordered_datatype<range_t<Property>>
-  {
+  constexpr condition operator>(value_type v) const requires ordered_datatype<range_t<Property>> {
     return compare(compare_op::gt, v.value);
   }
-  constexpr condition operator>=(value_type v) const
-    requires ordered_datatype<range_t<Property>>
-  {
+  constexpr condition operator>=(value_type v) const requires ordered_datatype<range_t<Property>> {
     return compare(compare_op::ge, v.value);
   }
 };
@@ -132,15 +131,19 @@ concept xsd_datatype = requires {
 /// What a parameter may be declared as: an ontology class (its values are elements), an XSD datatype (its
 /// values are literals), ezs::class_term or ezs::property_term.
 template <class T>
-concept parameter_type = ontology_class<T> || xsd_datatype<T> || std::same_as<T, class_term> ||
-                         std::same_as<T, property_term>;
+concept parameter_type =
+    ontology_class<T> || xsd_datatype<T> || std::same_as<T, class_term> || std::same_as<T, property_term>;
 
 template <class T>
 constexpr param_type param_type_of() {
-  if constexpr (ontology_class<T>) return param_type::element;
-  else if constexpr (xsd_datatype<T>) return param_type::literal;
-  else if constexpr (std::same_as<T, class_term>) return param_type::class_term;
-  else return param_type::property_term;
+  if constexpr (ontology_class<T>)
+    return param_type::element;
+  else if constexpr (xsd_datatype<T>)
+    return param_type::literal;
+  else if constexpr (std::same_as<T, class_term>)
+    return param_type::class_term;
+  else
+    return param_type::property_term;
 }
 
 namespace detail {
@@ -150,24 +153,21 @@ struct relations_of {
   using type = no_relations;
 };
 template <class Self, class Class>
-  requires ontology_class<Class>
+requires ontology_class<Class>
 struct relations_of<Self, Class> {
   using type = typename Class::ezs_set::template surface<Self>;
 };
 }  // namespace detail
 
-/// A parameter of kind `Kind`, named by `Tag::name`, whose values are elements of ontology class `Class` (or
-/// literals of an XSD datatype, or ontology terms).
-template <class Tag, class Class, param_kind Kind>
-  requires parameter_type<Class>
-class param final : public param_base, public detail::relations_of<param<Tag, Class, Kind>, Class>::type {
+/// What a parameter whose values are of class `Class` can say in conditions: the generated relation members
+/// (`Gripper.at(StartPose)`), shared by every parameter of that class. One instantiation per class, not per
+/// parameter: with thousands of properties, instantiating the members once per parameter was most of g++'s
+/// compile time (docs/benchmarks.md). A failed check names it: `subject_in_domain<skiros::contain,
+/// ezs::subject<skiros::Product>>`.
+template <class Class>
+class subject : public param_base, public detail::relations_of<subject<Class>, Class>::type {
  public:
   using ezs_class = Class;
-  using ezs_tag = Tag;
-  static constexpr param_kind ezs_kind = Kind;
-
-  constexpr param(skill_base* owner, const char* file, unsigned line)
-      : param_base(owner, param_record{Tag::name, Kind, param_type_of<Class>(), &class_node_of<Class>, {file, line}}) {}
 
   /// Used by the generated relation members: `Subject.property(object)`.
   template <class Property, class Object>
@@ -187,9 +187,29 @@ class param final : public param_base, public detail::relations_of<param<Tag, Cl
     return {ezs_index, {file, line}};
   }
 
+ protected:
+  constexpr subject(skill_base* owner, param_record record) : param_base(owner, record) {}
+  constexpr ~subject() = default;
+};
+
+/// A parameter of kind `Kind`, named by `Tag::name`, whose values are elements of ontology class `Class` (or
+/// literals of an XSD datatype, or ontology terms).
+template <class Tag, class Class, param_kind Kind>
+requires parameter_type<Class>
+class param final : public subject<Class> {
+ public:
+  using ezs_class = Class;
+  using ezs_tag = Tag;
+  static constexpr param_kind ezs_kind = Kind;
+
+  constexpr param(skill_base* owner, const char* file, unsigned line)
+      : subject<Class>(owner,
+                       param_record{Tag::name, Kind, param_type_of<Class>(), &class_node_of<Class>, {file, line}}) {}
+
   // Blame this parameter (DESIGN.md §8). g++ prints the Tag (`Pick::ezs_param_GraspPose`), clang the object.
   constexpr void report_unlinked_inferred_parameter() const override {
-    diagnostic::inferred_parameter_is_not_linked_to_a_required_or_optional_one__see_troubleshooting_md_unlinked_inferred();
+    diagnostic::
+        inferred_parameter_is_not_linked_to_a_required_or_optional_one__see_troubleshooting_md_unlinked_inferred();
   }
   constexpr void report_contradiction() const override {
     diagnostic::condition_is_both_asserted_and_negated__see_troubleshooting_md_contradiction();
@@ -213,7 +233,8 @@ class param final : public param_base, public detail::relations_of<param<Tag, Cl
     diagnostic::parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes();
   }
   constexpr void report_pre_contradicts_earlier_post() const override {
-    diagnostic::pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction();
+    diagnostic::
+        pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction();
   }
 };
 
@@ -227,13 +248,15 @@ struct line_tag {};
 /// __FILE__/__LINE__, not __builtin_LINE(): in a default member initializer the latter is the constructor's line.
 /// ezs_param_tag(line_tag<__LINE__>) lets compile-time checks name a parameter they found in a trace (one
 /// parameter per line).
-#define EZS_PARAM_(kind, Type, Name)                                                                          \
-  struct ezs_param_##Name {                                                                                   \
-    static constexpr ::std::string_view name = #Name;                                                         \
-    using type = Type;                                                                                        \
-  };                                                                                                          \
-  static auto ezs_param_tag(::ezs::line_tag<__LINE__>)->ezs_param_##Name;                                     \
-  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name { this, __FILE__, __LINE__ }
+#define EZS_PARAM_(kind, Type, Name)                                      \
+  struct ezs_param_##Name {                                               \
+    static constexpr ::std::string_view name = #Name;                     \
+    using type = Type;                                                    \
+  };                                                                      \
+  static auto ezs_param_tag(::ezs::line_tag<__LINE__>)->ezs_param_##Name; \
+  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {    \
+    this, __FILE__, __LINE__                                              \
+  }
 
 /// A parameter the caller must bind.
 #define EZS_REQUIRED(Type, Name) EZS_PARAM_(required, Type, Name)

@@ -4,7 +4,7 @@
 // EXPECT-GCC: subject_in_domain<Property, Subject>
 // EXPECT-GCC: C = skiros::Product. Required = ezs::union_of<cora::Robot, rparts::EndEffector, skiros::Location, skiros::Scene>
 // EXPECT-CLANG: no matching member function for call to 'contain'
-// EXPECT-CLANG: because 'subject_in_domain<skiros::contain, ezs::param<Pick::ezs_param_Object, skiros::Product
+// EXPECT-CLANG: because 'subject_in_domain<skiros::contain, ezs::subject<skiros::Product> >' evaluated to false
 // EXPECT-CLANG: class_is_subsumed_by<Product, union_of<Robot, EndEffector, Location, Scene>
 // EXPECT-CLANGD: Line [0-9]+: no matching member function for call to 'contain'
 #include <ezskiros/ezskiros.hpp>

@@ -1,0 +1,16 @@
+#!/bin/sh
+# The compile-time benchmarks at toy sizes, one run each, so they cannot silently break (ctest bench.compile.smoke):
+# the synthetic ontology and skills, the overhead script, the fixed points. Usage: smoke.sh BUILD_DIR
+set -eu
+BUILD=$1
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$work/inc/ezskiros/onto"
+"$here/make_ontology.sh" 100 > "$work/syn.ttl"
+"$BUILD/codegen/ezskiros-gen" --owl "$work/syn.ttl" --out "$work/inc/ezskiros/onto" --name synthetic --quiet
+"$here/make_synthetic_skills.sh" 100 3 4 > "$work/skills.cpp"
+g++ -std=c++20 -fsyntax-only "-I$here/../../include" "-I$work/inc" "$work/skills.cpp"
+echo "synthetic N=100 K=3 M=4: compiles"
+"$here/dsl_overhead.sh" "$BUILD" 2 10 1 3
+"$here/fixed_points.sh" "$BUILD" 1
