@@ -377,18 +377,20 @@ class Writer {
       out_ << "  /// " << model_.curie(iri) << ": " << describe(model_.effective_domain(iri), false) << " -> "
            << describe(model_.effective_range(iri), p.kind == PropertyKind::data) << "\n";
       if (p.kind == PropertyKind::object) {
-        out_ << "  template <class Object>\n"
-             << "    requires ::ezs::valid_relation<" << q << ", Self, Object>\n"
-             << "  constexpr auto " << member << "(const Object& object, ::ezs::here at = {}) const {\n"
-             << "    return static_cast<const Self&>(*this).template ezs_relate<" << q
-             << ">(object, at.file, at.line);\n"
-             << "  }\n";
+        out_
+            << "  template <class Object>\n"
+            << "    requires ::ezs::valid_relation<" << q << ", Self, Object>\n"
+            << "  constexpr auto " << member
+            << "(const Object& object, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const {\n"
+            << "    return static_cast<const Self&>(*this).template ezs_relate<" << q << ">(object, file, line);\n"
+            << "  }\n";
       } else {
         // A template (S = Self) so that the constraint is checked at the call, when Self is complete.
         out_ << "  template <class S = Self>\n"
              << "    requires ::ezs::valid_data_subject<" << q << ", S>\n"
-             << "  constexpr auto " << member << "(::ezs::here at = {}) const {\n"
-             << "    return static_cast<const S&>(*this).template ezs_data<" << q << ">(at.file, at.line);\n"
+             << "  constexpr auto " << member
+             << "(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const {\n"
+             << "    return static_cast<const S&>(*this).template ezs_data<" << q << ">(file, line);\n"
              << "  }\n";
       }
     }

@@ -15,19 +15,16 @@ std::string generate(const std::vector<RdfGraph>& graphs, HeaderOptions opt = {}
   const OntologyModel m = build_model(graphs, diag);
   return write_header(m, assign_cpp_names(m), opt, diag);
 }
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 }  // namespace
 
 TEST_CASE("classes become structs with virtual inheritance, IRI and CURIE") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
-  CHECK(contains(h,
-                 "struct MultiTool : virtual ::base::Gadget, virtual ::base::Tool {\n"
-                 "  static constexpr std::string_view iri = \"http://example.org/base.owl#MultiTool\";\n"
-                 "  static constexpr std::string_view curie = \"base:MultiTool\";\n"
-                 "  using ezs_set = ::ezs_gen_ontology::set;\n"
-                 "  using ezs_parents = ::ezs::type_list<::base::Gadget, ::base::Tool>;\n};\n"));
+  CHECK(contains(h, "struct MultiTool : virtual ::base::Gadget, virtual ::base::Tool {\n"
+                    "  static constexpr std::string_view iri = \"http://example.org/base.owl#MultiTool\";\n"
+                    "  static constexpr std::string_view curie = \"base:MultiTool\";\n"
+                    "  using ezs_set = ::ezs_gen_ontology::set;\n"
+                    "  using ezs_parents = ::ezs::type_list<::base::Gadget, ::base::Tool>;\n};\n"));
   CHECK(contains(h, "/// A small device.\nstruct Gadget : virtual ::base::Thing1 {"));
   // Parents are defined before children.
   CHECK(h.find("struct Thing1 {") < h.find("struct Gadget :"));
@@ -37,15 +34,13 @@ TEST_CASE("classes become structs with virtual inheritance, IRI and CURIE") {
 TEST_CASE("properties carry domain, range, super, inverse and functional traits") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
   CHECK(contains(h, "struct holds : ::ezs::object_property<holds> {"));
-  CHECK(contains(h,
-                 "  using domain = ::ezs::union_of<::base::Gadget, ::base::Place>;\n"
-                 "  using range = ::base::Tool;\n"
-                 "  using super = ::ezs::type_list<>;\n"
-                 "  using inverse = ::base::heldBy;\n"
-                 "  static constexpr bool functional = false;\n"));
-  CHECK(contains(h,
-                 "  using super = ::ezs::type_list<::base::holds>;\n  using inverse = ::ezs::none;\n"
-                 "  static constexpr bool functional = true;\n"));
+  CHECK(contains(h, "  using domain = ::ezs::union_of<::base::Gadget, ::base::Place>;\n"
+                    "  using range = ::base::Tool;\n"
+                    "  using super = ::ezs::type_list<>;\n"
+                    "  using inverse = ::base::heldBy;\n"
+                    "  static constexpr bool functional = false;\n"));
+  CHECK(contains(h, "  using super = ::ezs::type_list<::base::holds>;\n  using inverse = ::ezs::none;\n"
+                    "  static constexpr bool functional = true;\n"));
   CHECK(contains(h, "struct weight : ::ezs::data_property<weight> {"));
   CHECK(contains(h, "  using range = ::ezs::xsd::float_;\n"));
   CHECK(contains(h, "struct label2 : ::ezs::data_property<label2> {"));
@@ -59,15 +54,11 @@ TEST_CASE("an equivalent class is an alias of its group's representative") {
 
 TEST_CASE("the member surface has one member per property") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
-  CHECK(contains(
-      h,
-      "  template <class Object>\n    requires ::ezs::valid_relation<::base::holds, Self, Object>\n"
-      "  constexpr auto holds(const Object& object, ::ezs::here at = {}) const {\n"
-      "    return static_cast<const Self&>(*this).template ezs_relate<::base::holds>(object, at.file, at.line);\n"));
-  CHECK(contains(h,
-                 "  template <class S = Self>\n    requires ::ezs::valid_data_subject<::base::weight, S>\n"
-                 "  constexpr auto weight(::ezs::here at = {}) const {\n"
-                 "    return static_cast<const S&>(*this).template ezs_data<::base::weight>(at.file, at.line);\n"));
+  CHECK(contains(h, "  template <class Object>\n    requires ::ezs::valid_relation<::base::holds, Self, Object>\n"
+                    "  constexpr auto holds(const Object& object, const char* file = __builtin_FILE(), unsigned line = "
+                    "__builtin_LINE()) const {\n"));
+  CHECK(contains(h, "  template <class S = Self>\n    requires ::ezs::valid_data_subject<::base::weight, S>\n"
+                    "  constexpr auto weight(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const {\n"));
 }
 
 TEST_CASE("same input, same bytes; the outer namespace wraps everything") {

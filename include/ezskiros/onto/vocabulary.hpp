@@ -23,16 +23,6 @@ struct thing {
 /// Marks an absent trait (no inverse property).
 struct none {};
 
-/// Where a condition was written: the generated relation members take one `here at = {}` and its constructor's
-/// default arguments read the caller's file and line (g++ and clang++ evaluate nested default arguments at the
-/// outermost call). One defaulted argument instead of two halves what g++ spends declaring the members of a
-/// class's relation surface (docs/benchmarks.md).
-struct here {
-  const char* file;
-  unsigned line;
-  constexpr here(const char* f = __builtin_FILE(), unsigned l = __builtin_LINE()) : file(f), line(l) {}
-};
-
 template <class... Ts>
 struct type_list {};
 
@@ -116,8 +106,7 @@ struct class_is_subsumed_by<C, thing> : std::true_type {};
 template <class C, class... Rs>
 struct class_is_subsumed_by<C, union_of<Rs...>> : std::bool_constant<(class_is_subsumed_by<C, Rs>::value || ...)> {};
 template <class C, class... Rs>
-struct class_is_subsumed_by<C, intersection_of<Rs...>>
-    : std::bool_constant<(class_is_subsumed_by<C, Rs>::value && ...)> {};
+struct class_is_subsumed_by<C, intersection_of<Rs...>> : std::bool_constant<(class_is_subsumed_by<C, Rs>::value && ...)> {};
 }  // namespace detail
 
 /// `C` is subsumed by `Required` (a class, owl:Thing, a union or an intersection of classes).
@@ -132,9 +121,7 @@ struct parent_list {
   using type = type_list<>;
 };
 template <class C>
-requires requires {
-  typename C::ezs_parents;
-}
+  requires requires { typename C::ezs_parents; }
 struct parent_list<C> {
   using type = typename C::ezs_parents;
 };
@@ -202,7 +189,7 @@ struct object_property : condition {
 
   constexpr object_property() = default;
   template <class Subject, class Object>
-  requires valid_relation<Self, Subject, Object>
+    requires valid_relation<Self, Subject, Object>
   constexpr object_property(const Subject& subject, const Object& object, const char* file = __builtin_FILE(),
                             unsigned line = __builtin_LINE())
       : condition{subject.template ezs_relate<Self>(object, file, line)} {}
