@@ -12,7 +12,8 @@ trap 'rm -rf "$WORK"' EXIT
 OUT=docs/benchmarks.md
 R=3
 
-best() {  # best wall time (s) and its peak memory (KB) of R runs of a command; a failing command stops the run
+best() {  # best wall time (s) and its peak memory (KB) of R runs of a command (one run when a run takes over
+  # 20 s: the spread is then far below the differences measured); a failing command stops the run
   : > "$WORK/times"
   for _ in $(seq "$R"); do
     if ! /usr/bin/time -o "$WORK/time" -f "%e %M" "$@" > /dev/null 2> "$WORK/err"; then
@@ -21,6 +22,7 @@ best() {  # best wall time (s) and its peak memory (KB) of R runs of a command; 
       return 1
     fi
     tail -1 "$WORK/time" >> "$WORK/times"
+    if [ "$(cut -d' ' -f1 < "$WORK/time" | cut -d. -f1)" -ge 20 ]; then break; fi
   done
   sort -n "$WORK/times" | head -1
 }
@@ -36,7 +38,7 @@ mkdir -p "$WORK/inc/ezskiros/onto"
 echo "# Benchmarks"
 echo
 echo "Produced by \`bench/run.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo),"
-echo "$(g++ --version | head -1), $(clang++ --version | head -1). Times are the best of $R runs; ratios are measured"
+echo "$(g++ --version | head -1), $(clang++ --version | head -1). Times are the best of $R runs (one run where a run takes over 20 s); ratios are measured"
 echo "side by side in this one run. Benchmarks are not part of the tests' pass/fail (a smoke test runs them)."
 echo
 echo "## Compile time of the checks, against the ontology size N (K = 20 skills x M = 10 conditions)"

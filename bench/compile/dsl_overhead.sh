@@ -16,7 +16,8 @@ trap 'rm -f "$src" "$tree"; rm -rf "$work"' EXIT
 "$here/make_skills.sh" "$K" "$M" > "$src"
 "$here/make_tree.sh" "$T" > "$tree"
 inc="-I$here/../../include -I$BUILD/ontologies/ezskiros_onto/include"
-best() {  # best wall time (s) and its peak memory (KB) of R runs of a command; a failing command stops the run
+best() {  # best wall time (s) and its peak memory (KB) of R runs of a command (one run when a run takes over
+  # 20 s: the spread is then far below the differences measured); a failing command stops the run
   : > "$work/times"
   for _ in $(seq "$R"); do
     if ! /usr/bin/time -o "$work/time" -f "%e %M" "$@" > /dev/null 2> "$work/err"; then
@@ -25,6 +26,7 @@ best() {  # best wall time (s) and its peak memory (KB) of R runs of a command; 
       return 1
     fi
     tail -1 "$work/time" >> "$work/times"
+    if [ "$(cut -d' ' -f1 < "$work/time" | cut -d. -f1)" -ge 20 ]; then break; fi
   done
   sort -n "$work/times" | head -1
 }
