@@ -43,27 +43,50 @@ echo "side by side in this one run. Benchmarks are not part of the tests' pass/f
 echo
 echo "## Compile time of the checks, against the ontology size N (K = 20 skills x M = 10 conditions)"
 echo
+echo "The same 20 skills at every N: their 200 conditions use 50 properties, their 400 parameters at most 100"
+echo "classes (92 at N = 10000). The last row is the worst case at N = 10000: the conditions use 200 properties and"
+echo "nearly every parameter is of its own class (371 classes), so the compilers declare 371 relation surfaces of 5000"
+echo "members each (the members of a class's surface are declared once per class: ezs::subject<Class>)."
+echo
 echo "| N classes | gen (s) | header alone, g++ (s) | g++ checked (s) | g++ EZS_NO_CHECKS (s) | ratio | clang++ checked (s) | clang++ unchecked (s) | ratio | g++ peak MB |"
 echo "|---|---|---|---|---|---|---|---|---|---|"
 } > "$OUT"
 : > "$WORK/n_fit"
+: > "$WORK/n_fit_clang"
+: > "$WORK/n_fit_skills"
 for N in 100 1000 10000; do
   bench/compile/make_ontology.sh "$N" > "$WORK/syn.ttl"
   g=$(best "$GEN" --owl "$WORK/syn.ttl" --out "$WORK/inc/ezskiros/onto" --name synthetic --quiet)
   echo '#include <ezskiros/ezskiros.hpp>
 #include <ezskiros/onto/synthetic.hpp>' > "$WORK/header.cpp"
   h=$(best g++ -std=c++20 -fsyntax-only $inc "$WORK/header.cpp")
-  bench/compile/make_synthetic_skills.sh "$N" 20 10 > "$WORK/skills.cpp"
-  gc=$(best g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-  gu=$(best g++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
-  cc=$(best clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-  cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
-  echo "| $N | ${g% *} | ${h% *} | ${gc% *} | ${gu% *} | $(ratio ${gc% *} ${gu% *}) | ${cc% *} | ${cu% *} | $(ratio ${cc% *} ${cu% *}) | $(( ${gc#* } / 1024 )) |" >> "$OUT"
-  echo "$N ${gc% *}" >> "$WORK/n_fit"
+  for P in 50 worst; do
+    if [ "$P" = worst ]; then
+      [ "$N" = 10000 ] || continue
+      bench/compile/make_synthetic_skills.sh "$N" 20 10 > "$WORK/skills.cpp"
+    else
+      bench/compile/make_synthetic_skills.sh "$N" 20 10 "$P" > "$WORK/skills.cpp"
+    fi
+    gc=$(best g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+    gu=$(best g++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
+    cc=$(best clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+    cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
+    label=$N
+    [ "$P" = worst ] && label="$N, worst case"
+    echo "| $label | ${g% *} | ${h% *} | ${gc% *} | ${gu% *} | $(ratio ${gc% *} ${gu% *}) | ${cc% *} | ${cu% *} | $(ratio ${cc% *} ${cu% *}) | $(( ${gc#* } / 1024 )) |" >> "$OUT"
+    if [ "$P" != worst ]; then
+      echo "$N ${gc% *}" >> "$WORK/n_fit"
+      echo "$N ${cc% *}" >> "$WORK/n_fit_clang"
+      echo "$N $(echo "${gc% *} - ${h% *}" | bc)" >> "$WORK/n_fit_skills"
+    fi
+  done
 done
 {
 echo
-echo "Fitted exponent of g++ checked time against N: **$(slope < "$WORK/n_fit")** (1 = linear)."
+echo "Fitted exponent of the checked compile time against N (the same skills, N = 100 to 10000; 1 = linear):"
+echo "g++ **$(slope < "$WORK/n_fit")**, clang++ **$(slope < "$WORK/n_fit_clang")**; g++ without the header's own cost (checked"
+echo "minus header alone) **$(slope < "$WORK/n_fit_skills")**. The cost of the checks themselves is the ratio column: checked"
+echo "over EZS_NO_CHECKS, the same file with the checks compiled out."
 echo
 echo "## Compile time against the description size K x M (N = 1000)"
 echo
@@ -73,6 +96,7 @@ echo "|---|---|---|---|---|---|---|"
 bench/compile/make_ontology.sh 1000 > "$WORK/syn.ttl"
 "$GEN" --owl "$WORK/syn.ttl" --out "$WORK/inc/ezskiros/onto" --name synthetic --quiet
 : > "$WORK/km_fit"
+: > "$WORK/km_fit_clang"
 for KM in "10 10" "100 10" "1000 10"; do
   set -- $KM
   bench/compile/make_synthetic_skills.sh 1000 "$1" "$2" > "$WORK/skills.cpp"
@@ -82,10 +106,13 @@ for KM in "10 10" "100 10" "1000 10"; do
   cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
   echo "| $(( $1 * $2 )) | ${gc% *} | ${gu% *} | $(ratio ${gc% *} ${gu% *}) | ${cc% *} | ${cu% *} | $(ratio ${cc% *} ${cu% *}) |" >> "$OUT"
   echo "$(( $1 * $2 )) ${gc% *}" >> "$WORK/km_fit"
+  echo "$(( $1 * $2 )) ${cc% *}" >> "$WORK/km_fit_clang"
 done
 {
 echo
-echo "Fitted exponent of g++ checked time against K x M: **$(slope < "$WORK/km_fit")**."
+echo "Fitted exponent of the checked compile time against K x M (1 = linear): g++ **$(slope < "$WORK/km_fit")**,"
+echo "clang++ **$(slope < "$WORK/km_fit_clang")**. New skills here use new properties, so the classes used grow with K x M"
+echo "until every class of the ontology is used."
 echo
 echo "## Fixed points"
 echo
@@ -126,8 +153,8 @@ echo '```'
 if command -v gnuplot > /dev/null; then
   for fit in n km; do
     gnuplot -e "set terminal png size 640,400; set output 'docs/bench_${fit}.png'; set logscale xy; set grid;
-      set xlabel '$( [ $fit = n ] && echo 'N classes' || echo 'K x M conditions')'; set ylabel 'g++ -fsyntax-only, checked (s)';
-      plot '$WORK/${fit}_fit' using 1:2 with linespoints title 'ezskiros checks'"
+      set xlabel '$( [ $fit = n ] && echo 'N classes' || echo 'K x M conditions')'; set ylabel '-fsyntax-only, checked (s)'; set key top left;
+      plot '$WORK/${fit}_fit' using 1:2 with linespoints title 'g++', '$WORK/${fit}_fit_clang' using 1:2 with linespoints title 'clang++'"
   done
   { echo; echo "![compile time against N](bench_n.png) ![compile time against K x M](bench_km.png)"; } >> "$OUT"
 fi
