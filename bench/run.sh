@@ -27,6 +27,9 @@ best() {  # best wall time (s) and its peak memory (KB) of R runs of a command (
   sort -n "$WORK/times" | head -1
 }
 ratio() { echo "scale=2; $1 / $2" | bc; }
+cost_slope() {  # slope() over the points where the checks cost a measurable time (> 0.01 s), and how many
+  awk '$2 > 0.01' | { pts=$(cat); n=$(printf '%s\n' "$pts" | grep -c .); printf '%s (%s points)' "$(printf '%s\n' "$pts" | slope)" "$n"; }
+}
 slope() {  # least-squares slope of log(y) against log(x) over "x y" lines on stdin
   awk '{ x = log($1); y = log($2); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
        END { if (n < 2 || n * sxx - sx * sx == 0) print "n/a"; else printf "%.2f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }'
@@ -54,6 +57,8 @@ echo "|---|---|---|---|---|---|---|---|---|---|"
 : > "$WORK/n_fit"
 : > "$WORK/n_fit_clang"
 : > "$WORK/n_fit_skills"
+: > "$WORK/n_cost_gcc"
+: > "$WORK/n_cost_clang"
 for N in 100 1000 10000; do
   bench/compile/make_ontology.sh "$N" > "$WORK/syn.ttl"
   g=$(best "$GEN" --owl "$WORK/syn.ttl" --out "$WORK/inc/ezskiros/onto" --name synthetic --quiet)
@@ -78,6 +83,8 @@ for N in 100 1000 10000; do
       echo "$N ${gc% *}" >> "$WORK/n_fit"
       echo "$N ${cc% *}" >> "$WORK/n_fit_clang"
       echo "$N $(echo "${gc% *} - ${h% *}" | bc)" >> "$WORK/n_fit_skills"
+      echo "$N $(echo "${gc% *} - ${gu% *}" | bc)" >> "$WORK/n_cost_gcc"
+      echo "$N $(echo "${cc% *} - ${cu% *}" | bc)" >> "$WORK/n_cost_clang"
     fi
   done
 done
@@ -85,8 +92,9 @@ done
 echo
 echo "Fitted exponent of the checked compile time against N (the same skills, N = 100 to 10000; 1 = linear):"
 echo "g++ **$(slope < "$WORK/n_fit")**, clang++ **$(slope < "$WORK/n_fit_clang")**; g++ without the header's own cost (checked"
-echo "minus header alone) **$(slope < "$WORK/n_fit_skills")**. The cost of the checks themselves is the ratio column: checked"
-echo "over EZS_NO_CHECKS, the same file with the checks compiled out."
+echo "minus header alone) **$(slope < "$WORK/n_fit_skills")**. The cost of the checks themselves, checked minus EZS_NO_CHECKS (the"
+echo "same file with the checks compiled out), grows with N with exponent g++ **$(cost_slope < "$WORK/n_cost_gcc")**, clang++"
+echo "**$(cost_slope < "$WORK/n_cost_clang")**; the ratio column is checked over unchecked."
 echo
 echo "## Compile time against the description size K x M (N = 1000)"
 echo
@@ -97,6 +105,8 @@ bench/compile/make_ontology.sh 1000 > "$WORK/syn.ttl"
 "$GEN" --owl "$WORK/syn.ttl" --out "$WORK/inc/ezskiros/onto" --name synthetic --quiet
 : > "$WORK/km_fit"
 : > "$WORK/km_fit_clang"
+: > "$WORK/km_cost_gcc"
+: > "$WORK/km_cost_clang"
 for KM in "10 10" "100 10" "1000 10"; do
   set -- $KM
   bench/compile/make_synthetic_skills.sh 1000 "$1" "$2" > "$WORK/skills.cpp"
@@ -107,12 +117,15 @@ for KM in "10 10" "100 10" "1000 10"; do
   echo "| $(( $1 * $2 )) | ${gc% *} | ${gu% *} | $(ratio ${gc% *} ${gu% *}) | ${cc% *} | ${cu% *} | $(ratio ${cc% *} ${cu% *}) |" >> "$OUT"
   echo "$(( $1 * $2 )) ${gc% *}" >> "$WORK/km_fit"
   echo "$(( $1 * $2 )) ${cc% *}" >> "$WORK/km_fit_clang"
+  echo "$(( $1 * $2 )) $(echo "${gc% *} - ${gu% *}" | bc)" >> "$WORK/km_cost_gcc"
+  echo "$(( $1 * $2 )) $(echo "${cc% *} - ${cu% *}" | bc)" >> "$WORK/km_cost_clang"
 done
 {
 echo
 echo "Fitted exponent of the checked compile time against K x M (1 = linear): g++ **$(slope < "$WORK/km_fit")**,"
-echo "clang++ **$(slope < "$WORK/km_fit_clang")**. New skills here use new properties, so the classes used grow with K x M"
-echo "until every class of the ontology is used."
+echo "clang++ **$(slope < "$WORK/km_fit_clang")**; the cost of the checks themselves (checked minus unchecked): g++"
+echo "**$(cost_slope < "$WORK/km_cost_gcc")**, clang++ **$(cost_slope < "$WORK/km_cost_clang")**. New skills here use new"
+echo "properties, so the classes used grow with K x M until every class of the ontology is used."
 echo
 echo "## Fixed points"
 echo
