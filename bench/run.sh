@@ -8,24 +8,12 @@ cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DEZS_BUILD_TESTS=OFF
 cmake --build "$BUILD" --parallel 2 > /dev/null
 GEN="$BUILD/codegen/ezskiros-gen"
 WORK=$(mktemp -d)
+work=$WORK  # timing.sh scratch
 trap 'rm -rf "$WORK"' EXIT
 OUT=docs/benchmarks.md
 R=3
 
-best() {  # best wall time (s) and its peak memory (KB) of R runs of a command (one run when a run takes over
-  # 20 s: the spread is then far below the differences measured); a failing command stops the run
-  : > "$WORK/times"
-  for _ in $(seq "$R"); do
-    if ! /usr/bin/time -o "$WORK/time" -f "%e %M" "$@" > /dev/null 2> "$WORK/err"; then
-      echo "bench: this command failed, nothing measured: $*" >&2
-      head -20 "$WORK/err" >&2
-      return 1
-    fi
-    tail -1 "$WORK/time" >> "$WORK/times"
-    if [ "$(cut -d' ' -f1 < "$WORK/time" | cut -d. -f1)" -ge 20 ]; then break; fi
-  done
-  sort -n "$WORK/times" | head -1
-}
+. bench/compile/timing.sh
 ratio() { echo "scale=2; $1 / $2" | bc; }
 cost_slope() {  # slope() over the points where the checks cost a measurable time (> 0.01 s), and how many
   awk '$2 > 0.01' | { pts=$(cat); n=$(printf '%s\n' "$pts" | grep -c .); printf '%s (%s points)' "$(printf '%s\n' "$pts" | slope)" "$n"; }

@@ -16,20 +16,7 @@ trap 'rm -f "$src" "$tree"; rm -rf "$work"' EXIT
 "$here/make_skills.sh" "$K" "$M" > "$src"
 "$here/make_tree.sh" "$T" > "$tree"
 inc="-I$here/../../include -I$BUILD/ontologies/ezskiros_onto/include"
-best() {  # best wall time (s) and its peak memory (KB) of R runs of a command (one run when a run takes over
-  # 20 s: the spread is then far below the differences measured); a failing command stops the run
-  : > "$work/times"
-  for _ in $(seq "$R"); do
-    if ! /usr/bin/time -o "$work/time" -f "%e %M" "$@" > /dev/null 2> "$work/err"; then
-      echo "bench: this command failed, nothing measured: $*" >&2
-      head -20 "$work/err" >&2
-      return 1
-    fi
-    tail -1 "$work/time" >> "$work/times"
-    if [ "$(cut -d' ' -f1 < "$work/time" | cut -d. -f1)" -ge 20 ]; then break; fi
-  done
-  sort -n "$work/times" | head -1
-}
+. "$here/timing.sh"
 printf "%-22s %-8s %-10s %-10s %-8s %-10s\n" case compiler checked_s baseline_s ratio peak_MB
 for case in "skills_${K}x${M}:$src" "tree_${T}_children:$tree"; do
   file=${case#*:}

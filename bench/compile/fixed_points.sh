@@ -10,20 +10,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 OWL=${3:-$here/../../../shared/skiros2/owl}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-best() {  # best wall time (s) and its peak memory (KB) of R runs of a command (one run when a run takes over
-  # 20 s: the spread is then far below the differences measured); a failing command stops the run
-  : > "$work/times"
-  for _ in $(seq "$R"); do
-    if ! /usr/bin/time -o "$work/time" -f "%e %M" "$@" > /dev/null 2> "$work/err"; then
-      echo "bench: this command failed, nothing measured: $*" >&2
-      head -20 "$work/err" >&2
-      return 1
-    fi
-    tail -1 "$work/time" >> "$work/times"
-    if [ "$(cut -d' ' -f1 < "$work/time" | cut -d. -f1)" -ge 20 ]; then break; fi
-  done
-  sort -n "$work/times" | head -1
-}
+. "$here/timing.sh"
 row() {  # row CASE FILE INCLUDES...: checked against EZS_NO_CHECKS, both compilers
   name=$1
   file=$2

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "ezskiros/codegen/ontology_loader.hpp"
@@ -142,12 +143,10 @@ void BM_EvaluatePickPreStringBaseline(benchmark::State& state) {
 }
 BENCHMARK(BM_EvaluatePickPreStringBaseline)->Arg(100)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
-void BM_LoadSkirosOntology(benchmark::State& state) {
+/// The six real SkiROS2 files (../shared/skiros2/owl), if this checkout sits next to them.
+std::optional<ezs::codegen::LoadOptions> skiros2_set() {
   const std::string owl = EZS_SHARED_DIR "/owl";
-  if (!std::filesystem::exists(owl + "/skiros.owl")) {
-    state.SkipWithError("../shared/skiros2 is absent");
-    return;
-  }
+  if (!std::filesystem::exists(owl + "/skiros.owl")) return std::nullopt;
   ezs::codegen::LoadOptions o;
   o.files = {owl + "/skiros.owl",
              owl + "/skirosExtra.owl",
@@ -155,9 +154,18 @@ void BM_LoadSkirosOntology(benchmark::State& state) {
              owl + "/IEEE-1872-2015/cora.owl",
              owl + "/IEEE-1872-2015/coraX.owl",
              owl + "/IEEE-1872-2015/sumo.owl"};
+  return o;
+}
+
+void BM_LoadSkirosOntology(benchmark::State& state) {
+  const auto o = skiros2_set();
+  if (!o) {
+    state.SkipWithError("../shared/skiros2 is absent");
+    return;
+  }
   for (auto _ : state) {
     ezs::codegen::Diagnostics d;
-    auto m = ezs::codegen::load_ontology(o, d);
+    auto m = ezs::codegen::load_ontology(*o, d);
     benchmark::DoNotOptimize(m);
   }
 }
@@ -166,20 +174,13 @@ BENCHMARK(BM_LoadSkirosOntology)->Unit(benchmark::kMillisecond);
 /// The subclass queries of bench/rdflib/skiros2_backend.py (rdflib, SkiROS2's back end) on the same set: every
 /// class of the six SkiROS2 files against five common superclasses, through the launch-time lattice.
 void BM_SkirosSubclassQuery(benchmark::State& state) {
-  const std::string owl = EZS_SHARED_DIR "/owl";
-  if (!std::filesystem::exists(owl + "/skiros.owl")) {
+  const auto o = skiros2_set();
+  if (!o) {
     state.SkipWithError("../shared/skiros2 is absent");
     return;
   }
-  ezs::codegen::LoadOptions o;
-  o.files = {owl + "/skiros.owl",
-             owl + "/skirosExtra.owl",
-             owl + "/IEEE-1872-2015/RParts.owl",
-             owl + "/IEEE-1872-2015/cora.owl",
-             owl + "/IEEE-1872-2015/coraX.owl",
-             owl + "/IEEE-1872-2015/sumo.owl"};
   ezs::codegen::Diagnostics d;
-  const auto model = ezs::codegen::load_ontology(o, d);
+  const auto model = ezs::codegen::load_ontology(*o, d);
   const ezs::runtime::ClassLattice lattice(model);
   const char* supers[] = {"http://www.inf.ufrgs.br/phi-group/ontologies/sumo.owl#Entity",
                           "http://www.inf.ufrgs.br/phi-group/ontologies/sumo.owl#Device",

@@ -25,6 +25,17 @@ library::RunOptions demo(std::uint64_t seed) {
   o.quiet = true;
   return o;
 }
+// The demo task with its Object renamed to one the scene lacks, written to dir/task.xml.
+std::string task_with_missing_object(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::ifstream in(kTask);
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  text.replace(text.find("Object=\"skiros:Product-9\""), 25, "Object=\"skiros:Product-99\"");
+  std::ofstream(dir + "/task.xml") << text;
+  return dir + "/task.xml";
+}
 }  // namespace
 
 TEST_CASE("the demo succeeds for 10 seeds: the cup ends on spot_b, upright, and the world model says so") {
@@ -48,17 +59,8 @@ TEST_CASE("the demo succeeds for 10 seeds: the cup ends on spot_b, upright, and 
 
 TEST_CASE("a task whose Object does not exist is refused at launch: exit 1, nothing simulated") {
   const std::string dir = std::filesystem::temp_directory_path() / "ezs_e2e_refused";
-  std::filesystem::create_directories(dir);
-  {
-    std::ifstream in(kTask);
-    std::stringstream s;
-    s << in.rdbuf();
-    std::string text = s.str();
-    text.replace(text.find("Object=\"skiros:Product-9\""), 25, "Object=\"skiros:Product-99\"");
-    std::ofstream(dir + "/task.xml") << text;
-  }
   auto o = demo(1);
-  o.launch.task = dir + "/task.xml";
+  o.launch.task = task_with_missing_object(dir);
   std::ostringstream out, err;
   const auto r = library::run_session(o, out, err);
   CHECK(r.exit_code == 1);
@@ -72,17 +74,8 @@ TEST_CASE("a task whose Object does not exist is refused at launch: exit 1, noth
 
 TEST_CASE("a refused run still writes its record: the launch report, no scene, no samples") {
   const std::string dir = std::filesystem::temp_directory_path() / "ezs_e2e_refused_record";
-  std::filesystem::create_directories(dir);
-  {
-    std::ifstream in(kTask);
-    std::stringstream s;
-    s << in.rdbuf();
-    std::string text = s.str();
-    text.replace(text.find("Object=\"skiros:Product-9\""), 25, "Object=\"skiros:Product-99\"");
-    std::ofstream(dir + "/task.xml") << text;
-  }
   auto o = demo(1);
-  o.launch.task = dir + "/task.xml";
+  o.launch.task = task_with_missing_object(dir);
   o.record = dir + "/refused.json";
   std::ostringstream out, err;
   CHECK(library::run_session(o, out, err).exit_code == 1);

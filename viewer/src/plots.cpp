@@ -93,14 +93,14 @@ std::vector<std::string> write_plots(const RecordFile& record, const std::string
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
     throw codegen::InputError({record.path, 0}, "cannot plot: gnuplot is not installed (Debian: gnuplot-nox)");
   const std::string script_path = dir + "/." + stem + "-plots.gp";
+  // The path goes to the shell in double quotes: refuse the characters that would end or expand them.
+  if (script_path.find_first_of("\"$`\\") != std::string::npos)
+    throw codegen::InputError({dir, 0}, "cannot plot into a directory whose name contains \", $, ` or \\");
   {
     std::ofstream out(script_path, std::ios::binary | std::ios::trunc);
     out << plot_script(record, dir, stem);
     if (!out) throw codegen::InputError({script_path, 0}, "cannot write the plot script");
   }
-  // The path goes to the shell in double quotes: refuse the characters that would end or expand them.
-  if (script_path.find_first_of("\"$`\\") != std::string::npos)
-    throw codegen::InputError({dir, 0}, "cannot plot into a directory whose name contains \", $, ` or \\");
   const int status = std::system(("gnuplot \"" + script_path + "\"").c_str());
   std::remove(script_path.c_str());
   if (status != 0) throw codegen::InputError({record.path, 0}, "gnuplot failed to draw the plots");
