@@ -4,6 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SERD REQUIRED IMPORTED_TARGET serd-0)
 
 add_library(ezskiros_ontology STATIC
+  src/atomic_file.cpp
   src/diagnostics.cpp
   src/iri.cpp
   src/rdf_xml_reader.cpp

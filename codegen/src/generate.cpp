@@ -1,9 +1,9 @@
 #include "ezskiros/codegen/generate.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/cpp_names.hpp"
 #include "ezskiros/codegen/header_writer.hpp"
 #include "ezskiros/codegen/ontology_loader.hpp"
@@ -19,19 +19,6 @@ constexpr const char* kUsage =
     "  Generates DIR/NAME.hpp (NAME defaults to the first file's name) from OWL RDF/XML or Turtle files and\n"
     "  the ontologies they import (found among the files given or on the search path).\n"
     "  Exit 0: written; 1: usage error; 2: unusable input (nothing written).\n";
-
-/// Write to a temporary file and rename: a reader never sees half a header, and an error leaves the old one.
-void write_atomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError({tmp.string(), 0}, "cannot write");
-    out << text;
-    out.flush();
-    if (!out) throw InputError({tmp.string(), 0}, "cannot write");
-  }
-  fs::rename(tmp, path);
-}
 
 }  // namespace
 
@@ -100,8 +87,8 @@ int generator_main(const std::vector<std::string>& args, std::ostream& out, std:
       for (const auto& r : names.renamings) err << "ezskiros gen: renamed " << r << "\n";
     fs::create_directories(out_dir);
     const fs::path target = fs::path(out_dir) / (name + ".hpp");
-    write_atomically(target, header);
-    write_atomically(fs::path(out_dir) / (name + "_digest.hpp"), write_digest(model, options));
+    write_atomically(target.string(), header, "the header");
+    write_atomically((fs::path(out_dir) / (name + "_digest.hpp")).string(), write_digest(model, options), "the header");
     if (!quiet)
       out << "ezskiros gen: wrote " << target.string() << " (" << model.classes.size() << " classes, "
           << model.properties.size() << " properties)\n";

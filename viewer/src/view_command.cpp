@@ -1,10 +1,9 @@
 #include "ezskiros/viewer/view_command.hpp"
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 
+#include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/diagnostics.hpp"
 #include "html_page.hpp"
 #include "plots.hpp"
@@ -21,16 +20,6 @@ constexpr const char* kPlotUsage =
     "usage: ezskiros plot RECORD [--out-dir DIR]\n"
     "  PNG plots of a recorded run with gnuplot: DIR/<name>-joints.png (joint positions against time, with the\n"
     "  limits) and DIR/<name>-planning.png (planning time per motion). Default DIR: the record's directory.\n";
-
-void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw codegen::InputError({path, 0}, "cannot write the page");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw codegen::InputError({path, 0}, "cannot write the page");
-}
 
 // RECORD plus one "--flag VALUE" option; returns the exit code for a usage error, or -1 to go on.
 int parse(const std::vector<std::string>& args, const char* flag, const char* usage, std::string& record,
@@ -67,7 +56,7 @@ void write_view(const std::string& record_path, const std::string& html_path) {
   const RecordFile record = read_record(record_path);
   const std::string title =
       std::filesystem::path(record_path).filename().string() + ": " + record.json["outcome"].get<std::string>();
-  write_atomically(html_path, render_page(record.text, title));
+  codegen::write_atomically(html_path, render_page(record.text, title), "the page");
 }
 
 int view_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {

@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <ostream>
 
+#include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/diagnostics.hpp"
 #include "ezskiros/library/record_scene.hpp"
 
@@ -119,13 +119,7 @@ std::string Recorder::json(std::uint64_t seed, const std::string& outcome) const
 }
 
 void Recorder::save(const std::string& path, std::uint64_t seed, const std::string& outcome) const {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << json(seed, outcome);
-    if (!out) throw codegen::InputError({path, 0}, "cannot write the record");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw codegen::InputError({path, 0}, "cannot write the record");
+  codegen::write_atomically(path, json(seed, outcome), "the record");
 }
 
 }  // namespace ezs::library
