@@ -14,6 +14,7 @@ add_library(ezskiros_ontology STATIC
   src/ontology_loader.cpp
   src/prefixes.cpp
   src/cpp_names.cpp
+  src/cpp_text.cpp
   src/header_writer.cpp
   src/generate.cpp)
 add_library(ezskiros::ontology ALIAS ezskiros_ontology)

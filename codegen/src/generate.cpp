@@ -1,10 +1,12 @@
 #include "ezskiros/codegen/generate.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 
 #include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/cpp_names.hpp"
+#include "ezskiros/codegen/cpp_text.hpp"
 #include "ezskiros/codegen/header_writer.hpp"
 #include "ezskiros/codegen/ontology_loader.hpp"
 
@@ -18,14 +20,23 @@ constexpr const char* kUsage =
     "usage: ezskiros gen --owl FILE... --out DIR [--name NAME] [--namespace NS] [--search-path DIR]... [--quiet]\n"
     "  Generates DIR/NAME.hpp (NAME defaults to the first file's name) from OWL RDF/XML or Turtle files and\n"
     "  the ontologies they import (found among the files given or on the search path).\n"
-    "  Exit 0: written; 1: usage error; 2: unusable input (nothing written).\n";
+    "  Exit 0: written; 1: usage error; 2: unusable input or unwritable output (nothing written); 3: the header\n"
+    "  was replaced but its digest could not be (the pair does not compile until regenerated).\n";
+
+/// --name becomes a file name and a C++ namespace suffix: a name, never a path.
+bool is_set_name(const std::string& name) {
+  if (name.empty() || name.size() > 128) return false;
+  for (const unsigned char c : name)
+    if (std::isalnum(c) == 0 && c != '_' && c != '-') return false;
+  return std::isalpha(static_cast<unsigned char>(name[0])) != 0 || name[0] == '_';
+}
 
 }  // namespace
 
 int generator_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   LoadOptions load;
   std::string out_dir, name, outer;
-  bool quiet = false;
+  bool quiet = false, named = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> const std::string* {
@@ -45,6 +56,7 @@ int generator_main(const std::vector<std::string>& args, std::ostream& out, std:
       const auto* v = value("--name");
       if (v == nullptr) return 1;
       name = *v;
+      named = true;
     } else if (a == "--namespace") {
       const auto* v = value("--namespace");
       if (v == nullptr) return 1;
@@ -67,7 +79,12 @@ int generator_main(const std::vector<std::string>& args, std::ostream& out, std:
     err << "ezskiros gen: --owl and --out are required\n" << kUsage;
     return 1;
   }
-  if (name.empty()) name = fs::path(load.files.front()).stem().string();
+  if (!named) name = fs::path(load.files.front()).stem().string();
+  if (!is_set_name(name)) {
+    err << "ezskiros gen: " << (named ? "--name" : "the header's name (from the first file; give --name)") << " '"
+        << name << "' is not a name: use letters, digits, '_' and '-', starting with a letter or '_'\n";
+    return 1;
+  }
   if (!outer.empty() && cpp_identifier(outer) != outer) {
     err << "ezskiros gen: --namespace '" << outer << "' is not a C++ identifier\n";
     return 1;
@@ -84,11 +101,23 @@ int generator_main(const std::vector<std::string>& args, std::ostream& out, std:
     const std::string header = write_header(model, names, options, diag);
     for (const auto& w : diag.warnings()) err << w << "\n";
     if (!quiet)
-      for (const auto& r : names.renamings) err << "ezskiros gen: renamed " << r << "\n";
+      for (const auto& r : names.renamings) err << "ezskiros gen: renamed " << cpp_comment_text(r) << "\n";
     fs::create_directories(out_dir);
     const fs::path target = fs::path(out_dir) / (name + ".hpp");
-    write_atomically(target.string(), header, "the header");
-    write_atomically((fs::path(out_dir) / (name + "_digest.hpp")).string(), write_digest(model, options), "the header");
+    // Both files are written in full before either replaces its predecessor; the digest includes the header
+    // and static_asserts that their fingerprints match, so a pair torn by a crash between the renames fails
+    // to compile with a message saying so instead of checking against the wrong ontology.
+    PendingWrite header_file(target.string(), header, "the header");
+    PendingWrite digest_file((fs::path(out_dir) / (name + "_digest.hpp")).string(), write_digest(model, options),
+                             "the digest header");
+    header_file.commit();
+    try {
+      digest_file.commit();
+    } catch (const InputError& e) {
+      err << e.what() << "\nezskiros gen: " << target.string()
+          << " was replaced but its digest was not: regenerate before building\n";
+      return 3;
+    }
     if (!quiet)
       out << "ezskiros gen: wrote " << target.string() << " (" << model.classes.size() << " classes, "
           << model.properties.size() << " properties)\n";

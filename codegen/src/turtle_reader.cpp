@@ -17,7 +17,8 @@ namespace ezs::codegen {
 namespace {
 
 std::string str(const SerdNode* n) {
-  return n == nullptr || n->buf == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(n->buf), n->n_bytes);
+  return n == nullptr || n->buf == nullptr ? std::string()
+                                           : std::string(reinterpret_cast<const char*>(n->buf), n->n_bytes);
 }
 
 // serd reads through this source one byte at a time, so the newline count is the line of the statement
@@ -38,7 +39,9 @@ extern "C" size_t read_source(void* buf, size_t size, size_t nmemb, void* stream
   s->pos += n;
   return n / (size == 0 ? 1 : size);
 }
-extern "C" int source_error(void*) { return 0; }
+extern "C" int source_error(void*) {
+  return 0;
+}
 
 struct Reader {
   RdfGraph graph;
@@ -54,7 +57,8 @@ struct Reader {
         SerdNode expanded = serd_env_expand_node(env, n);
         if (expanded.buf == nullptr) {
           if (error.empty()) {
-            error = n->type == SERD_CURIE ? "undeclared prefix in '" + str(n) + "'" : "cannot resolve IRI <" + str(n) + ">";
+            error =
+                n->type == SERD_CURIE ? "undeclared prefix in '" + str(n) + "'" : "cannot resolve IRI <" + str(n) + ">";
             error_line = source.line;
           }
           return {Term::Kind::iri, str(n), {}, {}};
@@ -110,12 +114,56 @@ std::string base_for(const std::string& name) {
   return "file://" + (ec ? name : abs.string());
 }
 
+/// serd reads nested blank nodes `[ ... ]` and collections `( ... )` by recursion, one stack frame group
+/// per level: 20,000 levels overflow the stack. Real ontologies nest a few levels (OWL restrictions inside
+/// unions: under 10), so the reader refuses more than kMaxNesting before serd sees the text. The scan skips
+/// IRIs, strings (all four quote forms, with escapes) and comments, where brackets mean nothing.
+constexpr int kMaxNesting = 128;
+
+void check_nesting(const std::string& text, const std::string& name) {
+  int depth = 0, line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '<') {
+      while (i + 1 < text.size() && text[i + 1] != '>' && text[i + 1] != '\n') ++i;
+      ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool triple = i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c;
+      i += triple ? 3 : 1;
+      for (; i < text.size(); ++i) {
+        if (text[i] == '\\') {
+          ++i;
+          continue;
+        }
+        if (text[i] == '\n') ++line;
+        if (text[i] != c) continue;
+        if (!triple) break;
+        if (i + 2 < text.size() && text[i + 1] == c && text[i + 2] == c) {
+          i += 2;
+          break;
+        }
+      }
+    } else if (c == '[' || c == '(') {
+      if (++depth > kMaxNesting)
+        throw InputError({name, line}, "blank nodes and collections nested more than " + std::to_string(kMaxNesting) +
+                                           " deep (docs/hardening.md, \"Limits\")");
+    } else if (c == ']' || c == ')') {
+      depth = depth > 0 ? depth - 1 : 0;
+    }
+  }
+}
+
 RdfGraph parse(const std::string& text, const std::string& name) {
   if (text.find('\0') != std::string::npos) {
     const auto at = text.find('\0');
     throw InputError({name, 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'))},
                      "not Turtle: the file contains a NUL byte (binary data?)");
   }
+  check_nesting(text, name);
   Reader r;
   r.graph.file = name;
   r.source.text = &text;
@@ -147,6 +195,8 @@ RdfGraph read_turtle(const std::string& path) {
   return parse(text.str(), path);
 }
 
-RdfGraph read_turtle_text(const std::string& text, const std::string& name) { return parse(text, name); }
+RdfGraph read_turtle_text(const std::string& text, const std::string& name) {
+  return parse(text, name);
+}
 
 }  // namespace ezs::codegen

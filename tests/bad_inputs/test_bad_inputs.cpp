@@ -80,3 +80,27 @@ TEST_CASE("fuzz regression: a typing axiom naming a W3C IRI that is no class (ma
   CHECK(e.str().find("warning: <http://www.w3.org/2000/XMLSchema#float> is used as a class but is none; it constrains nothing") !=
         std::string::npos);
 }
+
+TEST_CASE("deeply nested Turtle: refused before the reader recurses, in ontologies and scenes") {
+  for (const char* open : {"[ e:p ", "( "}) {
+    CAPTURE(open);
+    std::string ttl = "@prefix e: <http://e/#> .\ne:a e:p\n";
+    for (int i = 0; i < 20000; ++i) ttl += open;
+    CHECK_THROWS_WITH_AS((void)read_turtle_text(ttl, "deep.ttl"),
+                         "deep.ttl:3: error: blank nodes and collections nested more than 128 deep "
+                         "(docs/hardening.md, \"Limits\")",
+                         InputError);
+  }
+  // Brackets inside strings, IRIs and comments are not nesting.
+  std::string quoted = "@prefix e: <http://e/#> .\n# [[[[ (((( \ne:a e:p \"" + std::string(500, '[') + "\" , \"\"\"" +
+                       std::string(500, '(') + "\"\"\" , <http://e/#" + std::string(200, '(') + "> .\n";
+  CHECK(read_turtle_text(quoted, "quoted.ttl").triples.size() == 3);
+}
+
+TEST_CASE("a task file with entity declarations is refused before any expansion") {
+  CHECK_THROWS_WITH_AS((void)ezs::runtime::read_task(bad("entity_task.xml")),
+                       (bad("entity_task.xml") +
+                        ":3: error: task files take no entity declarations (<!ENTITY ...>): write the values out")
+                           .c_str(),
+                       InputError);
+}

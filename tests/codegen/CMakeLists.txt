@@ -6,12 +6,16 @@ add_executable(test_codegen
   test_cpp_names.cpp
   test_header_writer.cpp
   test_generate.cpp
-  test_skiros2_real.cpp)
+  test_skiros2_real.cpp
+  test_hostile_names.cpp)
 target_link_libraries(test_codegen PRIVATE ezskiros_ontology ezs_doctest_main)
 target_compile_definitions(test_codegen PRIVATE
   EZS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   EZS_SHARED_DIR="${EZS_SHARED_DIR}"
-  EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl")
+  EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl"
+  EZS_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include"
+  EZS_TEST_GXX="${EZS_g++_PATH}"
+  EZS_TEST_CLANGXX="${EZS_clang++_PATH}")
 ezskiros_warnings(test_codegen)
 doctest_discover_tests(test_codegen TEST_PREFIX "codegen." PROPERTIES SKIP_RETURN_CODE 77)
 

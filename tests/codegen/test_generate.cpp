@@ -48,7 +48,7 @@ TEST_CASE("unusable input: exit 2, the error on stderr, and the previous header 
     CHECK(r.err.find(ezs_test::data(bad) + ":") == 0);
     CHECK(r.err.find(": error: ") != std::string::npos);
     CHECK(ezs_test::slurp(dir.file("x.hpp")) == "// previous\n");
-    CHECK_FALSE(std::filesystem::exists(dir.file("x.hpp.tmp")));
+    CHECK(ezs_test::temporaries_of(dir.file("x.hpp")).empty());
   }
 }
 

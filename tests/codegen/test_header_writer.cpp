@@ -54,11 +54,14 @@ TEST_CASE("an equivalent class is an alias of its group's representative") {
 
 TEST_CASE("the member surface has one member per property") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
-  CHECK(contains(h, "  template <class Object>\n    requires ::ezs::valid_relation<::base::holds, Self, Object>\n"
-                    "  constexpr auto holds(const Object& object, const char* file = __builtin_FILE(), unsigned line = "
+  // Template and function parameters are spelled ezs_...: no ontology name can become one (cpp_identifier).
+  CHECK(contains(h, "  template <class ezs_Object>\n"
+                    "    requires ::ezs::valid_relation<::base::holds, ezs_Self, ezs_Object>\n"
+                    "  constexpr auto holds(const ezs_Object& ezs_object, const char* ezs_file = __builtin_FILE(), "
+                    "unsigned ezs_line = __builtin_LINE()) const {\n"));
+  CHECK(contains(h, "  template <class ezs_S = ezs_Self>\n    requires ::ezs::valid_data_subject<::base::weight, ezs_S>\n"
+                    "  constexpr auto weight(const char* ezs_file = __builtin_FILE(), unsigned ezs_line = "
                     "__builtin_LINE()) const {\n"));
-  CHECK(contains(h, "  template <class S = Self>\n    requires ::ezs::valid_data_subject<::base::weight, S>\n"
-                    "  constexpr auto weight(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) const {\n"));
 }
 
 TEST_CASE("same input, same bytes; the outer namespace wraps everything") {

@@ -86,7 +86,7 @@ TEST_CASE("saving a scene and loading it back gives the same world model; saving
   ezs_test::TempDir dir("scene_save");
   const std::string path = dir.file("saved.turtle");
   save_scene(*d.world, path);
-  CHECK_FALSE(std::filesystem::exists(path + ".tmp." + std::to_string(::getpid())));
+  CHECK(ezs_test::temporaries_of(path).empty());
   WorldModel again(d.onto);
   add_scene_graph(again, ezs::codegen::read_turtle(path));
   CHECK(again == *d.world);
@@ -147,9 +147,8 @@ TEST_CASE("a writer killed mid-save leaves the previous scene intact") {
     ::_exit(0);
   }
   // Kill it while it writes: once its temporary file exists (or after 10 s, whichever comes first).
-  const std::string tmp = path + ".tmp." + std::to_string(child);
-  for (int i = 0; i < 10000 && !std::filesystem::exists(tmp); ++i) ::usleep(1000);
-  const bool caught_writing = std::filesystem::exists(tmp);
+  for (int i = 0; i < 10000 && ezs_test::temporaries_of(path).empty(); ++i) ::usleep(1000);
+  const bool caught_writing = !ezs_test::temporaries_of(path).empty();
   ::kill(child, SIGKILL);
   int status = 0;
   ::waitpid(child, &status, 0);

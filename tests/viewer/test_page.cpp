@@ -78,14 +78,15 @@ TEST_CASE("ezskiros view writes the page, and a bad record exits 2 naming file a
 
 TEST_CASE("the plot script draws every joint with its limits, the held interval, and each plan by its node") {
   const RecordFile r = read_record(ezs_test::write_file("plot.json", ezs_test::minimal_record()));
-  const std::string g = plot_script(r, "out", "plot");
+  const std::string g = plot_script(r, "out/plot-joints.png", "out/plot-planning.png");
   CHECK(count(g, "$joints << EOD\n0 0.5\n0.1 0.6\nEOD\n") == 1);
   CHECK(count(g, "set title 'j1'\nset yrange [-3.48:3.48]\n") == 1);
   CHECK(count(g,
               "plot $joints using 1:2 with lines lw 2 lc rgb '#1f4fbf', -3 with lines dt 2 lc rgb '#d7263d', 3 with") ==
         1);
   CHECK(count(g, "set object rect from 0.1, graph 0 to 0.1, graph 1") == 1);  // held from the second sample to the end
-  CHECK(count(g, "$plans << EOD\n0 1.5 1 \"pick@4/move_arm#2\"\nEOD\n") == 1);
-  CHECK(count(g, "set output 'out/plot-joints.png.tmp'") == 1);
-  CHECK(count(g, "set output 'out/plot-planning.png.tmp'") == 1);
+  CHECK(count(g, "$plans << EOD\n0 1.5 1\nEOD\n") == 1);
+  CHECK(count(g, "set xtics ('pick@4/move_arm#2' 0)\n") == 1);
+  CHECK(count(g, "set output 'out/plot-joints.png'") == 1);
+  CHECK(count(g, "set output 'out/plot-planning.png'") == 1);
 }

@@ -1,18 +1,41 @@
 #include "plots.hpp"
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
+#include <filesystem>
 #include <sstream>
+#include <utility>
+#include <vector>
 
+#include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/diagnostics.hpp"
 
 namespace ezs::viewer {
 
 namespace {
-std::string quoted(const std::string& s) {  // a gnuplot single-quoted string
+// Lexical rules of gnuplot 5.4 (its manual, "quote marks" and "substitution"): a single-quoted string is
+// taken literally, with '' for a quote, and is the one place where neither backquote command substitution
+// nor @macro expansion happens; a line break ends the command. So every string from a record reaches the
+// script as a single-quoted string with its line breaks and other control characters replaced, and no
+// record string is ever written outside one (the datablocks hold numbers only).
+std::string quoted(const std::string& s) {
   std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\'') {
+      out += "''";
+    } else if (c < 0x20 || c == 0x7f) {
+      out += ' ';
+    } else {
+      out += ch;
+    }
+  }
   return out + "'";
 }
 // The last two segments of a node path: "pick@4/move_arm#2".
@@ -24,7 +47,7 @@ std::string short_node(const std::string& path) {
 }
 }  // namespace
 
-std::string plot_script(const RecordFile& record, const std::string& dir, const std::string& stem) {
+std::string plot_script(const RecordFile& record, const std::string& joints_png, const std::string& planning_png) {
   const nlohmann::json& j = record.json;
   std::ostringstream g;
   g.precision(6);
@@ -38,16 +61,18 @@ std::string plot_script(const RecordFile& record, const std::string& dir, const 
   g << "EOD\n";
   g << "$plans << EOD\n";
   int n = 0;
+  std::string xtics;  // the plans' labels: strings, so program text in quoted(), never datablock text
   for (const auto& p : j["trajectories"]) {
     const std::string label =
         p.contains("node") ? short_node(p["node"].get<std::string>()) : "motion " + std::to_string(n + 1);
-    g << n++ << ' ' << p["planning_ms"].get<double>() << ' ' << p["duration"].get<double>() << " \"" << label << "\"\n";
+    xtics += (xtics.empty() ? "" : ", ") + quoted(label) + " " + std::to_string(n);
+    g << n++ << ' ' << p["planning_ms"].get<double>() << ' ' << p["duration"].get<double>() << "\n";
   }
   g << "EOD\n";
   const nlohmann::json& joints =
       j.contains("scene") && !j["scene"].is_null() ? j["scene"]["joints"] : nlohmann::json::array();
   g << "set terminal pngcairo size 960,640 font 'DejaVu Sans,9'\n";
-  g << "set output " << quoted(dir + "/" + stem + "-joints.png.tmp") << "\n";
+  g << "set output " << quoted(joints_png) << "\n";
   g << "set multiplot layout 2,3 title "
     << quoted("joint positions (rad) against time (s); dashed: the limits; shaded: an object held. " + record.path +
               ": " + j["outcome"].get<std::string>())
@@ -79,35 +104,69 @@ std::string plot_script(const RecordFile& record, const std::string& dir, const 
   g << "unset multiplot\nset output\n";
   g << "reset\nset terminal pngcairo size 720,400 font 'DejaVu Sans,9'\n";
   g << "set termoption noenhanced\n";
-  g << "set output " << quoted(dir + "/" + stem + "-planning.png.tmp") << "\n";
+  g << "set output " << quoted(planning_png) << "\n";
   g << "set title " << quoted("planning time per motion, " + record.path) << "\n";
   g << "set style fill solid 0.8\nset boxwidth 0.6\nset grid y\nset key off\nset ylabel 'planning time (ms)'\n";
   g << "set yrange [0:*]\nset bmargin 6\nset rmargin 10\nset xtics rotate by -30\nset xrange [-0.6:"
     << (n > 0 ? n : 1) - 0.4 << "]\n";
-  g << "plot $plans using 1:2:xtic(4) with boxes lc rgb '#18a558'\n";
+  if (!xtics.empty()) g << "set xtics (" << xtics << ")\n";
+  g << "plot $plans using 1:2 with boxes lc rgb '#18a558'\n";
   g << "set output\n";
   return g.str();
 }
 
-std::vector<std::string> write_plots(const RecordFile& record, const std::string& dir, const std::string& stem) {
-  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
-    throw codegen::InputError({record.path, 0}, "cannot plot: gnuplot is not installed (Debian: gnuplot-nox)");
-  const std::string script_path = dir + "/." + stem + "-plots.gp";
-  // The path goes to the shell in double quotes: refuse the characters that would end or expand them.
-  if (script_path.find_first_of("\"$`\\") != std::string::npos)
-    throw codegen::InputError({dir, 0}, "cannot plot into a directory whose name contains \", $, ` or \\");
-  {
-    std::ofstream out(script_path, std::ios::binary | std::ios::trunc);
-    out << plot_script(record, dir, stem);
-    if (!out) throw codegen::InputError({script_path, 0}, "cannot write the plot script");
+namespace {
+
+/// Runs gnuplot on `script` (no shell: the arguments go to exec as they are). Returns its exit status, or
+/// -1 when gnuplot cannot be started.
+int run_gnuplot(const std::string& script) {
+  const char* argv[] = {"gnuplot", script.c_str(), nullptr};
+  pid_t pid = 0;
+  // posix_spawnp takes char* const[]; gnuplot does not write to its arguments.
+  if (::posix_spawnp(&pid, "gnuplot", nullptr, nullptr, const_cast<char* const*>(argv), environ) != 0) return -1;
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// A private directory for gnuplot's output beside the final files: nobody else can plant a file or a
+/// symlink in it, and it is removed (with whatever is left in it) at scope exit.
+struct PrivateDir {
+  std::string path;
+  explicit PrivateDir(const std::string& parent) {
+    std::string pattern = parent + "/.ezskiros-plot-XXXXXX";
+    std::vector<char> name(pattern.begin(), pattern.end());
+    name.push_back('\0');
+    if (::mkdtemp(name.data()) == nullptr)
+      throw codegen::InputError({parent, 0}, std::string("cannot plot into this directory: ") + std::strerror(errno));
+    path = name.data();
   }
-  const int status = std::system(("gnuplot \"" + script_path + "\"").c_str());
-  std::remove(script_path.c_str());
+  ~PrivateDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  PrivateDir(const PrivateDir&) = delete;
+  PrivateDir& operator=(const PrivateDir&) = delete;
+};
+
+}  // namespace
+
+std::vector<std::string> write_plots(const RecordFile& record, const std::string& dir, const std::string& stem) {
+  for (const unsigned char c : dir + stem)
+    if (c < 0x20 || c == 0x7f)
+      throw codegen::InputError({dir, 0}, "cannot plot into a path that contains a control character");
+  const PrivateDir work(dir);
+  const std::string joints = work.path + "/joints.png", planning = work.path + "/planning.png";
+  codegen::write_atomically(work.path + "/plots.gp", plot_script(record, joints, planning), "the plot script");
+  const int status = run_gnuplot(work.path + "/plots.gp");
+  if (status < 0)
+    throw codegen::InputError({record.path, 0}, "cannot plot: gnuplot is not installed (Debian: gnuplot-nox)");
   if (status != 0) throw codegen::InputError({record.path, 0}, "gnuplot failed to draw the plots");
   std::vector<std::string> written;
-  for (const char* name : {"-joints.png", "-planning.png"}) {
+  for (const auto& [from, name] : {std::pair{joints, "-joints.png"}, std::pair{planning, "-planning.png"}}) {
     const std::string file = dir + "/" + stem + name;
-    if (std::rename((file + ".tmp").c_str(), file.c_str()) != 0)
+    if (std::rename(from.c_str(), file.c_str()) != 0)
       throw codegen::InputError({file, 0}, "gnuplot did not write the plot");
     written.push_back(file);
   }

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/diagnostics.hpp"
 
 namespace ezs::runtime {
@@ -20,10 +21,17 @@ const std::string kRdfs = codegen::vocab::rdfs;
 const std::string kOwl = codegen::vocab::owl;
 
 bool is_schema_type(const std::string& t) {
-  static const std::set<std::string> schema = {
-      kOwl + "Class", kRdfs + "Class", kOwl + "ObjectProperty", kOwl + "DatatypeProperty",
-      kOwl + "AnnotationProperty", kOwl + "Ontology", kOwl + "FunctionalProperty", kRdf + "Property",
-      kOwl + "TransitiveProperty", kOwl + "SymmetricProperty", kOwl + "Restriction"};
+  static const std::set<std::string> schema = {kOwl + "Class",
+                                               kRdfs + "Class",
+                                               kOwl + "ObjectProperty",
+                                               kOwl + "DatatypeProperty",
+                                               kOwl + "AnnotationProperty",
+                                               kOwl + "Ontology",
+                                               kOwl + "FunctionalProperty",
+                                               kRdf + "Property",
+                                               kOwl + "TransitiveProperty",
+                                               kOwl + "SymmetricProperty",
+                                               kOwl + "Restriction"};
   return schema.count(t) != 0;
 }
 
@@ -48,8 +56,10 @@ void add_scene_graph(WorldModel& world, const codegen::RdfGraph& scene) {
     for (const auto* t : triples) {
       if (t->predicate.value != kRdf + "type" || !t->object.is_iri()) continue;
       if (t->object.value == kOwl + "NamedIndividual") continue;
-      if (is_schema_type(t->object.value)) schema = true;
-      else types.push_back(t->object.value);
+      if (is_schema_type(t->object.value))
+        schema = true;
+      else
+        types.push_back(t->object.value);
     }
     if (types.empty() || (schema && types.empty())) continue;
     // The most specific type is the element's class; the others are kept.
@@ -69,8 +79,10 @@ void add_scene_graph(WorldModel& world, const codegen::RdfGraph& scene) {
       // Schema statements (rdfs:subClassOf, owl:...) describe classes, not the scene: the ontology has them.
       if (codegen::is_w3c_vocabulary(t->predicate.value) && t->predicate.value != kRdfs + "label") continue;
       if (t->object.is_literal()) {
-        if (t->predicate.value == kRdfs + "label") e.label = t->object.value;
-        else e.data.push_back({t->predicate.value, {t->object.value, t->object.datatype}, t->line});
+        if (t->predicate.value == kRdfs + "label")
+          e.label = t->object.value;
+        else
+          e.data.push_back({t->predicate.value, {t->object.value, t->object.datatype}, t->line});
       } else if (t->object.is_iri()) {
         relations.emplace_back(subject, t->predicate.value, t->object.value, t->line);
       }
@@ -93,11 +105,21 @@ std::string escape_string(const std::string& s) {
   std::string out = "\"";
   for (unsigned char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (c < 0x20 || c == 0x7f) {
           char buf[8];
@@ -182,20 +204,7 @@ std::string scene_turtle(const WorldModel& world) {
 }
 
 void save_scene(const WorldModel& world, const std::string& path) {
-  const std::string text = scene_turtle(world);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) throw codegen::InputError({path, 0}, "cannot write the scene (temporary file " + tmp + ")");
-  const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
-                       ::fsync(::fileno(f)) == 0;
-  if (std::fclose(f) != 0 || !written) {
-    std::remove(tmp.c_str());
-    throw codegen::InputError({path, 0}, "cannot write the scene: the disk may be full; the previous file is kept");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw codegen::InputError({path, 0}, "cannot replace the scene file; the previous file is kept");
-  }
+  codegen::write_atomically(path, scene_turtle(world), "the scene (the previous file is kept)");
 }
 
 }  // namespace ezs::runtime

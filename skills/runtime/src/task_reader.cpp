@@ -1,6 +1,7 @@
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -26,9 +27,13 @@ extern "C" void collect(void* ctx, xmlErrorPtr e) {
     errors->message.pop_back();
   errors->line = e->line;
 }
-extern "C" xmlParserInputPtr no_external(const char*, const char*, xmlParserCtxtPtr) { return nullptr; }
+extern "C" xmlParserInputPtr no_external(const char*, const char*, xmlParserCtxtPtr) {
+  return nullptr;
+}
 
-std::string str(const xmlChar* s) { return s == nullptr ? std::string() : reinterpret_cast<const char*>(s); }
+std::string str(const xmlChar* s) {
+  return s == nullptr ? std::string() : reinterpret_cast<const char*>(s);
+}
 
 const std::map<std::string, node_kind>& processors() {
   static const std::map<std::string, node_kind> p = {
@@ -61,7 +66,9 @@ class Reader {
         body.push_back(c);
       }
     }
-    if (body.size() != 1) fail(root, "<task> must hold exactly one tree (a processor or a <skill>), it holds " + std::to_string(body.size()));
+    if (body.size() != 1)
+      fail(root,
+           "<task> must hold exactly one tree (a processor or a <skill>), it holds " + std::to_string(body.size()));
     t.root = node(body.front(), 0);
     return t;
   }
@@ -91,8 +98,10 @@ class Reader {
         xmlChar* v = xmlNodeListGetString(n->doc, a->children, 1);
         const std::string key = str(a->name), value = str(v);
         xmlFree(v);
-        if (key == "type") out.skill = value;
-        else out.args.push_back({key, value, out.line});
+        if (key == "type")
+          out.skill = value;
+        else
+          out.args.push_back({key, value, out.line});
       }
       if (out.skill.empty()) fail(n, "<skill> needs a type attribute (the skill's name)");
       for (xmlNode* c = n->children; c != nullptr; c = c->next)
@@ -123,19 +132,41 @@ class Reader {
 
 }  // namespace
 
+namespace {
+
+/// A task is a small tree of skills: a file larger than this is a mistake or an attack (docs/hardening.md,
+/// "Limits").
+constexpr std::size_t kMaxTaskBytes = std::size_t{16} << 20;
+
+int line_at(const std::string& text, std::size_t pos) {
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+}
+
+}  // namespace
+
 Task read_task_text(const std::string& text, const std::string& name) {
+  if (text.size() > kMaxTaskBytes)
+    throw codegen::InputError({name, 0}, "task file of " + std::to_string(text.size()) + " bytes; the limit is " +
+                                             std::to_string(kMaxTaskBytes) + " (docs/hardening.md, \"Limits\")");
+  // Entities expand inside attribute values however libxml2 is configured, and one 100 KB entity referenced
+  // thousands of times costs minutes: a task file has no use for them, so none is read.
+  if (const auto at = text.find("<!ENTITY"); at != std::string::npos)
+    throw codegen::InputError({name, line_at(text, at)},
+                              "task files take no entity declarations (<!ENTITY ...>): write the values out");
   Errors errors;
   xmlSetStructuredErrorFunc(&errors, collect);
   const xmlExternalEntityLoader previous = xmlGetExternalEntityLoader();
   xmlSetExternalEntityLoader(no_external);
   xmlDocPtr doc = nullptr;
   if (text.size() < static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    doc = xmlReadMemory(text.data(), static_cast<int>(text.size()), name.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOWARNING);
+    doc = xmlReadMemory(text.data(), static_cast<int>(text.size()), name.c_str(), nullptr,
+                        XML_PARSE_NONET | XML_PARSE_NOWARNING);
   xmlSetExternalEntityLoader(previous);
   xmlSetStructuredErrorFunc(nullptr, nullptr);
   if (doc == nullptr || !errors.message.empty()) {
     if (doc != nullptr) xmlFreeDoc(doc);
-    throw codegen::InputError({name, errors.line}, "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
+    throw codegen::InputError({name, errors.line},
+                              "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
   }
   try {
     xmlNode* root = xmlDocGetRootElement(doc);
