@@ -119,6 +119,15 @@ class Checker {
     timed(root / "trajectories", {{"duration", json::value_t::number_float},
                                   {"planning_ms", json::value_t::number_float},
                                   {"tcp_path", json::value_t::array}});
+    for (std::size_t i = 0; i < j["trajectories"].size(); ++i) {
+      const json::json_pointer p = root / "trajectories" / i;
+      if (j[p].contains("node")) need(p / "node", json::value_t::string);
+      for (std::size_t k = 0; k < j[p]["tcp_path"].size(); ++k) {
+        const json& point = j[p]["tcp_path"][k];
+        if (!point.is_array() || point.size() != 3 || !std::all_of(point.begin(), point.end(), is_number))
+          fail(p / "tcp_path" / k, "a tool path point is [x, y, z] (3 numbers)");
+      }
+    }
     timed(root / "samples", {{"joints", json::value_t::array},
                              {"gripper", json::value_t::number_float},
                              {"held", json::value_t::string},
@@ -139,6 +148,7 @@ class Checker {
       if (j[s]["joints"].size() != joints)
         fail(s / "joints", "sample has " + std::to_string(j[s]["joints"].size()) + " joint positions, the scene has " +
                                std::to_string(joints) + " joints");
+      numbers(s / "joints");
       for (std::size_t k = 0; k < links; ++k) pose(s / "links" / k);
       for (const auto& [id, p] : j[s]["objects"].items()) pose(s / "objects" / id);
     }
@@ -189,9 +199,15 @@ class Checker {
       for (const auto& [name, type] : fields) need(e / name, type);
     }
   }
+  static bool is_number(const json& x) { return x.is_number(); }
+  void numbers(const json::json_pointer& at) const {
+    const json& a = r_.json[at];
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (!a[k].is_number()) fail(at / k, "expected a number, found " + a[k].dump(-1).substr(0, 40));
+  }
   void pose(const json::json_pointer& at) const {
     const json& p = r_.json[at];
-    if (!p.is_array() || p.size() != 7 || !std::all_of(p.begin(), p.end(), [](const json& x) { return x.is_number(); }))
+    if (!p.is_array() || p.size() != 7 || !std::all_of(p.begin(), p.end(), is_number))
       fail(at, "a pose is [x, y, z, qx, qy, qz, qw] (7 numbers)");
   }
   void shape(const json::json_pointer& at) const {
@@ -242,6 +258,42 @@ int line_of(const std::string& text, const json::json_pointer& pointer) {
   return scanner.descend(tokens_of(pointer), 0) ? scanner.line : 0;
 }
 
+namespace {
+
+/// A record is a few levels deep (samples / objects / pose): deeper JSON is no record, and the scanner
+/// above and json::dump() recurse per level, so it is refused before either runs.
+constexpr int kMaxJsonDepth = 64;
+/// Records of long runs are tens of MB (0.1 s samples); this bounds what a page embeds.
+constexpr std::size_t kMaxRecordBytes = std::size_t{256} << 20;
+
+void check_depth(const std::string& text, const std::string& path) {
+  int depth = 0, line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '"') {
+      for (++i; i < text.size() && text[i] != '"'; ++i) {
+        if (text[i] == '\\') ++i;
+      }
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        throw codegen::InputError({path, line}, "not a run record: JSON nested more than " +
+                                                    std::to_string(kMaxJsonDepth) +
+                                                    " deep (docs/hardening.md, \"Limits\")");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
+int line_of_offset(const std::string& text, std::size_t offset) {
+  const std::size_t upto = std::min(offset, text.size());
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
+}
+
+}  // namespace
+
 RecordFile read_record(const std::string& path) {
   RecordFile r;
   r.path = path;
@@ -250,12 +302,24 @@ RecordFile read_record(const std::string& path) {
   std::ostringstream buffer;
   buffer << in.rdbuf();
   r.text = buffer.str();
+  if (r.text.size() > kMaxRecordBytes)
+    throw codegen::InputError({path, 0}, "a record of " + std::to_string(r.text.size()) + " bytes; the limit is " +
+                                             std::to_string(kMaxRecordBytes) + " (docs/hardening.md, \"Limits\")");
+  check_depth(r.text, path);
   try {
     r.json = json::parse(r.text);
+  } catch (const json::out_of_range& e) {
+    // A number JSON can write but a double cannot hold (1e400): nlohmann names the token, not its place.
+    std::string what = e.what();
+    int line = 0;
+    if (const auto q = what.find("parsing '"); q != std::string::npos) {
+      const std::string token = what.substr(q + 9, what.find('\'', q + 9) - (q + 9));
+      if (const auto at = r.text.find(token); at != std::string::npos) line = line_of_offset(r.text, at);
+      what = "number " + token + " is out of range";
+    }
+    throw codegen::InputError({path, line}, "not a run record: " + what);
   } catch (const json::parse_error& e) {
-    const std::size_t upto = std::min<std::size_t>(e.byte, r.text.size());
-    const int line =
-        1 + static_cast<int>(std::count(r.text.begin(), r.text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
+    const int line = line_of_offset(r.text, e.byte);
     std::string what = e.what();
     // nlohmann's text: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ... ; <detail>"
     if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos)

@@ -68,6 +68,9 @@ int view_main(const std::vector<std::string>& args, std::ostream& out, std::ostr
   } catch (const codegen::InputError& e) {
     err << e.what() << "\n";
     return 2;
+  } catch (const nlohmann::json::exception& e) {  // a shape the record check missed: still an error, not a crash
+    err << record << ": error: not a usable run record: " << e.what() << "\n";
+    return 2;
   }
   out << "viewer written to " << html << " (open it in a browser; it needs no network)\n";
   return 0;
@@ -83,6 +86,9 @@ int plot_main(const std::vector<std::string>& args, std::ostream& out, std::ostr
       out << "plot written to " << file << "\n";
   } catch (const codegen::InputError& e) {
     err << e.what() << "\n";
+    return 2;
+  } catch (const nlohmann::json::exception& e) {  // a shape the record check missed: still an error, not a crash
+    err << record << ": error: not a usable run record: " << e.what() << "\n";
     return 2;
   }
   return 0;
