@@ -13,6 +13,7 @@ add_library(ezskiros_runtime STATIC
   src/launch_checker.cpp
   src/drift_checks.cpp
   src/scene_checks.cpp
+  src/scene_value_checks.cpp
   src/task_checks.cpp
   src/check_command.cpp
   src/executor.cpp)

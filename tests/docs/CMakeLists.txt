@@ -11,3 +11,7 @@ foreach(compiler IN LISTS EZS_TEST_COMPILERS)
     COMMAND doc_examples ${compiler} ${CMAKE_CURRENT_BINARY_DIR}/examples_${cname}
             -I${PROJECT_SOURCE_DIR}/include -I${onto_include} -- ${PROJECT_SOURCE_DIR}/README.md ${doc_files})
 endforeach()
+
+# Every launch-check code has its troubleshooting section.
+add_test(NAME docs.every_code_has_a_troubleshooting_section
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckDiagnosticCodes.cmake)

@@ -15,20 +15,6 @@ const char* to_string(Status s) {
 
 namespace {
 const std::string kEmpty;
-const char* kind_name(node_kind k) {
-  switch (k) {
-    case node_kind::sequence: return "sequence";
-    case node_kind::sequence_star: return "sequence_star";
-    case node_kind::selector: return "selector";
-    case node_kind::selector_star: return "selector_star";
-    case node_kind::parallel_ff: return "parallel_ff";
-    case node_kind::parallel_fs: return "parallel_fs";
-    case node_kind::retry_on_fail: return "retry_on_fail";
-    case node_kind::no_fail: return "no_fail";
-    case node_kind::skill: return "skill";
-  }
-  return "?";
-}
 std::string literal_text(const literal_value& v) {
   switch (v.kind) {
     case value_kind::boolean: return v.boolean ? "true" : "false";
@@ -136,7 +122,7 @@ std::unique_ptr<Executor::Node> Executor::build_task_node(const Task& task, cons
   auto n = std::make_unique<Node>();
   n->kind = tn.kind;
   n->retries = tn.retries;
-  n->path = path + "/" + (tn.kind == node_kind::skill ? tn.skill : std::string(kind_name(tn.kind))) + "@" + std::to_string(tn.line);
+  n->path = path + "/" + (tn.kind == node_kind::skill ? tn.skill : std::string(processor_name(tn.kind))) + "@" + std::to_string(tn.line);
   if (tn.kind == node_kind::skill) {
     const RegisteredSkill* rs = skills_.find(tn.skill);
     n->skill = rs != nullptr ? rs->info : nullptr;
@@ -235,7 +221,7 @@ Status Executor::tick_skill(Node& n) {
               if (!done.binding[p].empty()) parent->shared[std::string(done.skill->params[p].name)] = done.binding[p];
           };
         } else {
-          c->path = n.path + "/" + kind_name(rec.kind) + "#" + std::to_string(i);
+          c->path = n.path + "/" + processor_name(rec.kind) + "#" + std::to_string(i);
         }
         for (int ch = rec.first_child; ch >= 0; ch = tree->nodes[static_cast<std::size_t>(ch)].next_sibling) c->children.push_back(build(ch));
         return c;

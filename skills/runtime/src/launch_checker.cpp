@@ -21,7 +21,11 @@ std::string closest_name(const std::string& name, const std::vector<std::string>
 Report check_launch(const LaunchInputs& in) {
   Report report;
   check_drift(in, report);
-  if (in.scene != nullptr) check_scene(*in.scene, in.scene_file, report);
+  if (in.scene != nullptr) {
+    check_scene(*in.scene, in.scene_file, report);
+    check_scene_values(*in.scene, in.scene_file, report);
+    if (in.task != nullptr) check_runnable(*in.scene, in.scene_file, report);
+  }
   check_configured_trees(in, report);
   if (in.task != nullptr) check_task(in, report);
   return report;

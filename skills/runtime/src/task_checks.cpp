@@ -101,6 +101,10 @@ class TaskChecker {
       return index;
     }
     c.nodes[static_cast<std::size_t>(index)] = r;
+    if (n.children.empty())
+      report_.error("empty-processor", file_, n.line,
+                    std::string("<") + processor_name(n.kind) +
+                        "> has no children: it would end at once, without doing anything");
     int prev = -1;
     for (const auto& child : n.children) {
       const int ci = convert(child, c, prev);

@@ -144,6 +144,21 @@ int line_at(const std::string& text, std::size_t pos) {
 
 }  // namespace
 
+const char* processor_name(node_kind k) {
+  switch (k) {
+    case node_kind::sequence: return "sequence";
+    case node_kind::sequence_star: return "sequence_star";
+    case node_kind::selector: return "selector";
+    case node_kind::selector_star: return "selector_star";
+    case node_kind::parallel_ff: return "parallel_ff";
+    case node_kind::parallel_fs: return "parallel_fs";
+    case node_kind::retry_on_fail: return "retry_on_fail";
+    case node_kind::no_fail: return "no_fail";
+    case node_kind::skill: return "skill";
+  }
+  return "?";
+}
+
 Task read_task_text(const std::string& text, const std::string& name) {
   if (text.size() > kMaxTaskBytes)
     throw codegen::InputError({name, 0}, "task file of " + std::to_string(text.size()) + " bytes; the limit is " +

@@ -37,6 +37,11 @@ Report check_launch(const LaunchInputs& in);
 // The parts, each appending to the report.
 void check_drift(const LaunchInputs& in, Report& report);
 void check_scene(const WorldModel& scene, const std::string& file, Report& report);
+/// Values the simulation needs sound: finite, positive sizes and weights, unit orientations, known shapes,
+/// one container per element and no containment cycle (scene_value_checks.cpp).
+void check_scene_values(const WorldModel& scene, const std::string& file, Report& report);
+/// A task needs an arm to run with.
+void check_runnable(const WorldModel& scene, const std::string& file, Report& report);
 void check_task(const LaunchInputs& in, Report& report);
 void check_configured_trees(const LaunchInputs& in, Report& report);
 

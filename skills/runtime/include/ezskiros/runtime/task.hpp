@@ -25,6 +25,9 @@ struct TaskArg {
   int line = 0;
 };
 
+/// The task-file spelling of a node kind ("sequence", "retry_on_fail", ..., "skill").
+const char* processor_name(node_kind k);
+
 struct TaskNode {
   node_kind kind = node_kind::sequence;
   int retries = 0;
