@@ -6,7 +6,7 @@ target_include_directories(ezskiros_library INTERFACE ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(ezskiros_library INTERFACE ezskiros::dsl ezskiros_onto)
 
 if(EZS_BUILD_SIM)
-  add_library(ezskiros_library_sim STATIC src/sim_environment.cpp src/primitives.cpp src/recorder.cpp src/record_scene.cpp src/run_session.cpp)
+  add_library(ezskiros_library_sim STATIC src/sim_environment.cpp src/primitives.cpp src/recorder.cpp src/record_scene.cpp src/run_session.cpp src/stop_on_signal.cpp)
   target_link_libraries(ezskiros_library_sim PUBLIC ezskiros_library ezskiros_runtime ezskiros_sim)
   target_compile_definitions(ezskiros_library_sim PUBLIC EZS_DEMO_DIR="${PROJECT_SOURCE_DIR}/skills/app/demo"
     EZS_LAUNCH_DEFAULT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl"

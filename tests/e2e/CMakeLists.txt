@@ -1,6 +1,8 @@
-add_executable(test_e2e test_demo.cpp)
+add_executable(test_e2e test_demo.cpp test_signals.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(test_e2e PRIVATE ezskiros_library_sim ezs_doctest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_e2e PRIVATE EZS_APP="$<TARGET_FILE:ezskiros>" EZS_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(test_e2e ezskiros)
 ezskiros_warnings(test_e2e)
 doctest_discover_tests(test_e2e TEST_PREFIX "e2e.")
 

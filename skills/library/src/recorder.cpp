@@ -32,15 +32,15 @@ void Recorder::on_state(double time, const std::string& path, runtime::Status s,
   if (s == runtime::Status::running) last_started_ = path;  // a plan is made by the node that just started
   if (!quiet_ && progress_ != nullptr)
     *progress_ << stamp(time) << path << ": " << runtime::to_string(s) << (detail.empty() ? "" : " (" + detail + ")")
-               << "\n";
+               << std::endl;  // line by line: a pipe or a log sees progress as it happens
 }
 void Recorder::on_world_change(double time, const std::string& what) {
   changes_.push_back({time, what});
-  if (!quiet_ && progress_ != nullptr) *progress_ << stamp(time) << "world: " << what << "\n";
+  if (!quiet_ && progress_ != nullptr) *progress_ << stamp(time) << "world: " << what << std::endl;
 }
 void Recorder::on_message(double time, const std::string& path, const std::string& text) {
   messages_.emplace_back(time, path + ": " + text);
-  if (!quiet_ && progress_ != nullptr) *progress_ << stamp(time) << path << ": " << text << "\n";
+  if (!quiet_ && progress_ != nullptr) *progress_ << stamp(time) << path << ": " << text << std::endl;
 }
 void Recorder::describe(const planner::ArmModel& arm, const sim::SceneSpec& scene) {
   arm_ = &arm;

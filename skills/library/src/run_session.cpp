@@ -3,10 +3,12 @@
 #include <ezskiros/library/registry.hpp>
 #include <ezskiros/onto/skiros_digest.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <ostream>
 
 #include "ezskiros/library/recorder.hpp"
+#include "ezskiros/library/stop_on_signal.hpp"
 
 namespace ezs::library {
 
@@ -14,7 +16,8 @@ namespace {
 constexpr const char* kRunUsage =
     "usage: ezskiros run --scene FILE --task FILE [--record FILE] [--seed N] [--quiet] [--ontology FILE...]\n"
     "  The launch-time checks, then the task in the simulated workcell. Exit 0: the task succeeded; 1: refused at\n"
-    "  launch or the task failed; 2: unusable input.\n";
+    "  launch or the task failed; 2: unusable input; 128+N: stopped by signal N (SIGINT 130, SIGTERM 143): the\n"
+    "  running skills were preempted and the record written (a second signal exits at once).\n";
 
 void save_record(const Recorder& recorder, const RunOptions& options, const std::string& outcome, std::ostream& out,
                  std::ostream& err) {
@@ -86,9 +89,22 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   recorder.sample(env.sim());
   runtime::Executor executor(skills, primitives(), *l.scene, env, recorder);
   outcome.simulated = true;
-  outcome.result = executor.run(*l.task);
+  int signal = 0;
+  {
+    const StopOnSignal stop(executor);
+    outcome.result = executor.run(*l.task);
+    signal = stop.received();
+  }
   if (outcome.result.status != runtime::Status::success) env.settle(*l.scene, recorder);
   recorder.sample(env.sim());
+  if (outcome.result.preempted) {
+    out << "task '" << l.task->name << "' preempted by signal " << signal << " after " << outcome.result.time
+        << " s simulated; every running skill was preempted\n";
+    save_record(recorder, options, "preempted", out, err);
+    out.flush();
+    outcome.exit_code = 128 + (signal != 0 ? signal : SIGINT);
+    return outcome;
+  }
   const bool ok = outcome.result.status == runtime::Status::success;
   char summary[256];
   std::snprintf(summary, sizeof summary, "task '%s' %s after %.2f s simulated (%d plans, seed %llu)",

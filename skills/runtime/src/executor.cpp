@@ -153,6 +153,14 @@ ExecutionResult Executor::run(const Task& task, double max_seconds) {
   observer_.on_message(env_.time(), task.name, "task '" + task.name + "' starts");
   Status s = Status::running;
   while (s == Status::running) {
+    if (stop_requested_.load(std::memory_order_relaxed)) {
+      preempt(*root, "stopped from outside");
+      s = Status::failure;
+      r.preempted = true;
+      r.failure = "the task was stopped from outside";
+      observer_.on_message(env_.time(), task.name, "task '" + task.name + "' preempted");
+      break;
+    }
     env_.perceive(world_, observer_);
     s = tick(*root);
     if (s != Status::running) break;

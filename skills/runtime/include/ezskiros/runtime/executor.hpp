@@ -5,6 +5,7 @@
 // applied in one step, so a failed or preempted skill never leaves them half-done.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -76,7 +77,8 @@ using PrimitiveFactory = std::function<std::unique_ptr<Primitive>()>;
 
 struct ExecutionResult {
   Status status = Status::failure;
-  std::string failure;  // the first failure's node and reason
+  std::string failure;     // the first failure's node and reason
+  bool preempted = false;  // stopped from outside (Executor::request_stop): every running node was preempted
   double time = 0;
 };
 
@@ -89,6 +91,11 @@ class Executor {
   /// Runs the task to completion (or `max_seconds` of environment time: then a failure).
   ExecutionResult run(const Task& task, double max_seconds = 600);
 
+  /// Asks a running task to stop: at the start of the next tick every running node is preempted (children
+  /// first; a primitive gets on_preempt, then on_end) and run() returns with `preempted` set. Safe to call
+  /// from another thread or a signal handler (it only stores to a lock-free atomic).
+  void request_stop() noexcept { stop_requested_.store(true, std::memory_order_relaxed); }
+
  private:
   struct Node;
   const SkillRegistry& skills_;
@@ -97,6 +104,7 @@ class Executor {
   Environment& env_;
   ExecutionObserver& observer_;
   std::string first_failure_;  // the first node that failed with a reason, and the reason
+  std::atomic<bool> stop_requested_{false};
 
   std::unique_ptr<Node> build_task_node(const Task& task, const TaskNode& n, const std::string& path);
   Status tick(Node& n);
