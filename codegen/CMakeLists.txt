@@ -15,6 +15,7 @@ add_library(ezskiros_ontology STATIC
   src/prefixes.cpp
   src/cpp_names.cpp
   src/cpp_text.cpp
+  src/input_file.cpp
   src/header_writer.cpp
   src/generate.cpp)
 add_library(ezskiros::ontology ALIAS ezskiros_ontology)

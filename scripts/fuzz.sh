@@ -6,9 +6,9 @@ set -eu
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-600}
 [ $# -gt 0 ] && shift
-TARGETS=${*:-"rdf_xml turtle task launch"}
+TARGETS=${*:-"rdf_xml turtle task launch record scene_sim"}
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEZS_BUILD_FUZZ=ON \
-  -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_SIM=OFF > /dev/null
+  -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_SIM=ON > /dev/null
 cmake --build build-fuzz --parallel 2 --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done)
 mkdir -p build-fuzz/findings
 seed() {
@@ -19,6 +19,9 @@ seed() {
     turtle) cp tests/codegen/data/*.ttl ontologies/*.ttl skills/app/demo/*.turtle "$d"/ ;;
     task) cp skills/app/demo/*.xml "$d"/ ;;
     launch) { sed '/^@prefix/d' skills/app/demo/workcell.turtle; printf '\0'; cat skills/app/demo/pick_and_place.xml; } > "$d"/demo ;;
+    record) cp tests/fuzz/seeds/record/*.json "$d"/ ;;
+    # Appended to the demo workcell: elements and values that override or add to it.
+    scene_sim) cp tests/fuzz/seeds/scene_sim/*.turtle "$d"/ ;;
   esac
   echo "$d"
 }

@@ -1,13 +1,17 @@
 #include "ezskiros/codegen/generate.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <vector>
 
 #include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/cpp_names.hpp"
 #include "ezskiros/codegen/cpp_text.hpp"
 #include "ezskiros/codegen/header_writer.hpp"
+#include "ezskiros/codegen/limits.hpp"
 #include "ezskiros/codegen/ontology_loader.hpp"
 
 namespace ezs::codegen {
@@ -22,6 +26,49 @@ constexpr const char* kUsage =
     "  the ontologies they import (found among the files given or on the search path).\n"
     "  Exit 0: written; 1: usage error; 2: unusable input or unwritable output (nothing written); 3: the header\n"
     "  was replaced but its digest could not be (the pair does not compile until regenerated).\n";
+
+/// The longest rdfs:subClassOf chain, over canonical classes (iteratively: no recursion per level).
+std::size_t subclass_depth(const OntologyModel& model) {
+  std::map<std::string, std::size_t> depth;  // canonical class -> its depth (roots: 1)
+  std::map<std::string, std::size_t> waiting;
+  std::map<std::string, std::vector<std::string>> children;
+  for (const auto& [iri, c] : model.classes) {
+    const std::string& self = model.canonical(iri);
+    waiting.try_emplace(self, 0);
+    for (const auto& p : c.parents)
+      if (const std::string& cp = model.canonical(p); cp != self) {
+        children[cp].push_back(self);
+        ++waiting[self];
+      }
+  }
+  std::vector<std::string> ready;
+  for (const auto& [c, n] : waiting)
+    if (n == 0) ready.push_back(c);
+  for (const auto& c : ready) depth[c] = 1;
+  std::size_t deepest = ready.empty() ? 0 : 1;
+  while (!ready.empty()) {
+    const std::string c = ready.back();
+    ready.pop_back();
+    for (const auto& child : children[c]) {
+      depth[child] = std::max(depth[child], depth[c] + 1);
+      deepest = std::max(deepest, depth[child]);
+      if (--waiting[child] == 0) ready.push_back(child);
+    }
+  }
+  return deepest;
+}
+
+/// What a header can hold and still compile in reasonable time (docs/hardening.md, "Limits").
+void check_generation_limits(const OntologyModel& model, const std::string& first_file) {
+  const std::size_t entities = model.classes.size() + model.properties.size();
+  if (entities > limits::generated_entities)
+    throw InputError({first_file, 0}, "the ontology has " + std::to_string(entities) +
+                                          " classes and properties, too many for one header; " +
+                                          limits::limit_text(limits::generated_entities));
+  if (const std::size_t d = subclass_depth(model); d > limits::subclass_depth)
+    throw InputError({first_file, 0}, "an rdfs:subClassOf chain " + std::to_string(d) + " classes deep; " +
+                                          limits::limit_text(limits::subclass_depth));
+}
 
 /// --name becomes a file name and a C++ namespace suffix: a name, never a path.
 bool is_set_name(const std::string& name) {
@@ -93,6 +140,7 @@ int generator_main(const std::vector<std::string>& args, std::ostream& out, std:
   Diagnostics diag;
   try {
     const OntologyModel model = load_ontology(load, diag);
+    check_generation_limits(model, load.files.front());
     const CppNames names = assign_cpp_names(model);
     HeaderOptions options;
     options.set_name = name;

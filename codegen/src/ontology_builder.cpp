@@ -1,5 +1,7 @@
 #include "ezskiros/codegen/ontology_builder.hpp"
 
+#include "ezskiros/codegen/limits.hpp"
+
 #include <algorithm>
 #include <functional>
 #include <unordered_map>
@@ -48,7 +50,7 @@ class Builder {
   std::set<std::string> data_declared_, object_declared_;
 
   /// An IRI longer than this names nothing a person wrote; refusing it keeps names and generated headers sane.
-  static constexpr std::size_t kMaxIri = 8192;
+  static constexpr std::size_t kMaxIri = limits::iri_bytes;
   static void reject_oversized(const RdfGraph& g) {
     for (const auto& t : g.triples)
       for (const Term* term : {&t.subject, &t.predicate, &t.object})

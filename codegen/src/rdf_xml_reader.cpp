@@ -17,6 +17,8 @@
 #include <sstream>
 
 #include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/codegen/input_file.hpp"
+#include "ezskiros/codegen/limits.hpp"
 
 namespace ezs::codegen {
 
@@ -45,10 +47,16 @@ extern "C" xmlParserInputPtr refuse_external_entity(const char*, const char*, xm
   return nullptr;  // libxml2 then reports "failed to load external entity", which fails the parse
 }
 
-std::string str(const xmlChar* s) { return s == nullptr ? std::string() : reinterpret_cast<const char*>(s); }
+std::string str(const xmlChar* s) {
+  return s == nullptr ? std::string() : reinterpret_cast<const char*>(s);
+}
 
-std::string ns_of(const xmlNode* n) { return n->ns != nullptr ? str(n->ns->href) : std::string(); }
-std::string ns_of(const xmlAttr* a) { return a->ns != nullptr ? str(a->ns->href) : std::string(); }
+std::string ns_of(const xmlNode* n) {
+  return n->ns != nullptr ? str(n->ns->href) : std::string();
+}
+std::string ns_of(const xmlAttr* a) {
+  return a->ns != nullptr ? str(a->ns->href) : std::string();
+}
 
 class Walker {
  public:
@@ -109,8 +117,8 @@ class Walker {
     if (ns.empty()) return true;  // unqualified attributes are not RDF (RDF/XML forbids them)
     if (ns != kRdf) return false;
     const std::string local = str(a->name);
-    return local == "about" || local == "ID" || local == "nodeID" || local == "resource" ||
-           local == "datatype" || local == "parseType" || local == "type";
+    return local == "about" || local == "ID" || local == "nodeID" || local == "resource" || local == "datatype" ||
+           local == "parseType" || local == "type";
   }
 
   Term subject_of(const xmlNode* n, const std::string& base) {
@@ -138,8 +146,8 @@ class Walker {
     return s;
   }
 
-  void property_element(const Term& s, xmlNode* p, const std::string& inherited_base,
-                        const std::string& inherited_lang, int& li) {
+  void property_element(const Term& s, xmlNode* p, const std::string& inherited_base, const std::string& inherited_lang,
+                        int& li) {
     if (p->ns == nullptr) fail(p, "property element <" + str(p->name) + "> has no namespace: not RDF/XML");
     const std::string base = base_of(p, inherited_base);
     const std::string lang = lang_of(p, inherited_lang);
@@ -242,7 +250,9 @@ void refuse_external_entities(xmlDocPtr doc, const std::string& text, const std:
       if (e->etype == XML_INTERNAL_GENERAL_ENTITY || e->etype == XML_INTERNAL_PREDEFINED_ENTITY) continue;
       const std::string entity = str(e->name);
       const auto at = text.find("<!ENTITY " + entity);
-      const int line = at == std::string::npos ? 1 : 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+      const int line = at == std::string::npos
+                           ? 1
+                           : 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
       throw InputError({name, line}, "external entity '" + entity + "' refused (ezskiros loads no external entities)");
     }
   }
@@ -293,13 +303,11 @@ RdfGraph parse(const std::string& text, const std::string& name) {
 }  // namespace
 
 RdfGraph read_rdf_xml(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0}, "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(read_input_file(path, limits::input_bytes), path);
 }
 
-RdfGraph read_rdf_xml_text(const std::string& text, const std::string& name) { return parse(text, name); }
+RdfGraph read_rdf_xml_text(const std::string& text, const std::string& name) {
+  return parse(text, name);
+}
 
 }  // namespace ezs::codegen

@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/codegen/input_file.hpp"
+#include "ezskiros/codegen/limits.hpp"
 
 namespace ezs::codegen {
 
@@ -116,9 +118,9 @@ std::string base_for(const std::string& name) {
 
 /// serd reads nested blank nodes `[ ... ]` and collections `( ... )` by recursion, one stack frame group
 /// per level: 20,000 levels overflow the stack. Real ontologies nest a few levels (OWL restrictions inside
-/// unions: under 10), so the reader refuses more than kMaxNesting before serd sees the text. The scan skips
-/// IRIs, strings (all four quote forms, with escapes) and comments, where brackets mean nothing.
-constexpr int kMaxNesting = 128;
+/// unions: under 10), so the reader refuses more than limits::turtle_nesting before serd sees the text. The
+/// scan skips IRIs, strings (all four quote forms, with escapes) and comments, where brackets mean nothing.
+constexpr int kMaxNesting = limits::turtle_nesting;
 
 void check_nesting(const std::string& text, const std::string& name) {
   int depth = 0, line = 1;
@@ -188,11 +190,7 @@ RdfGraph parse(const std::string& text, const std::string& name) {
 }  // namespace
 
 RdfGraph read_turtle(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0}, "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(read_input_file(path, limits::input_bytes), path);
 }
 
 RdfGraph read_turtle_text(const std::string& text, const std::string& name) {

@@ -2,6 +2,7 @@
 // hang or allocate without bound (the sanitizer run of the suite runs these too).
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -12,7 +13,10 @@
 #include <sstream>
 #include "ezskiros/codegen/rdf_xml_reader.hpp"
 #include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/runtime/scene_io.hpp"
 #include "ezskiros/runtime/task.hpp"
+#include "ezskiros/runtime/world_model.hpp"
+#include "ezskiros/codegen/ontology_builder.hpp"
 
 using namespace ezs::codegen;
 
@@ -103,4 +107,51 @@ TEST_CASE("a task file with entity declarations is refused before any expansion"
                         ":3: error: task files take no entity declarations (<!ENTITY ...>): write the values out")
                            .c_str(),
                        InputError);
+}
+
+TEST_CASE("limits: files, scenes and headers past their documented size are refused, naming the limit") {
+  ezs_test::TempDir dir("limits");
+  // A sparse file: refused from its size, before a byte is read.
+  const std::string huge = dir.file("huge.ttl");
+  std::ofstream{huge}.close();
+  std::filesystem::resize_file(huge, (std::uintmax_t{64} << 20) + 1);
+  CHECK(load_error({huge}) ==
+        huge + ": error: a file of 67108865 bytes; the limit is 67108864 (docs/hardening.md, \"Limits\")");
+  CHECK_THROWS_WITH_AS((void)ezs::runtime::read_task_text(std::string((std::size_t{16} << 20) + 1, ' '), "big.xml"),
+                       "big.xml: error: a task file of 16777217 bytes; the limit is 16777216 (docs/hardening.md, "
+                       "\"Limits\")",
+                       InputError);
+
+  // 200,001 subjects in one scene.
+  std::string scene = "@prefix e: <http://e/#> .\n";
+  for (int i = 0; i <= 200000; ++i) scene += "e:x" + std::to_string(i) + " e:p e:y .\n";
+  const RdfGraph g = read_turtle_text(scene, "big.turtle");
+  Diagnostics diag;
+  const OntologyModel m = build_model({}, diag);
+  ezs::runtime::WorldModel world(m);
+  CHECK_THROWS_WITH_AS(ezs::runtime::add_scene_graph(world, g),
+                       "big.turtle:200002: error: a scene of 200001 subjects; the limit is 200000 "
+                       "(docs/hardening.md, \"Limits\")",
+                       InputError);
+
+  // A header of 20,001 classes, and a subclass chain 101 deep.
+  auto gen_error = [&](const std::string& name, const std::string& ttl) {
+    dir.write(name, ttl);
+    std::ostringstream o, e;
+    CHECK(ezs::codegen::generator_main({"--owl", dir.file(name), "--out", dir.path.string(), "--quiet"}, o, e) == 2);
+    return e.str();
+  };
+  const std::string head = "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
+                           "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n@prefix e: <http://e/#> .\n";
+  std::string many = head;
+  for (int i = 0; i < 20001; ++i) many += "e:C" + std::to_string(i) + " a owl:Class .\n";
+  CHECK(gen_error("many.ttl", many) == dir.file("many.ttl") +
+                                           ": error: the ontology has 20001 classes and properties, too many for one "
+                                           "header; the limit is 20000 (docs/hardening.md, \"Limits\")\n");
+  std::string chain = head + "e:C0 a owl:Class .\n";
+  for (int i = 1; i <= 100; ++i)
+    chain += "e:C" + std::to_string(i) + " a owl:Class ; rdfs:subClassOf e:C" + std::to_string(i - 1) + " .\n";
+  CHECK(gen_error("chain.ttl", chain) == dir.file("chain.ttl") +
+                                             ": error: an rdfs:subClassOf chain 101 classes deep; the limit is 100 "
+                                             "(docs/hardening.md, \"Limits\")\n");
 }

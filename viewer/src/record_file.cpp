@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/codegen/input_file.hpp"
+#include "ezskiros/codegen/limits.hpp"
 
 namespace ezs::viewer {
 
@@ -262,9 +264,7 @@ namespace {
 
 /// A record is a few levels deep (samples / objects / pose): deeper JSON is no record, and the scanner
 /// above and json::dump() recurse per level, so it is refused before either runs.
-constexpr int kMaxJsonDepth = 64;
-/// Records of long runs are tens of MB (0.1 s samples); this bounds what a page embeds.
-constexpr std::size_t kMaxRecordBytes = std::size_t{256} << 20;
+constexpr int kMaxJsonDepth = codegen::limits::json_nesting;
 
 void check_depth(const std::string& text, const std::string& path) {
   int depth = 0, line = 1;
@@ -295,16 +295,16 @@ int line_of_offset(const std::string& text, std::size_t offset) {
 }  // namespace
 
 RecordFile read_record(const std::string& path) {
+  return parse_record(codegen::read_input_file(path, codegen::limits::record_bytes), path);
+}
+
+RecordFile parse_record(std::string text, const std::string& path) {
   RecordFile r;
   r.path = path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw codegen::InputError({path, 0}, "cannot open the record");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  r.text = buffer.str();
-  if (r.text.size() > kMaxRecordBytes)
-    throw codegen::InputError({path, 0}, "a record of " + std::to_string(r.text.size()) + " bytes; the limit is " +
-                                             std::to_string(kMaxRecordBytes) + " (docs/hardening.md, \"Limits\")");
+  r.text = std::move(text);
+  if (r.text.size() > codegen::limits::record_bytes)
+    throw codegen::InputError({path, 0}, "a record of " + std::to_string(r.text.size()) + " bytes; " +
+                                             codegen::limits::limit_text(codegen::limits::record_bytes));
   check_depth(r.text, path);
   try {
     r.json = json::parse(r.text);

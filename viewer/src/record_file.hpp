@@ -18,6 +18,9 @@ struct RecordFile {
 /// and records whose fields are missing, of the wrong type, or out of time order.
 RecordFile read_record(const std::string& path);
 
+/// The same for a record's text, named `path` in messages.
+RecordFile parse_record(std::string text, const std::string& path);
+
 /// The line (1-based) where the value at `pointer` starts in `text`, a well-formed JSON document (0 if absent).
 int line_of(const std::string& text, const nlohmann::json::json_pointer& pointer);
 

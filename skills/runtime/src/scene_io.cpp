@@ -11,6 +11,7 @@
 
 #include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/codegen/limits.hpp"
 
 namespace ezs::runtime {
 
@@ -46,6 +47,12 @@ void add_scene_graph(WorldModel& world, const codegen::RdfGraph& scene) {
     auto [it, inserted] = by_subject.try_emplace(t.subject.value);
     if (inserted) order.push_back(t.subject.value);
     it->second.push_back(&t);
+  }
+  if (order.size() > codegen::limits::scene_elements) {
+    const auto& first_over = by_subject[order[codegen::limits::scene_elements]];
+    throw codegen::InputError({scene.file, first_over.front()->line},
+                              "a scene of " + std::to_string(order.size()) + " subjects; " +
+                                  codegen::limits::limit_text(codegen::limits::scene_elements));
   }
   const codegen::OntologyModel& onto = world.ontology();
   std::vector<std::tuple<std::string, std::string, std::string, int>> relations;

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/codegen/input_file.hpp"
+#include "ezskiros/codegen/limits.hpp"
 #include "ezskiros/runtime/task.hpp"
 
 namespace ezs::runtime {
@@ -134,9 +136,7 @@ class Reader {
 
 namespace {
 
-/// A task is a small tree of skills: a file larger than this is a mistake or an attack (docs/hardening.md,
-/// "Limits").
-constexpr std::size_t kMaxTaskBytes = std::size_t{16} << 20;
+constexpr std::size_t kMaxTaskBytes = codegen::limits::task_bytes;
 
 int line_at(const std::string& text, std::size_t pos) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
@@ -146,23 +146,32 @@ int line_at(const std::string& text, std::size_t pos) {
 
 const char* processor_name(node_kind k) {
   switch (k) {
-    case node_kind::sequence: return "sequence";
-    case node_kind::sequence_star: return "sequence_star";
-    case node_kind::selector: return "selector";
-    case node_kind::selector_star: return "selector_star";
-    case node_kind::parallel_ff: return "parallel_ff";
-    case node_kind::parallel_fs: return "parallel_fs";
-    case node_kind::retry_on_fail: return "retry_on_fail";
-    case node_kind::no_fail: return "no_fail";
-    case node_kind::skill: return "skill";
+    case node_kind::sequence:
+      return "sequence";
+    case node_kind::sequence_star:
+      return "sequence_star";
+    case node_kind::selector:
+      return "selector";
+    case node_kind::selector_star:
+      return "selector_star";
+    case node_kind::parallel_ff:
+      return "parallel_ff";
+    case node_kind::parallel_fs:
+      return "parallel_fs";
+    case node_kind::retry_on_fail:
+      return "retry_on_fail";
+    case node_kind::no_fail:
+      return "no_fail";
+    case node_kind::skill:
+      return "skill";
   }
   return "?";
 }
 
 Task read_task_text(const std::string& text, const std::string& name) {
   if (text.size() > kMaxTaskBytes)
-    throw codegen::InputError({name, 0}, "task file of " + std::to_string(text.size()) + " bytes; the limit is " +
-                                             std::to_string(kMaxTaskBytes) + " (docs/hardening.md, \"Limits\")");
+    throw codegen::InputError({name, 0}, "a task file of " + std::to_string(text.size()) + " bytes; " +
+                                             codegen::limits::limit_text(kMaxTaskBytes));
   // Entities expand inside attribute values however libxml2 is configured, and one 100 KB entity referenced
   // thousands of times costs minutes: a task file has no use for them, so none is read.
   if (const auto at = text.find("<!ENTITY"); at != std::string::npos)
@@ -196,11 +205,7 @@ Task read_task_text(const std::string& text, const std::string& name) {
 }
 
 Task read_task(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw codegen::InputError({path, 0}, "cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return read_task_text(s.str(), path);
+  return read_task_text(codegen::read_input_file(path, codegen::limits::task_bytes), path);
 }
 
 }  // namespace ezs::runtime
