@@ -1,0 +1,95 @@
+#!/bin/sh
+# What an input at each documented limit costs (codegen/include/ezskiros/codegen/limits.hpp): wall time and
+# peak memory of the command that reads it, measured here, written into docs/hardening.md between the
+# "limits" markers. Usage: bench/limits/run.sh [BUILD_DIR]   (about 3 minutes on 2 cores)
+set -eu
+cd "$(dirname "$0")/../.."
+BUILD=${1:-build}
+APP="$BUILD/skills/app/ezskiros"
+[ -x "$APP" ] || { echo "bench/limits: build first ($APP is missing)" >&2; exit 2; }
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+DEMO=skills/app/demo
+TASK=$DEMO/pick_and_place.xml
+
+# measure LABEL LIMIT COMMAND...: one table row, "time s, peak MB" of COMMAND (its exit code is not judged:
+# an input just under a limit may still be refused by a check, which is what a user would see).
+measure() {
+  label=$1 limit=$2
+  shift 2
+  /usr/bin/time -f "%e %M" -o "$WORK/time" "$@" > "$WORK/out" 2>&1 || true
+  # GNU time puts "Command exited with non-zero status N" before the figures when the command fails.
+  secs=$(tail -n 1 "$WORK/time" | cut -d' ' -f1)
+  kb=$(tail -n 1 "$WORK/time" | cut -d' ' -f2)
+  printf '| %s | %s | %s s | %s MB |\n' "$label" "$limit" "$secs" "$((kb / 1024))"
+}
+
+repeat() {  # repeat TEXT COUNT: TEXT, COUNT times, no newline
+  awk -v t="$1" -v n="$2" 'BEGIN { for (i = 0; i < n; i++) printf "%s", t }'
+}
+
+# A scene of 64 MiB (the file limit): the demo workcell plus one element whose label is a 64 MB literal.
+{ cat $DEMO/workcell.turtle; printf 'skiros:Product-99 a skiros:Product ; rdfs:label "'
+  head -c $((64 * 1024 * 1024 - 200 - $(wc -c < $DEMO/workcell.turtle))) /dev/zero | tr '\0' 'x'; printf '" .\n'; } \
+  > "$WORK/big_literal.turtle"
+# A scene of 200,000 elements (the element limit).
+{ cat $DEMO/workcell.turtle
+  awk 'BEGIN { for (i = 0; i < 199980; i++) printf "skiros:Product-%d a skiros:Product ; skiros:Weight \"0.1\"^^xsd:float .\n", 1000 + i }'; } \
+  > "$WORK/many.turtle"
+# Turtle nested 128 deep (the nesting limit).
+{ cat $DEMO/workcell.turtle; printf 'skiros:Product-9 skiros:hasA '
+  repeat '[ skiros:hasA ' 127; printf '[]'; repeat ' ]' 127; printf ' .\n'; } > "$WORK/deep.turtle"
+# A task file of 16 MiB (the task limit): the demo task with a 16 MB comment.
+{ printf '<!-- '; head -c $((16 * 1024 * 1024 - 200 - $(wc -c < $TASK))) /dev/zero | tr '\0' 'x'; printf ' -->\n'
+  sed '1{/^<?xml/d}' $TASK; } > "$WORK/big_task.xml"
+# An ontology of 20,000 classes (the header limit), and a subclass chain 100 deep.
+{ printf '@prefix owl: <http://www.w3.org/2002/07/owl#> .\n@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n'
+  printf '@prefix e: <http://example.org/limits#> .\n<http://example.org/limits> a owl:Ontology .\n'
+  awk 'BEGIN { for (i = 0; i < 20000; i++) printf "e:C%d a owl:Class ; rdfs:subClassOf e:C%d .\n", i, int(i / 10) }' | sed '1s/ ; rdfs:subClassOf e:C0//'; } \
+  > "$WORK/classes.ttl"
+{ printf '@prefix owl: <http://www.w3.org/2002/07/owl#> .\n@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n'
+  printf '@prefix e: <http://example.org/chain#> .\n<http://example.org/chain> a owl:Ontology .\ne:C0 a owl:Class .\n'
+  awk 'BEGIN { for (i = 1; i < 100; i++) printf "e:C%d a owl:Class ; rdfs:subClassOf e:C%d .\n", i, i - 1 }'; } > "$WORK/chain.ttl"
+mkdir -p "$WORK/gen"
+"$APP" gen --owl "$WORK/classes.ttl" --out "$WORK/gen" --name classes --quiet
+"$APP" gen --owl "$WORK/chain.ttl" --out "$WORK/gen" --name chain --quiet
+printf '#include <ezskiros/ezskiros.hpp>\n#include "classes.hpp"\n' > "$WORK/gen/classes.cpp"
+printf '#include <ezskiros/ezskiros.hpp>\n#include "chain.hpp"\n' > "$WORK/gen/chain.cpp"
+
+rows=$(
+  measure "scene file of 64 MiB (one 64 MB literal), \`ezskiros check\`" "64 MiB per file" \
+    "$APP" check --scene "$WORK/big_literal.turtle" --task $TASK
+  measure "scene of 200,000 elements, \`ezskiros check\`" "200,000 elements" \
+    "$APP" check --scene "$WORK/many.turtle" --task $TASK
+  measure "Turtle nested 128 deep, \`ezskiros check\`" "128 levels" \
+    "$APP" check --scene "$WORK/deep.turtle" --task $TASK
+  measure "task file of 16 MiB, \`ezskiros check\`" "16 MiB" \
+    "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/big_task.xml"
+  measure "ontology of 20,000 classes, \`ezskiros gen\`" "20,000 classes and properties" \
+    "$APP" gen --owl "$WORK/classes.ttl" --out "$WORK/gen" --name classes --quiet
+  measure "its header, \`g++ -fsyntax-only\`" "20,000 classes and properties" \
+    g++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/classes.cpp"
+  measure "its header, \`clang++ -fsyntax-only\`" "20,000 classes and properties" \
+    clang++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/classes.cpp"
+  measure "subclass chain 100 deep, header, \`g++ -fsyntax-only\`" "depth 100" \
+    g++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/chain.cpp"
+  measure "subclass chain 100 deep, header, \`clang++ -fsyntax-only\`" "depth 100" \
+    clang++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/chain.cpp"
+)
+
+{
+  echo "<!-- limits:begin (written by bench/limits/run.sh; do not edit by hand) -->"
+  echo "Measured by \`bench/limits/run.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores, $(g++ --version | head -1),"
+  echo "$(clang++ --version | head -1). One run each; wall time and peak resident memory of the command."
+  echo
+  echo "| input at the limit | limit | time | peak memory |"
+  echo "|---|---|---|---|"
+  printf '%s\n' "$rows"
+  echo "<!-- limits:end -->"
+} > "$WORK/table.md"
+awk -v table="$WORK/table.md" '
+  /<!-- limits:begin/ { while ((getline line < table) > 0) print line; skip = 1; next }
+  /<!-- limits:end -->/ { skip = 0; next }
+  !skip { print }' docs/hardening.md > "$WORK/hardening.md"
+cp "$WORK/hardening.md" docs/hardening.md
+cat "$WORK/table.md"
