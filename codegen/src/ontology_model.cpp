@@ -27,10 +27,17 @@ const std::string& OntologyModel::canonical(const std::string& iri) const {
 void OntologyModel::finish() {
   // Union-find over named owl:equivalentClass; the smallest IRI of a group represents it.
   std::map<std::string, std::string> parent;
-  std::function<std::string(const std::string&)> find = [&](const std::string& x) -> std::string {
-    auto it = parent.find(x);
-    if (it == parent.end() || it->second == x) return x;
-    return it->second = find(it->second);
+  // Iterative, with path compression: a chain of 100,000 equivalences must not recurse 100,000 deep.
+  auto find = [&](const std::string& x) -> std::string {
+    std::string root = x;
+    for (auto it = parent.find(root); it != parent.end() && it->second != root; it = parent.find(root))
+      root = it->second;
+    for (std::string at = x; at != root;) {
+      auto it = parent.find(at);
+      at = it->second;
+      it->second = root;
+    }
+    return root;
   };
   for (const auto& [iri, c] : classes) {
     for (const auto& e : c.equivalent) {

@@ -155,3 +155,12 @@ TEST_CASE("limits: files, scenes and headers past their documented size are refu
                                              ": error: an rdfs:subClassOf chain 101 classes deep; the limit is 100 "
                                              "(docs/hardening.md, \"Limits\")\n");
 }
+
+TEST_CASE("a chain of 100,000 owl:equivalentClass statements is one class") {
+  std::string ttl = "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n@prefix e: <http://e/#> .\n";
+  for (int i = 100000; i > 0; --i)
+    ttl += "e:C" + std::to_string(i) + " a owl:Class ; owl:equivalentClass e:C" + std::to_string(i - 1) + " .\n";
+  Diagnostics diag;
+  const OntologyModel m = build_model({read_turtle_text(ttl, "chain.ttl")}, diag);
+  CHECK(m.canonical("http://e/#C77777") == m.canonical("http://e/#C5"));
+}
