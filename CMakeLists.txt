@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.22)
 project(ezskiros VERSION 0.1.0 LANGUAGES CXX)
 
-# Skeleton of DESIGN.md §2. The DSL (include/) is header-only and needs only the standard library and
+# Skeleton of docs/architecture.md#parts. The DSL (include/) is header-only and needs only the standard library and
 # Boost.Hana; everything that links something lives in its own directory behind an option.
 option(EZS_BUILD_SIM "Build the simulation and planner (ODE, OMPL, Eigen, urdfdom)" ON)
 option(EZS_BUILD_TESTS "Build the test suite" ON)
@@ -35,6 +35,7 @@ target_include_directories(ezskiros_dsl INTERFACE
 target_compile_features(ezskiros_dsl INTERFACE cxx_std_20)
 set_target_properties(ezskiros_dsl PROPERTIES EXPORT_NAME dsl)
 
+add_subdirectory(ontology)
 add_subdirectory(codegen)
 if(EZS_BUILD_SIM)
   add_subdirectory(planner)

@@ -1,5 +1,5 @@
 # Kinematics (Eigen, URDF via urdfdom), OMPL planning in joint space, time parameterisation. Eigen stays in
-# these few .cpp files (DESIGN.md §2): its decompositions cost seconds of compile time per translation unit.
+# these few .cpp files (docs/architecture.md#parts): its decompositions cost seconds of compile time per translation unit.
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(ompl REQUIRED)
 find_package(urdfdom REQUIRED)

@@ -15,8 +15,8 @@ seed() {
   d=build-fuzz/corpus/$1
   mkdir -p "$d"
   case $1 in
-    rdf_xml) cp tests/codegen/data/*.owl tests/codegen/data/search/*.owl "$d"/ ;;
-    turtle) cp tests/codegen/data/*.ttl ontologies/*.ttl skills/app/demo/*.turtle "$d"/ ;;
+    rdf_xml) cp tests/ontology/data/*.owl tests/ontology/data/search/*.owl "$d"/ ;;
+    turtle) cp tests/ontology/data/*.ttl ontologies/*.ttl skills/app/demo/*.turtle "$d"/ ;;
     task) cp skills/app/demo/*.xml "$d"/ ;;
     launch) { sed '/^@prefix/d' skills/app/demo/workcell.turtle; printf '\0'; cat skills/app/demo/pick_and_place.xml; } > "$d"/demo ;;
     record) cp tests/fuzz/seeds/record/*.json "$d"/ ;;

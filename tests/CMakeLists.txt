@@ -8,6 +8,7 @@ get_filename_component(EZS_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared/skiros2 AB
 add_library(ezs_doctest_main STATIC doctest_main.cpp)
 target_link_libraries(ezs_doctest_main PUBLIC doctest::doctest)
 
+add_subdirectory(ontology)
 add_subdirectory(codegen)
 
 # find_package(ezskiros) from an installed tree gives ezskiros::dsl, the generator and ezskiros_add_ontology().

@@ -10,8 +10,8 @@
 #include <optional>
 #include <sstream>
 
-#include "ezskiros/codegen/ontology_loader.hpp"
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 #include "ezskiros/runtime/class_lattice.hpp"
 #include "ezskiros/runtime/grounding.hpp"
@@ -144,10 +144,10 @@ void BM_EvaluatePickPreStringBaseline(benchmark::State& state) {
 BENCHMARK(BM_EvaluatePickPreStringBaseline)->Arg(100)->Arg(10000)->Unit(benchmark::kMicrosecond);
 
 /// The six real SkiROS2 files (../shared/skiros2/owl), if this checkout sits next to them.
-std::optional<ezs::codegen::LoadOptions> skiros2_set() {
+std::optional<ezs::ontology::LoadOptions> skiros2_set() {
   const std::string owl = EZS_SHARED_DIR "/owl";
   if (!std::filesystem::exists(owl + "/skiros.owl")) return std::nullopt;
-  ezs::codegen::LoadOptions o;
+  ezs::ontology::LoadOptions o;
   o.files = {owl + "/skiros.owl",
              owl + "/skirosExtra.owl",
              owl + "/IEEE-1872-2015/RParts.owl",
@@ -164,8 +164,8 @@ void BM_LoadSkirosOntology(benchmark::State& state) {
     return;
   }
   for (auto _ : state) {
-    ezs::codegen::Diagnostics d;
-    auto m = ezs::codegen::load_ontology(*o, d);
+    ezs::ontology::Diagnostics d;
+    auto m = ezs::ontology::load_ontology(*o, d);
     benchmark::DoNotOptimize(m);
   }
 }
@@ -179,8 +179,8 @@ void BM_SkirosSubclassQuery(benchmark::State& state) {
     state.SkipWithError("../shared/skiros2 is absent");
     return;
   }
-  ezs::codegen::Diagnostics d;
-  const auto model = ezs::codegen::load_ontology(*o, d);
+  ezs::ontology::Diagnostics d;
+  const auto model = ezs::ontology::load_ontology(*o, d);
   const ezs::runtime::ClassLattice lattice(model);
   const char* supers[] = {"http://www.inf.ufrgs.br/phi-group/ontologies/sumo.owl#Entity",
                           "http://www.inf.ufrgs.br/phi-group/ontologies/sumo.owl#Device",

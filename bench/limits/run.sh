@@ -1,5 +1,5 @@
 #!/bin/sh
-# What an input at each documented limit costs (codegen/include/ezskiros/codegen/limits.hpp): wall time and
+# What an input at each documented limit costs (ontology/include/ezskiros/ontology/limits.hpp): wall time and
 # peak memory of the command that reads it, measured here, written into docs/hardening.md between the
 # "limits" markers. Usage: bench/limits/run.sh [BUILD_DIR]   (about 3 minutes on 2 cores)
 set -eu

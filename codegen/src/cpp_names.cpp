@@ -5,6 +5,9 @@
 
 namespace ezs::codegen {
 
+using ontology::OntologyModel;
+using ontology::split_iri;
+
 namespace {
 const std::set<std::string>& keywords() {
   static const std::set<std::string> k = {

@@ -7,14 +7,22 @@
 #include <map>
 #include <vector>
 
-#include "ezskiros/codegen/atomic_file.hpp"
 #include "ezskiros/codegen/cpp_names.hpp"
 #include "ezskiros/codegen/cpp_text.hpp"
 #include "ezskiros/codegen/header_writer.hpp"
-#include "ezskiros/codegen/limits.hpp"
-#include "ezskiros/codegen/ontology_loader.hpp"
+#include "ezskiros/ontology/atomic_file.hpp"
+#include "ezskiros/ontology/limits.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
 
 namespace ezs::codegen {
+
+using ontology::Diagnostics;
+using ontology::InputError;
+using ontology::load_ontology;
+using ontology::LoadOptions;
+using ontology::OntologyModel;
+using ontology::PendingWrite;
+namespace limits = ontology::limits;
 
 namespace fs = std::filesystem;
 

@@ -6,9 +6,18 @@
 #include <sstream>
 
 #include "ezskiros/codegen/cpp_text.hpp"
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
 namespace ezs::codegen {
+
+using ontology::ClassInfo;
+using ontology::Diagnostics;
+using ontology::OntologyModel;
+using ontology::PropertyInfo;
+using ontology::PropertyKind;
+using ontology::split_iri;
+using ontology::TypeConstraint;
+namespace vocab = ontology::vocab;
 
 namespace {
 

@@ -1,6 +1,6 @@
 # `ezskiros`: the project's launcher with the skill library built in (gen, check, run, demo).
 add_executable(ezskiros main.cpp)
-target_link_libraries(ezskiros PRIVATE ezskiros_ontology ezskiros_runtime ezskiros_library)
+target_link_libraries(ezskiros PRIVATE ezskiros_codegen ezskiros_runtime ezskiros_library)
 if(EZS_BUILD_SIM)
   target_link_libraries(ezskiros PRIVATE ezskiros_library_sim)
   target_compile_definitions(ezskiros PRIVATE EZS_WITH_SIM)

@@ -12,7 +12,7 @@
 #include "ezskiros/library/run_session.hpp"
 #endif
 #ifdef EZS_WITH_VIEWER
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/viewer/view_command.hpp"
 #endif
 
@@ -35,7 +35,7 @@ constexpr const char* kUsage =
   try {
     ezs::viewer::write_view(record, html);
     std::cout << "viewer written to " << html << " (open it in a browser)\n";
-  } catch (const ezs::codegen::InputError& e) {
+  } catch (const ezs::ontology::InputError& e) {
     std::cerr << e.what() << "\n";
   }
 #else

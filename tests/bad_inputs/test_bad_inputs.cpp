@@ -6,19 +6,20 @@
 #include <fstream>
 #include <string>
 
-#include "../codegen/test_support.hpp"
+#include "../test_support.hpp"
 #include "ezskiros/codegen/generate.hpp"
-#include "ezskiros/codegen/ontology_loader.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
 
 #include <sstream>
-#include "ezskiros/codegen/rdf_xml_reader.hpp"
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/rdf_xml_reader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 #include "ezskiros/runtime/task.hpp"
 #include "ezskiros/runtime/world_model.hpp"
-#include "ezskiros/codegen/ontology_builder.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
 
 using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 namespace {
 std::string bad(const std::string& name) { return std::string(EZS_BAD_INPUTS) + "/" + name; }

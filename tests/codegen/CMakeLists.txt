@@ -1,16 +1,11 @@
 add_executable(test_codegen
-  test_rdf_xml_reader.cpp
-  test_turtle_reader.cpp
-  test_ontology_builder.cpp
-  test_ontology_loader.cpp
   test_cpp_names.cpp
   test_header_writer.cpp
   test_generate.cpp
-  test_skiros2_real.cpp
   test_hostile_names.cpp)
-target_link_libraries(test_codegen PRIVATE ezskiros_ontology ezs_doctest_main)
+target_link_libraries(test_codegen PRIVATE ezskiros_codegen ezs_doctest_main)
 target_compile_definitions(test_codegen PRIVATE
-  EZS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  EZS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/ontology/data"
   EZS_SHARED_DIR="${EZS_SHARED_DIR}"
   EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl"
   EZS_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include"

@@ -4,11 +4,12 @@
 
 #include <algorithm>
 
-#include "ezskiros/codegen/ontology_builder.hpp"
-#include "ezskiros/codegen/turtle_reader.hpp"
-#include "test_support.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
+#include "../test_support.hpp"
 
 using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 namespace {
 const std::string N = "http://example.org/naming.owl#";

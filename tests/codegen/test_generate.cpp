@@ -1,12 +1,14 @@
 #include "ezskiros/codegen/generate.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 
 #include <doctest/doctest.h>
 
 #include <sstream>
 
-#include "test_support.hpp"
+#include "../test_support.hpp"
 
 using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 namespace {
 struct Run {

@@ -2,12 +2,13 @@
 
 #include <doctest/doctest.h>
 
-#include "ezskiros/codegen/ontology_builder.hpp"
-#include "ezskiros/codegen/rdf_xml_reader.hpp"
-#include "ezskiros/codegen/turtle_reader.hpp"
-#include "test_support.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/rdf_xml_reader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
+#include "../test_support.hpp"
 
 using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 namespace {
 std::string generate(const std::vector<RdfGraph>& graphs, HeaderOptions opt = {}) {

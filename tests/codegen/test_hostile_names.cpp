@@ -13,9 +13,10 @@
 #include "ezskiros/codegen/cpp_names.hpp"
 #include "ezskiros/codegen/cpp_text.hpp"
 #include "ezskiros/codegen/generate.hpp"
-#include "test_support.hpp"
+#include "../test_support.hpp"
 
 using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 namespace {
 

@@ -15,7 +15,7 @@ ezskiros_compile_test(NAME dsl_all_condition_kinds SOURCE conditions_all_kinds.c
 
 # Subsumption semantics over a small test ontology with unions, multiple inheritance and equivalences.
 ezskiros_add_ontology(ezs_test_semantics NAME semantics
-  OWL ${PROJECT_SOURCE_DIR}/tests/codegen/data/base.owl ${PROJECT_SOURCE_DIR}/tests/codegen/data/typing_extra.ttl)
+  OWL ${PROJECT_SOURCE_DIR}/tests/ontology/data/base.owl ${PROJECT_SOURCE_DIR}/tests/ontology/data/typing_extra.ttl)
 ezskiros_compile_test(NAME dsl_subsumption_semantics SOURCE semantics.cpp EXPECT pass
   INCLUDES ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/ezs_test_semantics/include)
 

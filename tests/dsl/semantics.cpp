@@ -1,6 +1,6 @@
 // Type-level checks behave as OWL subsumption says: unions in domain/range, subclass chains, multiple
 // inheritance, equivalent classes, inherited typing of sub-properties, and no constraint without
-// domain/range. Over tests/codegen/data/base.owl + typing_extra.ttl.
+// domain/range. Over tests/ontology/data/base.owl + typing_extra.ttl.
 #include <ezskiros/ezskiros.hpp>
 #include <ezskiros/onto/semantics.hpp>
 

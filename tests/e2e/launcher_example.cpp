@@ -1,4 +1,4 @@
-// A user's launcher (DESIGN.md §3): the library plus one skill of theirs, checked at compile time.
+// A user's launcher (docs/architecture.md#public-surface): the library plus one skill of theirs, checked at compile time.
 #include <ezskiros/launch.hpp>
 
 struct Inspect : ezs::Skill<Inspect> {

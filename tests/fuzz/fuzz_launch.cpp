@@ -9,14 +9,14 @@
 #include <sstream>
 #include <string>
 
-#include "ezskiros/codegen/ontology_builder.hpp"
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 
 namespace {
-const ezs::codegen::RdfGraph& ontology() {
-  static const ezs::codegen::RdfGraph g = ezs::codegen::read_turtle(EZS_PROJECT_ONTOLOGY);
+const ezs::ontology::RdfGraph& ontology() {
+  static const ezs::ontology::RdfGraph g = ezs::ontology::read_turtle(EZS_PROJECT_ONTOLOGY);
   return g;
 }
 const std::string& prefixes() {
@@ -37,9 +37,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string task = cut == std::string::npos ? std::string("<task name=\"t\"><sequence/></task>") : input.substr(cut + 1);
   static const ezs::runtime::SkillRegistry skills = ezs::library::registry();
   try {
-    ezs::codegen::Diagnostics diag;
-    const auto scene_graph = ezs::codegen::read_turtle_text(scene, "fuzz.turtle");
-    const auto model = ezs::codegen::build_model({ontology(), scene_graph}, diag);
+    ezs::ontology::Diagnostics diag;
+    const auto scene_graph = ezs::ontology::read_turtle_text(scene, "fuzz.turtle");
+    const auto model = ezs::ontology::build_model({ontology(), scene_graph}, diag);
     ezs::runtime::WorldModel world(model);
     ezs::runtime::add_scene_graph(world, scene_graph);
     const ezs::runtime::Task t = ezs::runtime::read_task_text(task, "fuzz.xml");
@@ -52,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     in.task = &t;
     const auto report = ezs::runtime::check_launch(in);
     (void)ezs::runtime::format_json(report);
-  } catch (const ezs::codegen::InputError&) {
+  } catch (const ezs::ontology::InputError&) {
   }
   return 0;
 }

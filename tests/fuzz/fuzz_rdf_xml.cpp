@@ -5,16 +5,16 @@
 
 #include "ezskiros/codegen/cpp_names.hpp"
 #include "ezskiros/codegen/header_writer.hpp"
-#include "ezskiros/codegen/ontology_builder.hpp"
-#include "ezskiros/codegen/rdf_xml_reader.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/rdf_xml_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    ezs::codegen::Diagnostics diag;
-    const auto model = ezs::codegen::build_model({ezs::codegen::read_rdf_xml_text(text, "fuzz.owl")}, diag);
+    ezs::ontology::Diagnostics diag;
+    const auto model = ezs::ontology::build_model({ezs::ontology::read_rdf_xml_text(text, "fuzz.owl")}, diag);
     (void)ezs::codegen::write_header(model, ezs::codegen::assign_cpp_names(model), {}, diag);
-  } catch (const ezs::codegen::InputError&) {
+  } catch (const ezs::ontology::InputError&) {
   }
   return 0;
 }

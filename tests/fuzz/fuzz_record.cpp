@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "plots.hpp"
 #include "record_file.hpp"
 
@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const auto record = ezs::viewer::parse_record(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
     (void)ezs::viewer::plot_script(record, "joints.png", "planning.png");
-  } catch (const ezs::codegen::InputError&) {
+  } catch (const ezs::ontology::InputError&) {
   }
   return 0;
 }

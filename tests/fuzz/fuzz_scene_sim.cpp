@@ -11,15 +11,15 @@
 #include <sstream>
 #include <string>
 
-#include "ezskiros/codegen/ontology_builder.hpp"
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 
 namespace {
-const ezs::codegen::RdfGraph& ontology() {
-  static const ezs::codegen::RdfGraph g = ezs::codegen::read_turtle(EZS_PROJECT_ONTOLOGY);
+const ezs::ontology::RdfGraph& ontology() {
+  static const ezs::ontology::RdfGraph g = ezs::ontology::read_turtle(EZS_PROJECT_ONTOLOGY);
   return g;
 }
 const std::string& workcell() {
@@ -39,9 +39,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string scene = workcell() + "\n" + std::string(reinterpret_cast<const char*>(data), size);
   static const ezs::runtime::SkillRegistry skills = ezs::library::registry();
   try {
-    ezs::codegen::Diagnostics diag;
-    const auto scene_graph = ezs::codegen::read_turtle_text(scene, "fuzz.turtle");
-    const auto model = ezs::codegen::build_model({ontology(), scene_graph}, diag);
+    ezs::ontology::Diagnostics diag;
+    const auto scene_graph = ezs::ontology::read_turtle_text(scene, "fuzz.turtle");
+    const auto model = ezs::ontology::build_model({ontology(), scene_graph}, diag);
     ezs::runtime::WorldModel world(model);
     ezs::runtime::add_scene_graph(world, scene_graph);
     const ezs::runtime::Task t = ezs::runtime::read_task_text(kTask, "fuzz.xml");
@@ -56,7 +56,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto arms = world.of_class("http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice");
     ezs::library::SimEnvironment env(world, arms.front()->id, 1);
     for (int i = 0; i < 20; ++i) env.advance();
-  } catch (const ezs::codegen::InputError&) {
+  } catch (const ezs::ontology::InputError&) {
   }
   return 0;
 }

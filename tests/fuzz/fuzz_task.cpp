@@ -3,13 +3,13 @@
 #include <cstdint>
 #include <string>
 
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/runtime/task.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
     (void)ezs::runtime::read_task_text(std::string(reinterpret_cast<const char*>(data), size), "fuzz.xml");
-  } catch (const ezs::codegen::InputError&) {
+  } catch (const ezs::ontology::InputError&) {
   }
   return 0;
 }

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "../codegen/test_support.hpp"
+#include "../test_support.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 
 namespace ezs_test {

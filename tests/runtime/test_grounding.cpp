@@ -2,7 +2,7 @@
 // the condition that made it fail when the scene lacks something.
 #include <doctest/doctest.h>
 
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 #include "launch_fixture.hpp"
@@ -14,7 +14,7 @@ const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
 const std::string R = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#";
 
 struct Grounded {
-  ezs::codegen::OntologyModel onto;
+  ezs::ontology::OntologyModel onto;
   std::unique_ptr<WorldModel> world;
   explicit Grounded(const std::string& scene_text) {
     ezs_test::TempDir dir("ground");
@@ -24,7 +24,7 @@ struct Grounded {
     auto l = load_launch(o, EZS_PROJECT_ONTOLOGY);
     onto = std::move(*l.ontology);
     world = std::make_unique<WorldModel>(onto);
-    add_scene_graph(*world, ezs::codegen::read_turtle(o.scene));
+    add_scene_graph(*world, ezs::ontology::read_turtle(o.scene));
   }
 };
 

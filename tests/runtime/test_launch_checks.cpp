@@ -102,7 +102,7 @@ TEST_CASE("task: the compound-skill tree rules apply to task trees (remapped twi
                            "  <skill type=\"pick\" Object=\"$Cup\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>\n</task>\n";
   // Duplicate attributes are not well-formed XML: the reader refuses the file.
   CHECK_THROWS_WITH_AS(run_checks(demo_scene(), task, "dup"), doctest::Contains("Attribute Object redefined"),
-                       ezs::codegen::InputError);
+                       ezs::ontology::InputError);
 }
 
 TEST_CASE("task: a required parameter nothing provides") {

@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/runtime/task.hpp"
 
 using namespace ezs::runtime;
@@ -33,7 +33,7 @@ TEST_CASE("bad task files: an error with file and line, never a crash") {
   auto error = [](const std::string& text) {
     try {
       (void)read_task_text(text, "t.xml");
-    } catch (const ezs::codegen::InputError& e) {
+    } catch (const ezs::ontology::InputError& e) {
       return std::string(e.what());
     }
     return std::string("no error");

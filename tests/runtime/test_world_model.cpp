@@ -6,8 +6,8 @@
 
 #include <csignal>
 
-#include "ezskiros/codegen/ontology_loader.hpp"
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 #include "launch_fixture.hpp"
 
@@ -18,7 +18,7 @@ const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
 const std::string R = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#";
 
 struct Demo {
-  ezs::codegen::OntologyModel onto;
+  ezs::ontology::OntologyModel onto;
   std::unique_ptr<WorldModel> world;
   Demo() {
     LaunchOptions o;
@@ -26,7 +26,7 @@ struct Demo {
     auto l = load_launch(o, EZS_PROJECT_ONTOLOGY);
     onto = std::move(*l.ontology);
     world = std::make_unique<WorldModel>(onto);
-    add_scene_graph(*world, ezs::codegen::read_turtle(o.scene));
+    add_scene_graph(*world, ezs::ontology::read_turtle(o.scene));
   }
 };
 }  // namespace
@@ -88,14 +88,14 @@ TEST_CASE("saving a scene and loading it back gives the same world model; saving
   save_scene(*d.world, path);
   CHECK(ezs_test::temporaries_of(path).empty());
   WorldModel again(d.onto);
-  add_scene_graph(again, ezs::codegen::read_turtle(path));
+  add_scene_graph(again, ezs::ontology::read_turtle(path));
   CHECK(again == *d.world);
   // Saving twice gives the same bytes.
   const std::string first = ezs_test::slurp(path);
   save_scene(again, path);
   CHECK(ezs_test::slurp(path) == first);
   // A directory that does not exist: an error naming the file, nothing left behind.
-  CHECK_THROWS_AS(save_scene(again, dir.file("missing/dir/x.turtle")), ezs::codegen::InputError);
+  CHECK_THROWS_AS(save_scene(again, dir.file("missing/dir/x.turtle")), ezs::ontology::InputError);
 }
 
 TEST_CASE("literals with quotes, backslashes and newlines survive a round trip") {
@@ -104,25 +104,25 @@ TEST_CASE("literals with quotes, backslashes and newlines survive a round trip")
   ezs_test::TempDir dir("scene_escape");
   save_scene(*d.world, dir.file("s.turtle"));
   WorldModel again(d.onto);
-  add_scene_graph(again, ezs::codegen::read_turtle(dir.file("s.turtle")));
+  add_scene_graph(again, ezs::ontology::read_turtle(dir.file("s.turtle")));
   CHECK(again == *d.world);
 }
 
 TEST_CASE("the real SkiROS2 scenes load (and round-trip)") {
   ezs_test::require_shared();
-  ezs::codegen::Diagnostics diag;
+  ezs::ontology::Diagnostics diag;
   std::vector<std::string> owl = {ezs_test::shared("owl/skiros.owl"), ezs_test::shared("owl/skirosExtra.owl")};
   for (const char* f : {"RParts.owl", "cora.owl", "coraX.owl", "sumo.owl"}) owl.push_back(ezs_test::shared(std::string("owl/IEEE-1872-2015/") + f));
-  const auto onto = ezs::codegen::load_ontology({owl, {}}, diag);
+  const auto onto = ezs::ontology::load_ontology({owl, {}}, diag);
   for (const char* scene : {"examples_planning_scene.turtle", "pyrobosim_p1_scene.turtle", "skill_learning_simulation.turtle"}) {
     CAPTURE(scene);
     WorldModel w(onto);
-    add_scene_graph(w, ezs::codegen::read_turtle(ezs_test::shared(std::string("scenes/") + scene)));
+    add_scene_graph(w, ezs::ontology::read_turtle(ezs_test::shared(std::string("scenes/") + scene)));
     CHECK(w.size() > 5);
     ezs_test::TempDir dir("real_scene");
     save_scene(w, dir.file("s.turtle"));
     WorldModel again(onto);
-    add_scene_graph(again, ezs::codegen::read_turtle(dir.file("s.turtle")));
+    add_scene_graph(again, ezs::ontology::read_turtle(dir.file("s.turtle")));
     CHECK(again == w);
   }
 }
@@ -156,7 +156,7 @@ TEST_CASE("a writer killed mid-save leaves the previous scene intact") {
   const std::string after = ezs_test::slurp(path);
   if (after != before) {
     WorldModel again(d.onto);
-    add_scene_graph(again, ezs::codegen::read_turtle(path));
+    add_scene_graph(again, ezs::ontology::read_turtle(path));
     CHECK(again == *d.world);
   } else {
     CHECK(after == before);

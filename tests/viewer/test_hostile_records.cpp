@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/viewer/view_command.hpp"
 #include "record_file.hpp"
 #include "record_fixture.hpp"
@@ -23,7 +23,7 @@ std::string refusal(const std::string& name, const std::string& text) {
   const std::string path = ezs_test::write_file(name, text);
   try {
     (void)read_record(path);
-  } catch (const ezs::codegen::InputError& e) {
+  } catch (const ezs::ontology::InputError& e) {
     return std::string(e.what()).substr(path.size());
   }
   return "no error";

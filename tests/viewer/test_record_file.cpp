@@ -2,7 +2,7 @@
 // file and line.
 #include <doctest/doctest.h>
 
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "record_file.hpp"
 #include "record_fixture.hpp"
 
@@ -15,7 +15,7 @@ std::string refusal(const std::string& name, const std::string& text) {
   const std::string path = ezs_test::write_file(name, text);
   try {
     read_record(path);
-  } catch (const ezs::codegen::InputError& e) {
+  } catch (const ezs::ontology::InputError& e) {
     return std::string(e.what()).substr(path.size());  // ":LINE: error: ..."
   }
   return "accepted";

@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "ezskiros/codegen/atomic_file.hpp"
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/atomic_file.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 
 namespace ezs::viewer {
 
@@ -139,7 +139,7 @@ struct PrivateDir {
     std::vector<char> name(pattern.begin(), pattern.end());
     name.push_back('\0');
     if (::mkdtemp(name.data()) == nullptr)
-      throw codegen::InputError({parent, 0}, std::string("cannot plot into this directory: ") + std::strerror(errno));
+      throw ontology::InputError({parent, 0}, std::string("cannot plot into this directory: ") + std::strerror(errno));
     path = name.data();
   }
   ~PrivateDir() {
@@ -155,19 +155,19 @@ struct PrivateDir {
 std::vector<std::string> write_plots(const RecordFile& record, const std::string& dir, const std::string& stem) {
   for (const unsigned char c : dir + stem)
     if (c < 0x20 || c == 0x7f)
-      throw codegen::InputError({dir, 0}, "cannot plot into a path that contains a control character");
+      throw ontology::InputError({dir, 0}, "cannot plot into a path that contains a control character");
   const PrivateDir work(dir);
   const std::string joints = work.path + "/joints.png", planning = work.path + "/planning.png";
-  codegen::write_atomically(work.path + "/plots.gp", plot_script(record, joints, planning), "the plot script");
+  ontology::write_atomically(work.path + "/plots.gp", plot_script(record, joints, planning), "the plot script");
   const int status = run_gnuplot(work.path + "/plots.gp");
   if (status < 0)
-    throw codegen::InputError({record.path, 0}, "cannot plot: gnuplot is not installed (Debian: gnuplot-nox)");
-  if (status != 0) throw codegen::InputError({record.path, 0}, "gnuplot failed to draw the plots");
+    throw ontology::InputError({record.path, 0}, "cannot plot: gnuplot is not installed (Debian: gnuplot-nox)");
+  if (status != 0) throw ontology::InputError({record.path, 0}, "gnuplot failed to draw the plots");
   std::vector<std::string> written;
   for (const auto& [from, name] : {std::pair{joints, "-joints.png"}, std::pair{planning, "-planning.png"}}) {
     const std::string file = dir + "/" + stem + name;
     if (std::rename(from.c_str(), file.c_str()) != 0)
-      throw codegen::InputError({file, 0}, "gnuplot did not write the plot");
+      throw ontology::InputError({file, 0}, "gnuplot did not write the plot");
     written.push_back(file);
   }
   return written;

@@ -15,7 +15,7 @@ namespace ezs::viewer {
 std::string plot_script(const RecordFile& record, const std::string& joints_png, const std::string& planning_png);
 
 /// Runs gnuplot (no shell) on plot_script() in a private directory under `dir`, then moves the PNGs to
-/// `<dir>/<stem>-joints.png` and `<dir>/<stem>-planning.png`; returns them. Throws codegen::InputError when
+/// `<dir>/<stem>-joints.png` and `<dir>/<stem>-planning.png`; returns them. Throws ontology::InputError when
 /// gnuplot is missing or fails (naming the record).
 std::vector<std::string> write_plots(const RecordFile& record, const std::string& dir, const std::string& stem);
 

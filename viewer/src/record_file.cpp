@@ -5,9 +5,9 @@
 #include <sstream>
 #include <vector>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/input_file.hpp"
-#include "ezskiros/codegen/limits.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/input_file.hpp"
+#include "ezskiros/ontology/limits.hpp"
 
 namespace ezs::viewer {
 
@@ -161,7 +161,7 @@ class Checker {
 
   [[noreturn]] void fail(const json::json_pointer& at, const std::string& message) const {
     const int line = at.empty() ? 1 : line_of(r_.text, at);
-    throw codegen::InputError({r_.path, line}, (at.empty() ? "" : at.to_string() + ": ") + message);
+    throw ontology::InputError({r_.path, line}, (at.empty() ? "" : at.to_string() + ": ") + message);
   }
   static const char* type_name(json::value_t t) {
     switch (t) {
@@ -264,7 +264,7 @@ namespace {
 
 /// A record is a few levels deep (samples / objects / pose): deeper JSON is no record, and the scanner
 /// above and json::dump() recurse per level, so it is refused before either runs.
-constexpr int kMaxJsonDepth = codegen::limits::json_nesting;
+constexpr int kMaxJsonDepth = ontology::limits::json_nesting;
 
 void check_depth(const std::string& text, const std::string& path) {
   int depth = 0, line = 1;
@@ -278,7 +278,7 @@ void check_depth(const std::string& text, const std::string& path) {
       }
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth)
-        throw codegen::InputError({path, line}, "not a run record: JSON nested more than " +
+        throw ontology::InputError({path, line}, "not a run record: JSON nested more than " +
                                                     std::to_string(kMaxJsonDepth) +
                                                     " deep (docs/hardening.md, \"Limits\")");
     } else if (c == ']' || c == '}') {
@@ -295,16 +295,16 @@ int line_of_offset(const std::string& text, std::size_t offset) {
 }  // namespace
 
 RecordFile read_record(const std::string& path) {
-  return parse_record(codegen::read_input_file(path, codegen::limits::record_bytes), path);
+  return parse_record(ontology::read_input_file(path, ontology::limits::record_bytes), path);
 }
 
 RecordFile parse_record(std::string text, const std::string& path) {
   RecordFile r;
   r.path = path;
   r.text = std::move(text);
-  if (r.text.size() > codegen::limits::record_bytes)
-    throw codegen::InputError({path, 0}, "a record of " + std::to_string(r.text.size()) + " bytes; " +
-                                             codegen::limits::limit_text(codegen::limits::record_bytes));
+  if (r.text.size() > ontology::limits::record_bytes)
+    throw ontology::InputError({path, 0}, "a record of " + std::to_string(r.text.size()) + " bytes; " +
+                                             ontology::limits::limit_text(ontology::limits::record_bytes));
   check_depth(r.text, path);
   try {
     r.json = json::parse(r.text);
@@ -317,14 +317,14 @@ RecordFile parse_record(std::string text, const std::string& path) {
       if (const auto at = r.text.find(token); at != std::string::npos) line = line_of_offset(r.text, at);
       what = "number " + token + " is out of range";
     }
-    throw codegen::InputError({path, line}, "not a run record: " + what);
+    throw ontology::InputError({path, line}, "not a run record: " + what);
   } catch (const json::parse_error& e) {
     const int line = line_of_offset(r.text, e.byte);
     std::string what = e.what();
     // nlohmann's text: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ... ; <detail>"
     if (const auto colon = what.find(": ", what.find("parse error")); colon != std::string::npos)
       what = what.substr(colon + 2);
-    throw codegen::InputError({path, line}, "not JSON: " + what);
+    throw ontology::InputError({path, line}, "not JSON: " + what);
   }
   Checker(r).run();
   return r;

@@ -14,7 +14,7 @@ struct RecordFile {
   nlohmann::json json;  // parsed
 };
 
-/// Throws codegen::InputError ("FILE:LINE: error: ...") for unreadable files, malformed JSON, other formats
+/// Throws ontology::InputError ("FILE:LINE: error: ...") for unreadable files, malformed JSON, other formats
 /// and records whose fields are missing, of the wrong type, or out of time order.
 RecordFile read_record(const std::string& path);
 

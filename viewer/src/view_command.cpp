@@ -3,8 +3,8 @@
 #include <filesystem>
 #include <ostream>
 
-#include "ezskiros/codegen/atomic_file.hpp"
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/atomic_file.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "html_page.hpp"
 #include "plots.hpp"
 #include "record_file.hpp"
@@ -56,7 +56,7 @@ void write_view(const std::string& record_path, const std::string& html_path) {
   const RecordFile record = read_record(record_path);
   const std::string title =
       std::filesystem::path(record_path).filename().string() + ": " + record.json["outcome"].get<std::string>();
-  codegen::write_atomically(html_path, render_page(record.text, title), "the page");
+  ontology::write_atomically(html_path, render_page(record.text, title), "the page");
 }
 
 int view_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -65,7 +65,7 @@ int view_main(const std::vector<std::string>& args, std::ostream& out, std::ostr
   if (html.empty()) html = default_html_path(record);
   try {
     write_view(record, html);
-  } catch (const codegen::InputError& e) {
+  } catch (const ontology::InputError& e) {
     err << e.what() << "\n";
     return 2;
   } catch (const nlohmann::json::exception& e) {  // a shape the record check missed: still an error, not a crash
@@ -84,7 +84,7 @@ int plot_main(const std::vector<std::string>& args, std::ostream& out, std::ostr
   try {
     for (const auto& file : write_plots(read_record(record), dir, path.stem().string()))
       out << "plot written to " << file << "\n";
-  } catch (const codegen::InputError& e) {
+  } catch (const ontology::InputError& e) {
     err << e.what() << "\n";
     return 2;
   } catch (const nlohmann::json::exception& e) {  // a shape the record check missed: still an error, not a crash

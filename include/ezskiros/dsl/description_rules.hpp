@@ -1,4 +1,4 @@
-// The whole-description rules, written once as constexpr functions over trace records (DESIGN.md §1): the
+// The whole-description rules, written once as constexpr functions over trace records (docs/architecture.md#one-rule-set): the
 // compiler runs them on every skill at compile time; the launcher runs them on traces at launch. Each rule
 // tells a Reporter what it found; the reporter decides what that means at its stage.
 #pragma once

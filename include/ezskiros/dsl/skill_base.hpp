@@ -13,7 +13,7 @@ namespace ezs {
 class skill_base;
 
 /// The part of a parameter the checks see. Its virtual report_* members are how a compile-time check
-/// blames the parameter: the compiler prints the parameter object and its type (DESIGN.md §8).
+/// blames the parameter: the compiler prints the parameter object and its type (docs/architecture.md#readable-diagnostics).
 class param_base {
  public:
   param_record ezs_record;

@@ -1,4 +1,4 @@
-// The rules over a compound skill's tree, written once (DESIGN.md §1): the compiler runs them on
+// The rules over a compound skill's tree, written once (docs/architecture.md#one-rule-set): the compiler runs them on
 // `expand() const` at compile time, the launcher on task files and on `expand(const LaunchConfig&)` traces.
 // Each finding goes to a Reporter, as for description_rules.hpp. Every skill node has its skill_info (a task's
 // unknown skill becomes an empty no_fail node, reported by the task checks).

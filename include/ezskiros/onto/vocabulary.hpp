@@ -2,7 +2,7 @@
 // the XSD datatypes, the property kinds and their traits, and the type-level checks as named concepts.
 //
 // Kept small and free of Boost.Hana: every generated header includes it, and its cost is paid once per
-// translation unit (DESIGN.md §6: the class lattice is plain inheritance plus concepts).
+// translation unit (docs/architecture.md#dependencies: the class lattice is plain inheritance plus concepts).
 #pragma once
 
 #include <concepts>
@@ -155,7 +155,7 @@ constexpr class_node make_class_node() {
 template <class T>
 using class_of_t = typename T::ezs_class;
 
-// ---- the type-level checks (DESIGN.md §8: named concepts, printed with both types at the user's line) ----
+// ---- the type-level checks (docs/architecture.md#readable-diagnostics: named concepts, printed with both types at the user's line) ----
 // EZS_NO_CHECKS compiles them out, for measuring what they cost; define it for a whole program or not at all.
 #ifndef EZS_NO_CHECKS
 /// The subject's class is in the property's rdfs:domain.

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <ostream>
 
-#include "ezskiros/codegen/atomic_file.hpp"
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/atomic_file.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/library/record_scene.hpp"
 
 namespace ezs::library {
@@ -119,7 +119,7 @@ std::string Recorder::json(std::uint64_t seed, const std::string& outcome) const
 }
 
 void Recorder::save(const std::string& path, std::uint64_t seed, const std::string& outcome) const {
-  codegen::write_atomically(path, json(seed, outcome), "the record");
+  ontology::write_atomically(path, json(seed, outcome), "the record");
 }
 
 }  // namespace ezs::library

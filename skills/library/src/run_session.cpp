@@ -26,7 +26,7 @@ void save_record(const Recorder& recorder, const RunOptions& options, const std:
     recorder.save(options.record, options.seed, outcome);
     out << "record written to " << options.record << "\n";
     if (options.on_record) options.on_record(options.record);
-  } catch (const codegen::InputError& e) {
+  } catch (const ontology::InputError& e) {
     err << e.what() << "\n";
   }
 }
@@ -43,7 +43,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   try {
     outcome.loaded =
         std::make_unique<runtime::LoadedLaunch>(runtime::load_launch(options.launch, EZS_DEFAULT_ONTOLOGY));
-  } catch (const codegen::InputError& e) {
+  } catch (const ontology::InputError& e) {
     err << e.what() << "\n";
     return outcome;
   }

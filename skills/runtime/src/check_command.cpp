@@ -2,8 +2,8 @@
 
 #include <iostream>
 
-#include "ezskiros/codegen/ontology_builder.hpp"
-#include "ezskiros/codegen/ontology_loader.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 
 namespace ezs::runtime {
@@ -48,14 +48,14 @@ std::string parse_launch_options(const std::vector<std::string>& args, LaunchOpt
 
 LoadedLaunch load_launch(const LaunchOptions& o, const std::string& default_ontology) {
   LoadedLaunch l;
-  codegen::Diagnostics diag;
-  codegen::LoadOptions lo;
+  ontology::Diagnostics diag;
+  ontology::LoadOptions lo;
   lo.files = o.ontologies.empty() ? std::vector<std::string>{default_ontology} : o.ontologies;
   lo.search_path = o.search_path;
-  std::vector<codegen::RdfGraph> graphs = codegen::load_graphs(lo, diag);
-  codegen::RdfGraph scene_graph = codegen::read_rdf_file(o.scene);
+  std::vector<ontology::RdfGraph> graphs = ontology::load_graphs(lo, diag);
+  ontology::RdfGraph scene_graph = ontology::read_rdf_file(o.scene);
   graphs.push_back(scene_graph);
-  l.ontology = std::make_unique<codegen::OntologyModel>(codegen::build_model(graphs, diag));
+  l.ontology = std::make_unique<ontology::OntologyModel>(ontology::build_model(graphs, diag));
   l.scene = std::make_unique<WorldModel>(*l.ontology);
   l.scene_file = o.scene;
   add_scene_graph(*l.scene, scene_graph);
@@ -89,7 +89,7 @@ int check_main(const std::vector<std::string>& args, const SkillRegistry& skills
     const Report report = check_launch(in);
     out << (o.format == "json" ? format_json(report) : format_text(report));
     return report.has_errors() ? 1 : 0;
-  } catch (const codegen::InputError& e) {
+  } catch (const ontology::InputError& e) {
     err << e.what() << "\n";
     return 2;
   }

@@ -4,7 +4,7 @@
 
 namespace ezs::runtime {
 
-ClassLattice::ClassLattice(const codegen::OntologyModel& model) {
+ClassLattice::ClassLattice(const ontology::OntologyModel& model) {
   std::map<std::string, class_node*> mutable_nodes;
   for (const auto& [iri, c] : model.classes) {
     const std::string& iri_s = strings_.emplace_back(iri);

@@ -36,7 +36,7 @@ std::string hex(std::uint64_t v) {
 
 void check_drift(const LaunchInputs& in, Report& report) {
   if (in.loaded == nullptr || in.compiled.digest == nullptr || in.skills == nullptr) return;
-  const codegen::OntologyModel& loaded = *in.loaded;
+  const ontology::OntologyModel& loaded = *in.loaded;
   std::map<std::string, const entity_digest*> compiled;
   for (std::size_t i = 0; i < in.compiled.size; ++i) compiled[std::string(in.compiled.digest[i].iri)] = &in.compiled.digest[i];
   const std::string file = loaded.ontologies.empty() ? std::string() : loaded.ontologies.front().file;

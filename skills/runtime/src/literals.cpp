@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
 namespace ezs::runtime {
 
@@ -34,7 +34,7 @@ bool xsd_number_syntax(const std::string& s, bool exponent) {
 }  // namespace
 
 std::string literal_problem(const std::string& lexical, const std::string& dt) {
-  const std::string xsd = codegen::vocab::xsd;
+  const std::string xsd = ontology::vocab::xsd;
   if (dt.rfind(xsd, 0) != 0) return {};
   const std::string local = dt.substr(xsd.size());
   char* end = nullptr;

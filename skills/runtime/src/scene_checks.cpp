@@ -9,7 +9,7 @@ namespace ezs::runtime {
 
 namespace {
 
-using codegen::TypeConstraint;
+using ontology::TypeConstraint;
 
 /// Some class of the element satisfies every axiom of the constraint.
 bool satisfies(const WorldModel& w, const Element& e, const TypeConstraint& tc) {
@@ -21,7 +21,7 @@ bool satisfies(const WorldModel& w, const Element& e, const TypeConstraint& tc) 
   return true;
 }
 
-std::string describe(const codegen::OntologyModel& m, const TypeConstraint& tc) {
+std::string describe(const ontology::OntologyModel& m, const TypeConstraint& tc) {
   std::string out;
   for (const auto& axiom : tc) {
     if (!out.empty()) out += " and ";
@@ -35,7 +35,7 @@ std::string describe(const codegen::OntologyModel& m, const TypeConstraint& tc) 
 }  // namespace
 
 void check_scene(const WorldModel& w, const std::string& file, Report& report) {
-  const codegen::OntologyModel& m = w.ontology();
+  const ontology::OntologyModel& m = w.ontology();
   for (const auto& entry : w.elements()) {
     const std::string& id = entry.first;
     const Element& e = entry.second;
@@ -58,7 +58,7 @@ void check_scene(const WorldModel& w, const std::string& file, Report& report) {
         report.error("unknown-property", file, d.line, who + " has data property " + m.curie(d.property) + ", which the ontology does not declare");
         continue;
       }
-      if (p->second.kind != codegen::PropertyKind::data) {
+      if (p->second.kind != ontology::PropertyKind::data) {
         report.error("property-kind", file, d.line, who + ": " + m.curie(d.property) + " is an object property but has a literal value");
         continue;
       }
@@ -86,7 +86,7 @@ void check_scene(const WorldModel& w, const std::string& file, Report& report) {
         report.error("unknown-property", file, r->line, who + " has relation " + m.curie(r->property) + ", which the ontology does not declare");
         continue;
       }
-      if (p->second.kind != codegen::PropertyKind::object) {
+      if (p->second.kind != ontology::PropertyKind::object) {
         report.error("property-kind", file, r->line, who + ": " + m.curie(r->property) + " is a data property but relates to " + m.curie(r->object));
         continue;
       }

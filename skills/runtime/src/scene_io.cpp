@@ -9,17 +9,17 @@
 #include <set>
 #include <sstream>
 
-#include "ezskiros/codegen/atomic_file.hpp"
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/limits.hpp"
+#include "ezskiros/ontology/atomic_file.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/limits.hpp"
 
 namespace ezs::runtime {
 
 namespace {
 
-const std::string kRdf = codegen::vocab::rdf;
-const std::string kRdfs = codegen::vocab::rdfs;
-const std::string kOwl = codegen::vocab::owl;
+const std::string kRdf = ontology::vocab::rdf;
+const std::string kRdfs = ontology::vocab::rdfs;
+const std::string kOwl = ontology::vocab::owl;
 
 bool is_schema_type(const std::string& t) {
   static const std::set<std::string> schema = {kOwl + "Class",
@@ -38,23 +38,23 @@ bool is_schema_type(const std::string& t) {
 
 }  // namespace
 
-void add_scene_graph(WorldModel& world, const codegen::RdfGraph& scene) {
+void add_scene_graph(WorldModel& world, const ontology::RdfGraph& scene) {
   // Group the triples by subject, keeping the file order of subjects and of their statements.
   std::vector<std::string> order;
-  std::map<std::string, std::vector<const codegen::Triple*>> by_subject;
+  std::map<std::string, std::vector<const ontology::Triple*>> by_subject;
   for (const auto& t : scene.triples) {
     if (!t.subject.is_iri()) continue;
     auto [it, inserted] = by_subject.try_emplace(t.subject.value);
     if (inserted) order.push_back(t.subject.value);
     it->second.push_back(&t);
   }
-  if (order.size() > codegen::limits::scene_elements) {
-    const auto& first_over = by_subject[order[codegen::limits::scene_elements]];
-    throw codegen::InputError({scene.file, first_over.front()->line},
+  if (order.size() > ontology::limits::scene_elements) {
+    const auto& first_over = by_subject[order[ontology::limits::scene_elements]];
+    throw ontology::InputError({scene.file, first_over.front()->line},
                               "a scene of " + std::to_string(order.size()) + " subjects; " +
-                                  codegen::limits::limit_text(codegen::limits::scene_elements));
+                                  ontology::limits::limit_text(ontology::limits::scene_elements));
   }
-  const codegen::OntologyModel& onto = world.ontology();
+  const ontology::OntologyModel& onto = world.ontology();
   std::vector<std::tuple<std::string, std::string, std::string, int>> relations;
   for (const auto& subject : order) {
     const auto& triples = by_subject[subject];
@@ -84,7 +84,7 @@ void add_scene_graph(WorldModel& world, const codegen::RdfGraph& scene) {
     for (const auto* t : triples) {
       if (t->predicate.value == kRdf + "type") continue;
       // Schema statements (rdfs:subClassOf, owl:...) describe classes, not the scene: the ontology has them.
-      if (codegen::is_w3c_vocabulary(t->predicate.value) && t->predicate.value != kRdfs + "label") continue;
+      if (ontology::is_w3c_vocabulary(t->predicate.value) && t->predicate.value != kRdfs + "label") continue;
       if (t->object.is_literal()) {
         if (t->predicate.value == kRdfs + "label")
           e.label = t->object.value;
@@ -157,12 +157,12 @@ std::string escape_iri(const std::string& iri) {
 
 class TurtleWriter {
  public:
-  explicit TurtleWriter(const codegen::OntologyModel& onto) {
-    prefixes_ = {{kRdf, "rdf"}, {kRdfs, "rdfs"}, {kOwl, "owl"}, {codegen::vocab::xsd, "xsd"}};
+  explicit TurtleWriter(const ontology::OntologyModel& onto) {
+    prefixes_ = {{kRdf, "rdf"}, {kRdfs, "rdfs"}, {kOwl, "owl"}, {ontology::vocab::xsd, "xsd"}};
     for (const auto& [ns, p] : onto.prefixes) prefixes_.emplace(ns, p);
   }
   std::string term(const std::string& iri) {
-    const auto [ns, local] = codegen::split_iri(iri);
+    const auto [ns, local] = ontology::split_iri(iri);
     auto it = prefixes_.find(ns);
     if (it != prefixes_.end() && pn_local_ok(local)) {
       used_.insert(ns);
@@ -211,7 +211,7 @@ std::string scene_turtle(const WorldModel& world) {
 }
 
 void save_scene(const WorldModel& world, const std::string& path) {
-  codegen::write_atomically(path, scene_turtle(world), "the scene (the previous file is kept)");
+  ontology::write_atomically(path, scene_turtle(world), "the scene (the previous file is kept)");
 }
 
 }  // namespace ezs::runtime

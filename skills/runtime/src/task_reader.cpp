@@ -8,9 +8,9 @@
 #include <map>
 #include <sstream>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/input_file.hpp"
-#include "ezskiros/codegen/limits.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/input_file.hpp"
+#include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/runtime/task.hpp"
 
 namespace ezs::runtime {
@@ -79,7 +79,7 @@ class Reader {
   std::string file_;
 
   [[noreturn]] void fail(const xmlNode* n, const std::string& message) const {
-    throw codegen::InputError({file_, line(n)}, message);
+    throw ontology::InputError({file_, line(n)}, message);
   }
   static int line(const xmlNode* n) { return static_cast<int>(xmlGetLineNo(n)); }
   static std::string attr(xmlNode* n, const char* name) {
@@ -136,7 +136,7 @@ class Reader {
 
 namespace {
 
-constexpr std::size_t kMaxTaskBytes = codegen::limits::task_bytes;
+constexpr std::size_t kMaxTaskBytes = ontology::limits::task_bytes;
 
 int line_at(const std::string& text, std::size_t pos) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
@@ -170,12 +170,12 @@ const char* processor_name(node_kind k) {
 
 Task read_task_text(const std::string& text, const std::string& name) {
   if (text.size() > kMaxTaskBytes)
-    throw codegen::InputError({name, 0}, "a task file of " + std::to_string(text.size()) + " bytes; " +
-                                             codegen::limits::limit_text(kMaxTaskBytes));
+    throw ontology::InputError({name, 0}, "a task file of " + std::to_string(text.size()) + " bytes; " +
+                                             ontology::limits::limit_text(kMaxTaskBytes));
   // Entities expand inside attribute values however libxml2 is configured, and one 100 KB entity referenced
   // thousands of times costs minutes: a task file has no use for them, so none is read.
   if (const auto at = text.find("<!ENTITY"); at != std::string::npos)
-    throw codegen::InputError({name, line_at(text, at)},
+    throw ontology::InputError({name, line_at(text, at)},
                               "task files take no entity declarations (<!ENTITY ...>): write the values out");
   Errors errors;
   xmlSetStructuredErrorFunc(&errors, collect);
@@ -189,12 +189,12 @@ Task read_task_text(const std::string& text, const std::string& name) {
   xmlSetStructuredErrorFunc(nullptr, nullptr);
   if (doc == nullptr || !errors.message.empty()) {
     if (doc != nullptr) xmlFreeDoc(doc);
-    throw codegen::InputError({name, errors.line},
+    throw ontology::InputError({name, errors.line},
                               "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
   }
   try {
     xmlNode* root = xmlDocGetRootElement(doc);
-    if (root == nullptr) throw codegen::InputError({name, 0}, "no root element");
+    if (root == nullptr) throw ontology::InputError({name, 0}, "no root element");
     Task t = Reader(name).task(root);
     xmlFreeDoc(doc);
     return t;
@@ -205,7 +205,7 @@ Task read_task_text(const std::string& text, const std::string& name) {
 }
 
 Task read_task(const std::string& path) {
-  return read_task_text(codegen::read_input_file(path, codegen::limits::task_bytes), path);
+  return read_task_text(ontology::read_input_file(path, ontology::limits::task_bytes), path);
 }
 
 }  // namespace ezs::runtime

@@ -31,7 +31,7 @@ const Element& WorldModel::add(Element e) {
   if (e.id.empty()) {
     // Ids are global in SkiROS2 (Product-3, Location-5): one counter for the whole model.
     int& next = next_index_[""];
-    const auto [ns, local] = codegen::split_iri(e.type);
+    const auto [ns, local] = ontology::split_iri(e.type);
     do {
       e.id = ns + local + "-" + std::to_string(next++);
     } while (elements_.count(e.id) != 0);

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ezskiros/codegen/ontology_model.hpp"
+#include "ezskiros/ontology/ontology_model.hpp"
 
 namespace ezs::codegen {
 
@@ -32,6 +32,6 @@ std::string cpp_identifier(const std::string& raw);
 /// one starting with '_'.
 std::string cpp_namespace_name(const std::string& raw);
 
-CppNames assign_cpp_names(const OntologyModel& model);
+CppNames assign_cpp_names(const ontology::OntologyModel& model);
 
 }  // namespace ezs::codegen

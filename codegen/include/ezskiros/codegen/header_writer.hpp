@@ -1,27 +1,27 @@
-// Writes the C++ header of an ontology set (DESIGN.md §3): classes as empty structs whose (virtual)
-// inheritance mirrors rdfs:subClassOf, properties as types with constexpr traits, and the member surface
-// that lets a parameter write `Gripper.at(StartPose)`. Same model, same bytes.
+// Writes the C++ header of an ontology set (docs/architecture.md#public-surface): classes as empty structs whose
+// (virtual) inheritance mirrors rdfs:subClassOf, properties as types with constexpr traits, and the member surface that
+// lets a parameter write `Gripper.at(StartPose)`. Same model, same bytes.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "ezskiros/codegen/cpp_names.hpp"
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/ontology_model.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/ontology_model.hpp"
 
 namespace ezs::codegen {
 
 struct HeaderOptions {
-  std::string set_name = "ontology";    // names the set (ezs_gen_<set_name>) and, by convention, the header
-  std::string outer_namespace;          // optional: wraps every prefix namespace (sets with clashing prefixes)
-  std::vector<std::string> input_names; // shown in the banner (file names only, for reproducible output)
+  std::string set_name = "ontology";     // names the set (ezs_gen_<set_name>) and, by convention, the header
+  std::string outer_namespace;           // optional: wraps every prefix namespace (sets with clashing prefixes)
+  std::vector<std::string> input_names;  // shown in the banner (file names only, for reproducible output)
 };
 
-std::string write_header(const OntologyModel& model, const CppNames& names, const HeaderOptions& options,
-                         Diagnostics& diag);
+std::string write_header(const ontology::OntologyModel& model, const CppNames& names, const HeaderOptions& options,
+                         ontology::Diagnostics& diag);
 
 /// The digest header (<ezskiros/onto/NAME_digest.hpp>): every entity's typing, for the launcher's drift check.
-std::string write_digest(const OntologyModel& model, const HeaderOptions& options);
+std::string write_digest(const ontology::OntologyModel& model, const HeaderOptions& options);
 
 }  // namespace ezs::codegen

@@ -9,7 +9,7 @@
 
 namespace ezs::viewer {
 
-/// Reads and checks `record_path`, writes the page to `html_path` (atomically). Throws codegen::InputError.
+/// Reads and checks `record_path`, writes the page to `html_path` (atomically). Throws ontology::InputError.
 void write_view(const std::string& record_path, const std::string& html_path);
 
 /// `record.json` -> `record.html`; other names get ".html" appended.

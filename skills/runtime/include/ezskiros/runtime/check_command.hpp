@@ -14,7 +14,7 @@ namespace ezs::runtime {
 /// Everything a launch needs, loaded: what `check` checks and `run` executes.
 /// Movable: the world model points at the ontology, which therefore lives on the heap.
 struct LoadedLaunch {
-  std::unique_ptr<codegen::OntologyModel> ontology;
+  std::unique_ptr<ontology::OntologyModel> ontology;
   std::unique_ptr<WorldModel> scene;
   std::string scene_file;
   std::optional<Task> task;
@@ -32,7 +32,7 @@ struct LaunchOptions {
 std::string parse_launch_options(const std::vector<std::string>& args, LaunchOptions& options,
                                  std::vector<std::string>& rest);
 
-/// Loads ontology + scene (its schema part joins the ontology) + task. Throws codegen::InputError.
+/// Loads ontology + scene (its schema part joins the ontology) + task. Throws ontology::InputError.
 LoadedLaunch load_launch(const LaunchOptions& options, const std::string& default_ontology);
 
 /// Exit 0 clean, 1 problems found, 2 unusable input.

@@ -9,13 +9,13 @@
 
 #include <ezskiros/dsl/records.hpp>
 
-#include "ezskiros/codegen/ontology_model.hpp"
+#include "ezskiros/ontology/ontology_model.hpp"
 
 namespace ezs::runtime {
 
 class ClassLattice {
  public:
-  explicit ClassLattice(const codegen::OntologyModel& model);
+  explicit ClassLattice(const ontology::OntologyModel& model);
   /// The node of a class IRI (nullptr if the ontology has no such class).
   [[nodiscard]] const class_node* find(const std::string& iri) const;
 

@@ -1,4 +1,4 @@
-// The launch-time residual checks (DESIGN.md §4), in one pass before anything moves: drift between the
+// The launch-time residual checks (docs/architecture.md#checks), in one pass before anything moves: drift between the
 // compiled and the loaded ontology, scene typing, task files and configuration-dependent trees, with the
 // rules the compiler runs. Every problem is reported, not just the first.
 #pragma once
@@ -25,7 +25,7 @@ struct CompiledOntology {
 struct LaunchInputs {
   const SkillRegistry* skills = nullptr;
   CompiledOntology compiled;
-  const codegen::OntologyModel* loaded = nullptr;  // the ontology files plus the scene's own schema
+  const ontology::OntologyModel* loaded = nullptr;  // the ontology files plus the scene's own schema
   const WorldModel* scene = nullptr;
   std::string scene_file;
   const Task* task = nullptr;  // optional

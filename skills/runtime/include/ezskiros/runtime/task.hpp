@@ -1,4 +1,4 @@
-// Task files (DESIGN.md §3): XML trees of skills, the run-time counterpart of expand().
+// Task files (docs/architecture.md#public-surface): XML trees of skills, the run-time counterpart of expand().
 //
 //   <task name="tidy">
 //     <param name="Cup" type="skiros:Product" value="skiros:Product-3"/>     (optional task parameters)
@@ -52,7 +52,7 @@ struct Task {
   TaskNode root;
 };
 
-/// Reads a task file. Throws codegen::InputError (file:line) for XML that is not well-formed, an unknown
+/// Reads a task file. Throws ontology::InputError (file:line) for XML that is not well-formed, an unknown
 /// element, a missing attribute, or nesting deeper than 64 levels.
 Task read_task(const std::string& path);
 Task read_task_text(const std::string& text, const std::string& name);

@@ -1,4 +1,4 @@
-// The world model (DESIGN.md §5): typed elements with SkiROS2-style ids, labels, data properties and
+// The world model (docs/architecture.md#running-skills): typed elements with SkiROS2-style ids, labels, data properties and
 // relations, indexed by class (subclass closure, through the ontology) and by property (sub-properties
 // expanded). The ontology is the one loaded at launch.
 #pragma once
@@ -11,7 +11,7 @@
 #include <tuple>
 #include <vector>
 
-#include "ezskiros/codegen/ontology_model.hpp"
+#include "ezskiros/ontology/ontology_model.hpp"
 
 namespace ezs::runtime {
 
@@ -59,9 +59,9 @@ struct Relation {
 
 class WorldModel {
  public:
-  explicit WorldModel(const codegen::OntologyModel& ontology) : ontology_(&ontology) {}
+  explicit WorldModel(const ontology::OntologyModel& ontology) : ontology_(&ontology) {}
 
-  [[nodiscard]] const codegen::OntologyModel& ontology() const { return *ontology_; }
+  [[nodiscard]] const ontology::OntologyModel& ontology() const { return *ontology_; }
 
   // ---- elements --------------------------------------------------------------------------------------
   /// Adds an element; an empty id gets the next SkiROS2-style id of its class (skiros:Product-7).
@@ -107,7 +107,7 @@ class WorldModel {
   }
 
  private:
-  const codegen::OntologyModel* ontology_;
+  const ontology::OntologyModel* ontology_;
   std::map<std::string, Element> elements_;
   std::set<Relation> relations_;
   std::map<std::string, std::set<std::string>> by_class_;  // exact class IRI -> element ids

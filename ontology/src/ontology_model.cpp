@@ -1,11 +1,11 @@
-#include "ezskiros/codegen/ontology_model.hpp"
+#include "ezskiros/ontology/ontology_model.hpp"
 
 #include <algorithm>
 #include <functional>
 
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 std::pair<std::string, std::string> split_iri(const std::string& iri) {
   auto cut = iri.rfind('#');
@@ -281,4 +281,4 @@ std::uint64_t OntologyModel::fingerprint() const {
   return f.h;
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -1,12 +1,12 @@
 // Errors and warnings of the readers and the generator. Every message names the file and, where the input
-// has one, the line (DESIGN.md: bad input gets a clear error naming file and line).
+// has one, the line (docs/hardening.md).
 #pragma once
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 struct SourceLoc {
   std::string file;
@@ -35,4 +35,4 @@ class Diagnostics {
   std::vector<std::string> warnings_;
 };
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

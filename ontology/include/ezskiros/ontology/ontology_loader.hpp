@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/ontology_model.hpp"
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/ontology_model.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 struct LoadOptions {
   std::vector<std::string> files;
@@ -26,4 +26,4 @@ std::vector<RdfGraph> load_graphs(const LoadOptions& options, Diagnostics& diag)
 /// load_graphs + build_model.
 OntologyModel load_ontology(const LoadOptions& options, Diagnostics& diag);
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 /// rdfs:domain / rdfs:range: each inner list is one axiom (one class, or the members of an owl:unionOf);
 /// several axioms on one property all hold (their intersection). Empty: no constraint.
@@ -106,4 +106,4 @@ std::pair<std::string, std::string> split_iri(const std::string& iri);
 /// True for the IRIs of RDF, RDFS, OWL and XSD themselves (owl:Thing, rdfs:Literal, ...).
 bool is_w3c_vocabulary(const std::string& iri);
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -1,8 +1,8 @@
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 
 #include <cstdio>
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 namespace {
 /// A message goes to a terminal or a log one line per diagnostic: a line break or an escape sequence from
@@ -37,4 +37,4 @@ void Diagnostics::warn(SourceLoc where, std::string message) {
                       "warning: " + one_line(message));
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string>
 
-namespace ezs::codegen::limits {
+namespace ezs::ontology::limits {
 
 /// An ontology or scene file (RDF/XML, Turtle).
 inline constexpr std::size_t input_bytes = std::size_t{64} << 20;
@@ -32,4 +32,4 @@ inline std::string limit_text(std::size_t n) {
   return "the limit is " + std::to_string(n) + " (docs/hardening.md, \"Limits\")";
 }
 
-}  // namespace ezs::codegen::limits
+}  // namespace ezs::ontology::limits

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 struct Term {
   enum class Kind { iri, blank, literal };
@@ -41,4 +41,4 @@ inline constexpr const char* xml = "http://www.w3.org/XML/1998/namespace";
 /// Resolves `ref` against `base` (RFC 3986, the cases RDF files use: absolute, fragment, empty, relative path).
 std::string resolve_iri(const std::string& base, const std::string& ref);
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -3,9 +3,9 @@
 
 #include <string>
 
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 /// Reads `path`. Throws InputError (file:line) on a syntax error or an undeclared prefix.
 RdfGraph read_turtle(const std::string& path);
@@ -13,4 +13,4 @@ RdfGraph read_turtle(const std::string& path);
 /// Same, from text in memory; `name` is used in messages and as the base IRI.
 RdfGraph read_turtle_text(const std::string& text, const std::string& name);
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -36,7 +36,7 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-/// The temporary files a write of `path` has left beside it (ezs::codegen::PendingWrite names them
+/// The temporary files a write of `path` has left beside it (ezs::ontology::PendingWrite names them
 /// .NAME.tmp-XXXXXX).
 inline std::vector<std::string> temporaries_of(const std::string& path) {
   const std::filesystem::path p(path);

@@ -1,8 +1,8 @@
 #include <string>
 
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 namespace {
 bool has_scheme(const std::string& ref) {
@@ -35,4 +35,4 @@ std::string resolve_iri(const std::string& base, const std::string& ref) {
   return (slash == std::string::npos ? std::string() : doc.substr(0, slash + 1)) + ref;
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

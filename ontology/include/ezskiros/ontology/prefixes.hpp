@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/ontology_model.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/ontology_model.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 /// The prefix SkiROS2 derives for a namespace IRI.
 std::string derive_prefix(const std::string& namespace_iri);
@@ -16,4 +16,4 @@ std::string derive_prefix(const std::string& namespace_iri);
 /// Fills model.prefixes for every namespace the model's entities use.
 void assign_prefixes(OntologyModel& model, Diagnostics& diag);
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -4,9 +4,9 @@
 #include <cstddef>
 #include <string>
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 /// The bytes of `path`. Throws InputError naming it when it cannot be opened or holds more than `limit` bytes.
 std::string read_input_file(const std::string& path, std::size_t limit);
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

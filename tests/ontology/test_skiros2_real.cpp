@@ -3,10 +3,10 @@
 
 #include <algorithm>
 
-#include "ezskiros/codegen/ontology_loader.hpp"
-#include "test_support.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
+#include "../test_support.hpp"
 
-using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 namespace {
 const std::string SUMO = "http://www.inf.ufrgs.br/phi-group/ontologies/sumo.owl#";

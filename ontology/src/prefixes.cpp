@@ -1,12 +1,12 @@
-#include "ezskiros/codegen/prefixes.hpp"
+#include "ezskiros/ontology/prefixes.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <map>
 
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 std::string derive_prefix(const std::string& ns) {
   static const std::map<std::string, std::string> standard = {
@@ -61,4 +61,4 @@ void assign_prefixes(OntologyModel& model, Diagnostics& diag) {
   }
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -1,13 +1,13 @@
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 
 #include <doctest/doctest.h>
 
 #include <algorithm>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "test_support.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "../test_support.hpp"
 
-using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 TEST_CASE("Turtle: prefixed names expand, literals keep datatypes, statements know their line") {
   const std::string text =

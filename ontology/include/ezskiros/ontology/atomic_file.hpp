@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 /// One prepared write: the temporary holds the whole text; commit() renames it over the target. Until then
 /// the target is untouched; a write never committed removes its temporary.
@@ -32,4 +32,4 @@ class PendingWrite {
 /// PendingWrite(path, text, what).commit().
 void write_atomically(const std::string& path, const std::string& text, const std::string& what = "the file");
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

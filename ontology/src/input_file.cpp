@@ -1,12 +1,12 @@
-#include "ezskiros/codegen/input_file.hpp"
+#include "ezskiros/ontology/input_file.hpp"
 
 #include <fstream>
 #include <sstream>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/limits.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/limits.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 std::string read_input_file(const std::string& path, std::size_t limit) {
   std::ifstream in(path, std::ios::binary);
@@ -24,4 +24,4 @@ std::string read_input_file(const std::string& path, std::size_t limit) {
   return s;
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -1,14 +1,14 @@
-#include "ezskiros/codegen/ontology_builder.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
 
-#include "ezskiros/codegen/limits.hpp"
+#include "ezskiros/ontology/limits.hpp"
 
 #include <algorithm>
 #include <functional>
 #include <unordered_map>
 
-#include "ezskiros/codegen/prefixes.hpp"
+#include "ezskiros/ontology/prefixes.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 namespace {
 
@@ -331,4 +331,4 @@ OntologyModel build_model(const std::vector<RdfGraph>& graphs, Diagnostics& diag
   return Builder(graphs, diag).run();
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

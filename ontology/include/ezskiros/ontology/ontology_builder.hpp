@@ -4,14 +4,14 @@
 
 #include <vector>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/ontology_model.hpp"
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/ontology_model.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 /// Throws InputError for a cycle in rdfs:subClassOf; warns (and treats as a class) for an undeclared class
 /// named in subClassOf, domain or range.
 OntologyModel build_model(const std::vector<RdfGraph>& graphs, Diagnostics& diag);
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

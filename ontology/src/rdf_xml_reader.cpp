@@ -1,7 +1,7 @@
 // A DOM walk over the RDF/XML grammar (W3C RDF 1.1 XML Syntax): node elements, property elements,
 // rdf:parseType Resource/Collection/Literal, rdf:about/ID/nodeID/resource/datatype, xml:base, xml:lang and
 // property attributes. What OWL files use; reification (rdf:ID on property elements) is ignored.
-#include "ezskiros/codegen/rdf_xml_reader.hpp"
+#include "ezskiros/ontology/rdf_xml_reader.hpp"
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
@@ -16,11 +16,11 @@
 #include <limits>
 #include <sstream>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/input_file.hpp"
-#include "ezskiros/codegen/limits.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/input_file.hpp"
+#include "ezskiros/ontology/limits.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 namespace {
 
@@ -310,4 +310,4 @@ RdfGraph read_rdf_xml_text(const std::string& text, const std::string& name) {
   return parse(text, name);
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

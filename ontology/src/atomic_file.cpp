@@ -1,4 +1,4 @@
-#include "ezskiros/codegen/atomic_file.hpp"
+#include "ezskiros/ontology/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "ezskiros/codegen/diagnostics.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 namespace fs = std::filesystem;
 
@@ -91,4 +91,4 @@ void write_atomically(const std::string& path, const std::string& text, const st
   PendingWrite(path, text, what).commit();
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -1,13 +1,13 @@
-#include "ezskiros/codegen/rdf_xml_reader.hpp"
+#include "ezskiros/ontology/rdf_xml_reader.hpp"
 
 #include <doctest/doctest.h>
 
 #include <algorithm>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "test_support.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "../test_support.hpp"
 
-using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 namespace {
 bool has(const RdfGraph& g, const std::string& s, const std::string& p, const std::string& o) {

@@ -1,4 +1,4 @@
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 
 #include <serd/serd.h>
 
@@ -10,11 +10,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "ezskiros/codegen/diagnostics.hpp"
-#include "ezskiros/codegen/input_file.hpp"
-#include "ezskiros/codegen/limits.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/input_file.hpp"
+#include "ezskiros/ontology/limits.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 namespace {
 
@@ -197,4 +197,4 @@ RdfGraph read_turtle_text(const std::string& text, const std::string& name) {
   return parse(text, name);
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -1,14 +1,14 @@
-#include "ezskiros/codegen/ontology_loader.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <set>
 
-#include "ezskiros/codegen/ontology_builder.hpp"
-#include "ezskiros/codegen/rdf_xml_reader.hpp"
-#include "ezskiros/codegen/turtle_reader.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/rdf_xml_reader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 namespace fs = std::filesystem;
 
@@ -115,4 +115,4 @@ OntologyModel load_ontology(const LoadOptions& options, Diagnostics& diag) {
   return build_model(load_graphs(options, diag), diag);
 }
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology

@@ -1,11 +1,11 @@
-#include "ezskiros/codegen/ontology_loader.hpp"
-#include "ezskiros/codegen/ontology_builder.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
+#include "ezskiros/ontology/ontology_builder.hpp"
 
 #include <doctest/doctest.h>
 
-#include "test_support.hpp"
+#include "../test_support.hpp"
 
-using namespace ezs::codegen;
+using namespace ezs::ontology;
 
 TEST_CASE("owl:imports is resolved on the search path, and an import cycle terminates") {
   Diagnostics diag;

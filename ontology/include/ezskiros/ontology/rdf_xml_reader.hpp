@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "ezskiros/codegen/rdf_graph.hpp"
+#include "ezskiros/ontology/rdf_graph.hpp"
 
-namespace ezs::codegen {
+namespace ezs::ontology {
 
 /// Reads `path`. Throws InputError (file:line) when it is not well-formed XML or not RDF/XML.
 RdfGraph read_rdf_xml(const std::string& path);
@@ -14,4 +14,4 @@ RdfGraph read_rdf_xml(const std::string& path);
 /// Same, from text already in memory; `name` is used in messages and as the default base IRI.
 RdfGraph read_rdf_xml_text(const std::string& text, const std::string& name);
 
-}  // namespace ezs::codegen
+}  // namespace ezs::ontology
