@@ -42,6 +42,8 @@ if(EZS_BUILD_SIM)
   add_subdirectory(sim)
 endif()
 add_subdirectory(viewer)
+# The command layer comes before the ontologies: it defines ezskiros-gen, which generates them.
+add_subdirectory(skills/app)
 include(EzskirosOntology)
 add_subdirectory(ontologies)
 add_subdirectory(skills)

@@ -28,13 +28,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: ezskiros gen --owl FILE... --out DIR [--name NAME] [--namespace NS] [--search-path DIR]... [--quiet]\n"
-    "  Generates DIR/NAME.hpp (NAME defaults to the first file's name) from OWL RDF/XML or Turtle files and\n"
-    "  the ontologies they import (found among the files given or on the search path).\n"
-    "  Exit 0: written; 1: usage error; 2: unusable input or unwritable output (nothing written); 3: the header\n"
-    "  was replaced but its digest could not be (the pair does not compile until regenerated).\n";
-
 /// The longest rdfs:subClassOf chain, over canonical classes (iteratively: no recursion per level).
 std::size_t subclass_depth(const OntologyModel& model) {
   std::map<std::string, std::size_t> depth;  // canonical class -> its depth (roots: 1)
@@ -78,7 +71,8 @@ void check_generation_limits(const OntologyModel& model, const std::string& firs
                                           limits::limit_text(limits::subclass_depth));
 }
 
-/// --name becomes a file name and a C++ namespace suffix: a name, never a path.
+}  // namespace
+
 bool is_set_name(const std::string& name) {
   if (name.empty() || name.size() > 128) return false;
   for (const unsigned char c : name)
@@ -86,65 +80,24 @@ bool is_set_name(const std::string& name) {
   return std::isalpha(static_cast<unsigned char>(name[0])) != 0 || name[0] == '_';
 }
 
-}  // namespace
+std::string check_gen_options(GenOptions& o) {
+  if (o.name.empty() && !o.name_given && !o.files.empty()) o.name = fs::path(o.files.front()).stem().string();
+  if (!is_set_name(o.name))
+    return std::string(o.name_given ? "--name" : "the header's name (from the first file; give --name)") + " '" +
+           o.name + "' is not a name: use letters, digits, '_' and '-', starting with a letter or '_'";
+  if (!o.outer_namespace.empty() && cpp_identifier(o.outer_namespace) != o.outer_namespace)
+    return "--namespace '" + o.outer_namespace + "' is not a C++ identifier";
+  return {};
+}
 
-int generator_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int generate(const GenOptions& o, std::ostream& out, std::ostream& err) {
   LoadOptions load;
-  std::string out_dir, name, outer;
-  bool quiet = false, named = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* flag) -> const std::string* {
-      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
-        err << "ezskiros gen: " << flag << " needs a value\n" << kUsage;
-        return nullptr;
-      }
-      return &args[++i];
-    };
-    if (a == "--owl") {
-      while (i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0) load.files.push_back(args[++i]);
-    } else if (a == "--out") {
-      const auto* v = value("--out");
-      if (v == nullptr) return 1;
-      out_dir = *v;
-    } else if (a == "--name") {
-      const auto* v = value("--name");
-      if (v == nullptr) return 1;
-      name = *v;
-      named = true;
-    } else if (a == "--namespace") {
-      const auto* v = value("--namespace");
-      if (v == nullptr) return 1;
-      outer = *v;
-    } else if (a == "--search-path") {
-      const auto* v = value("--search-path");
-      if (v == nullptr) return 1;
-      load.search_path.push_back(*v);
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else if (a == "--help" || a == "-h") {
-      out << kUsage;
-      return 0;
-    } else {
-      err << "ezskiros gen: unknown argument '" << a << "'\n" << kUsage;
-      return 1;
-    }
-  }
-  if (load.files.empty() || out_dir.empty()) {
-    err << "ezskiros gen: --owl and --out are required\n" << kUsage;
-    return 1;
-  }
-  if (!named) name = fs::path(load.files.front()).stem().string();
-  if (!is_set_name(name)) {
-    err << "ezskiros gen: " << (named ? "--name" : "the header's name (from the first file; give --name)") << " '"
-        << name << "' is not a name: use letters, digits, '_' and '-', starting with a letter or '_'\n";
-    return 1;
-  }
-  if (!outer.empty() && cpp_identifier(outer) != outer) {
-    err << "ezskiros gen: --namespace '" << outer << "' is not a C++ identifier\n";
-    return 1;
-  }
-
+  load.files = o.files;
+  load.search_path = o.search_path;
+  const std::string& name = o.name;
+  const std::string& out_dir = o.out_dir;
+  const std::string& outer = o.outer_namespace;
+  const bool quiet = o.quiet;
   Diagnostics diag;
   try {
     const OntologyModel model = load_ontology(load, diag);
@@ -172,7 +125,7 @@ int generator_main(const std::vector<std::string>& args, std::ostream& out, std:
     } catch (const InputError& e) {
       err << e.what() << "\nezskiros gen: " << target.string()
           << " was replaced but its digest was not: regenerate before building\n";
-      return 3;
+      return 3;  // app::exit_code::partly_written
     }
     if (!quiet)
       out << "ezskiros gen: wrote " << target.string() << " (" << model.classes.size() << " classes, "

@@ -8,9 +8,7 @@ target_link_libraries(ezskiros_library INTERFACE ezskiros::dsl ezskiros_onto)
 if(EZS_BUILD_SIM)
   add_library(ezskiros_library_sim STATIC src/sim_environment.cpp src/primitives.cpp src/recorder.cpp src/record_scene.cpp src/run_session.cpp src/stop_on_signal.cpp)
   target_link_libraries(ezskiros_library_sim PUBLIC ezskiros_library ezskiros_runtime ezskiros_sim)
-  target_compile_definitions(ezskiros_library_sim PUBLIC EZS_DEMO_DIR="${PROJECT_SOURCE_DIR}/skills/app/demo"
-    EZS_LAUNCH_DEFAULT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl"
-    PRIVATE EZS_DEFAULT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl")
+  target_compile_definitions(ezskiros_library_sim PUBLIC EZS_DEMO_DIR="${PROJECT_SOURCE_DIR}/skills/app/demo")
   find_package(nlohmann_json REQUIRED)
   target_link_libraries(ezskiros_library_sim PRIVATE nlohmann_json::nlohmann_json)
   ezskiros_warnings(ezskiros_library_sim)

@@ -1,5 +1,5 @@
 add_executable(test_bad_inputs test_bad_inputs.cpp)
-target_link_libraries(test_bad_inputs PRIVATE ezskiros_codegen ezskiros_runtime ezs_doctest_main)
+target_link_libraries(test_bad_inputs PRIVATE ezskiros_gen_command ezskiros_runtime ezs_doctest_main)
 target_compile_definitions(test_bad_inputs PRIVATE EZS_BAD_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}" EZS_TEST_DATA="" EZS_SHARED_DIR="")
 ezskiros_warnings(test_bad_inputs)
 doctest_discover_tests(test_bad_inputs TEST_PREFIX "bad_inputs.")

@@ -6,8 +6,9 @@
 #include <fstream>
 #include <string>
 
+#include "../command_runner.hpp"
 #include "../test_support.hpp"
-#include "ezskiros/codegen/generate.hpp"
+#include "ezskiros/app/gen_command.hpp"
 #include "ezskiros/ontology/ontology_loader.hpp"
 
 #include <sstream>
@@ -18,7 +19,6 @@
 #include "ezskiros/runtime/world_model.hpp"
 #include "ezskiros/ontology/ontology_builder.hpp"
 
-using namespace ezs::codegen;
 using namespace ezs::ontology;
 
 namespace {
@@ -79,10 +79,9 @@ TEST_CASE("fuzz regression: a typing axiom naming a W3C IRI that is no class (ma
   // the header writer threw std::out_of_range. Now: a warning, and the axiom constrains nothing.
   ezs_test::TempDir dir("fuzz_w3c");
   const std::string out = dir.path.string();
-  std::ostringstream o, e;
-  const int rc = ezs::codegen::generator_main({"--owl", bad("fuzz/rdf_xml_domain_not_a_class.owl"), "--out", out, "--quiet"}, o, e);
-  CHECK(rc == 0);
-  CHECK(e.str().find("warning: <http://www.w3.org/2000/XMLSchema#float> is used as a class but is none; it constrains nothing") !=
+  const auto run = ezs_test::run_command(ezs::app::gen_command(), {"--owl", bad("fuzz/rdf_xml_domain_not_a_class.owl"), "--out", out, "--quiet"});
+  CHECK(run.code == 0);
+  CHECK(run.err.find("warning: <http://www.w3.org/2000/XMLSchema#float> is used as a class but is none; it constrains nothing") !=
         std::string::npos);
 }
 
@@ -138,9 +137,9 @@ TEST_CASE("limits: files, scenes and headers past their documented size are refu
   // A header of 20,001 classes, and a subclass chain 101 deep.
   auto gen_error = [&](const std::string& name, const std::string& ttl) {
     dir.write(name, ttl);
-    std::ostringstream o, e;
-    CHECK(ezs::codegen::generator_main({"--owl", dir.file(name), "--out", dir.path.string(), "--quiet"}, o, e) == 2);
-    return e.str();
+    const auto r = ezs_test::run_command(ezs::app::gen_command(), {"--owl", dir.file(name), "--out", dir.path.string(), "--quiet"});
+    CHECK(r.code == ezs::app::exit_code::unusable_input);
+    return r.err;
   };
   const std::string head = "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
                            "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n@prefix e: <http://e/#> .\n";

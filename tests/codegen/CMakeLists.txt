@@ -3,7 +3,7 @@ add_executable(test_codegen
   test_header_writer.cpp
   test_generate.cpp
   test_hostile_names.cpp)
-target_link_libraries(test_codegen PRIVATE ezskiros_codegen ezs_doctest_main)
+target_link_libraries(test_codegen PRIVATE ezskiros_codegen ezskiros_gen_command ezs_doctest_main)
 target_compile_definitions(test_codegen PRIVATE
   EZS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/ontology/data"
   EZS_SHARED_DIR="${EZS_SHARED_DIR}"

@@ -5,26 +5,22 @@
 
 #include <sstream>
 
+#include "../command_runner.hpp"
 #include "../test_support.hpp"
+#include "ezskiros/app/gen_command.hpp"
 
 using namespace ezs::codegen;
 using namespace ezs::ontology;
 
 namespace {
-struct Run {
-  int code;
-  std::string out, err;
-};
-Run gen(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = generator_main(args, out, err);
-  return {code, out.str(), err.str()};
+ezs_test::CommandRun gen(const std::vector<std::string>& args) {
+  return ezs_test::run_command(ezs::app::gen_command(), args);
 }
 }  // namespace
 
 TEST_CASE("gen writes NAME.hpp and prints each renaming") {
   ezs_test::TempDir dir("gen_ok");
-  const Run r = gen({"--owl", ezs_test::data("names.ttl"), "--out", dir.path.string(), "--name", "naming"});
+  const ezs_test::CommandRun r = gen({"--owl", ezs_test::data("names.ttl"), "--out", dir.path.string(), "--name", "naming"});
   CHECK(r.code == 0);
   CHECK(std::filesystem::exists(dir.file("naming.hpp")));
   CHECK(r.err.find("ezskiros gen: renamed property naming:operator is naming::operator_ (a C++ keyword)\n") !=
@@ -45,7 +41,7 @@ TEST_CASE("unusable input: exit 2, the error on stderr, and the previous header 
   dir.write("x.hpp", "// previous\n");
   for (const char* bad : {"malformed.owl", "cycle.ttl", "unknown_prefix.ttl", "missing_import.owl"}) {
     CAPTURE(bad);
-    const Run r = gen({"--owl", ezs_test::data(bad), "--out", dir.path.string(), "--name", "x"});
+    const ezs_test::CommandRun r = gen({"--owl", ezs_test::data(bad), "--out", dir.path.string(), "--name", "x"});
     CHECK(r.code == 2);
     CHECK(r.err.find(ezs_test::data(bad) + ":") == 0);
     CHECK(r.err.find(": error: ") != std::string::npos);
@@ -56,22 +52,31 @@ TEST_CASE("unusable input: exit 2, the error on stderr, and the previous header 
 
 TEST_CASE("a missing input file: exit 2, naming it") {
   ezs_test::TempDir dir("gen_missing");
-  const Run r = gen({"--owl", "/nonexistent/a.owl", "--out", dir.path.string()});
+  const ezs_test::CommandRun r = gen({"--owl", "/nonexistent/a.owl", "--out", dir.path.string()});
   CHECK(r.code == 2);
   CHECK(r.err == "/nonexistent/a.owl: error: cannot open file: no such file\n");
 }
 
 TEST_CASE("an undeclared class in a domain: a warning naming it, and the header is written") {
   ezs_test::TempDir dir("gen_warn");
-  const Run r = gen({"--owl", ezs_test::data("undeclared_domain.ttl"), "--out", dir.path.string(), "--name", "u"});
+  const ezs_test::CommandRun r = gen({"--owl", ezs_test::data("undeclared_domain.ttl"), "--out", dir.path.string(), "--name", "u"});
   CHECK(r.code == 0);
   CHECK(r.err.find("warning: <http://example.org/undeclared.owl#Ghost> is the domain of undeclared:p") !=
         std::string::npos);
   CHECK(ezs_test::slurp(dir.file("u.hpp")).find("struct Ghost {") != std::string::npos);
 }
 
-TEST_CASE("usage errors exit 1") {
-  CHECK(gen({"--owl"}).code == 1);
-  CHECK(gen({"--bogus"}).code == 1);
-  CHECK(gen({"--owl", "a.owl", "--out", "d", "--namespace", "not valid"}).code == 1);
+TEST_CASE("usage errors exit 64 (the table in docs/commands.md), naming the problem and where help is") {
+  CHECK(gen({"--owl"}).code == ezs::app::exit_code::usage);
+  const auto bogus = gen({"--bogus"});
+  CHECK(bogus.code == ezs::app::exit_code::usage);
+  CHECK(bogus.err.find("ezskiros gen: ") == 0);
+  CHECK(bogus.err.ends_with("Run 'ezskiros gen --help' for its options.\n"));
+  const auto ns = gen({"--owl", "a.owl", "--out", "d", "--namespace", "not valid"});
+  CHECK(ns.code == ezs::app::exit_code::usage);
+  CHECK(ns.err == "ezskiros gen: --namespace 'not valid' is not a C++ identifier\n"
+                  "Run 'ezskiros gen --help' for its options.\n");
+  const auto help = gen({"--help"});
+  CHECK(help.code == 0);
+  CHECK(help.out.find("--owl") != std::string::npos);
 }

@@ -12,8 +12,9 @@
 
 #include "ezskiros/codegen/cpp_names.hpp"
 #include "ezskiros/codegen/cpp_text.hpp"
-#include "ezskiros/codegen/generate.hpp"
+#include "../command_runner.hpp"
 #include "../test_support.hpp"
+#include "ezskiros/app/gen_command.hpp"
 
 using namespace ezs::codegen;
 using namespace ezs::ontology;
@@ -21,10 +22,9 @@ using namespace ezs::ontology;
 namespace {
 
 int gen(const std::vector<std::string>& args, std::string* err_text = nullptr) {
-  std::ostringstream out, err;
-  const int code = generator_main(args, out, err);
-  if (err_text != nullptr) *err_text = err.str();
-  return code;
+  const ezs_test::CommandRun r = ezs_test::run_command(ezs::app::gen_command(), args);
+  if (err_text != nullptr) *err_text = r.err;
+  return r.code;
 }
 
 /// Runs `command` (paths made by the test only), its output into `log`; true when it exited 0.
@@ -260,7 +260,7 @@ TEST_CASE("property: random Unicode in every IRI part, comment, file name and --
                           "case" + std::to_string(i), "--quiet"},
                          &err);
     CAPTURE(err);
-    if (code == 1) {
+    if (code == ezs::app::exit_code::usage) {
       CHECK(err.find("ezskiros gen: --name '") == 0);
       ++refused_names;
       continue;
@@ -284,9 +284,11 @@ TEST_CASE("--name is a name, never a path") {
   for (const char* bad : {"../../x", "a/b", "", "..", "x y", "-x"}) {
     CAPTURE(bad);
     std::string err;
-    CHECK(gen({"--owl", ezs_test::data("names.ttl"), "--out", dir.path.string(), "--name", bad}, &err) == 1);
+    CHECK(gen({"--owl", ezs_test::data("names.ttl"), "--out", dir.path.string(), "--name", bad}, &err) ==
+          ezs::app::exit_code::usage);
     CHECK(err == std::string("ezskiros gen: --name '") + bad +
-                     "' is not a name: use letters, digits, '_' and '-', starting with a letter or '_'\n");
+                     "' is not a name: use letters, digits, '_' and '-', starting with a letter or '_'\n"
+                     "Run 'ezskiros gen --help' for its options.\n");
   }
   CHECK_FALSE(std::filesystem::exists(dir.path.parent_path().parent_path() / "x.hpp"));
 }

@@ -1,7 +1,8 @@
 add_executable(test_e2e test_demo.cpp test_signals.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(test_e2e PRIVATE ezskiros_library_sim ezs_doctest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(test_e2e PRIVATE EZS_APP="$<TARGET_FILE:ezskiros>" EZS_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(test_e2e PRIVATE EZS_APP="$<TARGET_FILE:ezskiros>" EZS_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}"
+  EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl")
 add_dependencies(test_e2e ezskiros)
 ezskiros_warnings(test_e2e)
 doctest_discover_tests(test_e2e TEST_PREFIX "e2e.")
@@ -13,7 +14,7 @@ set_tests_properties(e2e.cli.demo PROPERTIES PASS_REGULAR_EXPRESSION "task 'demo
 # ezs::launch<...>: a user's own launcher with a skill of theirs; its check finds an inferred parameter of it
 # that the scene cannot ground.
 add_executable(launcher_example launcher_example.cpp)
-target_link_libraries(launcher_example PRIVATE ezskiros_library_sim)
+target_link_libraries(launcher_example PRIVATE ezskiros::launcher)
 ezskiros_warnings(launcher_example)
 add_test(NAME e2e.launcher.check_clean
   COMMAND launcher_example check --scene ${PROJECT_SOURCE_DIR}/skills/app/demo/workcell.turtle

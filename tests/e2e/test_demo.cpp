@@ -19,6 +19,7 @@ const std::string kTask = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
 
 library::RunOptions demo(std::uint64_t seed) {
   library::RunOptions o;
+  o.default_ontology = EZS_PROJECT_ONTOLOGY;
   o.launch.scene = kScene;
   o.launch.task = kTask;
   o.seed = seed;

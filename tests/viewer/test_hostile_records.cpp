@@ -12,7 +12,8 @@
 #include <sstream>
 
 #include "ezskiros/ontology/diagnostics.hpp"
-#include "ezskiros/viewer/view_command.hpp"
+#include "../command_runner.hpp"
+#include "ezskiros/app/view_commands.hpp"
 #include "record_file.hpp"
 #include "record_fixture.hpp"
 
@@ -91,9 +92,9 @@ TEST_CASE("property: random strings in every record field; plot writes only its 
     j["messages"] = nlohmann::json::array({{{"t", 0}, {"text", text()}}});
     const std::string record = (dir / "run.json").string();
     std::ofstream(record, std::ios::binary) << j.dump(1);
-    std::ostringstream out, err;
-    CHECK(ezs::viewer::plot_main({record}, out, err) == 0);
-    CAPTURE(err.str());
+    const auto r = ezs_test::run_command(ezs::app::plot_command(), {record});
+    CHECK(r.code == 0);
+    CAPTURE(r.err);
     std::set<std::string> files;
     for (const auto& e : std::filesystem::directory_iterator(dir)) files.insert(e.path().filename().string());
     CHECK(files == std::set<std::string>{"run.json", "run-joints.png", "run-planning.png"});

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "../command_runner.hpp"
+#include "ezskiros/app/view_commands.hpp"
 #include "ezskiros/viewer/view_command.hpp"
 #include "html_page.hpp"
 #include "plots.hpp"
@@ -57,23 +59,24 @@ TEST_CASE("ezskiros view writes the page, and a bad record exits 2 naming file a
   const std::string record = ezs_test::write_file("view.json", ezs_test::minimal_record());
   const std::string html = std::string(EZS_VIEWER_TEST_DIR) + "/view-out.html";
   std::filesystem::remove(html);
-  std::ostringstream out, err;
-  CHECK(view_main({record, "--out", html}, out, err) == 0);
-  CHECK(out.str() == "viewer written to " + html + " (open it in a browser; it needs no network)\n");
+  const auto ok = ezs_test::run_command(ezs::app::view_command(), {record, "--out", html});
+  CHECK(ok.code == 0);
+  CHECK(ok.out == "viewer written to " + html + " (open it in a browser; it needs no network)\n");
   CHECK(count(slurp(html), "\"format\": \"ezskiros-record/2\"") == 1);
-  CHECK_FALSE(std::filesystem::exists(html + ".tmp"));
+  for (const auto& e : std::filesystem::directory_iterator(EZS_VIEWER_TEST_DIR))  // no temporary left beside it
+    CHECK(e.path().filename().string().rfind(".view-out.html.tmp-", 0) != 0);
 
   const std::string bad = ezs_test::write_file("view-bad.json", ezs_test::minimal_record("[]"));
   const std::string bad_html = std::string(EZS_VIEWER_TEST_DIR) + "/view-bad.html";
   std::filesystem::remove(bad_html);
-  std::ostringstream out2, err2;
-  CHECK(view_main({bad}, out2, err2) == 2);
-  CHECK(err2.str() == bad + ":22: error: /samples/1/links: sample has 0 link poses, the scene has 1 links\n");
+  const auto refused = ezs_test::run_command(ezs::app::view_command(), {bad});
+  CHECK(refused.code == ezs::app::exit_code::unusable_input);
+  CHECK(refused.err == bad + ":22: error: /samples/1/links: sample has 0 link poses, the scene has 1 links\n");
   CHECK_FALSE(std::filesystem::exists(bad_html));
 
-  std::ostringstream out3, err3;
-  CHECK(view_main({}, out3, err3) == 2);
-  CHECK(err3.str().starts_with("ezskiros: a RECORD file is required\nusage: ezskiros view RECORD"));
+  const auto usage = ezs_test::run_command(ezs::app::view_command(), {});
+  CHECK(usage.code == ezs::app::exit_code::usage);
+  CHECK(usage.err == "ezskiros view: RECORD is required\nRun 'ezskiros view --help' for its options.\n");
 }
 
 TEST_CASE("the plot script draws every joint with its limits, the held interval, and each plan by its node") {

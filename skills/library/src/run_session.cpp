@@ -13,11 +13,6 @@
 namespace ezs::library {
 
 namespace {
-constexpr const char* kRunUsage =
-    "usage: ezskiros run --scene FILE --task FILE [--record FILE] [--seed N] [--quiet] [--ontology FILE...]\n"
-    "  The launch-time checks, then the task in the simulated workcell. Exit 0: the task succeeded; 1: refused at\n"
-    "  launch or the task failed; 2: unusable input; 128+N: stopped by signal N (SIGINT 130, SIGTERM 143): the\n"
-    "  running skills were preempted and the record written (a second signal exits at once).\n";
 
 void save_record(const Recorder& recorder, const RunOptions& options, const std::string& outcome, std::ostream& out,
                  std::ostream& err) {
@@ -42,7 +37,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   const runtime::SkillRegistry& skills = options.skills != nullptr ? *options.skills : library_skills;
   try {
     outcome.loaded =
-        std::make_unique<runtime::LoadedLaunch>(runtime::load_launch(options.launch, EZS_DEFAULT_ONTOLOGY));
+        std::make_unique<runtime::LoadedLaunch>(runtime::load_launch(options.launch, options.default_ontology));
   } catch (const ontology::InputError& e) {
     err << e.what() << "\n";
     return outcome;
@@ -61,7 +56,9 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   in.task = &*l.task;
   in.config = options.launch.config;
   outcome.report = runtime::check_launch(in);
-  if (!outcome.report.problems.empty()) out << runtime::format_text(outcome.report);
+  if (!outcome.report.problems.empty() || options.launch.format == "json")
+    out << (options.launch.format == "json" ? runtime::format_json(outcome.report)
+                                            : runtime::format_text(outcome.report));
   Recorder recorder(&out, options.quiet);
   if (!outcome.report.problems.empty()) recorder.set_report(outcome.report);
   if (outcome.report.has_errors()) {
@@ -116,61 +113,11 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   return outcome;
 }
 
-namespace {
-int parse_run(const std::vector<std::string>& args, RunOptions& o, std::ostream& err) {
-  std::vector<std::string> rest;
-  if (const std::string e = runtime::parse_launch_options(args, o.launch, rest); !e.empty()) {
-    err << "ezskiros run: " << e << "\n" << kRunUsage;
-    return 2;
-  }
-  for (std::size_t i = 0; i < rest.size(); ++i) {
-    if (rest[i] == "--record" && i + 1 < rest.size()) {
-      o.record = rest[++i];
-    } else if (rest[i] == "--seed" && i + 1 < rest.size()) {
-      char* end = nullptr;
-      o.seed = std::strtoull(rest[++i].c_str(), &end, 10);
-      if (*end != '\0') {
-        err << "ezskiros run: --seed needs a number\n";
-        return 2;
-      }
-    } else if (rest[i] == "--quiet") {
-      o.quiet = true;
-    } else {
-      err << "ezskiros run: unknown argument '" << rest[i] << "'\n" << kRunUsage;
-      return 2;
-    }
-  }
-  return 0;
+std::string demo_scene() {
+  return std::string(EZS_DEMO_DIR) + "/workcell.turtle";
 }
-}  // namespace
-
-int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
-             const runtime::SkillRegistry* skills) {
-  RunOptions o;
-  o.skills = skills;
-  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
-    out << kRunUsage;
-    return 0;
-  }
-  if (const int rc = parse_run(args, o, err); rc != 0) return rc;
-  if (o.launch.scene.empty() || o.launch.task.empty()) {
-    err << "ezskiros run: --scene and --task are required\n" << kRunUsage;
-    return 2;
-  }
-  return run_session(o, out, err).exit_code;
-}
-
-int demo_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
-              const RecordWritten& on_record) {
-  RunOptions o;
-  if (const int rc = parse_run(args, o, err); rc != 0) return rc;
-  if (o.record.empty()) o.record = "demo-record.json";
-  o.on_record = on_record;
-  if (o.launch.scene.empty()) o.launch.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
-  if (o.launch.task.empty()) o.launch.task = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
-  out << "ezskiros demo: pick the cup from spot_a and place it on spot_b, past the wall\n  scene " << o.launch.scene
-      << "\n  task  " << o.launch.task << "\n";
-  return run_session(o, out, err).exit_code;
+std::string demo_task() {
+  return std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
 }
 
 }  // namespace ezs::library

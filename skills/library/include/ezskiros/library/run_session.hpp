@@ -1,5 +1,5 @@
-// `ezskiros run` and `ezskiros demo`: the launch-time checks, then the task in the simulated workcell, with
-// progress on the terminal and, with --record, the run as data.
+// What `ezskiros run` and `ezskiros demo` do (their command line is skills/app's): the launch-time checks, then
+// the task in the simulated workcell, with progress on the terminal and, with a record file, the run as data.
 #pragma once
 
 #include <functional>
@@ -22,10 +22,11 @@ struct RunOptions {
   std::optional<Disturbance> disturbance;             // for tests: knock the held object out at a time
   const runtime::SkillRegistry* skills = nullptr;     // the skills the task may use (default: the library)
   std::function<void(const std::string&)> on_record;  // after the record was written
+  std::string default_ontology;                       // loaded when launch.ontologies is empty
 };
 
 struct RunOutcome {
-  int exit_code = 2;  // 0 the task succeeded; 1 refused at launch or the task failed; 2 unusable input
+  int exit_code = 2;  // app::exit_code: 0 succeeded; 1 refused at launch or failed; 2 unusable input; 128+N signal
   runtime::Report report;
   runtime::ExecutionResult result;
   bool simulated = false;  // false when the launch checks refused the run
@@ -35,13 +36,8 @@ struct RunOutcome {
 
 RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostream& err);
 
-int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
-             const runtime::SkillRegistry* skills = nullptr);
-/// Called with the record's path after it was written (the app writes the replay page next to it).
-using RecordWritten = std::function<void(const std::string& record_path)>;
-
-/// The demo always records: to --record FILE, default `demo-record.json` in the working directory.
-int demo_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
-              const RecordWritten& on_record = {});
+/// The built-in workcell and task (skills/app/demo), for `ezskiros demo`.
+std::string demo_scene();
+std::string demo_task();
 
 }  // namespace ezs::library

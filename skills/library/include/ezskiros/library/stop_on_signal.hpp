@@ -1,6 +1,6 @@
 // SIGINT and SIGTERM while a task runs preempt it instead of killing the process: the executor preempts every
 // running node at its next tick, the run ends as "preempted", the record is written, and the command exits
-// with 128 + the signal's number (130 for Ctrl-C, 143 for SIGTERM; docs/launch-checks.md, "Exit codes"). A
+// with 128 + the signal's number (130 for Ctrl-C, 143 for SIGTERM; docs/commands.md#exit-codes). A
 // second signal ends the process at once, with 128 + its number.
 #pragma once
 

@@ -1,4 +1,5 @@
-// `ezskiros check`: load the ontology, the scene and the task, run the launch checks, print the report.
+// What `ezskiros check` does (its command line is skills/app's): load the ontology, the scene and the task,
+// and run the launch checks.
 #pragma once
 
 #include <iosfwd>
@@ -28,15 +29,11 @@ struct LaunchOptions {
   LaunchConfig config;
 };
 
-/// Parses the options shared by check and run; returns an error message, or empty.
-std::string parse_launch_options(const std::vector<std::string>& args, LaunchOptions& options,
-                                 std::vector<std::string>& rest);
-
 /// Loads ontology + scene (its schema part joins the ontology) + task. Throws ontology::InputError.
 LoadedLaunch load_launch(const LaunchOptions& options, const std::string& default_ontology);
 
-/// Exit 0 clean, 1 problems found, 2 unusable input.
-int check_main(const std::vector<std::string>& args, const SkillRegistry& skills, const CompiledOntology& compiled,
-               const std::string& default_ontology, std::ostream& out, std::ostream& err);
+/// The launch checks on the files `options` names. Throws ontology::InputError for unusable input.
+Report check(const LaunchOptions& options, const SkillRegistry& skills, const CompiledOntology& compiled,
+             const std::string& default_ontology);
 
 }  // namespace ezs::runtime

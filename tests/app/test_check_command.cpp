@@ -1,19 +1,17 @@
-// `ezskiros check`: exit codes, the text report grouped by file, the JSON report.
+// `ezskiros check` through the command layer: exit codes, the text report grouped by file, the JSON report.
 #include <doctest/doctest.h>
 
 #include <sstream>
 
-#include "launch_fixture.hpp"
+#include "../command_runner.hpp"
+#include "../runtime/launch_fixture.hpp"
+#include "ezskiros/app/launch_commands.hpp"
 
 namespace {
-struct Run {
-  int code;
-  std::string out, err;
-};
+using Run = ezs_test::CommandRun;
 Run check(const std::vector<std::string>& args) {
-  std::ostringstream out, err;
-  const int code = ezs::runtime::check_main(args, ezs::library::registry(), ezs_test::compiled(), EZS_PROJECT_ONTOLOGY, out, err);
-  return {code, out.str(), err.str()};
+  static const ezs::runtime::SkillRegistry skills = ezs::library::registry();
+  return ezs_test::run_command(ezs::app::check_command(skills), args);
 }
 const std::string kScene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
 const std::string kTask = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
@@ -30,16 +28,21 @@ TEST_CASE("exit 1 when problems are found; JSON is stable") {
   dir.write("t.xml", ezs_test::replaced(ezs_test::demo_task(), "type=\"place\"", "type=\"plcae\""));
   const Run r = check({"--scene", kScene, "--task", dir.file("t.xml"), "--format", "json"});
   CHECK(r.code == 1);
-  CHECK(r.out == "{\n  \"errors\": 1,\n  \"warnings\": 0,\n  \"problems\": [\n    {\n      \"severity\": \"error\",\n"
-                 "      \"code\": \"unknown-skill\",\n      \"file\": \"" + dir.file("t.xml") + "\",\n      \"line\": 5,\n"
-                 "      \"message\": \"unknown skill 'plcae' (did you mean 'place'?)\"\n    }\n  ]\n}\n");
+  CHECK(r.out ==
+        "{\n  \"errors\": 1,\n  \"warnings\": 0,\n  \"problems\": [\n    {\n      \"severity\": \"error\",\n"
+        "      \"code\": \"unknown-skill\",\n      \"file\": \"" +
+            dir.file("t.xml") +
+            "\",\n      \"line\": 5,\n"
+            "      \"message\": \"unknown skill 'plcae' (did you mean 'place'?)\"\n    }\n  ]\n}\n");
 }
 
 TEST_CASE("exit 2 for unusable input: truncated, binary, unknown prefixes, missing files") {
   ezs_test::TempDir dir("check_bad");
   const std::string scene = ezs_test::demo_scene();
   dir.write("truncated.turtle", scene.substr(0, scene.size() / 2));
-  dir.write("binary.turtle", std::string("\x7f" "ELF\x02\x01\x01\x00\x00", 9));
+  dir.write("binary.turtle", std::string("\x7f"
+                                         "ELF\x02\x01\x01\x00\x00",
+                                         9));
   dir.write("prefix.turtle", "skiros:A a skiros:B .\n");
   for (const char* f : {"truncated.turtle", "binary.turtle", "prefix.turtle"}) {
     CAPTURE(f);
@@ -49,5 +52,8 @@ TEST_CASE("exit 2 for unusable input: truncated, binary, unknown prefixes, missi
   }
   CHECK(check({"--scene", "/nonexistent.turtle", "--task", kTask}).code == 2);
   CHECK(check({"--scene", kScene, "--task", "/nonexistent.xml"}).code == 2);
-  CHECK(check({"--task", kTask}).code == 2);
+  // A missing required option is a usage error (docs/commands.md#exit-codes), not unusable input.
+  const Run usage = check({"--task", kTask});
+  CHECK(usage.code == ezs::app::exit_code::usage);
+  CHECK(usage.err == "ezskiros check: --scene is required\nRun 'ezskiros check --help' for its options.\n");
 }
