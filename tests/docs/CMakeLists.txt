@@ -9,7 +9,9 @@ foreach(compiler IN LISTS EZS_TEST_COMPILERS)
   get_filename_component(cname ${compiler} NAME)
   add_test(NAME docs.examples.${cname}
     COMMAND doc_examples ${compiler} ${CMAKE_CURRENT_BINARY_DIR}/examples_${cname}
-            -I${PROJECT_SOURCE_DIR}/include -I${onto_include} -- ${PROJECT_SOURCE_DIR}/README.md ${doc_files})
+            -I${PROJECT_SOURCE_DIR}/include -I${onto_include} -I${PROJECT_SOURCE_DIR}/skills/app/include
+            -I${PROJECT_SOURCE_DIR}/skills/library/include -I${PROJECT_SOURCE_DIR}/skills/runtime/include
+            -I${PROJECT_SOURCE_DIR}/ontology/include -- ${PROJECT_SOURCE_DIR}/README.md ${doc_files})
 endforeach()
 
 # Every launch-check code has its troubleshooting section.
