@@ -3,7 +3,8 @@ find_package(nlohmann_json REQUIRED)
 add_executable(test_viewer test_record_file.cpp test_page.cpp test_hostile_records.cpp)
 target_link_libraries(test_viewer PRIVATE ezskiros_viewer ezskiros_view_commands ezs_doctest_main nlohmann_json::nlohmann_json)
 target_include_directories(test_viewer PRIVATE ${PROJECT_SOURCE_DIR}/viewer/src)
-target_compile_definitions(test_viewer PRIVATE EZS_VIEWER_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(test_viewer PRIVATE EZS_VIEWER_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  EZS_VIEWER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 ezskiros_warnings(test_viewer)
 doctest_discover_tests(test_viewer TEST_PREFIX "viewer.")
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
@@ -48,6 +49,15 @@ TEST_CASE("deep JSON, huge numbers and wrongly typed elements are refused, never
   CHECK(
       refusal("tcp_type.json", replaced(ezs_test::minimal_record(), "\"tcp_path\": [[0,0,0]]", "\"tcp_path\": [1]")) ==
       ":15: error: /trajectories/0/tcp_path/0: a tool path point is [x, y, z] (3 numbers)");
+}
+
+TEST_CASE("fuzz regression: a shape without \"pose\" (a const json's operator[] on a missing key)") {
+  std::ifstream in(std::string(EZS_VIEWER_SOURCE_DIR) + "/fuzz_record_shape_without_pose.json", std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  CHECK(refusal("no_pose.json", text.str()) == ":10: error: /scene/objects/0/shape: missing \"pose\"");
+  CHECK(refusal("no_shape.json", replaced(ezs_test::minimal_record(), "\"shape\": {", "\"shap\": {")) ==
+        ":9: error: /scene/objects/0: missing \"shape\"");
 }
 
 TEST_CASE("property: random strings in every record field; plot writes only its PNGs and runs nothing") {

@@ -181,9 +181,13 @@ class Checker {
     if (t == json::value_t::number_float) return v.is_number();
     return v.type() == t;
   }
+  // Every access below goes through need() or present() first: a const json's operator[] on a missing key or
+  // pointer is undefined behaviour (found by fuzz_record: a shape without "pose").
+  void present(const json::json_pointer& at) const {
+    if (!r_.json.contains(at)) fail(at.parent_pointer(), "missing \"" + at.back() + "\"");
+  }
   void need(const json::json_pointer& at, json::value_t t) const {
-    const json& parent = r_.json[at.parent_pointer()];
-    if (!parent.contains(at.back())) fail(at.parent_pointer(), "missing \"" + at.back() + "\"");
+    present(at);
     if (!has_type(r_.json[at], t))
       fail(at, std::string("expected ") + type_name(t) + ", found " + r_.json[at].dump(-1).substr(0, 40));
   }
@@ -208,11 +212,13 @@ class Checker {
       if (!a[k].is_number()) fail(at / k, "expected a number, found " + a[k].dump(-1).substr(0, 40));
   }
   void pose(const json::json_pointer& at) const {
+    present(at);
     const json& p = r_.json[at];
     if (!p.is_array() || p.size() != 7 || !std::all_of(p.begin(), p.end(), is_number))
       fail(at, "a pose is [x, y, z, qx, qy, qz, qw] (7 numbers)");
   }
   void shape(const json::json_pointer& at) const {
+    need(at, json::value_t::object);
     need(at / "type", json::value_t::string);
     const std::string type = r_.json[at]["type"];
     if (type == "box") {
