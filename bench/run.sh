@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_BENCH=ON > /dev/null
 cmake --build "$BUILD" --parallel 2 > /dev/null
-GEN="$BUILD/codegen/ezskiros-gen"
+GEN="$BUILD/skills/app/ezskiros-gen"
 WORK=$(mktemp -d)
 work=$WORK  # timing.sh scratch
 trap 'rm -rf "$WORK"' EXIT

@@ -27,7 +27,7 @@ if [ -f "$OWL/skiros.owl" ]; then
   mkdir -p "$work/inc/ezskiros/onto"
   set -- "$OWL/IEEE-1872-2015/cora.owl" "$OWL/IEEE-1872-2015/coraX.owl" "$OWL/IEEE-1872-2015/sumo.owl" \
          "$OWL/IEEE-1872-2015/RParts.owl" "$OWL/skiros.owl" "$OWL/skirosExtra.owl"
-  gen=$(best "$BUILD/codegen/ezskiros-gen" --owl "$@" --out "$work/inc/ezskiros/onto" --name skiros2_real --quiet)
+  gen=$(best "$BUILD/skills/app/ezskiros-gen" --owl "$@" --out "$work/inc/ezskiros/onto" --name skiros2_real --quiet)
   printf "%-22s %-8s %-10s (ezskiros-gen, the six files, %s MB)\n" skiros2_real_gen - "${gen% *}" "$(( ${gen#* } / 1024 ))"
   printf '#include <ezskiros/ezskiros.hpp>\n#include <ezskiros/onto/skiros2_real.hpp>\n' > "$work/header.cpp"
   row skiros2_real_header "$work/header.cpp" $inc "-I$work/inc"

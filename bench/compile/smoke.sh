@@ -8,7 +8,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/inc/ezskiros/onto"
 "$here/make_ontology.sh" 100 > "$work/syn.ttl"
-"$BUILD/codegen/ezskiros-gen" --owl "$work/syn.ttl" --out "$work/inc/ezskiros/onto" --name synthetic --quiet
+"$BUILD/skills/app/ezskiros-gen" --owl "$work/syn.ttl" --out "$work/inc/ezskiros/onto" --name synthetic --quiet
 "$here/make_synthetic_skills.sh" 100 3 4 > "$work/skills.cpp"
 g++ -std=c++20 -fsyntax-only "-I$here/../../include" "-I$work/inc" "$work/skills.cpp"
 echo "synthetic N=100 K=3 M=4: compiles"

@@ -123,7 +123,8 @@ TEST_CASE("the launch-time rules find what the compile-time ones would, with mes
         ") and Robot.skiros:at(There) [docs/troubleshooting.md#functional-conflict]");
   CHECK(problems[2].code == "contradiction");
   CHECK(problems[2].line == kSloppyLine + 12);
-  CHECK(problems[2].message == "skill 'sloppy': pre-condition Gripper.skiros:ContainerState() contradicts "
-                               "Gripper.skiros:ContainerState() (line " + std::to_string(kSloppyLine + 11) +
-                               ") [docs/troubleshooting.md#contradiction]");
+  // One condition printer (ezs::condition_text): the message shows both conditions as written.
+  CHECK(problems[2].message == "skill 'sloppy': pre-condition Gripper.skiros:ContainerState() != \"Empty\" contradicts "
+                               "Gripper.skiros:ContainerState() == \"Empty\" (line " +
+                               std::to_string(kSloppyLine + 11) + ") [docs/troubleshooting.md#contradiction]");
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <ezskiros/dsl/condition_text.hpp>
 #include <ezskiros/dsl/trace.hpp>
 
 namespace ezs {
@@ -22,17 +23,7 @@ inline const char* set_name(condition_set_id s) {
   return s == condition_set_id::pre ? "pre" : s == condition_set_id::hold ? "hold" : "post";
 }
 inline std::string describe(const skill_trace& t, const condition_record& c) {
-  auto param = [&](int i) { return i >= 0 && static_cast<std::size_t>(i) < t.params.size() ? std::string(t.params[static_cast<std::size_t>(i)].name) : std::string("?"); };
-  std::string s = c.positive ? "" : "~";
-  switch (c.kind) {
-    case condition_kind::relation: return s + param(c.subject) + "." + std::string(c.property->curie) + "(" + param(c.object) + ")";
-    case condition_kind::data: return s + param(c.subject) + "." + std::string(c.property->curie) + "()";
-    case condition_kind::has_property: return s + "has_property<" + std::string(c.property->curie) + ">(" + param(c.subject) + ")";
-    case condition_kind::is_specified: return s + "is_specified(" + param(c.subject) + ")";
-    case condition_kind::on_type: return s + "on_type<" + std::string(c.type->curie) + ">(" + param(c.subject) + ")";
-    case condition_kind::any_of: return "any_of(...)";
-  }
-  return "?";
+  return condition_text(c, t.params.data(), t.params.size());
 }
 }  // namespace detail
 

@@ -88,26 +88,4 @@ Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t
   }
 }
 
-std::string describe_condition(const condition_record& c, const param_record* params, std::size_t n) {
-  auto name = [&](int p) {
-    return p >= 0 && static_cast<std::size_t>(p) < n ? std::string(params[p].name) : std::string("?");
-  };
-  const std::string neg = c.positive ? "" : "~";
-  static const char* ops[] = {"==", "!=", "<", "<=", ">", ">="};
-  switch (c.kind) {
-    case condition_kind::relation: return neg + name(c.subject) + "." + std::string(c.property->curie) + "(" + name(c.object) + ")";
-    case condition_kind::data: {
-      std::string v = c.value.kind == value_kind::string ? "\"" + std::string(c.value.text) + "\""
-                      : c.value.kind == value_kind::boolean ? (c.value.boolean ? "true" : "false")
-                                                            : std::to_string(c.value.number);
-      return neg + name(c.subject) + "." + std::string(c.property->curie) + "() " + ops[static_cast<int>(c.op)] + " " + v;
-    }
-    case condition_kind::has_property: return neg + "has_property<" + std::string(c.property->curie) + ">(" + name(c.subject) + ")";
-    case condition_kind::is_specified: return neg + "is_specified(" + name(c.subject) + ")";
-    case condition_kind::on_type: return neg + "on_type<" + std::string(c.type->curie) + ">(" + name(c.subject) + ")";
-    case condition_kind::any_of: return "any_of(...)";
-  }
-  return "?";
-}
-
 }  // namespace ezs::runtime

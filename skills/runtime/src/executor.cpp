@@ -202,7 +202,7 @@ Status Executor::tick_skill(Node& n) {
         return fail("required parameter '" + std::string(s.params[i].name) + "' has no value");
     for (std::size_t i = 0; i < s.set_sizes[0]; ++i) {
       if (evaluate(world_, s.sets[0], i, n.binding) == Truth::no)
-        return fail("pre-condition " + describe_condition(s.sets[0][i], s.params, s.param_count) + " does not hold");
+        return fail("pre-condition " + condition_text(s.sets[0][i], s.params, s.param_count) + " does not hold");
       if (s.sets[0][i].kind == condition_kind::any_of) i += s.sets[0][i].alternatives;
     }
     const RegisteredSkill* rs = skills_.find(s.name);
@@ -247,7 +247,7 @@ Status Executor::tick_skill(Node& n) {
   // Hold conditions, on every tick: a violation preempts the skill.
   for (std::size_t i = 0; i < s.set_sizes[1]; ++i) {
     if (evaluate(world_, s.sets[1], i, n.binding) == Truth::no) {
-      const std::string why = "hold-condition " + describe_condition(s.sets[1][i], s.params, s.param_count) + " violated";
+      const std::string why = "hold-condition " + condition_text(s.sets[1][i], s.params, s.param_count) + " violated";
       preempt(n, why);
       return fail("preempted: " + why);
     }
@@ -265,7 +265,7 @@ Status Executor::tick_skill(Node& n) {
   if (st == Status::running) return st;
   for (std::size_t i = 0; i < s.set_sizes[2]; ++i) {
     if (evaluate(world_, s.sets[2], i, n.binding) == Truth::no)
-      return fail("post-condition " + describe_condition(s.sets[2][i], s.params, s.param_count) + " does not hold after success");
+      return fail("post-condition " + condition_text(s.sets[2][i], s.params, s.param_count) + " does not hold after success");
     if (s.sets[2][i].kind == condition_kind::any_of) i += s.sets[2][i].alternatives;
   }
   if (n.write_back) n.write_back(n);

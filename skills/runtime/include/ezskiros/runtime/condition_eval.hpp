@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <ezskiros/dsl/condition_text.hpp>
 #include <ezskiros/dsl/records.hpp>
 
 #include "ezskiros/runtime/world_model.hpp"
@@ -19,8 +20,6 @@ enum class Truth { yes, no, unknown };  // unknown: a parameter it needs is unbo
 /// Evaluates `set[i]` (an any_of evaluates its alternatives, which follow it).
 Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t i, const Binding& binding);
 
-/// Human-readable form of a condition with parameter names: "Gripper.skiros:contain(Object)".
-std::string describe_condition(const condition_record& c, const param_record* params, std::size_t param_count);
 
 /// Parses a literal for comparison: a number, a boolean or a string, as the condition's value says.
 bool compare_literal(const Literal& have, compare_op op, const literal_value& want);
