@@ -106,3 +106,24 @@ TEST_CASE("a scene without an arm cannot run a task; an empty processor does not
     CHECK(r.only("empty-processor").line == 4);
   }
 }
+
+TEST_CASE("sizes, weights and positions past what ODE can simulate are refused (ODE aborted on 1e-300 kg)") {
+  const auto tiny =
+      run_checks(replaced(demo_scene(), kCupWeight, "skiros:Weight \"1e-300\"^^xsd:float"), demo_task(), "tiny");
+  CHECK(tiny.only("weight-out-of-range").message ==
+        "skiros:Product-9 skiros:Weight is 1e-300 kg: weights are from 0.0001 to 10000 kg");
+  const auto huge =
+      run_checks(replaced(demo_scene(), "skiros:SizeZ \"0.1\"^^xsd:float", "skiros:SizeZ \"1e300\"^^xsd:float"),
+                 demo_task(), "huge");
+  CHECK(huge.only("size-out-of-range").message ==
+        "skiros:Product-9 skiros:SizeZ is 1e+300 m: sizes are from 0.0001 to 100 m");
+  const auto far = run_checks(replaced(demo_scene(), "skiros:PositionY \"0.3\"^^xsd:float ; skiros:PositionZ \"0.05\"",
+                                       "skiros:PositionY \"1e300\"^^xsd:float ; skiros:PositionZ \"0.05\""),
+                              demo_task(), "far");
+  CHECK(far.only("position-out-of-range").message ==
+        "skiros:Product-9 skiros:PositionY is 1e+300 m: positions are within 10000 m of the origin");
+  // The bounds themselves are simulated (the run may fail physically, but ODE does not abort: measured).
+  const auto edge =
+      run_checks(replaced(demo_scene(), kCupWeight, "skiros:Weight \"0.0001\"^^xsd:float"), demo_task(), "edge");
+  CHECK_FALSE(edge.report.has_errors());
+}

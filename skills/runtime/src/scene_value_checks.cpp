@@ -16,6 +16,11 @@ namespace {
 const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
 const std::string R = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#";
 
+// What the simulated workcell can hold (docs/troubleshooting.md#size-out-of-range and the sections after it).
+constexpr double kMinSize = 1e-4, kMaxSize = 100;      // metres: 0.1 mm to 100 m
+constexpr double kMinWeight = 1e-4, kMaxWeight = 1e4;  // kilograms: 0.1 g to 10 t
+constexpr double kMaxPosition = 1e4;                   // metres from the origin
+
 /// A number as the simulation reads it (strtod), or nothing when the value is no number at all (that is
 /// literal-datatype's to report).
 std::optional<double> number_of(const std::string& lexical) {
@@ -52,15 +57,35 @@ void check_numbers(const WorldModel& w, const Element& e, const std::string& fil
                    who + " " + w.curie(d.property) + " \"" + d.value.lexical +
                        "\" is not a finite number (NaN, infinite or out of range)");
   }
+  // Positive, and within what a rigid-body simulation of a workcell can hold: ODE aborts on bodies of 1e-300 kg
+  // or 1e300 m (its normalisation asserts), so the ranges below are refused before it sees them.
   for (const char* axis : {"SizeX", "SizeY", "SizeZ"})
     if (const DataValue* d = value_of(e, S + axis))
-      if (const auto v = number_of(d->value.lexical); v && std::isfinite(*v) && *v <= 0)
-        report.error("non-positive-size", file, d->line,
-                     who + " skiros:" + axis + " is " + shown(*v) + ": sizes are positive (metres)");
+      if (const auto v = number_of(d->value.lexical); v && std::isfinite(*v)) {
+        if (*v <= 0)
+          report.error("non-positive-size", file, d->line,
+                       who + " skiros:" + axis + " is " + shown(*v) + ": sizes are positive (metres)");
+        else if (*v < kMinSize || *v > kMaxSize)
+          report.error("size-out-of-range", file, d->line,
+                       who + " skiros:" + axis + " is " + shown(*v) + " m: sizes are from " + shown(kMinSize) + " to " +
+                           shown(kMaxSize) + " m");
+      }
   if (const DataValue* d = value_of(e, S + "Weight"))
-    if (const auto v = number_of(d->value.lexical); v && std::isfinite(*v) && *v <= 0)
-      report.error("non-positive-weight", file, d->line,
-                   who + " skiros:Weight is " + shown(*v) + ": a weight is positive (kilograms)");
+    if (const auto v = number_of(d->value.lexical); v && std::isfinite(*v)) {
+      if (*v <= 0)
+        report.error("non-positive-weight", file, d->line,
+                     who + " skiros:Weight is " + shown(*v) + ": a weight is positive (kilograms)");
+      else if (*v < kMinWeight || *v > kMaxWeight)
+        report.error("weight-out-of-range", file, d->line,
+                     who + " skiros:Weight is " + shown(*v) + " kg: weights are from " + shown(kMinWeight) + " to " +
+                         shown(kMaxWeight) + " kg");
+    }
+  for (const char* axis : {"PositionX", "PositionY", "PositionZ"})
+    if (const DataValue* d = value_of(e, S + axis))
+      if (const auto v = number_of(d->value.lexical); v && std::isfinite(*v) && std::abs(*v) > kMaxPosition)
+        report.error("position-out-of-range", file, d->line,
+                     who + " skiros:" + axis + " is " + shown(*v) + " m: positions are within " + shown(kMaxPosition) +
+                         " m of the origin");
 }
 
 void check_orientation(const WorldModel& w, const Element& e, const std::string& file, Report& report) {
