@@ -1,0 +1,47 @@
+// What the launch fuzz targets share: a scene text and a task text loaded as `ezskiros check` loads them (the
+// project's ontology plus the scene's own schema), checked, and kept for a target that goes on from there.
+#pragma once
+
+#include <ezskiros/library/registry.hpp>
+#include <ezskiros/onto/skiros_digest.hpp>
+
+#include <iterator>
+#include <memory>
+#include <string>
+
+#include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
+#include "ezskiros/runtime/launch_checker.hpp"
+#include "ezskiros/runtime/scene_io.hpp"
+
+namespace ezs_fuzz {
+
+struct CheckedLaunch {
+  std::unique_ptr<ezs::ontology::OntologyModel> model;
+  std::unique_ptr<ezs::runtime::WorldModel> world;
+  ezs::runtime::Report report;
+};
+
+/// Throws ezs::ontology::InputError for unusable input, as the commands would report it.
+inline CheckedLaunch check_texts(const std::string& scene, const std::string& task) {
+  static const ezs::ontology::RdfGraph ontology = ezs::ontology::read_turtle(EZS_PROJECT_ONTOLOGY);
+  static const ezs::runtime::SkillRegistry skills = ezs::library::registry();
+  CheckedLaunch c;
+  ezs::ontology::Diagnostics diag;
+  const auto scene_graph = ezs::ontology::read_turtle_text(scene, "fuzz.turtle");
+  c.model = std::make_unique<ezs::ontology::OntologyModel>(ezs::ontology::build_model({ontology, scene_graph}, diag));
+  c.world = std::make_unique<ezs::runtime::WorldModel>(*c.model);
+  ezs::runtime::add_scene_graph(*c.world, scene_graph);
+  const ezs::runtime::Task t = ezs::runtime::read_task_text(task, "fuzz.xml");
+  ezs::runtime::LaunchInputs in;
+  in.skills = &skills;
+  in.compiled = {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
+  in.loaded = c.model.get();
+  in.scene = c.world.get();
+  in.scene_file = "fuzz.turtle";
+  in.task = &t;
+  c.report = ezs::runtime::check_launch(in);
+  return c;
+}
+
+}  // namespace ezs_fuzz
