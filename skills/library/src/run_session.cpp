@@ -47,15 +47,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     err << "ezskiros run: --task is required\n";
     return outcome;
   }
-  runtime::LaunchInputs in;
-  in.skills = &skills;
-  in.compiled = compiled();
-  in.loaded = l.ontology.get();
-  in.scene = l.scene.get();
-  in.scene_file = l.scene_file;
-  in.task = &*l.task;
-  in.config = options.launch.config;
-  outcome.report = runtime::check_launch(in);
+  outcome.report = runtime::check_loaded(l, skills, compiled(), options.launch.config);
   if (!outcome.report.problems.empty() || options.launch.format == "json")
     out << (options.launch.format == "json" ? runtime::format_json(outcome.report)
                                             : runtime::format_text(outcome.report));

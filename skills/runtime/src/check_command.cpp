@@ -25,7 +25,11 @@ LoadedLaunch load_launch(const LaunchOptions& o, const std::string& default_onto
 
 Report check(const LaunchOptions& o, const SkillRegistry& skills, const CompiledOntology& compiled,
              const std::string& default_ontology) {
-  LoadedLaunch l = load_launch(o, default_ontology);
+  return check_loaded(load_launch(o, default_ontology), skills, compiled, o.config);
+}
+
+Report check_loaded(const LoadedLaunch& l, const SkillRegistry& skills, const CompiledOntology& compiled,
+                    const LaunchConfig& config) {
   LaunchInputs in;
   in.skills = &skills;
   in.compiled = compiled;
@@ -33,7 +37,7 @@ Report check(const LaunchOptions& o, const SkillRegistry& skills, const Compiled
   in.scene = l.scene.get();
   in.scene_file = l.scene_file;
   in.task = l.task ? &*l.task : nullptr;
-  in.config = o.config;
+  in.config = config;
   return check_launch(in);
 }
 

@@ -32,6 +32,11 @@ struct LaunchOptions {
 /// Loads ontology + scene (its schema part joins the ontology) + task. Throws ontology::InputError.
 LoadedLaunch load_launch(const LaunchOptions& options, const std::string& default_ontology);
 
+/// The launch checks on what `loaded` holds: the one place LaunchInputs are assembled from a loaded launch
+/// (check and run both call it).
+Report check_loaded(const LoadedLaunch& loaded, const SkillRegistry& skills, const CompiledOntology& compiled,
+                    const LaunchConfig& config);
+
 /// The launch checks on the files `options` names. Throws ontology::InputError for unusable input.
 Report check(const LaunchOptions& options, const SkillRegistry& skills, const CompiledOntology& compiled,
              const std::string& default_ontology);
