@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <ezskiros/library/registry.hpp>
-#include <ezskiros/onto/skiros_digest.hpp>
+#include <ezskiros/library/compiled_ontology.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -46,7 +46,7 @@ struct Fixture {
   ezs::runtime::Report check() const {
     ezs::runtime::LaunchInputs in;
     in.skills = &skills;
-    in.compiled = {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
+    in.compiled = ezs::library::compiled_ontology();
     in.loaded = loaded.ontology.get();
     in.scene = loaded.scene.get();
     in.scene_file = dir + "/scene.turtle";

@@ -3,12 +3,12 @@
 #pragma once
 
 #include <ezskiros/library/registry.hpp>
-#include <ezskiros/onto/skiros_digest.hpp>
 
 #include <iterator>
 #include <memory>
 #include <string>
 
+#include "ezskiros/library/compiled_ontology.hpp"
 #include "ezskiros/ontology/ontology_builder.hpp"
 #include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
@@ -35,7 +35,7 @@ inline CheckedLaunch check_texts(const std::string& scene, const std::string& ta
   const ezs::runtime::Task t = ezs::runtime::read_task_text(task, "fuzz.xml");
   ezs::runtime::LaunchInputs in;
   in.skills = &skills;
-  in.compiled = {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
+  in.compiled = ezs::library::compiled_ontology();
   in.loaded = c.model.get();
   in.scene = c.world.get();
   in.scene_file = "fuzz.turtle";

@@ -2,19 +2,23 @@
 #pragma once
 
 #include <ezskiros/library/registry.hpp>
-#include <ezskiros/onto/skiros_digest.hpp>
 
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "../test_support.hpp"
+#include "ezskiros/library/compiled_ontology.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 
 namespace ezs_test {
 
-inline std::string demo_scene() { return slurp(std::string(EZS_DEMO_DIR) + "/workcell.turtle"); }
-inline std::string demo_task() { return slurp(std::string(EZS_DEMO_DIR) + "/pick_and_place.xml"); }
+inline std::string demo_scene() {
+  return slurp(std::string(EZS_DEMO_DIR) + "/workcell.turtle");
+}
+inline std::string demo_task() {
+  return slurp(std::string(EZS_DEMO_DIR) + "/pick_and_place.xml");
+}
 
 /// `text` with the first occurrence of `from` replaced (the test fails loudly if it is not there).
 inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
@@ -24,7 +28,7 @@ inline std::string replaced(std::string text, const std::string& from, const std
 }
 
 inline ezs::runtime::CompiledOntology compiled() {
-  return {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
+  return ezs::library::compiled_ontology();
 }
 
 struct LaunchRun {
@@ -39,8 +43,9 @@ struct LaunchRun {
         found = &p;
         ++n;
       }
-    if (n != 1) throw std::runtime_error("expected one '" + code + "' problem, found " + std::to_string(n) + ":\n" +
-                                         ezs::runtime::format_text(report));
+    if (n != 1)
+      throw std::runtime_error("expected one '" + code + "' problem, found " + std::to_string(n) + ":\n" +
+                               ezs::runtime::format_text(report));
     return *found;
   }
 };

@@ -1,10 +1,8 @@
-#include <ezskiros/onto/skiros_digest.hpp>
-
 #include <CLI/CLI.hpp>
-#include <iterator>
 #include <ostream>
 
 #include "ezskiros/app/launch_commands.hpp"
+#include "ezskiros/library/compiled_ontology.hpp"
 #include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 #include "launch_options.hpp"
@@ -16,7 +14,7 @@ std::string default_ontology() {
 }
 
 runtime::CompiledOntology compiled_ontology() {
-  return {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
+  return library::compiled_ontology();
 }
 
 Subcommand check_command(const runtime::SkillRegistry& skills) {

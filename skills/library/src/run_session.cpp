@@ -1,12 +1,12 @@
 #include "ezskiros/library/run_session.hpp"
 
 #include <ezskiros/library/registry.hpp>
-#include <ezskiros/onto/skiros_digest.hpp>
 
 #include <csignal>
 #include <cstdio>
 #include <ostream>
 
+#include "ezskiros/library/compiled_ontology.hpp"
 #include "ezskiros/library/recorder.hpp"
 #include "ezskiros/library/stop_on_signal.hpp"
 
@@ -26,9 +26,6 @@ void save_record(const Recorder& recorder, const RunOptions& options, const std:
   }
 }
 
-runtime::CompiledOntology compiled() {
-  return {ezs_gen_skiros::digest_fingerprint, ezs_gen_skiros::digest, std::size(ezs_gen_skiros::digest)};
-}
 }  // namespace
 
 RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostream& err) {
@@ -47,7 +44,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     err << "ezskiros run: --task is required\n";
     return outcome;
   }
-  outcome.report = runtime::check_loaded(l, skills, compiled(), options.launch.config);
+  outcome.report = runtime::check_loaded(l, skills, compiled_ontology(), options.launch.config);
   if (!outcome.report.problems.empty() || options.launch.format == "json")
     out << (options.launch.format == "json" ? runtime::format_json(outcome.report)
                                             : runtime::format_text(outcome.report));
