@@ -145,38 +145,21 @@ int line_at(const std::string& text, std::size_t pos) {
 }  // namespace
 
 const char* processor_name(node_kind k) {
-  switch (k) {
-    case node_kind::sequence:
-      return "sequence";
-    case node_kind::sequence_star:
-      return "sequence_star";
-    case node_kind::selector:
-      return "selector";
-    case node_kind::selector_star:
-      return "selector_star";
-    case node_kind::parallel_ff:
-      return "parallel_ff";
-    case node_kind::parallel_fs:
-      return "parallel_fs";
-    case node_kind::retry_on_fail:
-      return "retry_on_fail";
-    case node_kind::no_fail:
-      return "no_fail";
-    case node_kind::skill:
-      return "skill";
-  }
-  return "?";
+  // The names are the task-file spellings, so they come from the reader's own table.
+  for (const auto& [name, kind] : processors())
+    if (kind == k) return name.c_str();
+  return "skill";
 }
 
 Task read_task_text(const std::string& text, const std::string& name) {
   if (text.size() > kMaxTaskBytes)
     throw ontology::InputError({name, 0}, "a task file of " + std::to_string(text.size()) + " bytes; " +
-                                             ontology::limits::limit_text(kMaxTaskBytes));
+                                              ontology::limits::limit_text(kMaxTaskBytes));
   // Entities expand inside attribute values however libxml2 is configured, and one 100 KB entity referenced
   // thousands of times costs minutes: a task file has no use for them, so none is read.
   if (const auto at = text.find("<!ENTITY"); at != std::string::npos)
     throw ontology::InputError({name, line_at(text, at)},
-                              "task files take no entity declarations (<!ENTITY ...>): write the values out");
+                               "task files take no entity declarations (<!ENTITY ...>): write the values out");
   Errors errors;
   xmlSetStructuredErrorFunc(&errors, collect);
   const xmlExternalEntityLoader previous = xmlGetExternalEntityLoader();
@@ -190,7 +173,7 @@ Task read_task_text(const std::string& text, const std::string& name) {
   if (doc == nullptr || !errors.message.empty()) {
     if (doc != nullptr) xmlFreeDoc(doc);
     throw ontology::InputError({name, errors.line},
-                              "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
+                               "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
   }
   try {
     xmlNode* root = xmlDocGetRootElement(doc);
