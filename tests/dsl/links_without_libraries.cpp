@@ -18,6 +18,7 @@ struct Place : ezs::Skill<Place> {
 EZS_SKILL_CHECK(Place);
 
 int main() {
-  const ezs::skill_trace t = ezs::trace_of<Place>();
-  return t.params.size() == 3 && t.post.size() == 2 && t.post[0].property->curie == "skiros:contain" ? 0 : 1;
+  const ezs::skill_info& t = ezs::trace_of<Place>();
+  const auto post = t.set(ezs::condition_set_id::post);
+  return t.parameters().size() == 3 && post.size() == 2 && post[0].property->curie == "skiros:contain" ? 0 : 1;
 }

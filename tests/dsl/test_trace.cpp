@@ -59,9 +59,9 @@ bool ends_with(const char* s, const char* suffix) {
 }  // namespace
 
 TEST_CASE("parameters: name, kind, class CURIE and IRI, source line, in declaration order") {
-  const ezs::skill_trace t = ezs::trace_of<Pick>();
+  const ezs::skill_info& t = ezs::trace_of<Pick>();
   CHECK(t.name == "pick");
-  REQUIRE(t.params.size() == 6);
+  REQUIRE(t.parameters().size() == 6);
   CHECK(t.params[0].name == "Robot");
   CHECK(t.params[0].kind == ezs::param_kind::inferred);
   CHECK(t.params[0].cls->curie == "cora:Robot");
@@ -76,34 +76,37 @@ TEST_CASE("parameters: name, kind, class CURIE and IRI, source line, in declarat
 }
 
 TEST_CASE("conditions: kind, property, subject and object, polarity, value, source line") {
-  const ezs::skill_trace t = ezs::trace_of<Pick>();
-  REQUIRE(t.pre.size() == 8);  // 5 plain, then an or-condition of 2 (a header and its alternatives)
-  const auto& contain = t.pre[0];
+  const ezs::skill_info& t = ezs::trace_of<Pick>();
+  const auto pre = t.set(ezs::condition_set_id::pre);
+  REQUIRE(pre.size() == 8);  // 5 plain, then an or-condition of 2 (a header and its alternatives)
+  const auto& contain = pre[0];
   CHECK(contain.kind == ezs::condition_kind::relation);
   CHECK(contain.property->curie == "skiros:contain");
   CHECK(contain.subject == t.param_index("ObjectLocation"));
   CHECK(contain.object == t.param_index("Object"));
   CHECK(contain.positive);
   CHECK(contain.at.line == kPreLine);
-  CHECK_FALSE(t.pre[2].positive);
-  const auto& state = t.pre[3];
+  CHECK_FALSE(pre[2].positive);
+  const auto& state = pre[3];
   CHECK(state.kind == ezs::condition_kind::data);
   CHECK(state.property->curie == "skiros:ContainerState");
   CHECK(state.op == ezs::compare_op::eq);
   CHECK(state.value.kind == ezs::value_kind::string);
   CHECK(state.value.text == "Empty");
   CHECK(state.functional);
-  CHECK(t.pre[4].property->curie == "skiros:at");  // the free-call form records the same relation
-  CHECK(t.pre[4].subject == t.param_index("Robot"));
-  CHECK(t.pre[4].at.line == kPreLine + 4);
-  CHECK(t.pre[5].kind == ezs::condition_kind::any_of);
-  CHECK(t.pre[5].alternatives == 2);
-  CHECK(t.pre[6].kind == ezs::condition_kind::is_specified);
-  CHECK(t.pre[7].property->curie == "skiros:hasA");
-  REQUIRE(t.hold.size() == 1);
-  CHECK(t.hold[0].property->curie == "skiros:at");
-  REQUIRE(t.post.size() == 1);
-  CHECK(t.post[0].positive);
+  CHECK(pre[4].property->curie == "skiros:at");  // the free-call form records the same relation
+  CHECK(pre[4].subject == t.param_index("Robot"));
+  CHECK(pre[4].at.line == kPreLine + 4);
+  CHECK(pre[5].kind == ezs::condition_kind::any_of);
+  CHECK(pre[5].alternatives == 2);
+  CHECK(pre[6].kind == ezs::condition_kind::is_specified);
+  CHECK(pre[7].property->curie == "skiros:hasA");
+  const auto hold = t.set(ezs::condition_set_id::hold);
+  REQUIRE(hold.size() == 1);
+  CHECK(hold[0].property->curie == "skiros:at");
+  const auto post = t.set(ezs::condition_set_id::post);
+  REQUIRE(post.size() == 1);
+  CHECK(post[0].positive);
 }
 
 TEST_CASE("a clean skill has no problems at launch either") { CHECK(ezs::check_trace(ezs::trace_of<Pick>()).empty()); }

@@ -86,7 +86,7 @@ TEST_CASE("the tree as records: processors, pre-order layout, skills and binding
 }
 
 TEST_CASE("a tree that depends on launch configuration is checked at launch, with the same rules") {
-  const auto parent = ezs::trace_of<Configured>();
+  const auto& parent = ezs::trace_of<Configured>();
   CHECK(ezs::check_tree(parent, ezs::tree_of<Configured>().view()).empty());
 
   ezs::LaunchConfig careful{{"mode", "careful"}};

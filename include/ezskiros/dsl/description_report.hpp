@@ -22,15 +22,15 @@ namespace detail {
 inline const char* set_name(condition_set_id s) {
   return s == condition_set_id::pre ? "pre" : s == condition_set_id::hold ? "hold" : "post";
 }
-inline std::string describe(const skill_trace& t, const condition_record& c) {
-  return condition_text(c, t.params.data(), t.params.size());
+inline std::string describe(const skill_info& t, const condition_record& c) {
+  return condition_text(c, t.params, t.param_count);
 }
 }  // namespace detail
 
 /// Collects the findings of the rules on one trace as messages.
 class description_reporter {
  public:
-  explicit description_reporter(const skill_trace& t) : trace_(t) {}
+  explicit description_reporter(const skill_info& t) : trace_(t) {}
 
   void duplicate_name(int p, int first) {
     const param_record& r = param(p);
@@ -65,7 +65,7 @@ class description_reporter {
   [[nodiscard]] const std::vector<description_problem>& problems() const { return problems_; }
 
  private:
-  const skill_trace& trace_;
+  const skill_info& trace_;
   std::vector<description_problem> problems_;
 
   const param_record& param(int i) const { return trace_.params[static_cast<std::size_t>(i)]; }
@@ -75,7 +75,7 @@ class description_reporter {
 };
 
 /// Runs every whole-description rule on a trace, as the compiler does on the skill type.
-inline std::vector<description_problem> check_trace(const skill_trace& t) {
+inline std::vector<description_problem> check_trace(const skill_info& t) {
   description_reporter report(t);
   const description_view view = t.view();
   rules::all(view, report);

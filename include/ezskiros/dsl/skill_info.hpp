@@ -1,10 +1,13 @@
-// A skill type's description as a constant: what a parent's compile-time checks know about a child, and
-// what the executor knows about a skill. One per skill type, built by the same constexpr description().
+// A skill type's description as a constant: the one skill record. What a parent's compile-time checks know
+// about a child, what the launch checks trace, and what the executor knows about a skill. One per skill
+// type, built by the same constexpr description() the compiler checks.
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <string_view>
 
+#include <ezskiros/dsl/description_rules.hpp>
 #include <ezskiros/dsl/skill_base.hpp>
 
 namespace ezs {
@@ -22,10 +25,20 @@ struct skill_info {
   /// a non-constexpr function through the parameter, which names it).
   void (*blame)(int param, blame_kind kind) = nullptr;
 
+  /// The parameter called `n`, or -1.
   [[nodiscard]] constexpr int param_index(std::string_view n) const {
     for (std::size_t i = 0; i < param_count; ++i)
       if (params[i].name == n) return static_cast<int>(i);
     return -1;
+  }
+  [[nodiscard]] constexpr std::span<const param_record> parameters() const { return {params, param_count}; }
+  [[nodiscard]] constexpr std::span<const condition_record> set(condition_set_id id) const {
+    const auto k = static_cast<std::size_t>(id);
+    return {sets[k], set_sizes[k]};
+  }
+  /// The view the rules of description_rules.hpp run on.
+  [[nodiscard]] constexpr description_view view() const {
+    return {params, param_count, {sets[0], sets[1], sets[2]}, {set_sizes[0], set_sizes[1], set_sizes[2]}};
   }
 };
 
@@ -35,11 +48,21 @@ constexpr void blame_child_param(int param, blame_kind kind) {
   S child;  // named `child`: clang prints '&child.Gripper->report_...()'
   const param_base& p = child.param(static_cast<std::size_t>(param));
   switch (kind) {
-    case blame_kind::bound_twice: p.report_bound_twice(); break;
-    case blame_kind::remap_clash: p.report_remap_onto_existing_name(); break;
-    case blame_kind::unprovided: p.report_required_not_provided(); break;
-    case blame_kind::incompatible: p.report_incompatible_with_parent(); break;
-    case blame_kind::sibling_contradiction: p.report_pre_contradicts_earlier_post(); break;
+    case blame_kind::bound_twice:
+      p.report_bound_twice();
+      break;
+    case blame_kind::remap_clash:
+      p.report_remap_onto_existing_name();
+      break;
+    case blame_kind::unprovided:
+      p.report_required_not_provided();
+      break;
+    case blame_kind::incompatible:
+      p.report_incompatible_with_parent();
+      break;
+    case blame_kind::sibling_contradiction:
+      p.report_pre_contradicts_earlier_post();
+      break;
   }
 }
 

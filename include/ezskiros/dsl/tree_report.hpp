@@ -93,7 +93,7 @@ class tree_reporter {
 };
 
 /// Runs every tree rule on a compound skill's tree, as the compiler does for `expand() const`.
-inline std::vector<description_problem> check_tree(const skill_trace& parent, const tree_view& t) {
+inline std::vector<description_problem> check_tree(const skill_info& parent, const tree_view& t) {
   const description_view view = parent.view();
   tree_reporter report(parent.name, view, t);
   rules::tree(view, t, report);

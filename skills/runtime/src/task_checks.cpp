@@ -216,9 +216,8 @@ void check_configured_trees(const LaunchInputs& in, Report& report) {
   for (const auto& name : in.skills->names()) {
     const RegisteredSkill& s = *in.skills->find(name);
     if (!s.configured) continue;
-    const skill_trace parent = s.trace();
     const any_tree t = s.tree(in.config);
-    for (const auto& p : check_tree(parent, t.view())) report.error(p.code, p.file, static_cast<int>(p.line), p.message);
+    for (const auto& p : check_tree(*s.info, t.view())) report.error(p.code, p.file, static_cast<int>(p.line), p.message);
   }
 }
 

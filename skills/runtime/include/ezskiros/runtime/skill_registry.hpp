@@ -1,4 +1,4 @@
-// The skills a launcher knows, by name: their constant descriptions and how to trace their trees. Built from
+// The skills a launcher knows, by name: their records (skill_info.hpp) and how to build their trees. Built from
 // the launcher's type list, so the same skills are checked at compile time and found at launch.
 #pragma once
 
@@ -14,7 +14,6 @@ namespace ezs::runtime {
 
 struct RegisteredSkill {
   const skill_info* info = nullptr;
-  skill_trace (*trace)() = nullptr;
   any_tree (*tree)(const LaunchConfig&) = nullptr;  // empty for primitives
   bool compound = false;
   bool configured = false;  // its tree depends on launch configuration
@@ -26,7 +25,6 @@ class SkillRegistry {
   void add() {
     RegisteredSkill r;
     r.info = &skill_info_v<S>;
-    r.trace = &trace_of<S>;
     r.tree = &tree_of<S>;
     r.compound = static_compound<S> || configured_compound<S>;
     r.configured = configured_compound<S>;
