@@ -28,3 +28,14 @@ add_subdirectory(bad_inputs)
 if(EZS_HAVE_VIEWER)
   add_subdirectory(viewer)
 endif()
+
+# The sources follow .clang-format (tests/format/CheckFormat.cmake).
+find_program(EZS_CLANG_FORMAT clang-format)
+if(EZS_CLANG_FORMAT)
+  add_test(NAME format.clang_format
+    COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${EZS_CLANG_FORMAT}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/format/CheckFormat.cmake)
+  set_tests_properties(format.clang_format PROPERTIES LABELS format)
+else()
+  message(WARNING "clang-format not found: the format check does not run (scripts/install-deps.sh installs it)")
+endif()

@@ -2,8 +2,8 @@
 // SkiROS2 ontology set. Run by bench/run.sh; smoke-tested by ctest (bench.launch.smoke).
 #include <benchmark/benchmark.h>
 
-#include <ezskiros/library/registry.hpp>
 #include <ezskiros/library/compiled_ontology.hpp>
+#include <ezskiros/library/registry.hpp>
 
 #include <filesystem>
 #include <fstream>

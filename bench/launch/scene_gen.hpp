@@ -12,15 +12,20 @@ inline std::string scene_text(const std::string& demo, int elements) {
   std::ostringstream s;
   s << demo;
   for (int i = 0, id = 1000; i < elements / 8; ++i, id += 8) {
-    const std::string t = "skiros:Workstation-" + std::to_string(id), spot = "skiros:TableSpot-" + std::to_string(id + 1),
-                      spot2 = "skiros:TableSpot-" + std::to_string(id + 2), cup = "skiros:Product-" + std::to_string(id + 3),
-                      grasp = "skiros:GraspingPose-" + std::to_string(id + 4), above = "skiros:ApproachPose-" + std::to_string(id + 5),
-                      place = "skiros:PlacingPose-" + std::to_string(id + 6), above2 = "skiros:ApproachPose-" + std::to_string(id + 7);
+    const std::string t = "skiros:Workstation-" + std::to_string(id),
+                      spot = "skiros:TableSpot-" + std::to_string(id + 1),
+                      spot2 = "skiros:TableSpot-" + std::to_string(id + 2),
+                      cup = "skiros:Product-" + std::to_string(id + 3),
+                      grasp = "skiros:GraspingPose-" + std::to_string(id + 4),
+                      above = "skiros:ApproachPose-" + std::to_string(id + 5),
+                      place = "skiros:PlacingPose-" + std::to_string(id + 6),
+                      above2 = "skiros:ApproachPose-" + std::to_string(id + 7);
     s << "skiros:Scene-0 skiros:contain " << t << " .\n"
       << t << " a skiros:Workstation ; skiros:contain " << spot << ", " << spot2 << " .\n"
       << spot << " a skiros:TableSpot ; skiros:Reachable true ; skiros:contain " << cup << " .\n"
       << spot2 << " a skiros:TableSpot ; skiros:hasA " << place << ", " << above2 << " .\n"
-      << cup << " a skiros:Product ; skiros:Weight \"0.2\"^^xsd:float ; skiros:hasA " << grasp << ", " << above << " .\n"
+      << cup << " a skiros:Product ; skiros:Weight \"0.2\"^^xsd:float ; skiros:hasA " << grasp << ", " << above
+      << " .\n"
       << grasp << " a skiros:GraspingPose ; skiros:PositionZ \"0.07\"^^xsd:float .\n"
       << above << " a skiros:ApproachPose ; skiros:PositionZ \"0.25\"^^xsd:float .\n"
       << place << " a skiros:PlacingPose .\n"
@@ -36,7 +41,8 @@ inline std::string task_text(int n) {
   for (int i = 0; i < n; i += 2) {
     if (i % 10 == 0) t << "<sequence>\n";
     t << "<skill type=\"pick\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>\n"
-      << "<skill type=\"place\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\" PlacingLocation=\"skiros:TableSpot-7\"/>\n";
+      << "<skill type=\"place\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\" "
+         "PlacingLocation=\"skiros:TableSpot-7\"/>\n";
     if (i % 10 == 8 || i + 2 >= n) t << "</sequence>\n";
   }
   t << "</sequence>\n</task>\n";

@@ -36,15 +36,17 @@ int main(int argc, char** argv) {
     }
   }
   std::sort(times.begin(), times.end());
-  const auto pct = [&](double p) { return times[std::min(times.size() - 1, static_cast<std::size_t>(p * static_cast<double>(times.size())))]; };
-  std::printf("planning (RRTConnect, obstacle scene, %d seeds): success %d/%d (%.0f%%), median %.1f ms, p90 %.1f ms\n", seeds, ok,
-              seeds, 100.0 * ok / seeds, 1000 * pct(0.5), 1000 * pct(0.9));
+  const auto pct = [&](double p) {
+    return times[std::min(times.size() - 1, static_cast<std::size_t>(p * static_cast<double>(times.size())))];
+  };
+  std::printf("planning (RRTConnect, obstacle scene, %d seeds): success %d/%d (%.0f%%), median %.1f ms, p90 %.1f ms\n",
+              seeds, ok, seeds, 100.0 * ok / seeds, 1000 * pct(0.5), 1000 * pct(0.9));
   sim::SimWorld world(arm, scene, a);
   world.follow(sample.trajectory);
   const auto t0 = std::chrono::steady_clock::now();
   world.run_until_idle(60);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("simulation: %.2f s simulated in %.3f s wall: %.1f simulated seconds per wall second (dt %.3f s)\n", world.time(),
-              wall, world.time() / wall, sim::SimOptions{}.dt);
+  std::printf("simulation: %.2f s simulated in %.3f s wall: %.1f simulated seconds per wall second (dt %.3f s)\n",
+              world.time(), wall, world.time() / wall, sim::SimOptions{}.dt);
   return ok == seeds ? 0 : 1;
 }

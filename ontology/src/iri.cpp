@@ -16,7 +16,9 @@ bool has_scheme(const std::string& ref) {
   }
   return true;
 }
-std::string strip_fragment(const std::string& iri) { return iri.substr(0, iri.find('#')); }
+std::string strip_fragment(const std::string& iri) {
+  return iri.substr(0, iri.find('#'));
+}
 }  // namespace
 
 std::string resolve_iri(const std::string& base, const std::string& ref) {

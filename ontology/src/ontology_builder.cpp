@@ -56,7 +56,8 @@ class Builder {
       for (const Term* term : {&t.subject, &t.predicate, &t.object})
         if (!term->is_literal() && term->value.size() > kMaxIri)
           throw InputError({g.file, t.line}, "an IRI of " + std::to_string(term->value.size()) +
-                                                 " bytes is longer than ezskiros accepts (" + std::to_string(kMaxIri) + ")");
+                                                 " bytes is longer than ezskiros accepts (" + std::to_string(kMaxIri) +
+                                                 ")");
   }
 
   void index_blanks(const RdfGraph& g) {
@@ -109,8 +110,7 @@ class Builder {
         object_declared_.insert(s);
       } else if (type == kRdf + "Property") {
         declare_property(s, where);
-      } else if (type == kOwl + "AnnotationProperty" || type == kOwl + "NamedIndividual" ||
-                 is_w3c_vocabulary(type)) {
+      } else if (type == kOwl + "AnnotationProperty" || type == kOwl + "NamedIndividual" || is_w3c_vocabulary(type)) {
         if (type == kOwl + "NamedIndividual") individual(s, where);
       } else {
         // An individual's class is not a class reference of the ontology: a scene's unknown class is reported

@@ -136,8 +136,8 @@ TypeConstraint without_implied(const OntologyModel& m, const TypeConstraint& all
     bool implied = false;
     for (std::size_t j = 0; j < all.size() && !implied; ++j) {
       if (i == j || all[j].size() != 1) continue;
-      const bool covers = std::any_of(all[i].begin(), all[i].end(),
-                                      [&](const std::string& b) { return m.is_subclass(all[j][0], b); });
+      const bool covers =
+          std::any_of(all[i].begin(), all[i].end(), [&](const std::string& b) { return m.is_subclass(all[j][0], b); });
       const bool equivalent = all[i].size() == 1 && m.is_subclass(all[i][0], all[j][0]);
       implied = covers && !(equivalent && i < j);  // of two equivalent axioms, keep the first
     }

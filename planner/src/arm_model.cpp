@@ -42,7 +42,8 @@ std::optional<Shape> to_shape(const urdf::Collision& c) {
       s.size = {sp.radius, 0, 0};
       return s;
     }
-    default: return std::nullopt;  // meshes: not supported (primitive shapes only)
+    default:
+      return std::nullopt;  // meshes: not supported (primitive shapes only)
   }
 }
 
@@ -80,8 +81,12 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip) {
       link.parent = index.at(j->parent_link_name);
       link.origin = to_eigen(j->parent_to_joint_origin_transform);
       link.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
-      JointLimits lim{j->name, j->limits ? j->limits->lower : 0, j->limits ? j->limits->upper : 0,
-                      j->limits ? j->limits->velocity : 0, kDefaultAcceleration, j->limits ? j->limits->effort : 0};
+      JointLimits lim{j->name,
+                      j->limits ? j->limits->lower : 0,
+                      j->limits ? j->limits->upper : 0,
+                      j->limits ? j->limits->velocity : 0,
+                      kDefaultAcceleration,
+                      j->limits ? j->limits->effort : 0};
       if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
         link.arm_joint = static_cast<int>(arm.limits_.size());
         if (j->type == urdf::Joint::CONTINUOUS) {
@@ -115,7 +120,8 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip) {
 
 bool ArmModel::within_limits(const Joints& q) const {
   for (int i = 0; i < 6; ++i)
-    if (q[i] < limits_[static_cast<std::size_t>(i)].lower - 1e-9 || q[i] > limits_[static_cast<std::size_t>(i)].upper + 1e-9)
+    if (q[i] < limits_[static_cast<std::size_t>(i)].lower - 1e-9 ||
+        q[i] > limits_[static_cast<std::size_t>(i)].upper + 1e-9)
       return false;
   return true;
 }
@@ -133,7 +139,9 @@ std::vector<Eigen::Isometry3d> ArmModel::link_frames(const Joints& q, double fin
   return frames;
 }
 
-Eigen::Isometry3d ArmModel::fk(const Joints& q) const { return link_frames(q)[static_cast<std::size_t>(tip_)]; }
+Eigen::Isometry3d ArmModel::fk(const Joints& q) const {
+  return link_frames(q)[static_cast<std::size_t>(tip_)];
+}
 
 Eigen::Matrix<double, 6, 6> ArmModel::jacobian(const Joints& q) const {
   const auto frames = link_frames(q);
@@ -180,7 +188,8 @@ std::optional<Joints> ArmModel::solve_from(const Eigen::Isometry3d& target, Join
     last_error = e;
     const Eigen::Matrix<double, 6, 6> j = jacobian(q);
     // Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
-    const Eigen::Matrix<double, 6, 6> jjt = j * j.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
+    const Eigen::Matrix<double, 6, 6> jjt =
+        j * j.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
     Joints dq = j.transpose() * jjt.ldlt().solve(err);
     const double step = dq.cwiseAbs().maxCoeff();
     if (step > 0.3) dq *= 0.3 / step;
@@ -199,8 +208,10 @@ IkResult ArmModel::ik(const Eigen::Isometry3d& target, const Joints& seed, std::
   double reach = 0;
   for (const auto& l : links_) reach += l.origin.translation().norm();
   if ((target.translation() - links_[0].origin.translation()).norm() > reach)
-    return {std::nullopt, "the target is out of reach (" + std::to_string(target.translation().norm()) + " m from the base, reach " +
-                              std::to_string(reach) + " m)", 0};
+    return {std::nullopt,
+            "the target is out of reach (" + std::to_string(target.translation().norm()) + " m from the base, reach " +
+                std::to_string(reach) + " m)",
+            0};
   Joints q = seed;
   for (r.attempts = 1; r.attempts <= attempts; ++r.attempts) {
     if (auto sol = solve_from(target, q)) {
@@ -213,7 +224,8 @@ IkResult ArmModel::ik(const Eigen::Isometry3d& target, const Joints& seed, std::
     }
   }
   r.attempts = attempts;
-  r.reason = "no joint configuration within the limits reaches the target (" + std::to_string(attempts) + " seeds tried)";
+  r.reason =
+      "no joint configuration within the limits reaches the target (" + std::to_string(attempts) + " seeds tried)";
   return r;
 }
 

@@ -62,7 +62,8 @@ std::vector<Joints> shortcut(std::vector<Joints> path, const MotionPlanner& mp, 
     std::size_t i = pick(rng), j = pick(rng);
     if (i > j) std::swap(i, j);
     if (j < i + 2) continue;
-    if (mp.motion_valid(path[i], path[j], resolution)) path.erase(path.begin() + static_cast<long>(i) + 1, path.begin() + static_cast<long>(j));
+    if (mp.motion_valid(path[i], path[j], resolution))
+      path.erase(path.begin() + static_cast<long>(i) + 1, path.begin() + static_cast<long>(j));
   }
   return path;
 }
@@ -86,8 +87,10 @@ PlanResult MotionPlanner::plan(const Joints& start, const Joints& goal, const Pl
   };
   if (!arm_.within_limits(start)) return r.reason = "the start configuration is outside the joint limits", done();
   if (!arm_.within_limits(goal)) return r.reason = "the goal configuration is outside the joint limits", done();
-  if (checker_.in_collision(start)) return r.reason = "the start configuration is in collision: " + checker_.describe(start), done();
-  if (checker_.in_collision(goal)) return r.reason = "the goal configuration is in collision: " + checker_.describe(goal), done();
+  if (checker_.in_collision(start))
+    return r.reason = "the start configuration is in collision: " + checker_.describe(start), done();
+  if (checker_.in_collision(goal))
+    return r.reason = "the goal configuration is in collision: " + checker_.describe(goal), done();
   if (motion_valid(start, goal, options.resolution)) {
     r.ok = true;
     r.path = {start, goal};
@@ -121,9 +124,8 @@ PlanResult MotionPlanner::plan(const Joints& start, const Joints& goal, const Pl
   unsigned iterations = 0;
   const unsigned max_iterations = options.max_iterations;
   const auto deadline = t0 + std::chrono::duration<double>(options.time_budget);
-  const ob::PlannerTerminationCondition ptc([&] {
-    return ++iterations > max_iterations || std::chrono::steady_clock::now() > deadline;
-  });
+  const ob::PlannerTerminationCondition ptc(
+      [&] { return ++iterations > max_iterations || std::chrono::steady_clock::now() > deadline; });
   const ob::PlannerStatus status = ss.solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     r.reason = "no collision-free path found within " + std::to_string(options.time_budget) + " s / " +
@@ -138,7 +140,8 @@ PlanResult MotionPlanner::plan(const Joints& start, const Joints& goal, const Pl
   return done();
 }
 
-PlanResult MotionPlanner::plan_to_pose(const Joints& start, const Eigen::Isometry3d& target, const PlanOptions& options) const {
+PlanResult MotionPlanner::plan_to_pose(const Joints& start, const Eigen::Isometry3d& target,
+                                       const PlanOptions& options) const {
   std::mt19937_64 rng(options.seed);
   std::string last;
   Joints seed = start;

@@ -24,15 +24,19 @@ OdeCollisionChecker::OdeCollisionChecker(const planner::ArmModel& arm, const Sce
   }
 }
 
-OdeCollisionChecker::~OdeCollisionChecker() { dSpaceDestroy(space_); }
+OdeCollisionChecker::~OdeCollisionChecker() {
+  dSpaceDestroy(space_);
+}
 
 void OdeCollisionChecker::update_object(const std::string& id, const Eigen::Isometry3d& pose, bool present) {
   for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
     if (scene_.objects[o].id != id) continue;
     scene_.objects[o].shape.origin = pose;
     place_geom(object_geoms_[o], pose);
-    if (present) dGeomEnable(object_geoms_[o]);
-    else dGeomDisable(object_geoms_[o]);
+    if (present)
+      dGeomEnable(object_geoms_[o]);
+    else
+      dGeomDisable(object_geoms_[o]);
   }
 }
 
@@ -44,28 +48,37 @@ void resize(dGeomID g, const planner::Shape& s, double shrink) {
     case planner::Shape::Kind::box:
       dGeomBoxSetLengths(g, s.size.x() - 2 * shrink, s.size.y() - 2 * shrink, s.size.z() - 2 * shrink);
       break;
-    case planner::Shape::Kind::cylinder: dGeomCylinderSetParams(g, s.size.x() - shrink, s.size.y() - 2 * shrink); break;
-    case planner::Shape::Kind::sphere: dGeomSphereSetRadius(g, s.size.x() - shrink); break;
+    case planner::Shape::Kind::cylinder:
+      dGeomCylinderSetParams(g, s.size.x() - shrink, s.size.y() - 2 * shrink);
+      break;
+    case planner::Shape::Kind::sphere:
+      dGeomSphereSetRadius(g, s.size.x() - shrink);
+      break;
   }
 }
 constexpr double kHeldMargin = 0.004;
 }  // namespace
 
 void OdeCollisionChecker::hold(std::optional<std::string> id, const Eigen::Isometry3d& in_tcp) {
-  if (held_ >= 0) resize(object_geoms_[static_cast<std::size_t>(held_)], scene_.objects[static_cast<std::size_t>(held_)].shape, 0);
+  if (held_ >= 0)
+    resize(object_geoms_[static_cast<std::size_t>(held_)], scene_.objects[static_cast<std::size_t>(held_)].shape, 0);
   held_ = -1;
   held_in_tcp_ = in_tcp;
   if (!id) return;
   for (std::size_t o = 0; o < scene_.objects.size(); ++o)
     if (scene_.objects[o].id == *id) held_ = static_cast<int>(o);
-  if (held_ >= 0) resize(object_geoms_[static_cast<std::size_t>(held_)], scene_.objects[static_cast<std::size_t>(held_)].shape, kHeldMargin);
+  if (held_ >= 0)
+    resize(object_geoms_[static_cast<std::size_t>(held_)], scene_.objects[static_cast<std::size_t>(held_)].shape,
+           kHeldMargin);
 }
 
 void OdeCollisionChecker::place(const planner::Joints& q) const {
   const auto frames = arm_.link_frames(q, finger_);
   for (std::size_t i = 0; i < arm_geoms_.size(); ++i)
     place_geom(arm_geoms_[i].first, frames[static_cast<std::size_t>(arm_geom_link_[i])] * arm_geoms_[i].second.origin);
-  if (held_ >= 0) place_geom(object_geoms_[static_cast<std::size_t>(held_)], frames[static_cast<std::size_t>(arm_.tip_link())] * held_in_tcp_);
+  if (held_ >= 0)
+    place_geom(object_geoms_[static_cast<std::size_t>(held_)],
+               frames[static_cast<std::size_t>(arm_.tip_link())] * held_in_tcp_);
 }
 
 std::pair<const GeomOwner*, const GeomOwner*> OdeCollisionChecker::first_contact(const planner::Joints& q) const {
@@ -82,12 +95,14 @@ std::pair<const GeomOwner*, const GeomOwner*> OdeCollisionChecker::first_contact
     const bool arm_a = oa->kind == GeomOwner::Kind::arm, arm_b = ob->kind == GeomOwner::Kind::arm;
     const int held = s->self->held_;
     const bool held_a = !arm_a && oa->object == held, held_b = !arm_b && ob->object == held;
-    if (!arm_a && !arm_b && !held_a && !held_b) return;          // the world against itself
+    if (!arm_a && !arm_b && !held_a && !held_b) return;  // the world against itself
     if (arm_a && arm_b && s->self->arm_.adjacent(oa->link, ob->link)) return;
     // The held object against the gripper holding it.
     auto gripper = [&](const GeomOwner* o) {
       const auto& l = s->self->arm_.links()[static_cast<std::size_t>(o->link)];
-      return o->kind == GeomOwner::Kind::arm && (l.finger >= 0 || o->link == s->self->arm_.links()[static_cast<std::size_t>(s->self->arm_.tip_link())].parent);
+      return o->kind == GeomOwner::Kind::arm &&
+             (l.finger >= 0 ||
+              o->link == s->self->arm_.links()[static_cast<std::size_t>(s->self->arm_.tip_link())].parent);
     };
     if ((held_a && arm_b && gripper(ob)) || (held_b && arm_a && gripper(oa))) return;
     dContactGeom contact;
@@ -96,7 +111,9 @@ std::pair<const GeomOwner*, const GeomOwner*> OdeCollisionChecker::first_contact
   return search.found;
 }
 
-bool OdeCollisionChecker::in_collision(const planner::Joints& q) const { return first_contact(q).first != nullptr; }
+bool OdeCollisionChecker::in_collision(const planner::Joints& q) const {
+  return first_contact(q).first != nullptr;
+}
 
 std::string OdeCollisionChecker::describe(const planner::Joints& q) const {
   const auto [a, b] = first_contact(q);

@@ -11,9 +11,12 @@ void ensure_ode() {
 
 dGeomID make_geom(dSpaceID space, const planner::Shape& shape) {
   switch (shape.kind) {
-    case planner::Shape::Kind::box: return dCreateBox(space, shape.size.x(), shape.size.y(), shape.size.z());
-    case planner::Shape::Kind::cylinder: return dCreateCylinder(space, shape.size.x(), shape.size.y());
-    case planner::Shape::Kind::sphere: return dCreateSphere(space, shape.size.x());
+    case planner::Shape::Kind::box:
+      return dCreateBox(space, shape.size.x(), shape.size.y(), shape.size.z());
+    case planner::Shape::Kind::cylinder:
+      return dCreateCylinder(space, shape.size.x(), shape.size.y());
+    case planner::Shape::Kind::sphere:
+      return dCreateSphere(space, shape.size.x());
   }
   return nullptr;
 }

@@ -12,17 +12,19 @@
 #include "ezskiros/ontology/ontology_loader.hpp"
 
 #include <sstream>
+#include "ezskiros/ontology/ontology_builder.hpp"
 #include "ezskiros/ontology/rdf_xml_reader.hpp"
 #include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 #include "ezskiros/runtime/task.hpp"
 #include "ezskiros/runtime/world_model.hpp"
-#include "ezskiros/ontology/ontology_builder.hpp"
 
 using namespace ezs::ontology;
 
 namespace {
-std::string bad(const std::string& name) { return std::string(EZS_BAD_INPUTS) + "/" + name; }
+std::string bad(const std::string& name) {
+  return std::string(EZS_BAD_INPUTS) + "/" + name;
+}
 std::string load_error(const std::vector<std::string>& files, const std::vector<std::string>& search = {}) {
   Diagnostics diag;
   try {
@@ -35,20 +37,27 @@ std::string load_error(const std::vector<std::string>& files, const std::vector<
 }  // namespace
 
 TEST_CASE("truncated, binary, invalid UTF-8") {
-  CHECK(load_error({bad("truncated.owl")}) == bad("truncated.owl") + ":15: error: not well-formed XML: Couldn't find end of Start Tag rdf line 15");
-  CHECK(load_error({bad("binary.ttl")}) == bad("binary.ttl") + ":1: error: not Turtle: the file contains a NUL byte (binary data?)");
-  CHECK(load_error({bad("invalid_utf8.ttl")}) == bad("invalid_utf8.ttl") + ":2: error: not valid Turtle: invalid UTF-8 continuation 0x28");
+  CHECK(load_error({bad("truncated.owl")}) ==
+        bad("truncated.owl") + ":15: error: not well-formed XML: Couldn't find end of Start Tag rdf line 15");
+  CHECK(load_error({bad("binary.ttl")}) ==
+        bad("binary.ttl") + ":1: error: not Turtle: the file contains a NUL byte (binary data?)");
+  CHECK(load_error({bad("invalid_utf8.ttl")}) ==
+        bad("invalid_utf8.ttl") + ":2: error: not valid Turtle: invalid UTF-8 continuation 0x28");
 }
 
 TEST_CASE("entity expansion and external entities are refused") {
-  CHECK(load_error({bad("billion_laughs.owl")}) == bad("billion_laughs.owl") + ":1: error: not well-formed XML: Detected an entity reference loop");
-  CHECK(load_error({bad("xxe.owl")}) == bad("xxe.owl") + ":2: error: external entity 'secret' refused (ezskiros loads no external entities)");
+  CHECK(load_error({bad("billion_laughs.owl")}) ==
+        bad("billion_laughs.owl") + ":1: error: not well-formed XML: Detected an entity reference loop");
+  CHECK(load_error({bad("xxe.owl")}) ==
+        bad("xxe.owl") + ":2: error: external entity 'secret' refused (ezskiros loads no external entities)");
   CHECK(load_error({bad("external_dtd.owl")}) ==
-        bad("external_dtd.owl") + ":1: error: external DTD 'http://example.org/evil.dtd' refused (ezskiros loads no external DTD)");
+        bad("external_dtd.owl") +
+            ":1: error: external DTD 'http://example.org/evil.dtd' refused (ezskiros loads no external DTD)");
 }
 
 TEST_CASE("cycles: in subClassOf an error, in imports they terminate") {
-  CHECK(load_error({bad("self_cycle.ttl")}) == bad("self_cycle.ttl") + ":5: error: cycle in rdfs:subClassOf: self:A ⊑ self:B ⊑ self:A");
+  CHECK(load_error({bad("self_cycle.ttl")}) ==
+        bad("self_cycle.ttl") + ":5: error: cycle in rdfs:subClassOf: self:A ⊑ self:B ⊑ self:A");
   Diagnostics diag;
   CHECK(load_graphs({{bad("cycle/a.owl")}, {bad("cycle")}}, diag).size() == 2);
 }
@@ -57,11 +66,12 @@ TEST_CASE("deeply nested XML: refused at a bounded depth, in ontologies and task
   std::string owl = "<rdf:RDF xmlns:rdf=\"http://www.w3.org/1999/02/22-rdf-syntax-ns#\" xmlns:e=\"http://e/#\">";
   for (int i = 0; i < 100000; ++i) owl += "<e:p>";
   CHECK_THROWS_WITH_AS((void)read_rdf_xml_text(owl, "deep.owl"),
-                       doctest::Contains("deep.owl:1: error: not well-formed XML: Excessive depth in document: 256"), InputError);
+                       doctest::Contains("deep.owl:1: error: not well-formed XML: Excessive depth in document: 256"),
+                       InputError);
   std::string task = "<task name=\"t\">";
   for (int i = 0; i < 100000; ++i) task += "<sequence>";
-  CHECK_THROWS_WITH_AS((void)ezs::runtime::read_task_text(task, "deep.xml"), doctest::Contains("deep.xml:1: error: not well-formed XML: Excessive depth"),
-                       InputError);
+  CHECK_THROWS_WITH_AS((void)ezs::runtime::read_task_text(task, "deep.xml"),
+                       doctest::Contains("deep.xml:1: error: not well-formed XML: Excessive depth"), InputError);
 }
 
 TEST_CASE("huge literals load; 1 MB identifiers are refused") {
@@ -71,7 +81,8 @@ TEST_CASE("huge literals load; 1 MB identifiers are refused") {
   CHECK(g.triples[0].object.value.size() == big.size());
   ezs_test::TempDir dir("long_iri");
   dir.write("long.ttl", "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n<http://e/#" + big + "> a owl:Class .\n");
-  CHECK(load_error({dir.file("long.ttl")}) == dir.file("long.ttl") + ":2: error: an IRI of 1048586 bytes is longer than ezskiros accepts (8192)");
+  CHECK(load_error({dir.file("long.ttl")}) ==
+        dir.file("long.ttl") + ":2: error: an IRI of 1048586 bytes is longer than ezskiros accepts (8192)");
 }
 
 TEST_CASE("fuzz regression: a typing axiom naming a W3C IRI that is no class (mangled namespaces)") {
@@ -79,10 +90,13 @@ TEST_CASE("fuzz regression: a typing axiom naming a W3C IRI that is no class (ma
   // the header writer threw std::out_of_range. Now: a warning, and the axiom constrains nothing.
   ezs_test::TempDir dir("fuzz_w3c");
   const std::string out = dir.path.string();
-  const auto run = ezs_test::run_command(ezs::app::gen_command(), {"--owl", bad("fuzz/rdf_xml_domain_not_a_class.owl"), "--out", out, "--quiet"});
+  const auto run = ezs_test::run_command(
+      ezs::app::gen_command(), {"--owl", bad("fuzz/rdf_xml_domain_not_a_class.owl"), "--out", out, "--quiet"});
   CHECK(run.code == 0);
-  CHECK(run.err.find("warning: <http://www.w3.org/2000/XMLSchema#float> is used as a class but is none; it constrains nothing") !=
-        std::string::npos);
+  CHECK(
+      run.err.find(
+          "warning: <http://www.w3.org/2000/XMLSchema#float> is used as a class but is none; it constrains nothing") !=
+      std::string::npos);
 }
 
 TEST_CASE("deeply nested Turtle: refused before the reader recurses, in ontologies and scenes") {
@@ -137,12 +151,14 @@ TEST_CASE("limits: files, scenes and headers past their documented size are refu
   // A header of 20,001 classes, and a subclass chain 101 deep.
   auto gen_error = [&](const std::string& name, const std::string& ttl) {
     dir.write(name, ttl);
-    const auto r = ezs_test::run_command(ezs::app::gen_command(), {"--owl", dir.file(name), "--out", dir.path.string(), "--quiet"});
+    const auto r = ezs_test::run_command(ezs::app::gen_command(),
+                                         {"--owl", dir.file(name), "--out", dir.path.string(), "--quiet"});
     CHECK(r.code == ezs::app::exit_code::unusable_input);
     return r.err;
   };
-  const std::string head = "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
-                           "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n@prefix e: <http://e/#> .\n";
+  const std::string head =
+      "@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
+      "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n@prefix e: <http://e/#> .\n";
   std::string many = head;
   for (int i = 0; i < 20001; ++i) many += "e:C" + std::to_string(i) + " a owl:Class .\n";
   CHECK(gen_error("many.ttl", many) == dir.file("many.ttl") +

@@ -8,8 +8,8 @@ static_assert(std::is_same_v<ezs::domain_t<skiros::at>, sumo::Object>);
 static_assert(ezs::functional_v<skiros::at>);
 static_assert(!ezs::functional_v<skiros::contain>);
 static_assert(std::is_same_v<ezs::range_t<skiros::ContainerState>, ezs::xsd::string>);
-static_assert(std::is_same_v<ezs::domain_t<skiros::ContainerState>,
-                             ezs::union_of<::rparts::EndEffector, ::skiros::Container>>);
+static_assert(
+    std::is_same_v<ezs::domain_t<skiros::ContainerState>, ezs::union_of<::rparts::EndEffector, ::skiros::Container>>);
 static_assert(ezs::subclass_of<rparts::GripperEffector, ezs::domain_t<skiros::contain>>);
 static_assert(ezs::subclass_of<skiros::Product, ezs::range_t<skiros::contain>>);
 static_assert(!ezs::subclass_of<rparts::GripperEffector, ezs::range_t<skiros::hasA>>);
@@ -17,4 +17,6 @@ static_assert(ezs::subclass_of<skiros::GraspingPose, ezs::range_t<skiros::hasA>>
 static_assert(ezs::ObjectProperty<skiros::hasA> && ezs::DataProperty<skiros::PositionX>);
 static_assert(ezs_gen_skiros::set::fingerprint != 0);
 
-int main() { return 0; }
+int main() {
+  return 0;
+}

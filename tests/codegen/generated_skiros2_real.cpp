@@ -13,7 +13,8 @@ static_assert(std::is_same_v<ezs::inverse_t<sumo::hasPart>, sumo::part>);
 static_assert(std::is_same_v<ezs::domain_t<skiros::hasA>, ezs::thing>);
 static_assert(std::is_same_v<ezs::range_t<skiros::PositionX>, ezs::xsd::float_>);
 static_assert(ezs::curie_v<skiros::Product> == "skiros:Product");
-static_assert(ezs::iri_v<rparts::GripperEffector> == "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector");
+static_assert(ezs::iri_v<rparts::GripperEffector> ==
+              "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector");
 // skirosExtra.owl adds a second parent to skiros:Product, merged into the same class.
 static_assert(std::derived_from<skiros::Product, skiros::Manipulatable>);
 static_assert(std::derived_from<skiros::Starter, skiros::Product>);
@@ -24,4 +25,6 @@ static_assert(std::derived_from<cora::RoboticEnvironment, skiros::Scene>);
 static_assert(ezs::curie_v<skiros::operator_> == "skiros:operator");
 static_assert(!std::derived_from<skiros::Product, sumo::Device>);
 
-int main() { return 0; }
+int main() {
+  return 0;
+}

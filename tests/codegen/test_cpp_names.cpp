@@ -4,9 +4,9 @@
 
 #include <algorithm>
 
+#include "../test_support.hpp"
 #include "ezskiros/ontology/ontology_builder.hpp"
 #include "ezskiros/ontology/turtle_reader.hpp"
-#include "../test_support.hpp"
 
 using namespace ezs::codegen;
 using namespace ezs::ontology;

@@ -20,7 +20,8 @@ ezs_test::CommandRun gen(const std::vector<std::string>& args) {
 
 TEST_CASE("gen writes NAME.hpp and prints each renaming") {
   ezs_test::TempDir dir("gen_ok");
-  const ezs_test::CommandRun r = gen({"--owl", ezs_test::data("names.ttl"), "--out", dir.path.string(), "--name", "naming"});
+  const ezs_test::CommandRun r =
+      gen({"--owl", ezs_test::data("names.ttl"), "--out", dir.path.string(), "--name", "naming"});
   CHECK(r.code == 0);
   CHECK(std::filesystem::exists(dir.file("naming.hpp")));
   CHECK(r.err.find("ezskiros gen: renamed property naming:operator is naming::operator_ (a C++ keyword)\n") !=
@@ -59,7 +60,8 @@ TEST_CASE("a missing input file: exit 2, naming it") {
 
 TEST_CASE("an undeclared class in a domain: a warning naming it, and the header is written") {
   ezs_test::TempDir dir("gen_warn");
-  const ezs_test::CommandRun r = gen({"--owl", ezs_test::data("undeclared_domain.ttl"), "--out", dir.path.string(), "--name", "u"});
+  const ezs_test::CommandRun r =
+      gen({"--owl", ezs_test::data("undeclared_domain.ttl"), "--out", dir.path.string(), "--name", "u"});
   CHECK(r.code == 0);
   CHECK(r.err.find("warning: <http://example.org/undeclared.owl#Ghost> is the domain of undeclared:p") !=
         std::string::npos);
@@ -74,8 +76,9 @@ TEST_CASE("usage errors exit 64 (the table in docs/commands.md), naming the prob
   CHECK(bogus.err.ends_with("Run 'ezskiros gen --help' for its options.\n"));
   const auto ns = gen({"--owl", "a.owl", "--out", "d", "--namespace", "not valid"});
   CHECK(ns.code == ezs::app::exit_code::usage);
-  CHECK(ns.err == "ezskiros gen: --namespace 'not valid' is not a C++ identifier\n"
-                  "Run 'ezskiros gen --help' for its options.\n");
+  CHECK(ns.err ==
+        "ezskiros gen: --namespace 'not valid' is not a C++ identifier\n"
+        "Run 'ezskiros gen --help' for its options.\n");
   const auto help = gen({"--help"});
   CHECK(help.code == 0);
   CHECK(help.out.find("--owl") != std::string::npos);

@@ -2,10 +2,10 @@
 
 #include <doctest/doctest.h>
 
+#include "../test_support.hpp"
 #include "ezskiros/ontology/ontology_builder.hpp"
 #include "ezskiros/ontology/rdf_xml_reader.hpp"
 #include "ezskiros/ontology/turtle_reader.hpp"
-#include "../test_support.hpp"
 
 using namespace ezs::codegen;
 using namespace ezs::ontology;
@@ -16,16 +16,19 @@ std::string generate(const std::vector<RdfGraph>& graphs, HeaderOptions opt = {}
   const OntologyModel m = build_model(graphs, diag);
   return write_header(m, assign_cpp_names(m), opt, diag);
 }
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 }  // namespace
 
 TEST_CASE("classes become structs with virtual inheritance, IRI and CURIE") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
-  CHECK(contains(h, "struct MultiTool : virtual ::base::Gadget, virtual ::base::Tool {\n"
-                    "  static constexpr std::string_view iri = \"http://example.org/base.owl#MultiTool\";\n"
-                    "  static constexpr std::string_view curie = \"base:MultiTool\";\n"
-                    "  using ezs_set = ::ezs_gen_ontology::set;\n"
-                    "  using ezs_parents = ::ezs::type_list<::base::Gadget, ::base::Tool>;\n};\n"));
+  CHECK(contains(h,
+                 "struct MultiTool : virtual ::base::Gadget, virtual ::base::Tool {\n"
+                 "  static constexpr std::string_view iri = \"http://example.org/base.owl#MultiTool\";\n"
+                 "  static constexpr std::string_view curie = \"base:MultiTool\";\n"
+                 "  using ezs_set = ::ezs_gen_ontology::set;\n"
+                 "  using ezs_parents = ::ezs::type_list<::base::Gadget, ::base::Tool>;\n};\n"));
   CHECK(contains(h, "/// A small device.\nstruct Gadget : virtual ::base::Thing1 {"));
   // Parents are defined before children.
   CHECK(h.find("struct Thing1 {") < h.find("struct Gadget :"));
@@ -35,13 +38,15 @@ TEST_CASE("classes become structs with virtual inheritance, IRI and CURIE") {
 TEST_CASE("properties carry domain, range, super, inverse and functional traits") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
   CHECK(contains(h, "struct holds : ::ezs::object_property<holds> {"));
-  CHECK(contains(h, "  using domain = ::ezs::union_of<::base::Gadget, ::base::Place>;\n"
-                    "  using range = ::base::Tool;\n"
-                    "  using super = ::ezs::type_list<>;\n"
-                    "  using inverse = ::base::heldBy;\n"
-                    "  static constexpr bool functional = false;\n"));
-  CHECK(contains(h, "  using super = ::ezs::type_list<::base::holds>;\n  using inverse = ::ezs::none;\n"
-                    "  static constexpr bool functional = true;\n"));
+  CHECK(contains(h,
+                 "  using domain = ::ezs::union_of<::base::Gadget, ::base::Place>;\n"
+                 "  using range = ::base::Tool;\n"
+                 "  using super = ::ezs::type_list<>;\n"
+                 "  using inverse = ::base::heldBy;\n"
+                 "  static constexpr bool functional = false;\n"));
+  CHECK(contains(h,
+                 "  using super = ::ezs::type_list<::base::holds>;\n  using inverse = ::ezs::none;\n"
+                 "  static constexpr bool functional = true;\n"));
   CHECK(contains(h, "struct weight : ::ezs::data_property<weight> {"));
   CHECK(contains(h, "  using range = ::ezs::xsd::float_;\n"));
   CHECK(contains(h, "struct label2 : ::ezs::data_property<label2> {"));
@@ -56,13 +61,15 @@ TEST_CASE("an equivalent class is an alias of its group's representative") {
 TEST_CASE("the member surface has one member per property") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
   // Template and function parameters are spelled ezs_...: no ontology name can become one (cpp_identifier).
-  CHECK(contains(h, "  template <class ezs_Object>\n"
-                    "    requires ::ezs::valid_relation<::base::holds, ezs_Self, ezs_Object>\n"
-                    "  constexpr auto holds(const ezs_Object& ezs_object, const char* ezs_file = __builtin_FILE(), "
-                    "unsigned ezs_line = __builtin_LINE()) const {\n"));
-  CHECK(contains(h, "  template <class ezs_S = ezs_Self>\n    requires ::ezs::valid_data_subject<::base::weight, ezs_S>\n"
-                    "  constexpr auto weight(const char* ezs_file = __builtin_FILE(), unsigned ezs_line = "
-                    "__builtin_LINE()) const {\n"));
+  CHECK(contains(h,
+                 "  template <class ezs_Object>\n"
+                 "    requires ::ezs::valid_relation<::base::holds, ezs_Self, ezs_Object>\n"
+                 "  constexpr auto holds(const ezs_Object& ezs_object, const char* ezs_file = __builtin_FILE(), "
+                 "unsigned ezs_line = __builtin_LINE()) const {\n"));
+  CHECK(contains(h,
+                 "  template <class ezs_S = ezs_Self>\n    requires ::ezs::valid_data_subject<::base::weight, ezs_S>\n"
+                 "  constexpr auto weight(const char* ezs_file = __builtin_FILE(), unsigned ezs_line = "
+                 "__builtin_LINE()) const {\n"));
 }
 
 TEST_CASE("same input, same bytes; the outer namespace wraps everything") {

@@ -10,11 +10,11 @@
 #include <set>
 #include <sstream>
 
-#include "ezskiros/codegen/cpp_names.hpp"
-#include "ezskiros/codegen/cpp_text.hpp"
 #include "../command_runner.hpp"
 #include "../test_support.hpp"
 #include "ezskiros/app/gen_command.hpp"
+#include "ezskiros/codegen/cpp_names.hpp"
+#include "ezskiros/codegen/cpp_text.hpp"
 
 using namespace ezs::codegen;
 using namespace ezs::ontology;

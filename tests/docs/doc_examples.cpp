@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
       } else if (inside && line.rfind("```", 0) == 0) {
         inside = false;
         ++examples;
-        const auto file = work / (std::filesystem::path(argv[i]).stem().string() + "_" + std::to_string(start) + ".cpp");
+        const auto file =
+            work / (std::filesystem::path(argv[i]).stem().string() + "_" + std::to_string(start) + ".cpp");
         std::ofstream(file) << "#line " << start + 1 << " \"" << argv[i] << "\"\n" << code;
         const std::string cmd = compiler + " " + flags + " " + file.string() + " 2>&1";
         if (std::system(cmd.c_str()) != 0) {

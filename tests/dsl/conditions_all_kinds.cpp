@@ -11,14 +11,14 @@ struct Inspect : ezs::Skill<Inspect> {
   EZS_OPTIONAL(skiros::ApproachPose, ApproachPose);
 
   constexpr void description() {
-    pre += ObjectLocation.contain(Object);                                   // relation, member form
-    pre += skiros::at(Robot, ObjectLocation);                                // relation, free call
-    pre += ~Gripper.contain(Object);                                         // negation
-    pre += Gripper.ContainerState() == "Empty";                              // data: xsd:string
-    pre += Object.Weight() <= 2.5;                                           // data: xsd:float
-    pre += ObjectLocation.Reachable() == true;                               // data: xsd:boolean
-    pre += ezs::has_property<skiros::PositionX>(Object);                     // has-property
-    pre += ezs::on_type<skiros::Product>(Object);                            // on-type
+    pre += ObjectLocation.contain(Object);                                     // relation, member form
+    pre += skiros::at(Robot, ObjectLocation);                                  // relation, free call
+    pre += ~Gripper.contain(Object);                                           // negation
+    pre += Gripper.ContainerState() == "Empty";                                // data: xsd:string
+    pre += Object.Weight() <= 2.5;                                             // data: xsd:float
+    pre += ObjectLocation.Reachable() == true;                                 // data: xsd:boolean
+    pre += ezs::has_property<skiros::PositionX>(Object);                       // has-property
+    pre += ezs::on_type<skiros::Product>(Object);                              // on-type
     pre += ezs::is_specified(ApproachPose) || ObjectLocation.contain(Object);  // or
     hold += Robot.at(ObjectLocation);
     post += Gripper.ContainerState() != "Empty";
@@ -26,4 +26,6 @@ struct Inspect : ezs::Skill<Inspect> {
 };
 EZS_SKILL_CHECK(Inspect);
 
-int main() { return 0; }
+int main() {
+  return 0;
+}

@@ -12,23 +12,33 @@ template <class C>
 using P = ezs::param<Tag, C, ezs::param_kind::required>;
 
 template <class S, class O>
-concept can_hold = requires(const S& s, const O& o) { s.holds(o); };
+concept can_hold = requires(const S& s, const O& o) {
+  s.holds(o);
+};
 template <class S, class O>
-concept can_grip = requires(const S& s, const O& o) { s.grips(o); };
+concept can_grip = requires(const S& s, const O& o) {
+  s.grips(o);
+};
 template <class S, class O>
-concept can_relate = requires(const S& s, const O& o) { s.relates(o); };
+concept can_relate = requires(const S& s, const O& o) {
+  s.relates(o);
+};
 template <class S, class O>
-concept can_be_held_by = requires(const S& s, const O& o) { s.heldBy(o); };
+concept can_be_held_by = requires(const S& s, const O& o) {
+  s.heldBy(o);
+};
 template <class S, class V>
-concept can_weigh = requires(const S& s, const V& v) { s.weight() < v; };
+concept can_weigh = requires(const S& s, const V& v) {
+  s.weight() < v;
+};
 }  // namespace
 
 // holds: domain Gadget ∪ Place, range Tool.
 static_assert(can_hold<P<base::Gadget>, P<base::Tool>>);
 static_assert(can_hold<P<base::Place>, P<base::Tool>>);
-static_assert(!can_hold<P<base::Tool>, P<base::Tool>>);     // Tool is in neither member of the union
-static_assert(!can_hold<P<base::Gadget>, P<base::Gadget>>); // range
-static_assert(!can_hold<P<base::Thing1>, P<base::Tool>>);   // a superclass is not enough
+static_assert(!can_hold<P<base::Tool>, P<base::Tool>>);      // Tool is in neither member of the union
+static_assert(!can_hold<P<base::Gadget>, P<base::Gadget>>);  // range
+static_assert(!can_hold<P<base::Thing1>, P<base::Tool>>);    // a superclass is not enough
 // Multiple inheritance: a MultiTool is a Gadget and a Tool.
 static_assert(can_hold<P<base::MultiTool>, P<base::MultiTool>>);
 // Equivalent classes: Spot ≡ Position ⊑ Place.
@@ -48,4 +58,6 @@ static_assert(can_weigh<P<base::Place>, int>);
 static_assert(!can_weigh<P<base::Place>, const char*>);
 static_assert(!can_weigh<P<base::Place>, bool>);
 
-int main() { return 0; }
+int main() {
+  return 0;
+}

@@ -109,7 +109,9 @@ TEST_CASE("conditions: kind, property, subject and object, polarity, value, sour
   CHECK(post[0].positive);
 }
 
-TEST_CASE("a clean skill has no problems at launch either") { CHECK(ezs::check_trace(ezs::trace_of<Pick>()).empty()); }
+TEST_CASE("a clean skill has no problems at launch either") {
+  CHECK(ezs::check_trace(ezs::trace_of<Pick>()).empty());
+}
 
 TEST_CASE("the launch-time rules find what the compile-time ones would, with messages naming skill and parameter") {
   const auto problems = ezs::check_trace(ezs::trace_of<Sloppy>());
@@ -122,12 +124,14 @@ TEST_CASE("the launch-time rules find what the compile-time ones would, with mes
   CHECK(problems[1].code == "functional-conflict");
   CHECK(problems[1].message ==
         "skill 'sloppy': skiros:at is functional, but the pre-conditions give parameter 'Robot' two values: "
-        "Robot.skiros:at(Here) (line " + std::to_string(kSloppyLine + 9) +
-        ") and Robot.skiros:at(There) [docs/troubleshooting.md#functional-conflict]");
+        "Robot.skiros:at(Here) (line " +
+            std::to_string(kSloppyLine + 9) +
+            ") and Robot.skiros:at(There) [docs/troubleshooting.md#functional-conflict]");
   CHECK(problems[2].code == "contradiction");
   CHECK(problems[2].line == kSloppyLine + 12);
   // One condition printer (ezs::condition_text): the message shows both conditions as written.
-  CHECK(problems[2].message == "skill 'sloppy': pre-condition Gripper.skiros:ContainerState() != \"Empty\" contradicts "
-                               "Gripper.skiros:ContainerState() == \"Empty\" (line " +
-                               std::to_string(kSloppyLine + 11) + ") [docs/troubleshooting.md#contradiction]");
+  CHECK(problems[2].message ==
+        "skill 'sloppy': pre-condition Gripper.skiros:ContainerState() != \"Empty\" contradicts "
+        "Gripper.skiros:ContainerState() == \"Empty\" (line " +
+            std::to_string(kSloppyLine + 11) + ") [docs/troubleshooting.md#contradiction]");
 }

@@ -102,7 +102,8 @@ TEST_CASE("a tree that depends on launch configuration is checked at launch, wit
   REQUIRE(sloppy_problems.size() == 2);
   CHECK(sloppy_problems[0].message ==
         "skill 'configured': child 'move_arm' required parameter 'Arm' is not provided: the skill has no parameter "
-        "of that name, and no remap, specify or earlier sibling provides it [docs/troubleshooting.md#unprovided-parameter]");
+        "of that name, and no remap, specify or earlier sibling provides it "
+        "[docs/troubleshooting.md#unprovided-parameter]");
   CHECK(sloppy_problems[1].code == "unprovided-parameter");
 }
 

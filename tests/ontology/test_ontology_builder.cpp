@@ -2,15 +2,17 @@
 
 #include <doctest/doctest.h>
 
+#include "../test_support.hpp"
 #include "ezskiros/ontology/rdf_xml_reader.hpp"
 #include "ezskiros/ontology/turtle_reader.hpp"
-#include "../test_support.hpp"
 
 using namespace ezs::ontology;
 
 namespace {
 const std::string B = "http://example.org/base.owl#";
-OntologyModel base_model(Diagnostics& diag) { return build_model({read_rdf_xml(ezs_test::data("base.owl"))}, diag); }
+OntologyModel base_model(Diagnostics& diag) {
+  return build_model({read_rdf_xml(ezs_test::data("base.owl"))}, diag);
+}
 }  // namespace
 
 TEST_CASE("classes, several parents, and subsumption") {
@@ -119,8 +121,10 @@ TEST_CASE("a domain naming an undeclared class is a warning, and the class is mo
 
 TEST_CASE("the fingerprint changes with what the types depend on, not with file order") {
   Diagnostics diag;
-  const auto a = build_model({read_rdf_xml(ezs_test::data("base.owl")), read_turtle(ezs_test::data("typing_extra.ttl"))}, diag);
-  const auto b = build_model({read_turtle(ezs_test::data("typing_extra.ttl")), read_rdf_xml(ezs_test::data("base.owl"))}, diag);
+  const auto a =
+      build_model({read_rdf_xml(ezs_test::data("base.owl")), read_turtle(ezs_test::data("typing_extra.ttl"))}, diag);
+  const auto b =
+      build_model({read_turtle(ezs_test::data("typing_extra.ttl")), read_rdf_xml(ezs_test::data("base.owl"))}, diag);
   const auto c = build_model({read_rdf_xml(ezs_test::data("base.owl"))}, diag);
   CHECK(a.fingerprint() == b.fingerprint());
   CHECK(a.fingerprint() != c.fingerprint());

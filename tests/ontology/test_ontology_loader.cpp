@@ -1,5 +1,5 @@
-#include "ezskiros/ontology/ontology_loader.hpp"
 #include "ezskiros/ontology/ontology_builder.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
 
 #include <doctest/doctest.h>
 

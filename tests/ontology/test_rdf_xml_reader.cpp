@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "ezskiros/ontology/diagnostics.hpp"
 #include "../test_support.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 
 using namespace ezs::ontology;
 
@@ -44,7 +44,8 @@ TEST_CASE("RDF/XML: a literal keeps its datatype, parseType Collection becomes a
   </rdf:Description>
 </rdf:RDF>)";
   const RdfGraph g = read_rdf_xml_text(text, "mem.owl");
-  const auto w = std::find_if(g.triples.begin(), g.triples.end(), [](const Triple& t) { return t.predicate.value == "http://e/#w"; });
+  const auto w = std::find_if(g.triples.begin(), g.triples.end(),
+                              [](const Triple& t) { return t.predicate.value == "http://e/#w"; });
   REQUIRE(w != g.triples.end());
   CHECK(w->object.value == "1.5");
   CHECK(w->object.datatype == "http://www.w3.org/2001/XMLSchema#float");
@@ -60,8 +61,9 @@ TEST_CASE("RDF/XML: not well-formed XML is an error with file and line") {
     FAIL("expected an InputError");
   } catch (const InputError& e) {
     CHECK(e.where().line == 5);
-    CHECK(std::string(e.what()) == ezs_test::data("malformed.owl") +
-                                       ":5: error: not well-formed XML: Opening and ending tag mismatch: Class line 4 and Clas");
+    CHECK(std::string(e.what()) ==
+          ezs_test::data("malformed.owl") +
+              ":5: error: not well-formed XML: Opening and ending tag mismatch: Class line 4 and Clas");
   }
 }
 

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "ezskiros/ontology/ontology_loader.hpp"
 #include "../test_support.hpp"
+#include "ezskiros/ontology/ontology_loader.hpp"
 
 using namespace ezs::ontology;
 
@@ -15,9 +15,12 @@ const std::string RPARTS = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.
 const std::string SKIROS = "http://rvmi.aau.dk/ontologies/skiros.owl#";
 
 std::vector<std::string> six() {
-  return {ezs_test::shared("owl/skiros.owl"), ezs_test::shared("owl/skirosExtra.owl"),
-          ezs_test::shared("owl/IEEE-1872-2015/RParts.owl"), ezs_test::shared("owl/IEEE-1872-2015/cora.owl"),
-          ezs_test::shared("owl/IEEE-1872-2015/coraX.owl"), ezs_test::shared("owl/IEEE-1872-2015/sumo.owl")};
+  return {ezs_test::shared("owl/skiros.owl"),
+          ezs_test::shared("owl/skirosExtra.owl"),
+          ezs_test::shared("owl/IEEE-1872-2015/RParts.owl"),
+          ezs_test::shared("owl/IEEE-1872-2015/cora.owl"),
+          ezs_test::shared("owl/IEEE-1872-2015/coraX.owl"),
+          ezs_test::shared("owl/IEEE-1872-2015/sumo.owl")};
 }
 }  // namespace
 

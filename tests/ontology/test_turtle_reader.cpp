@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "ezskiros/ontology/diagnostics.hpp"
 #include "../test_support.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 
 using namespace ezs::ontology;
 
@@ -30,7 +30,8 @@ TEST_CASE("Turtle: an undeclared prefix is an error with file and line") {
     (void)read_turtle(ezs_test::data("unknown_prefix.ttl"));
     FAIL("expected an InputError");
   } catch (const InputError& e) {
-    CHECK(std::string(e.what()) == ezs_test::data("unknown_prefix.ttl") + ":5: error: not valid Turtle: undeclared prefix in 'rdfs:subClassOf'");
+    CHECK(std::string(e.what()) ==
+          ezs_test::data("unknown_prefix.ttl") + ":5: error: not valid Turtle: undeclared prefix in 'rdfs:subClassOf'");
   }
 }
 

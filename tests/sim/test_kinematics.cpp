@@ -23,7 +23,8 @@ TEST_CASE("forward kinematics against hand-computed poses") {
   // q = 0: shoulder (0, 0, 0.089159); the upper arm and forearm lie along +x (0.425 + 0.39225); the link offsets
   // 0.13585 - 0.1197 + 0.093 + 0.0823 along +y; wrist 3 hangs 0.09465 down; tool z points along +y, tcp 0.08 on.
   const auto frames = arm.link_frames(Joints::Zero());
-  const auto tool0 = std::find_if(arm.links().begin(), arm.links().end(), [](const auto& l) { return l.name == "tool0"; });
+  const auto tool0 =
+      std::find_if(arm.links().begin(), arm.links().end(), [](const auto& l) { return l.name == "tool0"; });
   const Eigen::Vector3d p_tool0 = frames[static_cast<std::size_t>(tool0 - arm.links().begin())].translation();
   CHECK(p_tool0.x() == doctest::Approx(0.81725).epsilon(1e-9));
   CHECK(p_tool0.y() == doctest::Approx(0.19145).epsilon(1e-9));

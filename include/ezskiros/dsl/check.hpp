@@ -25,7 +25,9 @@ struct compile_time_reporter {
   const skill_base& skill;
   const description_view& view;
 
-  constexpr void duplicate_name(int p, int /*first*/) { skill.param(static_cast<std::size_t>(p)).report_duplicate_name(); }
+  constexpr void duplicate_name(int p, int /*first*/) {
+    skill.param(static_cast<std::size_t>(p)).report_duplicate_name();
+  }
   constexpr void unlinked_inferred(int p) {
     skill.param(static_cast<std::size_t>(p)).report_unlinked_inferred_parameter();
   }
@@ -44,9 +46,7 @@ struct compile_time_reporter {
 struct tree_compile_time_reporter {
   const tree_view& tree;
 
-  constexpr void blame(int node, int child_param, blame_kind kind) {
-    tree.nodes[node].skill->blame(child_param, kind);
-  }
+  constexpr void blame(int node, int child_param, blame_kind kind) { tree.nodes[node].skill->blame(child_param, kind); }
   constexpr void unknown_child_param(int, int) {}  // rejected where it is written (child_checks.hpp)
   constexpr void bound_twice(int node, int p) { blame(node, p, blame_kind::bound_twice); }
   constexpr void remap_clash(int node, int p) { blame(node, p, blame_kind::remap_clash); }

@@ -26,7 +26,8 @@ constexpr std::size_t edit_distance(std::string_view a, std::string_view b) {
       const std::size_t up = row[j];
       const bool same = (a[i - 1] | 0x20) == (b[j - 1] | 0x20);  // case-insensitive
       const std::size_t best = diagonal + (same ? 0 : 1);
-      row[j] = best < row[j - 1] + 1 ? (best < up + 1 ? best : up + 1) : (row[j - 1] + 1 < up + 1 ? row[j - 1] + 1 : up + 1);
+      row[j] =
+          best < row[j - 1] + 1 ? (best < up + 1 ? best : up + 1) : (row[j - 1] + 1 < up + 1 ? row[j - 1] + 1 : up + 1);
       diagonal = up;
     }
   }
@@ -55,7 +56,9 @@ struct param_tag {
   using type = none;
 };
 template <class Child, int I>
-  requires(I >= 0) && requires { Child::ezs_param_tag(line_tag<skill_info_v<Child>.params[I].at.line>{}); }
+requires(I >= 0) && requires {
+  Child::ezs_param_tag(line_tag<skill_info_v<Child>.params[I].at.line>{});
+}
 struct param_tag<Child, I> {
   using type = decltype(Child::ezs_param_tag(line_tag<skill_info_v<Child>.params[I].at.line>{}));
 };
@@ -74,7 +77,8 @@ using param_tags_t = decltype(detail::tags_of<Child>(std::make_index_sequence<sk
 
 /// The parameter of `Child` named closest to `Name`.
 template <class Child, fixed_string Name>
-using closest_param_t = typename detail::param_tag<Child, detail::closest_param(skill_info_v<Child>, Name.view())>::type;
+using closest_param_t =
+    typename detail::param_tag<Child, detail::closest_param(skill_info_v<Child>, Name.view())>::type;
 
 /// The lookup of a remap's or specify's name among a child's parameters. Its template arguments are the
 /// diagnostic when the name is unknown: the name written, the child, the closest parameter, all of them.
@@ -93,8 +97,7 @@ concept names_a_parameter_of = parameter_named<Name, Child, closest_param_t<Chil
 
 /// The declared type of `Child`'s parameter `Name` (an ontology class, XSD datatype or term type).
 template <class Child, fixed_string Name>
-using child_param_type_t =
-    typename detail::param_tag<Child, skill_info_v<Child>.param_index(Name.view())>::type::type;
+using child_param_type_t = typename detail::param_tag<Child, skill_info_v<Child>.param_index(Name.view())>::type::type;
 
 /// What a remap or specify binds, as a type (printed by name in diagnostics): a parameter (checked by its
 /// class), a class, a property, or a literal.
@@ -109,18 +112,21 @@ struct bound_value_of {
   using type = binds_a_literal;
 };
 template <class V>
-  requires requires { typename V::ezs_tag; }
+requires requires {
+  typename V::ezs_tag;
+}
 struct bound_value_of<V> {
   using type = binds_a_parameter;
 };
 template <class V>
-  requires requires { typename V::ezs_term; }
+requires requires {
+  typename V::ezs_term;
+}
 struct bound_value_of<V> {
   using type = binds_a_class;
 };
 template <class V>
-  requires(ObjectProperty<V> || DataProperty<V>)
-struct bound_value_of<V> {
+requires(ObjectProperty<V> || DataProperty<V>) struct bound_value_of<V> {
   using type = binds_a_property;
 };
 /// The type the bound value is checked as: a parameter's class, else the value's own type.
@@ -129,7 +135,9 @@ struct checked_type {
   using type = V;
 };
 template <class V>
-  requires requires { typename V::ezs_tag; }
+requires requires {
+  typename V::ezs_tag;
+}
 struct checked_type<V> {
   using type = class_of_t<V>;
 };
@@ -162,9 +170,8 @@ template <class Kind, class Value, class ChildParameterType>
 concept binding_fits = detail::binding_check<Kind, Value, ChildParameterType>::fits;
 
 template <class Arg, class Child>
-concept binding_value_fits =
-    binding_fits<typename detail::bound_value_of<typename Arg::value_type>::type, typename detail::checked_type<typename Arg::value_type>::type,
-                 child_param_type_t<Child, Arg::name>>;
+concept binding_value_fits = binding_fits < typename detail::bound_value_of<typename Arg::value_type>::type,
+typename detail::checked_type<typename Arg::value_type>::type, child_param_type_t < Child, Arg::name >> ;
 
 namespace detail {
 template <class Arg>

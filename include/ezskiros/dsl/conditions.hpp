@@ -18,7 +18,7 @@ concept narrows = true;
 
 /// The subject has some value for `Property` (object or data property).
 template <class Property, class Subject>
-  requires subject_in_domain<Property, Subject>
+requires subject_in_domain<Property, Subject>
 constexpr condition has_property(const Subject& subject, const char* file = __builtin_FILE(),
                                  unsigned line = __builtin_LINE()) {
   condition_record r{};
@@ -42,7 +42,7 @@ constexpr condition is_specified(const Subject& subject, const char* file = __bu
 
 /// The element bound to the parameter is of class `Type`, a subclass of the parameter's class.
 template <class Type, class Subject>
-  requires narrows<Type, Subject>
+requires narrows<Type, Subject>
 constexpr condition on_type(const Subject& subject, const char* file = __builtin_FILE(),
                             unsigned line = __builtin_LINE()) {
   condition_record r{};

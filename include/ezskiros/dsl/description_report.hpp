@@ -49,17 +49,18 @@ class description_reporter {
     const condition_record& a = trace_.set(s)[static_cast<std::size_t>(first)];
     const condition_record& b = trace_.set(s)[static_cast<std::size_t>(second)];
     add("contradiction", b.at,
-        "skill '" + std::string(trace_.name) + "': " + detail::set_name(s) + "-condition " + detail::describe(trace_, b) +
-            " contradicts " + detail::describe(trace_, a) + " (line " + std::to_string(a.at.line) + ")");
+        "skill '" + std::string(trace_.name) + "': " + detail::set_name(s) + "-condition " +
+            detail::describe(trace_, b) + " contradicts " + detail::describe(trace_, a) + " (line " +
+            std::to_string(a.at.line) + ")");
   }
   void functional_conflict(condition_set_id s, int first, int second) {
     const condition_record& a = trace_.set(s)[static_cast<std::size_t>(first)];
     const condition_record& b = trace_.set(s)[static_cast<std::size_t>(second)];
     add("functional-conflict", b.at,
-        "skill '" + std::string(trace_.name) + "': " + std::string(b.property->curie) +
-            " is functional, but the " + detail::set_name(s) + "-conditions give parameter '" +
-            std::string(param(b.subject).name) + "' two values: " + detail::describe(trace_, a) + " (line " +
-            std::to_string(a.at.line) + ") and " + detail::describe(trace_, b));
+        "skill '" + std::string(trace_.name) + "': " + std::string(b.property->curie) + " is functional, but the " +
+            detail::set_name(s) + "-conditions give parameter '" + std::string(param(b.subject).name) +
+            "' two values: " + detail::describe(trace_, a) + " (line " + std::to_string(a.at.line) + ") and " +
+            detail::describe(trace_, b));
   }
 
   [[nodiscard]] const std::vector<description_problem>& problems() const { return problems_; }

@@ -1,6 +1,6 @@
-// The whole-description rules, written once as constexpr functions over trace records (docs/architecture.md#one-rule-set): the
-// compiler runs them on every skill at compile time; the launcher runs them on traces at launch. Each rule
-// tells a Reporter what it found; the reporter decides what that means at its stage.
+// The whole-description rules, written once as constexpr functions over trace records
+// (docs/architecture.md#one-rule-set): the compiler runs them on every skill at compile time; the launcher runs them on
+// traces at launch. Each rule tells a Reporter what it found; the reporter decides what that means at its stage.
 #pragma once
 
 #include <cstddef>
@@ -28,23 +28,32 @@ struct normalized {
 };
 constexpr normalized normalize(const condition_record& c) {
   switch (c.op) {
-    case compare_op::ne: return {compare_op::eq, !c.positive};
-    case compare_op::ge: return {compare_op::lt, !c.positive};
-    case compare_op::gt: return {compare_op::le, !c.positive};
-    default: return {c.op, c.positive};
+    case compare_op::ne:
+      return {compare_op::eq, !c.positive};
+    case compare_op::ge:
+      return {compare_op::lt, !c.positive};
+    case compare_op::gt:
+      return {compare_op::le, !c.positive};
+    default:
+      return {c.op, c.positive};
   }
 }
 
 constexpr bool same_statement(const condition_record& a, const condition_record& b) {
   if (a.kind != b.kind || a.subject != b.subject) return false;
   switch (a.kind) {
-    case condition_kind::relation: return same_entity(a.property, b.property) && a.object == b.object;
+    case condition_kind::relation:
+      return same_entity(a.property, b.property) && a.object == b.object;
     case condition_kind::data:
       return same_entity(a.property, b.property) && normalize(a).op == normalize(b).op && a.value == b.value;
-    case condition_kind::has_property: return same_entity(a.property, b.property);
-    case condition_kind::is_specified: return true;
-    case condition_kind::on_type: return same_entity(a.type, b.type);
-    case condition_kind::any_of: return false;
+    case condition_kind::has_property:
+      return same_entity(a.property, b.property);
+    case condition_kind::is_specified:
+      return true;
+    case condition_kind::on_type:
+      return same_entity(a.type, b.type);
+    case condition_kind::any_of:
+      return false;
   }
   return false;
 }
@@ -113,13 +122,14 @@ constexpr void contradictions(const description_view& d, Reporter& report) {
           report.contradiction(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
           return;
         }
-        const bool functional_pair = a.functional && b.functional && a.positive && b.positive &&
-                                     a.kind == b.kind && a.subject == b.subject && same_entity(a.property, b.property);
+        const bool functional_pair = a.functional && b.functional && a.positive && b.positive && a.kind == b.kind &&
+                                     a.subject == b.subject && same_entity(a.property, b.property);
         if (!functional_pair) return;
-        const bool differ =
-            (a.kind == condition_kind::relation && a.object != b.object) ||
-            (a.kind == condition_kind::data && a.op == compare_op::eq && b.op == compare_op::eq && !(a.value == b.value));
-        if (differ) report.functional_conflict(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
+        const bool differ = (a.kind == condition_kind::relation && a.object != b.object) ||
+                            (a.kind == condition_kind::data && a.op == compare_op::eq && b.op == compare_op::eq &&
+                             !(a.value == b.value));
+        if (differ)
+          report.functional_conflict(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
       });
     });
   }

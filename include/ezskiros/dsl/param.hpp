@@ -206,7 +206,8 @@ class param final : public subject<Class> {
       : subject<Class>(owner,
                        param_record{Tag::name, Kind, param_type_of<Class>(), &class_node_of<Class>, {file, line}}) {}
 
-  // Blame this parameter (docs/architecture.md#readable-diagnostics). g++ prints the Tag (`Pick::ezs_param_GraspPose`), clang the object.
+  // Blame this parameter (docs/architecture.md#readable-diagnostics). g++ prints the Tag (`Pick::ezs_param_GraspPose`),
+  // clang the object.
   constexpr void report_unlinked_inferred_parameter() const override {
     diagnostic::
         inferred_parameter_is_not_linked_to_a_required_or_optional_one__see_troubleshooting_md_unlinked_inferred();

@@ -59,7 +59,9 @@ inline constexpr entity_names names_of{T::curie, T::iri};
 
 /// The same class or property (both non-null). By IRI, not by address: under -fsanitize=address g++ does not
 /// fold comparisons of inline variables' addresses (not even with null) in constant expressions.
-constexpr bool same_entity(const entity_names* a, const entity_names* b) { return a->iri == b->iri; }
+constexpr bool same_entity(const entity_names* a, const entity_names* b) {
+  return a->iri == b->iri;
+}
 
 enum class condition_kind : std::uint8_t { relation, data, has_property, is_specified, on_type, any_of };
 enum class compare_op : std::uint8_t { eq, ne, lt, le, gt, ge };
@@ -75,15 +77,15 @@ struct literal_value {
 
 struct condition_record {
   condition_kind kind = condition_kind::relation;
-  bool positive = true;                  // false: negated with ~
-  bool functional = false;               // the property is owl:FunctionalProperty
-  compare_op op = compare_op::eq;        // data
-  std::uint8_t alternatives = 0;         // any_of: the records that follow and belong to it
-  int subject = -1;                      // parameter index
-  int object = -1;                       // parameter index (relation)
+  bool positive = true;                    // false: negated with ~
+  bool functional = false;                 // the property is owl:FunctionalProperty
+  compare_op op = compare_op::eq;          // data
+  std::uint8_t alternatives = 0;           // any_of: the records that follow and belong to it
+  int subject = -1;                        // parameter index
+  int object = -1;                         // parameter index (relation)
   const entity_names* property = nullptr;  // relation, data, has_property
   const entity_names* type = nullptr;      // on_type: the class the parameter must have
-  literal_value value;                   // data
+  literal_value value;                     // data
   source_line at;
 };
 

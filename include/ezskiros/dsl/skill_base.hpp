@@ -13,7 +13,8 @@ namespace ezs {
 class skill_base;
 
 /// The part of a parameter the checks see. Its virtual report_* members are how a compile-time check
-/// blames the parameter: the compiler prints the parameter object and its type (docs/architecture.md#readable-diagnostics).
+/// blames the parameter: the compiler prints the parameter object and its type
+/// (docs/architecture.md#readable-diagnostics).
 class param_base {
  public:
   param_record ezs_record;
@@ -56,7 +57,8 @@ class skill_base {
   /// condition records.
   constexpr int ezs_register(const param_base* p) {
     if (param_count_ == max_params) {
-      if (__builtin_is_constant_evaluated()) diagnostic::too_many_parameters_in_one_skill__see_troubleshooting_md_capacity();
+      if (__builtin_is_constant_evaluated())
+        diagnostic::too_many_parameters_in_one_skill__see_troubleshooting_md_capacity();
       throw capacity_exceeded{"more than 32 parameters in one skill"};
     }
     params_[param_count_] = p;

@@ -37,21 +37,21 @@ enum class binding_kind : std::uint8_t {
 struct binding_record {
   std::string_view child_param;
   binding_kind kind = binding_kind::remap;
-  int parent_param = -1;                 // remap, specify_param: the parent's parameter index
-  const entity_names* term = nullptr;    // specify_term: the class or property
+  int parent_param = -1;                       // remap, specify_param: the parent's parameter index
+  const entity_names* term = nullptr;          // specify_term: the class or property
   param_type term_type = param_type::element;  // specify_term: class_term or property_term
-  literal_value value;                   // specify_literal
-  std::string_view element;              // specify_element: the element id as written
+  literal_value value;                         // specify_literal
+  std::string_view element;                    // specify_element: the element id as written
   source_line at;
 };
 
 struct node_record {
   node_kind kind = node_kind::skill;
-  int retries = 0;                       // retry_on_fail
-  const skill_info* skill = nullptr;     // skill
+  int retries = 0;                    // retry_on_fail
+  const skill_info* skill = nullptr;  // skill
   int first_binding = 0;
   int binding_count = 0;
-  int first_child = -1;                  // pre-order layout: the first child follows its parent
+  int first_child = -1;  // pre-order layout: the first child follows its parent
   int next_sibling = -1;
   source_line at;
 };
@@ -102,7 +102,9 @@ struct specify_arg {
 
 /// The child's parameter `Name` is the parent's parameter `p` (SkiROS2 remap).
 template <fixed_string Name, class P>
-  requires requires { typename P::ezs_tag; }
+requires requires {
+  typename P::ezs_tag;
+}
 constexpr remap_arg<Name, P> remap(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
   binding_record r{};
   r.child_param = Name.view();
@@ -112,7 +114,8 @@ constexpr remap_arg<Name, P> remap(const P& p, const char* file = __builtin_FILE
   return {r};
 }
 
-/// The class `C` as a value, for specify of an ezs::class_term parameter: `specify<"Type">(ezs::type<skiros::Product>)`.
+/// The class `C` as a value, for specify of an ezs::class_term parameter:
+/// `specify<"Type">(ezs::type<skiros::Product>)`.
 template <class C>
 struct class_value {
   using ezs_term = C;
@@ -170,35 +173,35 @@ constexpr tree<1, 0> child() {
   return detail::make_child<Child>();
 }
 template <skill_description Child, class A1>
-  requires child_argument_of<A1, Child>
+requires child_argument_of<A1, Child>
 constexpr tree<1, 1> child(const A1& a1) {
   return detail::make_child<Child>(a1);
 }
 template <skill_description Child, class A1, class A2>
-  requires child_argument_of<A1, Child> && child_argument_of<A2, Child>
+requires child_argument_of<A1, Child> && child_argument_of<A2, Child>
 constexpr tree<1, 2> child(const A1& a1, const A2& a2) {
   return detail::make_child<Child>(a1, a2);
 }
 template <skill_description Child, class A1, class A2, class A3>
-  requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child>
+requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child>
 constexpr tree<1, 3> child(const A1& a1, const A2& a2, const A3& a3) {
   return detail::make_child<Child>(a1, a2, a3);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4>
-  requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-           child_argument_of<A4, Child>
+requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
+    child_argument_of<A4, Child>
 constexpr tree<1, 4> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4) {
   return detail::make_child<Child>(a1, a2, a3, a4);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4, class A5>
-  requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-           child_argument_of<A4, Child> && child_argument_of<A5, Child>
+requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
+    child_argument_of<A4, Child> && child_argument_of<A5, Child>
 constexpr tree<1, 5> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5) {
   return detail::make_child<Child>(a1, a2, a3, a4, a5);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4, class A5, class A6>
-  requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-           child_argument_of<A4, Child> && child_argument_of<A5, Child> && child_argument_of<A6, Child>
+requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
+    child_argument_of<A4, Child> && child_argument_of<A5, Child> && child_argument_of<A6, Child>
 constexpr tree<1, 6> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5, const A6& a6) {
   return detail::make_child<Child>(a1, a2, a3, a4, a5, a6);
 }
@@ -237,10 +240,10 @@ constexpr auto processor(int retries, source_line at, const Children&... childre
 }
 }  // namespace detail
 
-#define EZS_PROCESSOR_(fn, kind)                                                                \
-  template <tree_node... Children>                                                              \
-  constexpr auto fn(const Children&... children) {                                              \
-    return detail::processor<node_kind::kind>(0, {}, children...);                              \
+#define EZS_PROCESSOR_(fn, kind)                                   \
+  template <tree_node... Children>                                 \
+  constexpr auto fn(const Children&... children) {                 \
+    return detail::processor<node_kind::kind>(0, {}, children...); \
   }
 EZS_PROCESSOR_(sequence, sequence)
 EZS_PROCESSOR_(sequence_star, sequence_star)
@@ -273,6 +276,8 @@ concept static_compound = requires(const S& s) {
 };
 /// A compound skill whose tree depends on launch configuration.
 template <class S>
-concept configured_compound = requires(const S& s, const LaunchConfig& c) { s.expand(c); };
+concept configured_compound = requires(const S& s, const LaunchConfig& c) {
+  s.expand(c);
+};
 
 }  // namespace ezs

@@ -17,9 +17,12 @@ namespace ezs {
 template <skill_description S>
 any_tree tree_of(const LaunchConfig& config = {}) {
   S skill;
-  if constexpr (static_compound<S>) return any_tree(skill.expand());
-  else if constexpr (configured_compound<S>) return any_tree(skill.expand(config));
-  else return {};
+  if constexpr (static_compound<S>)
+    return any_tree(skill.expand());
+  else if constexpr (configured_compound<S>)
+    return any_tree(skill.expand(config));
+  else
+    return {};
 }
 
 /// Collects the findings of the tree rules as messages naming the parent, the child and the parameter.
@@ -34,7 +37,8 @@ class tree_reporter {
     const node_record& n = tree_.nodes[node];
     const binding_record& b = tree_.bindings[n.first_binding + binding];
     std::string all;
-    for (std::size_t i = 0; i < n.skill->param_count; ++i) all += (i ? ", " : "") + std::string(n.skill->params[i].name);
+    for (std::size_t i = 0; i < n.skill->param_count; ++i)
+      all += (i ? ", " : "") + std::string(n.skill->params[i].name);
     const int closest = detail::closest_param(*n.skill, b.child_param);
     add("unknown-child-parameter", b.at,
         where(node) + "has no parameter '" + std::string(b.child_param) + "'" +
@@ -51,16 +55,15 @@ class tree_reporter {
   }
   void unprovided(int node, int p) {
     add("unprovided-parameter", at(node),
-        where(node) + "required parameter '" + name(node, p) +
-            "' is not provided: the " + std::string(parent_kind_) +
+        where(node) + "required parameter '" + name(node, p) + "' is not provided: the " + std::string(parent_kind_) +
             " has no parameter of that name, and no remap, specify or earlier sibling provides it");
   }
   void incompatible(int node, int p, int parent_param) {
     const node_record& n = tree_.nodes[node];
     add("incompatible-classes", at(node),
         where(node) + "parameter '" + name(node, p) + "' (" + std::string(n.skill->params[p].cls->curie) +
-            ") is bound to the " + std::string(parent_kind_) + "'s '" + std::string(parent_.params[parent_param].name) + "' (" +
-            std::string(parent_.params[parent_param].cls->curie) + "); no element can be both");
+            ") is bound to the " + std::string(parent_kind_) + "'s '" + std::string(parent_.params[parent_param].name) +
+            "' (" + std::string(parent_.params[parent_param].cls->curie) + "); no element can be both");
   }
   void sibling_contradiction(int node, int p, int earlier, int pre, int post) {
     const node_record& n = tree_.nodes[node];
@@ -88,7 +91,8 @@ class tree_reporter {
   std::string name(int node, int p) const { return std::string(tree_.nodes[node].skill->params[p].name); }
   source_line at(int node) const { return tree_.nodes[node].at; }
   void add(const char* code, source_line where_at, std::string message) {
-    problems_.push_back({code, where_at.file, where_at.line, std::move(message) + " [docs/troubleshooting.md#" + code + "]"});
+    problems_.push_back(
+        {code, where_at.file, where_at.line, std::move(message) + " [docs/troubleshooting.md#" + code + "]"});
   }
 };
 

@@ -40,7 +40,9 @@ constexpr int parent_of(const description_view& parent, const tree_view& t, cons
   return parent_param_named(parent, p.name);
 }
 
-constexpr bool is_sequence(node_kind k) { return k == node_kind::sequence || k == node_kind::sequence_star; }
+constexpr bool is_sequence(node_kind k) {
+  return k == node_kind::sequence || k == node_kind::sequence_star;
+}
 
 /// The parent node of each node (-1 for the root), computed once per tree.
 struct parent_nodes {
@@ -174,8 +176,7 @@ template <class Reporter>
 constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
   const parent_nodes parents(t);
   for (std::size_t i = 0; i < t.node_count; ++i) {
-    if (t.nodes[i].kind == node_kind::skill)
-      check_child_bindings(parent, t, parents, static_cast<int>(i), report);
+    if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, static_cast<int>(i), report);
     if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(parent, t, static_cast<int>(i), report);
   }
 }

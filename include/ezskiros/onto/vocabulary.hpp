@@ -106,7 +106,8 @@ struct class_is_subsumed_by<C, thing> : std::true_type {};
 template <class C, class... Rs>
 struct class_is_subsumed_by<C, union_of<Rs...>> : std::bool_constant<(class_is_subsumed_by<C, Rs>::value || ...)> {};
 template <class C, class... Rs>
-struct class_is_subsumed_by<C, intersection_of<Rs...>> : std::bool_constant<(class_is_subsumed_by<C, Rs>::value && ...)> {};
+struct class_is_subsumed_by<C, intersection_of<Rs...>>
+    : std::bool_constant<(class_is_subsumed_by<C, Rs>::value && ...)> {};
 }  // namespace detail
 
 /// `C` is subsumed by `Required` (a class, owl:Thing, a union or an intersection of classes).
@@ -121,7 +122,9 @@ struct parent_list {
   using type = type_list<>;
 };
 template <class C>
-  requires requires { typename C::ezs_parents; }
+requires requires {
+  typename C::ezs_parents;
+}
 struct parent_list<C> {
   using type = typename C::ezs_parents;
 };
@@ -155,8 +158,9 @@ constexpr class_node make_class_node() {
 template <class T>
 using class_of_t = typename T::ezs_class;
 
-// ---- the type-level checks (docs/architecture.md#readable-diagnostics: named concepts, printed with both types at the user's line) ----
-// EZS_NO_CHECKS compiles them out, for measuring what they cost; define it for a whole program or not at all.
+// ---- the type-level checks (docs/architecture.md#readable-diagnostics: named concepts, printed with both types at the
+// user's line) ---- EZS_NO_CHECKS compiles them out, for measuring what they cost; define it for a whole program or not
+// at all.
 #ifndef EZS_NO_CHECKS
 /// The subject's class is in the property's rdfs:domain.
 template <class Property, class Subject>
@@ -189,7 +193,7 @@ struct object_property : condition {
 
   constexpr object_property() = default;
   template <class Subject, class Object>
-    requires valid_relation<Self, Subject, Object>
+  requires valid_relation<Self, Subject, Object>
   constexpr object_property(const Subject& subject, const Object& object, const char* file = __builtin_FILE(),
                             unsigned line = __builtin_LINE())
       : condition{subject.template ezs_relate<Self>(object, file, line)} {}

@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // A skill extending another redeclares one of its parameters: two parameters named Object.
 // EXPECT-ALL: parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter
 // EXPECT-GCC: in 'constexpr' expansion of 'ezs::check_description<PickCarefully>\(\)'

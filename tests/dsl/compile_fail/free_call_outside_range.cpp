@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // skiros::hasA(Object, Gripper) is Object.hasA(Gripper): the same check.
 // EXPECT-ALL: hasA
 // EXPECT-GCC: no matching function for call to 'skiros::hasA::hasA\(ezs::param<Pick::ezs_param_Object, skiros::Product, ezs::param_kind::required>&, ezs::param<Pick::ezs_param_Gripper, rparts::GripperEffector

@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // Matched by name: the parent's Object is a skiros:Location, the child's a skiros:Manipulatable; no element is both.
 // EXPECT-ALL: parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes
 // EXPECT-GCC: Tag = WmMoveObject::ezs_param_Object

@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // < needs a numeric datatype; ContainerState is xsd:string.
 // EXPECT-ALL: ContainerState
 // EXPECT-GCC: no match for 'operator<' \(operand types are 'ezs::data_ref<skiros::ContainerState>'

@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // A remap whose parent and child parameter classes cannot both hold for one element: a Product is never a
 // Location (neither is a subclass of the other).
 // EXPECT-GCC: no matching function for call to 'child<WmMoveObject>

@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // SkiROS2's pick_fake: WmMoveObject with StartLocation->Container and TargetLocation->Gripper; one name
 // misspelled. The message names the name written, the child, the closest parameter and all of them.
 // EXPECT-GCC: no matching function for call to 'child<WmMoveObject>\(ezs::remap_arg<ezs::fixed_string<13>{"StartLocaton"}

@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // In a sequence, Lift needs the gripper to hold the object, which Release, just before it, guarantees false.
 // EXPECT-ALL: pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction
 // EXPECT-GCC: in 'constexpr' expansion of 'ezs::check_description<Juggle>\(\)'

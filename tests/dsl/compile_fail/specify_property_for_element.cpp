@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // A property can only be specified for an ezs::property_term parameter; Src is an element (skiros:Location).
 // EXPECT-GCC: Kind = ezs::binds_a_property. Value = skiros::at. ChildParameterType = skiros::Location
 // EXPECT-CLANG: binding_check<binds_a_property, at, Location>::fits' evaluated to false

@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // specify: RelationState is an xsd:boolean; Relation an ezs::property_term.
 // EXPECT-GCC: Kind = ezs::binds_a_literal. Value = char\*. ChildParameterType = ezs::xsd::boolean
 // EXPECT-CLANG: binding_check<binds_a_literal, char \*, boolean>::fits' evaluated to false

@@ -1,3 +1,5 @@
+// The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
+// clang-format off
 // Object.contain(Gripper): contain's domain is Scene, Location, EndEffector or Robot; a Product is none.
 // EXPECT-ALL: contain
 // EXPECT-GCC: no matching function for call to .*::contain\(ezs::param<Pick::ezs_param_Gripper

@@ -20,10 +20,10 @@ using TypeConstraint = std::vector<std::vector<std::string>>;
 
 struct ClassInfo {
   std::string iri;
-  std::set<std::string> parents;     // named rdfs:subClassOf (restrictions are not modelled)
+  std::set<std::string> parents;                  // named rdfs:subClassOf (restrictions are not modelled)
   std::map<std::string, SourceLoc> parent_where;  // where each subClassOf axiom was written
-  std::set<std::string> equivalent;  // named owl:equivalentClass
-  std::set<std::string> disjoint;    // owl:disjointWith
+  std::set<std::string> equivalent;               // named owl:equivalentClass
+  std::set<std::string> disjoint;                 // owl:disjointWith
   std::string comment;
   SourceLoc where;  // the declaration, or the first reference if never declared
   bool declared = false;
@@ -80,7 +80,7 @@ class OntologyModel {
   /// Classes declared disjoint (directly or through super-classes).
   [[nodiscard]] bool disjoint(const std::string& a, const std::string& b) const;
 
-  [[nodiscard]] std::string curie(const std::string& iri) const;        // "skiros:Product"
+  [[nodiscard]] std::string curie(const std::string& iri) const;  // "skiros:Product"
   [[nodiscard]] std::optional<std::string> expand(const std::string& curie) const;
   /// A hash of everything the generated types depend on; equal models give equal fingerprints.
   [[nodiscard]] std::uint64_t fingerprint() const;

@@ -15,7 +15,7 @@ namespace ezs::planner {
 struct Shape {
   enum class Kind { box, cylinder, sphere };
   Kind kind = Kind::box;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: x y z; cylinder: radius, length, -; sphere: radius
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();            // box: x y z; cylinder: radius, length, -; sphere: radius
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
 };
 

@@ -25,7 +25,7 @@ struct PlanResult {
   bool ok = false;
   std::vector<Joints> path;  // start ... goal, simplified
   Trajectory trajectory;
-  std::string reason;        // why not ok: start or goal in collision (and what touches), out of limits, no path
+  std::string reason;  // why not ok: start or goal in collision (and what touches), out of limits, no path
   double planning_seconds = 0;
 };
 
@@ -36,7 +36,8 @@ class MotionPlanner {
   [[nodiscard]] PlanResult plan(const Joints& start, const Joints& goal, const PlanOptions& options) const;
   /// Plans to a tool centre point pose: inverse kinematics (seeded from `start`, then random seeds from
   /// options.seed) to a collision-free configuration, then plan().
-  [[nodiscard]] PlanResult plan_to_pose(const Joints& start, const Eigen::Isometry3d& target, const PlanOptions& options) const;
+  [[nodiscard]] PlanResult plan_to_pose(const Joints& start, const Eigen::Isometry3d& target,
+                                        const PlanOptions& options) const;
   /// Every configuration along the straight joint-space segment, `resolution` apart, is collision-free.
   [[nodiscard]] bool motion_valid(const Joints& a, const Joints& b, double resolution) const;
 

@@ -12,10 +12,10 @@
 namespace ezs::sim {
 
 struct ObjectSpec {
-  std::string id;            // the world-model element id, for messages and poses
-  planner::Shape shape;      // shape.origin: the object's pose in the world (its centre)
-  double mass = 0;           // 0: static (a table, an obstacle)
-  std::string label;         // shown in messages (a CURIE); the id if empty
+  std::string id;        // the world-model element id, for messages and poses
+  planner::Shape shape;  // shape.origin: the object's pose in the world (its centre)
+  double mass = 0;       // 0: static (a table, an obstacle)
+  std::string label;     // shown in messages (a CURIE); the id if empty
 };
 
 struct SceneSpec {
