@@ -16,6 +16,18 @@ add_library(ezskiros_runtime STATIC
   src/scene_value_checks.cpp
   src/task_checks.cpp
   src/check_command.cpp
+  src/launch_trees.cpp
+  src/behaviour_node.cpp
+  src/processors/sequence.cpp
+  src/processors/sequence_star.cpp
+  src/processors/selector.cpp
+  src/processors/selector_star.cpp
+  src/processors/parallel_ff.cpp
+  src/processors/parallel_fs.cpp
+  src/processors/retry_on_fail.cpp
+  src/processors/no_fail.cpp
+  src/processors/make_processor.cpp
+  src/skill_node.cpp
   src/executor.cpp)
 add_library(ezskiros::runtime ALIAS ezskiros_runtime)
 target_include_directories(ezskiros_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,4 +1,5 @@
-// A user's launcher (docs/architecture.md#public-surface): the library plus one skill of theirs, checked at compile time.
+// A user's launcher (docs/architecture.md#public-surface): the library plus one skill of theirs, checked at compile
+// time.
 #include <ezskiros/launch.hpp>
 
 struct Inspect : ezs::Skill<Inspect> {
@@ -8,4 +9,6 @@ struct Inspect : ezs::Skill<Inspect> {
   constexpr void description() { pre += Where.contain(Object); }
 };
 
-int main(int argc, char** argv) { return ezs::launch<ezs::library::Pick, ezs::library::Place, Inspect>(argc, argv); }
+int main(int argc, char** argv) {
+  return ezs::launch<ezs::library::Pick, ezs::library::Place, Inspect>(argc, argv);
+}

@@ -41,7 +41,9 @@ TEST_CASE("pick grounds every inferred parameter from Object and Gripper") {
   const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
   const GroundingResult r = ground(pick, *g.world, pick_binding(pick));
   REQUIRE(r.ok);
-  auto value = [&](const char* name) { return g.world->curie(r.binding[static_cast<std::size_t>(pick.param_index(name))]); };
+  auto value = [&](const char* name) {
+    return g.world->curie(r.binding[static_cast<std::size_t>(pick.param_index(name))]);
+  };
   CHECK(value("Robot") == "cora:Robot-2");
   CHECK(value("Arm") == "rparts:ArmDevice-3");
   CHECK(value("StartPose") == "skiros:TransformationPose-4");
@@ -63,16 +65,20 @@ TEST_CASE("grounding is deterministic: of two candidates, the first by id") {
 }
 
 TEST_CASE("a failed grounding names the parameter and the pre-condition") {
-  Grounded g(ezs_test::replaced(ezs_test::demo_scene(), "skiros:contain skiros:Product-9 .", "skiros:Reachable true ."));
+  Grounded g(
+      ezs_test::replaced(ezs_test::demo_scene(), "skiros:contain skiros:Product-9 .", "skiros:Reachable true ."));
   const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
   const GroundingResult r = ground(pick, *g.world, pick_binding(pick));
   CHECK_FALSE(r.ok);
   CHECK(pick.params[r.failed_param].name == "ObjectLocation");
-  CHECK(r.message.rfind("no skiros:Location for inferred parameter 'ObjectLocation' satisfies ObjectLocation.skiros:contain(Object) (line ", 0) == 0);
+  CHECK(r.message.rfind("no skiros:Location for inferred parameter 'ObjectLocation' satisfies "
+                        "ObjectLocation.skiros:contain(Object) (line ",
+                        0) == 0);
 }
 
 TEST_CASE("a pre-condition over bound parameters that does not hold stops grounding first") {
-  Grounded g(ezs_test::replaced(ezs_test::demo_scene(), "skiros:ContainerState \"Empty\"", "skiros:ContainerState \"Full\""));
+  Grounded g(
+      ezs_test::replaced(ezs_test::demo_scene(), "skiros:ContainerState \"Empty\"", "skiros:ContainerState \"Full\""));
   const auto& pick = ezs::skill_info_v<ezs::library::Pick>;
   const GroundingResult r = ground(pick, *g.world, pick_binding(pick));
   CHECK_FALSE(r.ok);

@@ -15,8 +15,9 @@ TEST_CASE("the demo scene and task are clean") {
 }
 
 TEST_CASE("scene: an element of a class the ontology does not declare") {
-  const auto r = run_checks(replaced(demo_scene(), "skiros:Obstacle-8 a skiros:Obstacle,", "skiros:Obstacle-8 a skiros:Obstacel,"),
-                            demo_task(), "unknown_class");
+  const auto r =
+      run_checks(replaced(demo_scene(), "skiros:Obstacle-8 a skiros:Obstacle,", "skiros:Obstacle-8 a skiros:Obstacel,"),
+                 demo_task(), "unknown_class");
   const auto& p = r.only("unknown-class");
   CHECK(p.file == r.scene_file);
   CHECK(p.line == 54);
@@ -29,28 +30,32 @@ TEST_CASE("scene: a relation whose object is outside the range (hasA: skiros:Tra
                             demo_task(), "range");
   const auto& p = r.only("scene-range");
   CHECK(p.line == 64);
-  CHECK(p.message == "skiros:TableSpot-6 (skiros:TableSpot) is outside the range of skiros:hasA "
-                     "(skiros:TransformationPose), as the object of skiros:Product-9");
+  CHECK(p.message ==
+        "skiros:TableSpot-6 (skiros:TableSpot) is outside the range of skiros:hasA "
+        "(skiros:TransformationPose), as the object of skiros:Product-9");
 }
 
 TEST_CASE("scene: a relation whose subject is outside the domain (robotPart: sumo:Device)") {
-  const auto r = run_checks(replaced(demo_scene(), "skiros:Reachable true ;\n    skiros:contain skiros:Product-9 .",
-                                     "skiros:Reachable true ;\n    cora:robotPart cora:Robot-2 ;\n    skiros:contain skiros:Product-9 ."),
-                            demo_task(), "domain");
+  const auto r = run_checks(
+      replaced(demo_scene(), "skiros:Reachable true ;\n    skiros:contain skiros:Product-9 .",
+               "skiros:Reachable true ;\n    cora:robotPart cora:Robot-2 ;\n    skiros:contain skiros:Product-9 ."),
+      demo_task(), "domain");
   const auto& p = r.only("scene-domain");
   CHECK(p.message == "skiros:TableSpot-6 (skiros:TableSpot) is outside the domain of cora:robotPart (sumo:Device)");
 }
 
 TEST_CASE("scene: a functional property with two values") {
-  const auto r = run_checks(replaced(demo_scene(), "skiros:at skiros:Workstation-1 .", "skiros:at skiros:Workstation-1, skiros:TableSpot-7 ."),
+  const auto r = run_checks(replaced(demo_scene(), "skiros:at skiros:Workstation-1 .",
+                                     "skiros:at skiros:Workstation-1, skiros:TableSpot-7 ."),
                             demo_task(), "functional");
   const auto& p = r.only("functional-property");
   CHECK(p.message == "cora:Robot-2 has two values of the functional property skiros:at");
 }
 
 TEST_CASE("scene: a literal that does not parse as its datatype") {
-  const auto r = run_checks(replaced(demo_scene(), "skiros:Weight \"0.2\"^^xsd:float", "skiros:Weight \"light\"^^xsd:float"),
-                            demo_task(), "literal");
+  const auto r =
+      run_checks(replaced(demo_scene(), "skiros:Weight \"0.2\"^^xsd:float", "skiros:Weight \"light\"^^xsd:float"),
+                 demo_task(), "literal");
   REQUIRE(r.report.problems.size() == 2);  // against the property's range, and against its own ^^datatype
   CHECK(r.report.problems[0].code == "literal-datatype");
   CHECK(r.report.problems[0].message == "skiros:Product-9 skiros:Weight \"light\" is not a number (xsd:float)");
@@ -65,62 +70,78 @@ TEST_CASE("task: an unknown skill, with did-you-mean") {
 }
 
 TEST_CASE("task: an unknown parameter, with did-you-mean and the skill's parameters") {
-  const auto r = run_checks(demo_scene(), replaced(demo_task(), "PlacingLocation=", "PlacingLocaton="), "unknown_param");
+  const auto r =
+      run_checks(demo_scene(), replaced(demo_task(), "PlacingLocation=", "PlacingLocaton="), "unknown_param");
   const auto& p = r.only("unknown-child-parameter");
   CHECK(p.line == 5);
-  CHECK(p.message == "task 'demo': child 'place' has no parameter 'PlacingLocaton' (did you mean 'PlacingLocation'?); its "
-                     "parameters: Robot, Arm, PlacingPose, ApproachPose, PlacingLocation, Object, Gripper "
-                     "[docs/troubleshooting.md#unknown-child-parameter]");
-  CHECK(r.only("unprovided-parameter").message.find("required parameter 'PlacingLocation' is not provided") != std::string::npos);
+  CHECK(p.message ==
+        "task 'demo': child 'place' has no parameter 'PlacingLocaton' (did you mean 'PlacingLocation'?); its "
+        "parameters: Robot, Arm, PlacingPose, ApproachPose, PlacingLocation, Object, Gripper "
+        "[docs/troubleshooting.md#unknown-child-parameter]");
+  CHECK(r.only("unprovided-parameter").message.find("required parameter 'PlacingLocation' is not provided") !=
+        std::string::npos);
 }
 
 TEST_CASE("task: an element that is not in the scene") {
-  const auto r = run_checks(demo_scene(), replaced(demo_task(), "Object=\"skiros:Product-9\"", "Object=\"skiros:Product-90\""), "missing");
+  const auto r = run_checks(
+      demo_scene(), replaced(demo_task(), "Object=\"skiros:Product-9\"", "Object=\"skiros:Product-90\""), "missing");
   const auto& p = r.only("missing-element");
   CHECK(p.line == 4);
   CHECK(p.message == "skill 'pick' parameter 'Object' is skiros:Product-90, which is not in the scene");
 }
 
 TEST_CASE("task: an element of the wrong class") {
-  const auto r = run_checks(demo_scene(), replaced(demo_task(), "PlacingLocation=\"skiros:TableSpot-7\"", "PlacingLocation=\"skiros:Product-9\""),
-                            "wrong_class");
+  const auto r = run_checks(
+      demo_scene(),
+      replaced(demo_task(), "PlacingLocation=\"skiros:TableSpot-7\"", "PlacingLocation=\"skiros:Product-9\""),
+      "wrong_class");
   const auto& p = r.only("element-class");
-  CHECK(p.message == "skill 'place' parameter 'PlacingLocation' is skiros:Product-9, a skiros:Product; it needs a skiros:Location");
+  CHECK(p.message ==
+        "skill 'place' parameter 'PlacingLocation' is skiros:Product-9, a skiros:Product; it needs a skiros:Location");
 }
 
 TEST_CASE("task: a literal of the wrong datatype") {
-  const std::string task = "<task name=\"mark\">\n  <skill type=\"wm_set_relation\" Src=\"skiros:TableSpot-6\" Relation=\"skiros:contain\"\n"
-                           "         Dst=\"skiros:Product-9\" RelationState=\"maybe\"/>\n</task>\n";
+  const std::string task =
+      "<task name=\"mark\">\n  <skill type=\"wm_set_relation\" Src=\"skiros:TableSpot-6\" Relation=\"skiros:contain\"\n"
+      "         Dst=\"skiros:Product-9\" RelationState=\"maybe\"/>\n</task>\n";
   const auto r = run_checks(demo_scene(), task, "literal_task");
   const auto& p = r.only("literal-datatype");
   CHECK(p.line == 3);  // libxml2 gives an element the line its start tag ends on
-  CHECK(p.message == "skill 'wm_set_relation' parameter 'RelationState' is \"maybe\", which is not a boolean (xsd:boolean)");
+  CHECK(p.message ==
+        "skill 'wm_set_relation' parameter 'RelationState' is \"maybe\", which is not a boolean (xsd:boolean)");
 }
 
 TEST_CASE("task: the compound-skill tree rules apply to task trees (remapped twice)") {
-  const std::string task = "<task name=\"t\">\n  <param name=\"Cup\" type=\"skiros:Product\" value=\"skiros:Product-9\"/>\n"
-                           "  <skill type=\"pick\" Object=\"$Cup\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>\n</task>\n";
+  const std::string task =
+      "<task name=\"t\">\n  <param name=\"Cup\" type=\"skiros:Product\" value=\"skiros:Product-9\"/>\n"
+      "  <skill type=\"pick\" Object=\"$Cup\" Object=\"skiros:Product-9\" "
+      "Gripper=\"rparts:GripperEffector-5\"/>\n</task>\n";
   // Duplicate attributes are not well-formed XML: the reader refuses the file.
   CHECK_THROWS_WITH_AS(run_checks(demo_scene(), task, "dup"), doctest::Contains("Attribute Object redefined"),
                        ezs::ontology::InputError);
 }
 
 TEST_CASE("task: a required parameter nothing provides") {
-  const auto r = run_checks(demo_scene(), replaced(demo_task(), " Gripper=\"rparts:GripperEffector-5\"/>\n    <skill type=\"place\"", "/>\n    <skill type=\"place\""),
+  const auto r = run_checks(demo_scene(),
+                            replaced(demo_task(), " Gripper=\"rparts:GripperEffector-5\"/>\n    <skill type=\"place\"",
+                                     "/>\n    <skill type=\"place\""),
                             "unprovided");
   const auto& p = r.only("unprovided-parameter");
   CHECK(p.line == 4);
-  CHECK(p.message == "task 'demo': child 'pick' required parameter 'Gripper' is not provided: the task has no parameter of that "
-                     "name, and no remap, specify or earlier sibling provides it [docs/troubleshooting.md#unprovided-parameter]");
+  CHECK(p.message ==
+        "task 'demo': child 'pick' required parameter 'Gripper' is not provided: the task has no parameter of that "
+        "name, and no remap, specify or earlier sibling provides it [docs/troubleshooting.md#unprovided-parameter]");
 }
 
 TEST_CASE("task: a task parameter of an incompatible class") {
-  const std::string task = "<task name=\"t\">\n  <param name=\"Gripper\" type=\"skiros:Location\" value=\"skiros:TableSpot-6\"/>\n"
-                           "  <skill type=\"pick\" Object=\"skiros:Product-9\"/>\n</task>\n";
+  const std::string task =
+      "<task name=\"t\">\n  <param name=\"Gripper\" type=\"skiros:Location\" value=\"skiros:TableSpot-6\"/>\n"
+      "  <skill type=\"pick\" Object=\"skiros:Product-9\"/>\n</task>\n";
   const auto r = run_checks(demo_scene(), task, "incompatible");
   const auto& p = r.only("incompatible-classes");
-  CHECK(p.message == "task 't': child 'pick' parameter 'Gripper' (rparts:GripperEffector) is bound to the task's 'Gripper' "
-                     "(skiros:Location); no element can be both [docs/troubleshooting.md#incompatible-classes]");
+  CHECK(p.message ==
+        "task 't': child 'pick' parameter 'Gripper' (rparts:GripperEffector) is bound to the task's 'Gripper' "
+        "(skiros:Location); no element can be both [docs/troubleshooting.md#incompatible-classes]");
 }
 
 TEST_CASE("task: a task that references itself") {
@@ -129,21 +150,24 @@ TEST_CASE("task: a task that references itself") {
 }
 
 TEST_CASE("task: an inferred parameter with no grounding in the scene is a warning naming the condition") {
-  const auto r = run_checks(replaced(demo_scene(), "skiros:hasA skiros:GraspingPose-12, skiros:ApproachPose-13", "skiros:hasA skiros:ApproachPose-13"),
+  const auto r = run_checks(replaced(demo_scene(), "skiros:hasA skiros:GraspingPose-12, skiros:ApproachPose-13",
+                                     "skiros:hasA skiros:ApproachPose-13"),
                             demo_task(), "grounding");
   const auto& p = r.only("no-grounding");
   CHECK(p.severity == ezs::runtime::Severity::warning);
   CHECK(p.line == 4);
   CAPTURE(p.message);
   CHECK(p.message.rfind("skill 'pick': no skiros:GraspingPose for inferred parameter 'GraspPose' satisfies "
-                        "Object.skiros:hasA(GraspPose) (line ", 0) == 0);
+                        "Object.skiros:hasA(GraspPose) (line ",
+                        0) == 0);
   CHECK(p.message.find("): the elements it relates to are of other classes") != std::string::npos);
   CHECK_FALSE(r.report.has_errors());
 }
 
 TEST_CASE("every problem is reported, not just the first") {
-  const auto r = run_checks(replaced(demo_scene(), "skiros:Obstacle-8 a skiros:Obstacle,", "skiros:Obstacle-8 a skiros:Obstacel,"),
-                            replaced(demo_task(), "type=\"place\"", "type=\"plcae\""), "many");
+  const auto r =
+      run_checks(replaced(demo_scene(), "skiros:Obstacle-8 a skiros:Obstacle,", "skiros:Obstacle-8 a skiros:Obstacel,"),
+                 replaced(demo_task(), "type=\"place\"", "type=\"plcae\""), "many");
   CAPTURE(ezs::runtime::format_text(r.report));
   CHECK(r.report.count(ezs::runtime::Severity::error) == 2);
   CHECK(r.report.count(ezs::runtime::Severity::warning) == 0);

@@ -100,7 +100,8 @@ TEST_CASE("a scene without an arm cannot run a task; an empty processor does not
   for (const char* p : {"selector", "parallel_fs", "sequence"}) {
     CAPTURE(p);
     const auto r = run_checks(
-        demo_scene(), replaced(demo_task(), "  <sequence>", std::string("  <sequence>\n    <") + p + "/>"), "empty");
+        demo_scene(), replaced(demo_task(), "  <sequence_star>", std::string("  <sequence_star>\n    <") + p + "/>"),
+        "empty");
     CHECK(r.only("empty-processor").message ==
           std::string("<") + p + "> has no children: it would end at once, without doing anything");
     CHECK(r.only("empty-processor").line == 4);

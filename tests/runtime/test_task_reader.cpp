@@ -14,7 +14,8 @@ TEST_CASE("a task file: processors, skills, arguments and parameters, with lines
       <skill type="place" PlacingLocation="skiros:TableSpot-7"/>
     </retry_on_fail>
   </sequence>
-</task>)", "tidy.xml");
+</task>)",
+                                "tidy.xml");
   CHECK(t.name == "tidy");
   REQUIRE(t.params.size() == 1);
   CHECK(t.params[0].line == 2);
@@ -38,11 +39,13 @@ TEST_CASE("bad task files: an error with file and line, never a crash") {
     }
     return std::string("no error");
   };
-  CHECK(error("<task name=\"t\"><sequence>") == "t.xml:1: error: not well-formed XML: Premature end of data in tag sequence line 1");
+  CHECK(error("<task name=\"t\"><sequence>") ==
+        "t.xml:1: error: not well-formed XML: Premature end of data in tag sequence line 1");
   CHECK(error("<task name=\"t\">\n  <loop/>\n</task>") ==
         "t.xml:2: error: unknown element <loop>; expected <skill> or a processor (sequence, sequence_star, selector, "
         "selector_star, parallel_ff, parallel_fs, retry_on_fail, no_fail)");
-  CHECK(error("<task name=\"t\">\n  <skill Object=\"x\"/>\n</task>") == "t.xml:2: error: <skill> needs a type attribute (the skill's name)");
+  CHECK(error("<task name=\"t\">\n  <skill Object=\"x\"/>\n</task>") ==
+        "t.xml:2: error: <skill> needs a type attribute (the skill's name)");
   CHECK(error("<task>\n<skill type=\"a\"/></task>") == "t.xml:1: error: <task> needs a name attribute");
   CHECK(error("<task name=\"t\"><retry_on_fail n=\"x\"><skill type=\"a\"/></retry_on_fail></task>") ==
         "t.xml:1: error: <retry_on_fail> needs n=\"<0..1000>\"");

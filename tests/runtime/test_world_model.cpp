@@ -50,8 +50,9 @@ TEST_CASE("queries by class include subclasses; by property include sub-properti
   const WorldModel& w = *d.world;
   std::vector<std::string> locations;
   for (const Element* e : w.of_class(S + "TransformationPose")) locations.push_back(w.curie(e->id));
-  CHECK(locations == std::vector<std::string>{"skiros:ApproachPose-11", "skiros:ApproachPose-13", "skiros:GraspingPose-12",
-                                              "skiros:PlacingPose-10", "skiros:TransformationPose-4"});
+  CHECK(locations == std::vector<std::string>{"skiros:ApproachPose-11", "skiros:ApproachPose-13",
+                                              "skiros:GraspingPose-12", "skiros:PlacingPose-10",
+                                              "skiros:TransformationPose-4"});
   // skiros:hasA and skiros:contain are sub-properties of skiros:spatiallyRelated.
   CHECK(w.objects(S + "Product-9", S + "spatiallyRelated") ==
         std::vector<std::string>{S + "ApproachPose-13", S + "GraspingPose-12"});
@@ -112,9 +113,11 @@ TEST_CASE("the real SkiROS2 scenes load (and round-trip)") {
   ezs_test::require_shared();
   ezs::ontology::Diagnostics diag;
   std::vector<std::string> owl = {ezs_test::shared("owl/skiros.owl"), ezs_test::shared("owl/skirosExtra.owl")};
-  for (const char* f : {"RParts.owl", "cora.owl", "coraX.owl", "sumo.owl"}) owl.push_back(ezs_test::shared(std::string("owl/IEEE-1872-2015/") + f));
+  for (const char* f : {"RParts.owl", "cora.owl", "coraX.owl", "sumo.owl"})
+    owl.push_back(ezs_test::shared(std::string("owl/IEEE-1872-2015/") + f));
   const auto onto = ezs::ontology::load_ontology({owl, {}}, diag);
-  for (const char* scene : {"examples_planning_scene.turtle", "pyrobosim_p1_scene.turtle", "skill_learning_simulation.turtle"}) {
+  for (const char* scene :
+       {"examples_planning_scene.turtle", "pyrobosim_p1_scene.turtle", "skill_learning_simulation.turtle"}) {
     CAPTURE(scene);
     WorldModel w(onto);
     add_scene_graph(w, ezs::ontology::read_turtle(ezs_test::shared(std::string("scenes/") + scene)));

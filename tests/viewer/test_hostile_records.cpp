@@ -12,9 +12,9 @@
 #include <set>
 #include <sstream>
 
-#include "ezskiros/ontology/diagnostics.hpp"
 #include "../command_runner.hpp"
 #include "ezskiros/app/view_commands.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "record_file.hpp"
 #include "record_fixture.hpp"
 

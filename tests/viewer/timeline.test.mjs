@@ -71,6 +71,20 @@ test("buildTree and nodeStates: nested by path in first-event order; idle before
   assert.deepEqual(nodeStates(record.events, 0.05).get("demo/seq@3/pick@4"), { state: "failure", detail: "no plan" });
 });
 
+test("buildTree: the record's tree brings the nodes that never ran, in the tree's order", () => {
+  const tree = buildTree(record.events, [
+    { node: "demo", parent: "" },
+    { node: "demo/seq@3", parent: "demo" },
+    { node: "demo/seq@3/pick@4", parent: "demo/seq@3" },
+    { node: "demo/seq@3/pick@4/move_arm#1", parent: "demo/seq@3/pick@4" },
+    { node: "demo/seq@3/place@5", parent: "demo/seq@3" },
+  ]);
+  const seq = tree[0].children[0];
+  assert.deepEqual(seq.children.map((n) => n.name), ["pick@4", "place@5"]);
+  assert.deepEqual(seq.children[0].children.map((n) => n.path), ["demo/seq@3/pick@4/move_arm#1"]);
+  assert.equal(nodeStates(record.events, 1).get("demo/seq@3/pick@4/move_arm#1"), undefined); // never ran: idle
+});
+
 test("activeTrajectory: the plan being executed, -1 outside", () => {
   assert.equal(activeTrajectory(record, 0.01), -1);
   assert.equal(activeTrajectory(record, 0.03), 0);

@@ -79,7 +79,7 @@ try {
   check(Math.abs(probe.t - grasp) < 0.011, `scrubbed to the grasp: t = ${probe.t.toFixed(2)} s`);
   check(probe.view === "gripper", "the camera is the gripper close-up");
   check(probe.held !== "" && probe.held === probe.object.id, `the cup is held: ${probe.held}`);
-  const closing = Object.entries(tree).find(([path]) => /pick@\d+\/gripper_close#\d+$/.test(path));
+  const closing = Object.entries(tree).find(([path]) => /pick@\d+\/sequence_star#0\/gripper_close#\d+$/.test(path));
   check(closing && closing[1] !== "idle", `the tree shows pick's gripper_close as ${closing && closing[1]}`);
 
   // The page's state: the line through the two finger pads passes through the (upright) cup's body, between

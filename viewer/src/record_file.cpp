@@ -115,6 +115,15 @@ class Checker {
       fail(root / "format", "record format " + j["format"].dump() + ": this ezskiros reads " + kFormat +
                                 " (record the run again with `ezskiros run --record`)");
     need(root / "outcome", json::value_t::string);
+    if (j.contains("tree")) {  // the whole tree, before it ran (optional: records of refused runs have none)
+      need(root / "tree", json::value_t::array);
+      for (std::size_t i = 0; i < j["tree"].size(); ++i) {
+        const json::json_pointer n = root / "tree" / i;
+        if (!j[n].is_object()) fail(n, "expected an object");
+        need(n / "node", json::value_t::string);
+        need(n / "parent", json::value_t::string);
+      }
+    }
     timed(root / "events", {{"node", json::value_t::string}, {"state", json::value_t::string}});
     timed(root / "messages", {{"text", json::value_t::string}});
     timed(root / "world_changes", {{"change", json::value_t::string}});
@@ -285,8 +294,8 @@ void check_depth(const std::string& text, const std::string& path) {
     } else if (c == '[' || c == '{') {
       if (++depth > kMaxJsonDepth)
         throw ontology::InputError({path, line}, "not a run record: JSON nested more than " +
-                                                    std::to_string(kMaxJsonDepth) +
-                                                    " deep (docs/hardening.md, \"Limits\")");
+                                                     std::to_string(kMaxJsonDepth) +
+                                                     " deep (docs/hardening.md, \"Limits\")");
     } else if (c == ']' || c == '}') {
       --depth;
     }
@@ -310,7 +319,7 @@ RecordFile parse_record(std::string text, const std::string& path) {
   r.text = std::move(text);
   if (r.text.size() > ontology::limits::record_bytes)
     throw ontology::InputError({path, 0}, "a record of " + std::to_string(r.text.size()) + " bytes; " +
-                                             ontology::limits::limit_text(ontology::limits::record_bytes));
+                                              ontology::limits::limit_text(ontology::limits::record_bytes));
   check_depth(r.text, path);
   try {
     r.json = json::parse(r.text);

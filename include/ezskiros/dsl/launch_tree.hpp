@@ -1,8 +1,11 @@
 // Compound skills whose tree depends on launch configuration: `ezs::any_tree expand(const ezs::LaunchConfig&)`.
-// Include this header to write one; the launcher traces them at launch (tree_report.hpp).
+// Include this header to write one; the launcher builds each such tree once at launch, checks it
+// (tree_report.hpp) and runs that same tree (docs/architecture.md#running-skills).
 #pragma once
 
+#include <deque>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -14,24 +17,28 @@ namespace ezs {
 
 // ---- trees that depend on launch configuration -----------------------------------------------------------
 /// Launch configuration values (key, value), as strings: what `expand(const ezs::LaunchConfig&)` reads.
+/// A value it returns lives as long as the configuration: a tree may keep a view of it.
 class LaunchConfig {
  public:
   LaunchConfig() = default;
   LaunchConfig(std::initializer_list<std::pair<std::string, std::string>> values) : values_(values) {}
   void set(std::string key, std::string value) { values_.emplace_back(std::move(key), std::move(value)); }
-  /// The value of `key`, or `fallback`.
-  [[nodiscard]] std::string get(std::string_view key, std::string_view fallback = {}) const {
+  /// The value of `key` (the last one set), or `fallback`.
+  [[nodiscard]] const std::string& get(std::string_view key, std::string_view fallback = {}) const {
     for (auto it = values_.rbegin(); it != values_.rend(); ++it)
       if (it->first == key) return it->second;
-    return std::string(fallback);
+    return fallbacks_->emplace_back(fallback);
   }
 
  private:
-  std::vector<std::pair<std::string, std::string>> values_;
+  // deques: adding a value never moves the ones handed out.
+  std::deque<std::pair<std::string, std::string>> values_;
+  std::shared_ptr<std::deque<std::string>> fallbacks_ = std::make_shared<std::deque<std::string>>();
 };
 
 /// A tree of any size, at run time: what `expand(const LaunchConfig&)` returns, since its shape depends on
-/// values the compiler does not have.
+/// values the compiler does not have. It owns every string its records name (values from the configuration,
+/// element ids, file names), so it can outlive the values it was built from.
 struct any_tree {
   std::vector<node_record> nodes;
   std::vector<binding_record> bindings;
@@ -39,8 +46,26 @@ struct any_tree {
   any_tree() = default;
   template <std::size_t N, std::size_t B>
   any_tree(const tree<N, B>& t)  // NOLINT(google-explicit-constructor): any tree converts
-      : nodes(t.nodes, t.nodes + N), bindings(t.bindings, t.bindings + B) {}
+      : nodes(t.nodes, t.nodes + N), bindings(t.bindings, t.bindings + B) {
+    for (auto& n : nodes) n.at.file = keep_file(n.at.file);
+    for (auto& b : bindings) {
+      b.child_param = keep(b.child_param);
+      b.element = keep(b.element);
+      b.value.text = keep(b.value.text);
+      b.at.file = keep_file(b.at.file);
+    }
+  }
   [[nodiscard]] tree_view view() const { return {nodes.data(), nodes.size(), bindings.data(), bindings.size()}; }
+
+  /// A copy of `s` that lives as long as this tree (and its copies): what its records may point at.
+  std::string_view keep(std::string_view s) {
+    if (s.empty()) return {};
+    return strings_->emplace_back(s);
+  }
+  const char* keep_file(const char* f) { return f == nullptr ? nullptr : strings_->emplace_back(f).c_str(); }
+
+ private:
+  std::shared_ptr<std::deque<std::string>> strings_ = std::make_shared<std::deque<std::string>>();
 };
 
 }  // namespace ezs

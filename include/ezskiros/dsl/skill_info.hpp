@@ -46,6 +46,7 @@ namespace detail {
 template <class S>
 constexpr void blame_child_param(int param, blame_kind kind) {
   S child;  // named `child`: clang prints '&child.Gripper->report_...()'
+  if (param < 0 || static_cast<std::size_t>(param) >= child.param_count()) return;  // a skill may have none
   const param_base& p = child.param(static_cast<std::size_t>(param));
   switch (kind) {
     case blame_kind::bound_twice:

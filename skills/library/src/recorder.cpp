@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <ostream>
 
+#include "ezskiros/library/record_scene.hpp"
 #include "ezskiros/ontology/atomic_file.hpp"
 #include "ezskiros/ontology/diagnostics.hpp"
-#include "ezskiros/library/record_scene.hpp"
 
 namespace ezs::library {
 
@@ -27,6 +27,9 @@ std::string stamp(double t) {
 }
 }  // namespace
 
+void Recorder::on_tree(const std::vector<runtime::TreeEntry>& nodes) {
+  tree_ = nodes;
+}
 void Recorder::on_state(double time, const std::string& path, runtime::Status s, const std::string& detail) {
   events_.push_back({time, path, runtime::to_string(s), detail});
   if (s == runtime::Status::running) last_started_ = path;  // a plan is made by the node that just started
@@ -84,6 +87,12 @@ std::string Recorder::json(std::uint64_t seed, const std::string& outcome) const
   j["outcome"] = outcome;
   j["report"] = report_;
   j["scene"] = scene_;
+  j["tree"] = nlohmann::ordered_json::array();
+  for (const auto& n : tree_) {
+    nlohmann::ordered_json node = {{"node", n.path}, {"parent", n.parent}, {"kind", n.kind}};
+    if (!n.skill.empty()) node["skill"] = n.skill;
+    j["tree"].push_back(std::move(node));
+  }
   j["events"] = nlohmann::ordered_json::array();
   for (const auto& e : events_)
     j["events"].push_back({{"t", round_time(e.t)}, {"node", e.path}, {"state", e.state}, {"detail", e.detail}});

@@ -44,7 +44,9 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     err << "ezskiros run: --task is required\n";
     return outcome;
   }
-  outcome.report = runtime::check_loaded(l, skills, compiled_ontology(), options.launch.config);
+  // The trees are built once, here: the checks read them and the executor runs them.
+  runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), options.launch.config);
+  outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
     out << (options.launch.format == "json" ? runtime::format_json(outcome.report)
                                             : runtime::format_text(outcome.report));
@@ -73,12 +75,12 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   };
   env.after_plan = [&](double t, const planner::PlanResult& r) { recorder.on_plan(t, r); };
   recorder.sample(env.sim());
-  runtime::Executor executor(skills, primitives(), *l.scene, env, recorder);
+  runtime::Executor executor(primitives(), *l.scene, env, recorder);
   outcome.simulated = true;
   int signal = 0;
   {
     const StopOnSignal stop(executor);
-    outcome.result = executor.run(*l.task);
+    outcome.result = executor.run(checked.trees);
     signal = stop.received();
   }
   if (outcome.result.status != runtime::Status::success) env.settle(*l.scene, recorder);

@@ -25,11 +25,11 @@ LoadedLaunch load_launch(const LaunchOptions& o, const std::string& default_onto
 
 Report check(const LaunchOptions& o, const SkillRegistry& skills, const CompiledOntology& compiled,
              const std::string& default_ontology) {
-  return check_loaded(load_launch(o, default_ontology), skills, compiled, o.config);
+  return check_loaded(load_launch(o, default_ontology), skills, compiled, o.config).report;
 }
 
-Report check_loaded(const LoadedLaunch& l, const SkillRegistry& skills, const CompiledOntology& compiled,
-                    const LaunchConfig& config) {
+CheckedLaunch check_loaded(const LoadedLaunch& l, const SkillRegistry& skills, const CompiledOntology& compiled,
+                           const LaunchConfig& config) {
   LaunchInputs in;
   in.skills = &skills;
   in.compiled = compiled;
@@ -38,7 +38,7 @@ Report check_loaded(const LoadedLaunch& l, const SkillRegistry& skills, const Co
   in.scene_file = l.scene_file;
   in.task = l.task ? &*l.task : nullptr;
   in.config = config;
-  return check_launch(in);
+  return check_launch_trees(in);
 }
 
 }  // namespace ezs::runtime

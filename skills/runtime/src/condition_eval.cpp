@@ -15,12 +15,18 @@ bool parse_number(const std::string& s, double& out) {
 template <class T>
 bool apply(compare_op op, const T& a, const T& b) {
   switch (op) {
-    case compare_op::eq: return a == b;
-    case compare_op::ne: return !(a == b);
-    case compare_op::lt: return a < b;
-    case compare_op::le: return a <= b;
-    case compare_op::gt: return a > b;
-    case compare_op::ge: return a >= b;
+    case compare_op::eq:
+      return a == b;
+    case compare_op::ne:
+      return !(a == b);
+    case compare_op::lt:
+      return a < b;
+    case compare_op::le:
+      return a <= b;
+    case compare_op::gt:
+      return a > b;
+    case compare_op::ge:
+      return a >= b;
   }
   return false;
 }
@@ -38,14 +44,16 @@ bool compare_literal(const Literal& have, compare_op op, const literal_value& wa
       const bool v = have.lexical == "true" || have.lexical == "1";
       return apply(op, v, want.boolean);
     }
-    default: return apply(op, std::string_view(have.lexical), want.text);
+    default:
+      return apply(op, std::string_view(have.lexical), want.text);
   }
 }
 
 Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t i, const Binding& binding) {
   const condition_record& c = set[i];
   auto bound = [&](int p) -> const std::string* {
-    if (p < 0 || static_cast<std::size_t>(p) >= binding.size() || binding[static_cast<std::size_t>(p)].empty()) return nullptr;
+    if (p < 0 || static_cast<std::size_t>(p) >= binding.size() || binding[static_cast<std::size_t>(p)].empty())
+      return nullptr;
     return &binding[static_cast<std::size_t>(p)];
   };
   auto result = [&](bool holds) { return holds == c.positive ? Truth::yes : Truth::no; };
@@ -59,8 +67,10 @@ Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t
       }
       return unknown ? Truth::unknown : Truth::no;
     }
-    case condition_kind::is_specified: return result(bound(c.subject) != nullptr);
-    default: break;
+    case condition_kind::is_specified:
+      return result(bound(c.subject) != nullptr);
+    default:
+      break;
   }
   const std::string* s = bound(c.subject);
   if (s == nullptr) return Truth::unknown;
@@ -83,8 +93,10 @@ Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t
       const std::string p(c.property->iri);
       return result(!world.values(*e, p).empty() || !world.objects(*s, p).empty());
     }
-    case condition_kind::on_type: return result(e != nullptr && world.is_a(*e, std::string(c.type->iri)));
-    default: return Truth::unknown;
+    case condition_kind::on_type:
+      return result(e != nullptr && world.is_a(*e, std::string(c.type->iri)));
+    default:
+      return Truth::unknown;
   }
 }
 

@@ -16,7 +16,8 @@ std::map<std::string, std::string> used_entities(const SkillRegistry& skills) {
     const skill_info& s = *skills.find(name)->info;
     for (std::size_t i = 0; i < s.param_count; ++i)
       if (s.params[i].type == param_type::element)
-        used.try_emplace(std::string(s.params[i].cls->iri), "skill '" + name + "' parameter '" + std::string(s.params[i].name) + "'");
+        used.try_emplace(std::string(s.params[i].cls->iri),
+                         "skill '" + name + "' parameter '" + std::string(s.params[i].name) + "'");
     for (int k = 0; k < 3; ++k)
       for (std::size_t i = 0; i < s.set_sizes[k]; ++i) {
         const condition_record& c = s.sets[k][i];
@@ -38,7 +39,8 @@ void check_drift(const LaunchInputs& in, Report& report) {
   if (in.loaded == nullptr || in.compiled.digest == nullptr || in.skills == nullptr) return;
   const ontology::OntologyModel& loaded = *in.loaded;
   std::map<std::string, const entity_digest*> compiled;
-  for (std::size_t i = 0; i < in.compiled.size; ++i) compiled[std::string(in.compiled.digest[i].iri)] = &in.compiled.digest[i];
+  for (std::size_t i = 0; i < in.compiled.size; ++i)
+    compiled[std::string(in.compiled.digest[i].iri)] = &in.compiled.digest[i];
   const std::string file = loaded.ontologies.empty() ? std::string() : loaded.ontologies.front().file;
   bool any = false;
   for (const auto& [iri, user] : used_entities(*in.skills)) {
@@ -61,8 +63,9 @@ void check_drift(const LaunchInputs& in, Report& report) {
   }
   if (!any && loaded.fingerprint() != in.compiled.fingerprint)
     report.warning("ontology-drift", file, 0,
-                   "the loaded ontology (fingerprint " + hex(loaded.fingerprint()) + ") differs from the compiled one (" +
-                       hex(in.compiled.fingerprint) + ") in entities no compiled skill uses");
+                   "the loaded ontology (fingerprint " + hex(loaded.fingerprint()) +
+                       ") differs from the compiled one (" + hex(in.compiled.fingerprint) +
+                       ") in entities no compiled skill uses");
 }
 
 }  // namespace ezs::runtime

@@ -146,8 +146,8 @@ GroundingResult ground(const skill_info& skill, const WorldModel& world, Binding
   for (std::size_t i = 0; state_conditions && i < skill.set_sizes[0]; ++i) {
     if (evaluate(world, skill.sets[0], i, bound) == Truth::no) {
       r.failed_condition = static_cast<int>(i);
-      r.message = "pre-condition " + condition_text(skill.sets[0][i], skill.params, skill.param_count) +
-                  " (line " + std::to_string(skill.sets[0][i].at.line) + ") does not hold";
+      r.message = "pre-condition " + condition_text(skill.sets[0][i], skill.params, skill.param_count) + " (line " +
+                  std::to_string(skill.sets[0][i].at.line) + ") does not hold";
       return r;
     }
     if (skill.sets[0][i].kind == condition_kind::any_of) i += skill.sets[0][i].alternatives;
@@ -164,7 +164,8 @@ GroundingResult ground(const skill_info& skill, const WorldModel& world, Binding
   if (r.failed_condition >= 0) {
     const condition_record& c = skill.sets[0][r.failed_condition];
     r.message = what + " satisfies " + condition_text(c, skill.params, skill.param_count) + " (line " +
-                std::to_string(c.at.line) + ")" + (g.by_class_ ? ": the elements it relates to are of other classes" : "");
+                std::to_string(c.at.line) + ")" +
+                (g.by_class_ ? ": the elements it relates to are of other classes" : "");
   } else {
     r.message = what + ": the world model has no element of that class";
   }

@@ -18,17 +18,23 @@ std::string closest_name(const std::string& name, const std::vector<std::string>
   return best_distance <= std::max<std::size_t>(2, name.size() / 3) ? best : std::string();
 }
 
-Report check_launch(const LaunchInputs& in) {
-  Report report;
+CheckedLaunch check_launch_trees(const LaunchInputs& in) {
+  CheckedLaunch out;
+  Report& report = out.report;
   check_drift(in, report);
   if (in.scene != nullptr) {
     check_scene(*in.scene, in.scene_file, report);
     check_scene_values(*in.scene, in.scene_file, report);
     if (in.task != nullptr) check_runnable(*in.scene, in.scene_file, report);
   }
-  check_configured_trees(in, report);
-  if (in.task != nullptr) check_task(in, report);
-  return report;
+  if (in.skills != nullptr) out.trees = build_launch_trees(in.task, *in.skills, in.config, report);
+  check_configured_trees(in, out.trees, report);
+  if (in.task != nullptr) check_task(in, out.trees, report);
+  return out;
+}
+
+Report check_launch(const LaunchInputs& in) {
+  return check_launch_trees(in).report;
 }
 
 }  // namespace ezs::runtime

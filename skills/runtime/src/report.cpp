@@ -8,7 +8,9 @@
 
 namespace ezs::runtime {
 
-bool Report::has_errors() const { return count(Severity::error) > 0; }
+bool Report::has_errors() const {
+  return count(Severity::error) > 0;
+}
 
 std::size_t Report::count(Severity s) const {
   return static_cast<std::size_t>(
@@ -25,7 +27,8 @@ std::vector<const Problem*> grouped(const Report& r) {
     std::vector<const Problem*> in_file;
     for (const auto& p : r.problems)
       if (p.file == f) in_file.push_back(&p);
-    std::stable_sort(in_file.begin(), in_file.end(), [](const Problem* a, const Problem* b) { return a->line < b->line; });
+    std::stable_sort(in_file.begin(), in_file.end(),
+                     [](const Problem* a, const Problem* b) { return a->line < b->line; });
     out.insert(out.end(), in_file.begin(), in_file.end());
   }
   return out;
@@ -40,7 +43,8 @@ std::string format_text(const Report& r) {
       file = p->file;
       out << (file.empty() ? "(no file)" : file) << "\n";
     }
-    out << "  " << (p->file.empty() ? std::string() : p->file + (p->line > 0 ? ":" + std::to_string(p->line) : "") + ": ")
+    out << "  "
+        << (p->file.empty() ? std::string() : p->file + (p->line > 0 ? ":" + std::to_string(p->line) : "") + ": ")
         << (p->severity == Severity::error ? "error" : "warning") << ": " << p->message << " [" << p->code << "]\n";
   }
   out << r.count(Severity::error) << " error(s), " << r.count(Severity::warning) << " warning(s)\n";

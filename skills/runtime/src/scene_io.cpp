@@ -51,8 +51,8 @@ void add_scene_graph(WorldModel& world, const ontology::RdfGraph& scene) {
   if (order.size() > ontology::limits::scene_elements) {
     const auto& first_over = by_subject[order[ontology::limits::scene_elements]];
     throw ontology::InputError({scene.file, first_over.front()->line},
-                              "a scene of " + std::to_string(order.size()) + " subjects; " +
-                                  ontology::limits::limit_text(ontology::limits::scene_elements));
+                               "a scene of " + std::to_string(order.size()) + " subjects; " +
+                                   ontology::limits::limit_text(ontology::limits::scene_elements));
   }
   const ontology::OntologyModel& onto = world.ontology();
   std::vector<std::tuple<std::string, std::string, std::string, int>> relations;

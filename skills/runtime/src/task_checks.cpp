@@ -11,33 +11,26 @@ namespace ezs::runtime {
 
 namespace {
 
-struct Converted {
-  std::vector<node_record> nodes;
-  std::vector<binding_record> bindings;
-  std::vector<const TaskNode*> sources;  // the task node of each record
-};
-
 class TaskChecker {
  public:
-  TaskChecker(const LaunchInputs& in, Report& report)
-      : in_(in), task_(*in.task), report_(report), lattice_(*in.loaded), file_(task_.file) {}
+  TaskChecker(const LaunchInputs& in, const TaskTree& tree, Report& report)
+      : in_(in), task_(*in.task), tree_(tree), report_(report), lattice_(*in.loaded), file_(task_.file) {}
 
   void run() {
     params();
-    Converted c;
-    convert(task_.root, c, -1);
-    tree_view view{c.nodes.data(), c.nodes.size(), c.bindings.data(), c.bindings.size()};
+    const tree_view view = tree_.records.view();
     description_view parent{param_records_.data(), param_records_.size(), {nullptr, nullptr, nullptr}, {0, 0, 0}};
     tree_reporter rules_report(task_.name, parent, view, "task");
     rules::tree(parent, view, rules_report);
     for (const auto& p : rules_report.problems()) report_.error(p.code, file_, static_cast<int>(p.line), p.message);
-    for (std::size_t i = 0; i < c.nodes.size(); ++i)
-      if (c.nodes[i].kind == node_kind::skill && c.nodes[i].skill != nullptr) arguments(c, static_cast<int>(i));
+    for (const auto& n : tree_.records.nodes)
+      if (n.kind == node_kind::skill && n.skill != nullptr) arguments(n);
   }
 
  private:
   const LaunchInputs& in_;
   const Task& task_;
+  const TaskTree& tree_;
   Report& report_;
   ClassLattice lattice_;
   const std::string& file_;
@@ -56,96 +49,31 @@ class TaskChecker {
       const std::string type_iri = world().expand(p.type);
       r.cls = p.type.empty() ? nullptr : lattice_.find(type_iri);
       if (!p.type.empty() && r.cls == nullptr)
-        report_.error("unknown-class", file_, p.line, "task parameter '" + p.name + "' has class " + p.type + ", which the ontology does not declare");
+        report_.error("unknown-class", file_, p.line,
+                      "task parameter '" + p.name + "' has class " + p.type + ", which the ontology does not declare");
       if (r.cls == nullptr) r.type = param_type::class_term;  // untyped: not compared by class
       const std::string iri = world().expand(p.value);
       const Element* e = iri.empty() ? nullptr : world().find(iri);
       if (e == nullptr)
-        report_.error("missing-element", file_, p.line, "task parameter '" + p.name + "' is " + p.value + ", which is not in the scene");
+        report_.error("missing-element", file_, p.line,
+                      "task parameter '" + p.name + "' is " + p.value + ", which is not in the scene");
       else if (r.cls != nullptr && !world().is_a(*e, type_iri))
-        report_.error("element-class", file_, p.line,
-                      "task parameter '" + p.name + "' is " + p.value + ", a " + world().curie(e->type) + ", not a " + p.type);
+        report_.error(
+            "element-class", file_, p.line,
+            "task parameter '" + p.name + "' is " + p.value + ", a " + world().curie(e->type) + ", not a " + p.type);
       param_records_.push_back(r);
       param_values_.push_back(e != nullptr ? iri : std::string());
     }
   }
 
-  int convert(const TaskNode& n, Converted& c, int previous_sibling) {
-    const int index = static_cast<int>(c.nodes.size());
-    c.nodes.emplace_back();
-    c.sources.push_back(&n);
-    if (previous_sibling >= 0) c.nodes[static_cast<std::size_t>(previous_sibling)].next_sibling = index;
-    node_record r{};
-    r.kind = n.kind;
-    r.retries = n.retries;
-    r.at = {file_.c_str(), static_cast<unsigned>(n.line)};
-    if (n.kind == node_kind::skill) {
-      if (n.skill == task_.name) {
-        report_.error("task-cycle", file_, n.line, "task '" + task_.name + "' references itself");
-      } else if (const RegisteredSkill* s = in_.skills->find(n.skill)) {
-        r.skill = s->info;
-      } else {
-        const std::string guess = closest_name(n.skill, in_.skills->names());
-        report_.error("unknown-skill", file_, n.line,
-                      "unknown skill '" + n.skill + "'" + (guess.empty() ? std::string() : " (did you mean '" + guess + "'?)"));
-      }
-      if (r.skill == nullptr) {
-        r.kind = node_kind::no_fail;  // reported above; an empty placeholder for the tree rules
-        c.nodes[static_cast<std::size_t>(index)] = r;
-        return index;
-      }
-      r.first_binding = static_cast<int>(c.bindings.size());
-      for (const auto& a : n.args) c.bindings.push_back(binding(a, r.skill));
-      r.binding_count = static_cast<int>(n.args.size());
-      c.nodes[static_cast<std::size_t>(index)] = r;
-      return index;
-    }
-    c.nodes[static_cast<std::size_t>(index)] = r;
-    if (n.children.empty())
-      report_.error("empty-processor", file_, n.line,
-                    std::string("<") + processor_name(n.kind) +
-                        "> has no children: it would end at once, without doing anything");
-    int prev = -1;
-    for (const auto& child : n.children) {
-      const int ci = convert(child, c, prev);
-      if (prev < 0) c.nodes[static_cast<std::size_t>(index)].first_child = ci;
-      prev = ci;
-    }
-    return index;
-  }
-
-  binding_record binding(const TaskArg& a, const skill_info* skill) {
-    binding_record b{};
-    b.child_param = a.name;
-    b.at = {file_.c_str(), static_cast<unsigned>(a.line)};
-    if (!a.value.empty() && a.value[0] == '$') {
-      b.kind = binding_kind::remap;
-      const std::string var = a.value.substr(1);
-      for (std::size_t i = 0; i < task_.params.size(); ++i)
-        if (task_.params[i].name == var) b.parent_param = static_cast<int>(i);
-      if (b.parent_param < 0) {
-        report_.error("unknown-task-parameter", file_, a.line, "'" + a.value + "' names no task parameter");
-        b.kind = binding_kind::specify_element;  // constant: keeps the rules from reading a missing parameter
-      }
-      return b;
-    }
-    const int p = skill != nullptr ? skill->param_index(a.name) : -1;
-    const param_type type = p >= 0 ? skill->params[p].type : param_type::element;
-    b.kind = type == param_type::literal ? binding_kind::specify_literal
-             : type == param_type::element ? binding_kind::specify_element
-                                           : binding_kind::specify_term;
-    b.element = a.value;
-    return b;
-  }
-
   /// The values of a skill node's arguments, and the grounding of its inferred parameters.
-  void arguments(const Converted& c, int node) {
-    const node_record& n = c.nodes[static_cast<std::size_t>(node)];
+  void arguments(const node_record& n) {
     const skill_info& s = *n.skill;
-    const TaskNode& src = *c.sources[static_cast<std::size_t>(node)];
     Binding binding(s.param_count);
     bool usable = true;
-    for (const auto& a : src.args) {
+    for (int i = 0; i < n.binding_count; ++i) {
+      const binding_record& b = tree_.records.bindings[static_cast<std::size_t>(n.first_binding + i)];
+      const TaskArg a{std::string(b.child_param), std::string(b.element), static_cast<int>(b.at.line)};
       const int p = s.param_index(a.name);
       if (p < 0) {
         usable = false;
@@ -153,22 +81,24 @@ class TaskChecker {
       }
       const param_record& param = s.params[p];
       const std::string what = "skill '" + std::string(s.name) + "' parameter '" + a.name + "'";
-      if (!a.value.empty() && a.value[0] == '$') {
-        for (std::size_t i = 0; i < task_.params.size(); ++i)
-          if ("$" + task_.params[i].name == a.value) binding[static_cast<std::size_t>(p)] = param_values_[i];
+      if (b.kind == binding_kind::remap) {  // a task parameter, checked once in params()
+        binding[static_cast<std::size_t>(p)] = param_values_[static_cast<std::size_t>(b.parent_param)];
         continue;
       }
+      if (!a.value.empty() && a.value[0] == '$') continue;  // names no task parameter: reported with the tree
       switch (param.type) {
         case param_type::element: {
           const std::string iri = world().expand(a.value);
           const Element* e = iri.empty() ? nullptr : world().find(iri);
           if (e == nullptr) {
-            report_.error("missing-element", file_, a.line, what + " is " + a.value + ", which is not in the scene" +
-                                                              (iri.empty() ? " (unknown prefix)" : ""));
+            report_.error(
+                "missing-element", file_, a.line,
+                what + " is " + a.value + ", which is not in the scene" + (iri.empty() ? " (unknown prefix)" : ""));
             usable = false;
           } else if (!world().is_a(*e, std::string(param.cls->iri))) {
             report_.error("element-class", file_, a.line,
-                          what + " is " + a.value + ", a " + world().curie(e->type) + "; it needs a " + std::string(param.cls->curie));
+                          what + " is " + a.value + ", a " + world().curie(e->type) + "; it needs a " +
+                              std::string(param.cls->curie));
             usable = false;
           } else {
             binding[static_cast<std::size_t>(p)] = iri;
@@ -177,7 +107,8 @@ class TaskChecker {
         }
         case param_type::literal:
           if (const std::string why = literal_problem(a.value, std::string(param.cls->iri)); !why.empty())
-            report_.error("literal-datatype", file_, a.line, what + " is \"" + a.value + "\", which " + why + " (" + std::string(param.cls->curie) + ")");
+            report_.error("literal-datatype", file_, a.line,
+                          what + " is \"" + a.value + "\", which " + why + " (" + std::string(param.cls->curie) + ")");
           binding[static_cast<std::size_t>(p)] = a.value;
           break;
         case param_type::class_term:
@@ -199,25 +130,27 @@ class TaskChecker {
     for (std::size_t i = 0; i < s.param_count; ++i) has_inferred |= s.params[i].kind == param_kind::inferred;
     if (!has_inferred) return;
     const GroundingResult g = ground(s, world(), binding, /*state_conditions=*/false);
-    if (!g.ok) report_.warning("no-grounding", file_, src.line, "skill '" + std::string(s.name) + "': " + g.message);
+    if (!g.ok)
+      report_.warning("no-grounding", file_, static_cast<int>(n.at.line),
+                      "skill '" + std::string(s.name) + "': " + g.message);
   }
-
 };
 
 }  // namespace
 
-void check_task(const LaunchInputs& in, Report& report) {
-  if (in.task == nullptr || in.scene == nullptr || in.loaded == nullptr || in.skills == nullptr) return;
-  TaskChecker(in, report).run();
+void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {
+  if (in.task == nullptr || !trees.task || in.scene == nullptr || in.loaded == nullptr) return;
+  TaskChecker(in, *trees.task, report).run();
 }
 
-void check_configured_trees(const LaunchInputs& in, Report& report) {
+void check_configured_trees(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {
   if (in.skills == nullptr) return;
   for (const auto& name : in.skills->names()) {
     const RegisteredSkill& s = *in.skills->find(name);
-    if (!s.configured) continue;
-    const any_tree t = s.tree(in.config);
-    for (const auto& p : check_tree(*s.info, t.view())) report.error(p.code, p.file, static_cast<int>(p.line), p.message);
+    const any_tree* t = trees.tree_of(s.info);
+    if (!s.configured || t == nullptr) continue;
+    for (const auto& p : check_tree(*s.info, t->view()))
+      report.error(p.code, p.file, static_cast<int>(p.line), p.message);
   }
 }
 

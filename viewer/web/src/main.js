@@ -23,7 +23,7 @@ function start() {
   document.title = `ezskiros: ${record.outcome} (seed ${record.seed})`;
   renderReport($("report"), record.report, record.outcome);
   const total = duration(record);
-  const tree = new TreePanel($("tree"), record.events);
+  const tree = new TreePanel($("tree"), record.events, record.tree || []);
   const changes = new ChangesPanel($("changes"), record.world_changes);
   const messages = new MessagesPanel($("messages"), record.messages);
   const slider = $("scrub");

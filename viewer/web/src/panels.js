@@ -10,7 +10,7 @@ function element(tag, className, text) {
 }
 
 export class TreePanel {
-  constructor(container, events) {
+  constructor(container, events, tree) {
     this.events = events;
     this.rows = new Map(); // node path -> row element
     const build = (nodes, depth) => {
@@ -24,7 +24,7 @@ export class TreePanel {
         build(node.children, depth + 1);
       }
     };
-    build(buildTree(events), 0);
+    build(buildTree(events, tree), 0);
   }
 
   show(t) {

@@ -64,12 +64,13 @@ export function graspTime(record) {
 }
 
 /**
- * The behaviour tree as the record names it: node paths from the task ("demo/sequence@3/pick@4/move_arm#2"),
- * nested by their '/' segments in first-event order. Nodes that never ran are not in the record.
+ * The behaviour tree as the record names it: node paths from the task
+ * ("demo/sequence_star@3/pick@4/sequence_star#0/move_arm#2"), nested by their '/' segments: the record's
+ * `tree` (every node, also those that never ran) in its order, then any node only the events name.
  */
-export function buildTree(events) {
+export function buildTree(events, tree = []) {
   const root = { name: "", path: "", children: [], byName: new Map() };
-  for (const e of events) {
+  for (const e of [...tree, ...events]) {
     let node = root;
     let path = "";
     for (const segment of e.node.split("/")) {

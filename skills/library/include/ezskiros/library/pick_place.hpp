@@ -35,7 +35,7 @@ struct Pick : ezs::Skill<Pick> {
   }
 
   constexpr auto expand() const {
-    return ezs::sequence(
+    return ezs::sequence_star(
         ezs::child<GripperOpen>(),                                //
         ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),  //
         ezs::child<MoveArm>(ezs::remap<"Target">(GraspPose)),     //
@@ -67,7 +67,7 @@ struct Place : ezs::Skill<Place> {
   }
 
   constexpr auto expand() const {
-    return ezs::sequence(
+    return ezs::sequence_star(
         ezs::child<MoveArm>(ezs::remap<"Target">(ApproachPose)),  //
         ezs::child<MoveArm>(ezs::remap<"Target">(PlacingPose)),   //
         ezs::child<GripperOpen>(),                                //
@@ -84,7 +84,7 @@ struct PickAndPlace : ezs::Skill<PickAndPlace> {
   EZS_REQUIRED(skiros::Location, Target);
   constexpr void description() { post += Target.contain(Object); }
   constexpr auto expand() const {
-    return ezs::sequence(ezs::child<Pick>(), ezs::child<Place>(ezs::remap<"PlacingLocation">(Target)));
+    return ezs::sequence_star(ezs::child<Pick>(), ezs::child<Place>(ezs::remap<"PlacingLocation">(Target)));
   }
 };
 

@@ -20,6 +20,7 @@ class Recorder : public runtime::ExecutionObserver {
  public:
   Recorder(std::ostream* progress, bool quiet) : progress_(progress), quiet_(quiet) {}
 
+  void on_tree(const std::vector<runtime::TreeEntry>& nodes) override;
   void on_state(double time, const std::string& path, runtime::Status s, const std::string& detail) override;
   void on_world_change(double time, const std::string& what) override;
   void on_message(double time, const std::string& path, const std::string& text) override;
@@ -60,6 +61,7 @@ class Recorder : public runtime::ExecutionObserver {
   };
   std::ostream* progress_;
   bool quiet_;
+  std::vector<runtime::TreeEntry> tree_;
   std::vector<Event> events_;
   std::vector<Change> changes_;
   std::vector<Plan> plans_;

@@ -23,7 +23,7 @@ struct LoadedLaunch {
 
 struct LaunchOptions {
   std::string scene, task;
-  std::vector<std::string> ontologies;   // empty: the default ontology
+  std::vector<std::string> ontologies;  // empty: the default ontology
   std::vector<std::string> search_path;
   std::string format = "text";
   LaunchConfig config;
@@ -34,8 +34,8 @@ LoadedLaunch load_launch(const LaunchOptions& options, const std::string& defaul
 
 /// The launch checks on what `loaded` holds: the one place LaunchInputs are assembled from a loaded launch
 /// (check and run both call it).
-Report check_loaded(const LoadedLaunch& loaded, const SkillRegistry& skills, const CompiledOntology& compiled,
-                    const LaunchConfig& config);
+CheckedLaunch check_loaded(const LoadedLaunch& loaded, const SkillRegistry& skills, const CompiledOntology& compiled,
+                           const LaunchConfig& config);
 
 /// The launch checks on the files `options` names. Throws ontology::InputError for unusable input.
 Report check(const LaunchOptions& options, const SkillRegistry& skills, const CompiledOntology& compiled,

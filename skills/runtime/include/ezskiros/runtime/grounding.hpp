@@ -13,7 +13,7 @@ namespace ezs::runtime {
 
 struct GroundingResult {
   bool ok = false;
-  Binding binding;            // all parameters bound when ok
+  Binding binding;  // all parameters bound when ok
   // When not ok: the inferred parameter with no value, and the pre-condition that excluded its last candidate.
   int failed_param = -1;
   int failed_condition = -1;  // index in the pre-conditions, -1 if no element of its class exists at all

@@ -8,6 +8,7 @@
 
 #include <ezskiros/onto/digest.hpp>
 
+#include "ezskiros/runtime/launch_trees.hpp"
 #include "ezskiros/runtime/report.hpp"
 #include "ezskiros/runtime/skill_registry.hpp"
 #include "ezskiros/runtime/task.hpp"
@@ -32,6 +33,15 @@ struct LaunchInputs {
   LaunchConfig config;
 };
 
+/// The report of a launch, and its trees as checked: what the executor runs.
+struct CheckedLaunch {
+  Report report;
+  LaunchTrees trees;
+};
+
+/// Builds the launch's trees once (launch_trees.hpp) and runs every check on them and on the inputs.
+CheckedLaunch check_launch_trees(const LaunchInputs& in);
+/// The report of check_launch_trees.
 Report check_launch(const LaunchInputs& in);
 
 // The parts, each appending to the report.
@@ -42,8 +52,8 @@ void check_scene(const WorldModel& scene, const std::string& file, Report& repor
 void check_scene_values(const WorldModel& scene, const std::string& file, Report& report);
 /// A task needs an arm to run with.
 void check_runnable(const WorldModel& scene, const std::string& file, Report& report);
-void check_task(const LaunchInputs& in, Report& report);
-void check_configured_trees(const LaunchInputs& in, Report& report);
+void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report);
+void check_configured_trees(const LaunchInputs& in, const LaunchTrees& trees, Report& report);
 
 /// The name among `candidates` closest to `name` (for did-you-mean), or empty.
 std::string closest_name(const std::string& name, const std::vector<std::string>& candidates);

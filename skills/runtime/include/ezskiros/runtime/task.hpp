@@ -2,10 +2,10 @@
 //
 //   <task name="tidy">
 //     <param name="Cup" type="skiros:Product" value="skiros:Product-3"/>     (optional task parameters)
-//     <sequence>
+//     <sequence_star>
 //       <skill type="pick" Object="$Cup" Gripper="rparts:GripperEffector-2"/>
 //       <retry_on_fail n="2"><skill type="place" Object="$Cup" PlacingLocation="skiros:TableSpot-5"/></retry_on_fail>
-//     </sequence>
+//     </sequence_star>
 //   </task>
 //
 // An argument is a task parameter ($Cup), a scene element id, a literal, or an ontology term, depending on the

@@ -1,6 +1,6 @@
-// The world model (docs/architecture.md#running-skills): typed elements with SkiROS2-style ids, labels, data properties and
-// relations, indexed by class (subclass closure, through the ontology) and by property (sub-properties
-// expanded). The ontology is the one loaded at launch.
+// The world model (docs/architecture.md#running-skills): typed elements with SkiROS2-style ids, labels, data properties
+// and relations, indexed by class (subclass closure, through the ontology) and by property (sub-properties expanded).
+// The ontology is the one loaded at launch.
 #pragma once
 
 #include <algorithm>
@@ -25,12 +25,14 @@ struct DataValue {
   std::string property;  // IRI
   Literal value;
   int line = 0;
-  friend bool operator==(const DataValue& a, const DataValue& b) { return a.property == b.property && a.value == b.value; }
+  friend bool operator==(const DataValue& a, const DataValue& b) {
+    return a.property == b.property && a.value == b.value;
+  }
 };
 
 struct Element {
-  std::string id;     // the element's IRI (shown as a CURIE: skiros:Product-3)
-  std::string type;   // its class IRI (the most specific of its rdf:types)
+  std::string id;    // the element's IRI (shown as a CURIE: skiros:Product-3)
+  std::string type;  // its class IRI (the most specific of its rdf:types)
   std::vector<std::string> other_types;
   std::string label;
   std::vector<DataValue> data;

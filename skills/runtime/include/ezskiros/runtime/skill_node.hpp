@@ -1,0 +1,69 @@
+// A skill node of a running tree. Its tick rules (docs/processors.md#skill):
+//   - start: its parameters come from its bindings (a remap reads the parent's parameter, a specify is the
+//     value written), else from the parent's parameter of the same name, else from what an earlier sibling
+//     grounded under that name; the inferred ones are grounded in the world model; a required parameter
+//     without a value or a pre-condition that does not hold fails it before anything moves. A primitive's
+//     on_start runs; a compound's tree starts on the same tick.
+//   - every tick: a hold-condition that does not hold preempts what runs below it and fails the node; else
+//     the primitive's execute (or the compound's tree) is ticked once.
+//   - success: the post-conditions must hold, else failure; the parameters it grounded become available to
+//     its later siblings by name.
+//   - preempt: the compound's tree is preempted, or the primitive gets on_preempt, then on_end.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include <ezskiros/dsl/tree.hpp>
+
+#include "ezskiros/runtime/behaviour_node.hpp"
+#include "ezskiros/runtime/primitive.hpp"
+
+namespace ezs::runtime {
+
+/// Where a skill node's parameters come from: the skill (or task) whose tree holds the node.
+struct Scope {
+  const param_record* params = nullptr;  // the parent's parameters, for passing by name
+  std::size_t param_count = 0;
+  const Binding* values = nullptr;                       // their values, once the parent started
+  std::map<std::string, std::string>* shared = nullptr;  // what earlier children grounded, by name (compounds)
+};
+
+class SkillNode final : public BehaviourNode {
+ public:
+  SkillNode(RunContext& run, std::string path, const skill_info& skill, WorldModel& world, Environment& environment,
+            Scope parent, const binding_record* bindings, int binding_count, PrimitiveFactory implementation);
+  ~SkillNode() override;
+
+  /// The scope of the compound's own tree.
+  [[nodiscard]] Scope scope() { return {skill_.params, skill_.param_count, &binding_, &shared_}; }
+  [[nodiscard]] const skill_info& skill() const { return skill_; }
+
+ protected:
+  Status on_start() override;
+  Status on_tick() override;
+  void on_preempt(const std::string& why) override;
+
+ private:
+  const skill_info& skill_;
+  WorldModel& world_;
+  Environment& environment_;
+  Scope parent_;
+  const binding_record* bindings_;
+  int binding_count_;
+  PrimitiveFactory implementation_;  // empty for a compound
+
+  Binding binding_;
+  std::map<std::string, std::string> shared_;
+  std::unique_ptr<Primitive> primitive_;
+  std::unique_ptr<PrimitiveContext> context_;
+  bool primitive_active_ = false;  // between on_start and on_end
+
+  Binding from_parent() const;
+  void end_primitive();
+  /// The first condition of set `k` that does not hold, or -1.
+  int first_false(int k) const;
+};
+
+}  // namespace ezs::runtime

@@ -1,0 +1,171 @@
+// Builds the task's tree and every compound skill's tree once (launch_trees.hpp). A task file's node becomes
+// the same node_record/binding_record form `expand()` produces, so the tree rules, the launch checks and the
+// executor all read one form.
+#include "ezskiros/runtime/launch_trees.hpp"
+
+#include "ezskiros/runtime/launch_checker.hpp"
+
+namespace ezs::runtime {
+
+namespace {
+
+class TaskConverter {
+ public:
+  TaskConverter(const Task& task, const SkillRegistry& skills, Report& report, TaskTree& out)
+      : task_(task), skills_(skills), report_(report), out_(out) {}
+
+  /// False where a node could not be converted (an unknown skill): the tree cannot run.
+  bool run() {
+    for (const auto& p : task_.params) out_.params.push_back(&p);
+    convert(task_.root, -1);
+    return ok_;
+  }
+
+ private:
+  const Task& task_;
+  const SkillRegistry& skills_;
+  Report& report_;
+  TaskTree& out_;
+  bool ok_ = true;
+
+  any_tree& tree() { return out_.records; }
+  source_line at(int line) { return {tree().keep_file(task_.file.c_str()), static_cast<unsigned>(line)}; }
+
+  int convert(const TaskNode& n, int previous_sibling) {
+    const int index = static_cast<int>(tree().nodes.size());
+    tree().nodes.emplace_back();
+    if (previous_sibling >= 0) tree().nodes[static_cast<std::size_t>(previous_sibling)].next_sibling = index;
+    node_record r{};
+    r.kind = n.kind;
+    r.retries = n.retries;
+    r.at = at(n.line);
+    if (n.kind == node_kind::skill) {
+      if (n.skill == task_.name) {
+        report_.error("task-cycle", task_.file, n.line, "task '" + task_.name + "' references itself");
+      } else if (const RegisteredSkill* s = skills_.find(n.skill)) {
+        r.skill = s->info;
+      } else {
+        const std::string guess = closest_name(n.skill, skills_.names());
+        report_.error(
+            "unknown-skill", task_.file, n.line,
+            "unknown skill '" + n.skill + "'" + (guess.empty() ? std::string() : " (did you mean '" + guess + "'?)"));
+      }
+      if (r.skill == nullptr) {
+        ok_ = false;
+        r.kind = node_kind::no_fail;  // reported above; an empty placeholder for the tree rules
+        tree().nodes[static_cast<std::size_t>(index)] = r;
+        return index;
+      }
+      r.first_binding = static_cast<int>(tree().bindings.size());
+      for (const auto& a : n.args) tree().bindings.push_back(binding(a, *r.skill));
+      r.binding_count = static_cast<int>(n.args.size());
+      tree().nodes[static_cast<std::size_t>(index)] = r;
+      return index;
+    }
+    tree().nodes[static_cast<std::size_t>(index)] = r;
+    if (n.children.empty())
+      report_.error("empty-processor", task_.file, n.line,
+                    std::string("<") + processor_name(n.kind) +
+                        "> has no children: it would end at once, without doing anything");
+    int prev = -1;
+    for (const auto& child : n.children) {
+      const int ci = convert(child, prev);
+      if (prev < 0) tree().nodes[static_cast<std::size_t>(index)].first_child = ci;
+      prev = ci;
+    }
+    return index;
+  }
+
+  /// `$P` is the task parameter P; anything else is a value of the skill parameter's type, as written.
+  binding_record binding(const TaskArg& a, const skill_info& skill) {
+    binding_record b{};
+    b.child_param = tree().keep(a.name);
+    b.at = at(a.line);
+    if (!a.value.empty() && a.value[0] == '$') {
+      b.kind = binding_kind::remap;
+      const std::string_view var = std::string_view(a.value).substr(1);
+      for (std::size_t i = 0; i < task_.params.size(); ++i)
+        if (task_.params[i].name == var) b.parent_param = static_cast<int>(i);
+      if (b.parent_param < 0) {
+        report_.error("unknown-task-parameter", task_.file, a.line, "'" + a.value + "' names no task parameter");
+        b.kind = binding_kind::specify_element;  // constant: keeps the rules from reading a missing parameter
+        ok_ = false;
+      }
+      b.element = tree().keep(a.value);
+      return b;
+    }
+    const int p = skill.param_index(a.name);
+    const param_type type = p >= 0 ? skill.params[p].type : param_type::element;
+    b.kind = type == param_type::literal   ? binding_kind::specify_literal
+             : type == param_type::element ? binding_kind::specify_element
+                                           : binding_kind::specify_term;
+    if (p >= 0 && type != param_type::element && type != param_type::literal) b.term_type = type;
+    b.element = tree().keep(a.value);
+    return b;
+  }
+};
+
+/// Compound skills whose trees reach themselves would never finish expanding at run time.
+class CycleFinder {
+ public:
+  CycleFinder(const LaunchTrees& trees, Report& report) : trees_(trees), report_(report) {}
+  bool run() {
+    for (const auto& [skill, tree] : trees_.compounds) visit(skill);
+    return ok_;
+  }
+
+ private:
+  const LaunchTrees& trees_;
+  Report& report_;
+  std::map<const skill_info*, int> state_;  // 1: on the current path, 2: done
+  std::vector<const skill_info*> path_;
+  bool ok_ = true;
+
+  void visit(const skill_info* s) {
+    const any_tree* t = trees_.tree_of(s);
+    if (t == nullptr || state_[s] == 2) return;
+    state_[s] = 1;
+    path_.push_back(s);
+    for (const auto& n : t->nodes) {
+      if (n.kind != node_kind::skill || n.skill == nullptr) continue;
+      if (state_[n.skill] == 1) {
+        std::string chain;
+        bool on = false;
+        for (const skill_info* p : path_) {
+          on = on || p == n.skill;
+          if (on) chain += "'" + std::string(p->name) + "' -> ";
+        }
+        report_.error("compound-cycle", n.at.file, static_cast<int>(n.at.line),
+                      "compound skill '" + std::string(s->name) + "' has '" + std::string(n.skill->name) +
+                          "' as a descendant of itself (" + chain + "'" + std::string(n.skill->name) +
+                          "'): its tree would never end");
+        ok_ = false;
+      } else {
+        visit(n.skill);
+      }
+    }
+    path_.pop_back();
+    state_[s] = 2;
+  }
+};
+
+}  // namespace
+
+LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, const LaunchConfig& config,
+                               Report& report) {
+  LaunchTrees out;
+  for (const auto& name : skills.names()) {
+    const RegisteredSkill& s = *skills.find(name);
+    if (s.compound) out.compounds.emplace(s.info, s.tree(config));
+  }
+  out.runnable = CycleFinder(out, report).run();
+  if (task != nullptr) {
+    out.task.emplace();
+    out.task->name = task->name;
+    out.task->file = task->file;
+    out.runnable = TaskConverter(*task, skills, report, *out.task).run() && out.runnable;
+  }
+  return out;
+}
+
+}  // namespace ezs::runtime

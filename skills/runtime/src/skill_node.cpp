@@ -1,0 +1,155 @@
+#include "ezskiros/runtime/skill_node.hpp"
+
+#include <sstream>
+
+#include <ezskiros/dsl/condition_text.hpp>
+
+#include "ezskiros/runtime/condition_eval.hpp"
+
+namespace ezs::runtime {
+
+namespace {
+std::string literal_text(const literal_value& v) {
+  switch (v.kind) {
+    case value_kind::boolean:
+      return v.boolean ? "true" : "false";
+    case value_kind::number:
+    case value_kind::integer: {
+      std::ostringstream s;
+      s << v.number;
+      return s.str();
+    }
+    default:
+      return std::string(v.text);
+  }
+}
+const char* const kSetNames[3] = {"pre-condition ", "hold-condition ", "post-condition "};
+}  // namespace
+
+SkillNode::SkillNode(RunContext& run, std::string path, const skill_info& skill, WorldModel& world,
+                     Environment& environment, Scope parent, const binding_record* bindings, int binding_count,
+                     PrimitiveFactory implementation)
+    : BehaviourNode(run, std::move(path)),
+      skill_(skill),
+      world_(world),
+      environment_(environment),
+      parent_(parent),
+      bindings_(bindings),
+      binding_count_(binding_count),
+      implementation_(std::move(implementation)) {}
+
+SkillNode::~SkillNode() = default;
+
+Binding SkillNode::from_parent() const {
+  Binding b(skill_.param_count);
+  const Binding& values = *parent_.values;
+  auto value_of = [&](int parent_param) -> std::string {
+    return parent_param >= 0 && static_cast<std::size_t>(parent_param) < values.size()
+               ? values[static_cast<std::size_t>(parent_param)]
+               : std::string();
+  };
+  for (std::size_t p = 0; p < skill_.param_count; ++p) {
+    const std::string_view name = skill_.params[p].name;
+    const binding_record* rec = nullptr;
+    for (int i = 0; i < binding_count_; ++i)
+      if (bindings_[i].child_param == name) rec = &bindings_[i];
+    if (rec != nullptr) {
+      switch (rec->kind) {
+        case binding_kind::remap:
+        case binding_kind::specify_param:
+          b[p] = value_of(rec->parent_param);
+          break;
+        case binding_kind::specify_element:
+          b[p] = world_.expand(std::string(rec->element));
+          break;
+        case binding_kind::specify_term:
+          b[p] = rec->term != nullptr ? std::string(rec->term->iri) : world_.expand(std::string(rec->element));
+          break;
+        case binding_kind::specify_literal:
+          b[p] = rec->element.empty() ? literal_text(rec->value) : std::string(rec->element);
+          break;
+      }
+      continue;
+    }
+    for (std::size_t q = 0; q < parent_.param_count; ++q)
+      if (parent_.params[q].name == name && !value_of(static_cast<int>(q)).empty())
+        b[p] = value_of(static_cast<int>(q));
+    if (!b[p].empty() || parent_.shared == nullptr) continue;
+    if (auto it = parent_.shared->find(std::string(name)); it != parent_.shared->end()) b[p] = it->second;
+  }
+  return b;
+}
+
+int SkillNode::first_false(int k) const {
+  const condition_record* set = skill_.sets[k];
+  for (std::size_t i = 0; i < skill_.set_sizes[k]; ++i) {
+    if (evaluate(world_, set, i, binding_) == Truth::no) return static_cast<int>(i);
+    if (set[i].kind == condition_kind::any_of) i += set[i].alternatives;
+  }
+  return -1;
+}
+
+Status SkillNode::on_start() {
+  shared_.clear();
+  const GroundingResult g = ground(skill_, world_, from_parent());
+  if (!g.ok) return fail("cannot start: " + g.message);
+  binding_ = g.binding;
+  for (std::size_t i = 0; i < skill_.param_count; ++i)
+    if (skill_.params[i].kind == param_kind::required && binding_[i].empty())
+      return fail("required parameter '" + std::string(skill_.params[i].name) + "' has no value");
+  if (const int i = first_false(0); i >= 0)
+    return fail(kSetNames[0] + condition_text(skill_.sets[0][i], skill_.params, skill_.param_count) + " does not hold");
+  if (!implementation_) return children_.empty() ? fail("compound skill without a tree") : Status::running;
+  primitive_ = implementation_();
+  context_ = std::make_unique<PrimitiveContext>(
+      PrimitiveContext{world_, environment_, run_.observer, skill_, binding_, path()});
+  primitive_active_ = true;
+  if (primitive_->on_start(*context_) == Status::failure) {
+    end_primitive();
+    return fail(primitive_->failure);
+  }
+  return Status::running;
+}
+
+Status SkillNode::on_tick() {
+  if (const int i = first_false(1); i >= 0) {
+    const std::string why =
+        kSetNames[1] + condition_text(skill_.sets[1][i], skill_.params, skill_.param_count) + " violated";
+    on_preempt(why);
+    return fail("preempted: " + why);
+  }
+  Status s;
+  if (primitive_) {
+    s = primitive_->execute(*context_);
+    if (s != Status::running) end_primitive();
+    if (s == Status::failure) return fail(primitive_->failure);
+  } else {
+    s = children_.front()->tick();
+    if (s == Status::failure) return fail("child failed");
+  }
+  if (s == Status::running) return s;
+  if (const int i = first_false(2); i >= 0)
+    return fail(kSetNames[2] + condition_text(skill_.sets[2][i], skill_.params, skill_.param_count) +
+                " does not hold after success");
+  // What it grounded becomes available to later siblings under its parameter names.
+  if (parent_.shared != nullptr)
+    for (std::size_t p = 0; p < skill_.param_count; ++p)
+      if (!binding_[p].empty()) (*parent_.shared)[std::string(skill_.params[p].name)] = binding_[p];
+  return Status::success;
+}
+
+void SkillNode::on_preempt(const std::string& why) {
+  preempt_children(0, why);
+  if (primitive_active_) {
+    primitive_->on_preempt(*context_);
+    end_primitive();
+  }
+}
+
+void SkillNode::end_primitive() {
+  if (!primitive_active_) return;
+  primitive_active_ = false;
+  primitive_->on_end(*context_);
+}
+
+}  // namespace ezs::runtime

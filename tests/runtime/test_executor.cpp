@@ -1,0 +1,154 @@
+// The executor runs the trees the launch built and checked (launch_trees.hpp): the same nodes, the same
+// bindings, values from the configuration owned by the tree; what cannot run fails before the first tick.
+#include <doctest/doctest.h>
+
+#include <ezskiros/dsl/launch_tree.hpp>
+#include <ezskiros/ezskiros.hpp>
+#include <ezskiros/onto/skiros.hpp>
+
+#include "ezskiros/runtime/check_command.hpp"
+#include "ezskiros/runtime/executor.hpp"
+#include "stub_nodes.hpp"
+
+namespace {
+
+std::vector<std::string> said;  // what Say was asked to say, in order
+
+struct Say : ezs::Skill<Say> {
+  static constexpr std::string_view name = "say";
+  EZS_REQUIRED(ezs::xsd::string, Text);
+  constexpr void description() {}
+};
+
+class SayImpl : public ezs::runtime::Primitive {
+ public:
+  ezs::runtime::Status execute(ezs::runtime::PrimitiveContext& c) override {
+    said.push_back(c.param("Text"));
+    return ezs::runtime::Status::success;
+  }
+};
+
+// Its tree depends on configuration; the value it says is built from a configured one (a temporary string).
+struct Announce : ezs::Skill<Announce> {
+  static constexpr std::string_view name = "announce";
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::LaunchConfig& c) const {
+    if (c.get("mode") == "twice")
+      return ezs::sequence_star(ezs::child<Say>(ezs::specify<"Text">(std::string("label: ") + c.get("label"))),
+                                ezs::child<Say>(ezs::specify<"Text">(c.get("label"))));
+    return ezs::sequence_star(ezs::child<Say>(ezs::specify<"Text">(std::string_view("once"))));
+  }
+};
+
+struct Loop : ezs::Skill<Loop> {
+  static constexpr std::string_view name = "loop";
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::LaunchConfig&) const { return ezs::sequence(ezs::child<Loop>()); }
+};
+
+struct Tree : ezs::runtime::ExecutionObserver {
+  std::vector<ezs::runtime::TreeEntry> nodes;
+  std::vector<std::string> states;
+  void on_tree(const std::vector<ezs::runtime::TreeEntry>& n) override { nodes = n; }
+  void on_state(double, const std::string& path, ezs::runtime::Status s, const std::string&) override {
+    states.push_back(path + ":" + ezs::runtime::to_string(s));
+  }
+};
+
+ezs::runtime::LoadedLaunch demo_world() {
+  ezs::runtime::LaunchOptions o;
+  o.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
+  return ezs::runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+}
+
+ezs::runtime::SkillRegistry skills() {
+  ezs::runtime::SkillRegistry r;
+  r.add<Say>();
+  r.add<Announce>();
+  return r;
+}
+
+std::map<std::string, ezs::runtime::PrimitiveFactory> implementations() {
+  return {{"say", [] { return std::make_unique<SayImpl>(); }}};
+}
+
+const ezs::runtime::Task announce_task = ezs::runtime::read_task_text(
+    "<task name=\"t\">\n<sequence_star>\n<skill type=\"announce\"/>\n</sequence_star>\n</task>\n", "t.xml");
+
+}  // namespace
+
+TEST_CASE("a configured tree is checked and executed identically: the same nodes, the same bindings") {
+  auto world = demo_world();
+  const auto registry = skills();
+  const ezs::LaunchConfig config{{"mode", "twice"}, {"label", "hi"}};
+  ezs::runtime::Report report;
+  const ezs::runtime::LaunchTrees trees = ezs::runtime::build_launch_trees(&announce_task, registry, config, report);
+  CHECK(report.problems.empty());
+  const ezs::any_tree& checked = *trees.tree_of(&ezs::skill_info_v<Announce>);
+  CHECK(ezs::check_tree(ezs::skill_info_v<Announce>, checked.view()).empty());
+  REQUIRE(checked.nodes.size() == 3);
+  REQUIRE(checked.bindings.size() == 2);
+
+  ezs_test::FakeEnvironment env;
+  Tree observer;
+  said.clear();
+  ezs::runtime::Executor executor(implementations(), *world.scene, env, observer);
+  const auto result = executor.run(trees);
+  CHECK(result.status == ezs::runtime::Status::success);
+  // The nodes that ran are the checked records, and each said what its checked binding specifies.
+  std::vector<std::string> paths;
+  for (const auto& n : observer.nodes) paths.push_back(n.path);
+  CHECK(paths == std::vector<std::string>{"t/sequence_star@2", "t/sequence_star@2/announce@3",
+                                          "t/sequence_star@2/announce@3/sequence_star#0",
+                                          "t/sequence_star@2/announce@3/sequence_star#0/say#1",
+                                          "t/sequence_star@2/announce@3/sequence_star#0/say#2"});
+  CHECK(said == std::vector<std::string>{std::string(checked.bindings[0].value.text),
+                                         std::string(checked.bindings[1].value.text)});
+  CHECK(said == std::vector<std::string>{"label: hi", "hi"});
+}
+
+TEST_CASE("values from the configuration are owned by the tree: it runs after the configuration is gone") {
+  auto world = demo_world();
+  const auto registry = skills();
+  ezs::runtime::Report report;
+  ezs::runtime::LaunchTrees trees;
+  {
+    ezs::LaunchConfig config;
+    config.set("mode", "twice");
+    config.set("label", std::string(40, 'x'));  // longer than any small-string buffer: on the heap
+    trees = ezs::runtime::build_launch_trees(&announce_task, registry, config, report);
+  }
+  ezs_test::FakeEnvironment env;
+  Tree observer;
+  said.clear();
+  ezs::runtime::Executor executor(implementations(), *world.scene, env, observer);
+  CHECK(executor.run(trees).status == ezs::runtime::Status::success);
+  CHECK(said == std::vector<std::string>{"label: " + std::string(40, 'x'), std::string(40, 'x')});
+}
+
+TEST_CASE("a primitive without an implementation fails the run before the first tick") {
+  auto world = demo_world();
+  const auto registry = skills();
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(&announce_task, registry, {}, report);
+  ezs_test::FakeEnvironment env;
+  Tree observer;
+  ezs::runtime::Executor executor({}, *world.scene, env, observer);
+  const auto result = executor.run(trees);
+  CHECK(result.status == ezs::runtime::Status::failure);
+  CHECK(result.failure == "t/sequence_star@2/announce@3/sequence_star#0/say#1: no implementation of primitive 'say'");
+  CHECK(observer.states.empty());
+  CHECK(env.t == 0);
+}
+
+TEST_CASE("a compound skill that contains itself is reported at launch and does not run") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Loop>();
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(nullptr, registry, {}, report);
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].code == "compound-cycle");
+  CHECK(report.problems[0].message ==
+        "compound skill 'loop' has 'loop' as a descendant of itself ('loop' -> 'loop'): its tree would never end");
+  CHECK_FALSE(trees.runnable);
+}
