@@ -11,8 +11,8 @@ doctest_discover_tests(test_e2e TEST_PREFIX "e2e.")
 add_test(NAME e2e.cli.demo COMMAND ezskiros demo --quiet --record ${CMAKE_CURRENT_BINARY_DIR}/demo_record.json)
 set_tests_properties(e2e.cli.demo PROPERTIES PASS_REGULAR_EXPRESSION "task 'demo' succeeded")
 
-# ezs::launch<...>: a user's own launcher with a skill of theirs; its check finds an inferred parameter of it
-# that the scene cannot ground.
+# ezs::launch<...>: a user's own launcher with a primitive skill of theirs (description and implementation):
+# its check is clean and its run executes the user's implementation to success.
 add_executable(launcher_example launcher_example.cpp)
 target_link_libraries(launcher_example PRIVATE ezskiros::launcher)
 ezskiros_warnings(launcher_example)
@@ -23,7 +23,19 @@ set_tests_properties(e2e.launcher.check_clean PROPERTIES PASS_REGULAR_EXPRESSION
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/inspect_task.xml
   "<task name=\"look\">\n  <skill type=\"inspect\" Object=\"skiros:Product-9\"/>\n</task>\n")
 add_test(NAME e2e.launcher.run_user_skill
-  COMMAND launcher_example run --quiet --scene ${PROJECT_SOURCE_DIR}/skills/app/demo/workcell.turtle
+  COMMAND launcher_example run --scene ${PROJECT_SOURCE_DIR}/skills/app/demo/workcell.turtle
           --task ${CMAKE_CURRENT_BINARY_DIR}/inspect_task.xml)
-set_tests_properties(e2e.launcher.run_user_skill PROPERTIES PASS_REGULAR_EXPRESSION "no implementation of primitive 'inspect'")
-set_tests_properties(e2e.launcher.run_user_skill PROPERTIES WILL_FAIL FALSE)
+set_tests_properties(e2e.launcher.run_user_skill PROPERTIES PASS_REGULAR_EXPRESSION
+  "inspected skiros:Product-9 on skiros:TableSpot-6.*task 'look' succeeded")
+
+# The launcher's list at compile time: a listed primitive needs its implementation; no library name reused.
+get_target_property(onto_header ezskiros_onto EZS_GENERATED_HEADER)
+get_filename_component(onto_include ${onto_header} DIRECTORY)
+get_filename_component(onto_include ${onto_include}/../.. ABSOLUTE)
+set(launcher_test_includes ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/skills/app/include
+    ${PROJECT_SOURCE_DIR}/skills/library/include ${PROJECT_SOURCE_DIR}/skills/runtime/include
+    ${PROJECT_SOURCE_DIR}/ontology/include ${onto_include})
+file(GLOB launch_compile_fail CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
+foreach(src IN LISTS launch_compile_fail)
+  ezskiros_compile_fail_test(SOURCE ${src} INCLUDES ${launcher_test_includes})
+endforeach()

@@ -8,6 +8,7 @@
 
 #include "ezskiros/runtime/check_command.hpp"
 #include "ezskiros/runtime/executor.hpp"
+#include "ezskiros/runtime/launch_checker.hpp"
 #include "stub_nodes.hpp"
 
 namespace {
@@ -139,6 +140,34 @@ TEST_CASE("a primitive without an implementation fails the run before the first 
   CHECK(result.failure == "t/sequence_star@2/announce@3/sequence_star#0/say#1: no implementation of primitive 'say'");
   CHECK(observer.states.empty());
   CHECK(env.t == 0);
+}
+
+TEST_CASE("missing-primitive: a primitive the task reaches through a compound, without an implementation") {
+  auto world = demo_world();
+  const auto registry = skills();  // Say is registered as a description only
+  ezs::runtime::LaunchInputs in;
+  in.skills = &registry;
+  in.task = &announce_task;
+  in.scene = world.scene.get();
+  in.loaded = world.ontology.get();
+  const auto checked = ezs::runtime::check_launch_trees(in);
+  std::vector<std::string> found;
+  for (const auto& p : checked.report.problems)
+    if (p.code == "missing-primitive") found.push_back(p.message);
+  CHECK(found == std::vector<std::string>{"compound skill 'announce' has the child 'say', a primitive skill this "
+                                          "program has no implementation of: it would fail when it starts"});
+  ezs::runtime::SkillRegistry implemented;
+  implemented.add<Say>(/*implemented=*/true);
+  implemented.add<Announce>();
+  in.skills = &implemented;
+  for (const auto& p : ezs::runtime::check_launch_trees(in).report.problems) CHECK(p.code != "missing-primitive");
+}
+
+TEST_CASE("two skills with one name in a registry are an error, never a replacement") {
+  ezs::runtime::SkillRegistry r;
+  r.add<Say>();
+  CHECK_THROWS_WITH_AS(r.add<Say>(), "two skills are named 'say' [docs/troubleshooting.md#duplicate-skill]",
+                       std::invalid_argument);
 }
 
 TEST_CASE("a compound skill that contains itself is reported at launch and does not run") {

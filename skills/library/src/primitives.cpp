@@ -1,6 +1,9 @@
-// The primitives of the library: move_arm plans and executes, the gripper opens and closes in the simulation,
-// the world-model utilities change the world model in one step.
+// The primitives of the library, written as users write theirs (ezs::runtime::PrimitiveOf<S>): move_arm plans
+// and executes, the gripper opens and closes in the simulation, the world-model utilities change the world model
+// in one step. Parameters are read through the descriptions' members, ontology terms through the generated ::iri.
 #include <cstdio>
+
+#include <ezskiros/library/primitives.hpp>
 
 #include "ezskiros/library/sim_environment.hpp"
 
@@ -8,26 +11,29 @@ namespace ezs::library {
 
 namespace {
 
-const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
 using runtime::PrimitiveContext;
+using runtime::PrimitiveOf;
 using runtime::Status;
+
+const std::string kAt(skiros::at::iri), kContain(skiros::contain::iri), kContainerState(skiros::ContainerState::iri);
+const std::string kXsdString = kXsdString;
 
 SimEnvironment& env(PrimitiveContext& c) {
   return dynamic_cast<SimEnvironment&>(c.environment);
 }
 
-class MoveArm : public runtime::Primitive {
+class MoveArmImpl : public PrimitiveOf<MoveArm> {
  public:
   Status on_start(PrimitiveContext& c) override {
-    target_ = element_pose(c.world, c.param("Target"));
+    target_ = element_pose(c.world, c[skill.Target]);
     const planner::PlanResult r = env(c).plan_to(target_);
     if (!r.ok) {
-      failure = "cannot plan to " + c.world.curie(c.param("Target")) + ": " + r.reason;
+      failure = "cannot plan to " + c.world.curie(c[skill.Target]) + ": " + r.reason;
       return Status::failure;
     }
     char msg[160];
     std::snprintf(msg, sizeof msg, "planned to %s in %.1f ms: %zu waypoints, %.2f s",
-                  c.world.curie(c.param("Target")).c_str(), r.planning_seconds * 1000, r.path.size(),
+                  c.world.curie(c[skill.Target]).c_str(), r.planning_seconds * 1000, r.path.size(),
                   r.trajectory.duration());
     c.observer.on_message(c.environment.time(), c.path, msg);
     env(c).sim().follow(r.trajectory);
@@ -42,8 +48,8 @@ class MoveArm : public runtime::Primitive {
       failure = msg;
       return Status::failure;
     }
-    for (const auto& old : c.world.objects(c.param("Arm"), S + "at")) c.unrelate(c.param("Arm"), S + "at", old);
-    c.relate(c.param("Arm"), S + "at", c.param("Target"));
+    for (const auto& old : c.world.objects(c[skill.Arm], kAt)) c.unrelate(c[skill.Arm], kAt, old);
+    c.relate(c[skill.Arm], kAt, c[skill.Target]);
     return Status::success;
   }
   void on_preempt(PrimitiveContext& c) override {
@@ -55,7 +61,7 @@ class MoveArm : public runtime::Primitive {
   Eigen::Isometry3d target_;
 };
 
-class GripperOpen : public runtime::Primitive {
+class GripperOpenImpl : public PrimitiveOf<GripperOpen> {
  public:
   Status on_start(PrimitiveContext& c) override {
     env(c).sim().set_gripper(0.04);
@@ -63,12 +69,12 @@ class GripperOpen : public runtime::Primitive {
   }
   Status execute(PrimitiveContext& c) override {
     if (env(c).sim().moving()) return Status::running;
-    c.set_value(c.param("Gripper"), S + "ContainerState", {"Empty", "http://www.w3.org/2001/XMLSchema#string"});
+    c.set_value(c[skill.Gripper], kContainerState, {"Empty", kXsdString});
     return Status::success;
   }
 };
 
-class GripperClose : public runtime::Primitive {
+class GripperCloseImpl : public PrimitiveOf<GripperClose> {
  public:
   Status on_start(PrimitiveContext& c) override {
     env(c).sim().set_gripper(0.0);
@@ -77,58 +83,55 @@ class GripperClose : public runtime::Primitive {
   Status execute(PrimitiveContext& c) override {
     if (env(c).sim().moving() && !env(c).sim().held()) return Status::running;
     const auto held = env(c).sim().held();
-    if (!held || *held != c.param("Object")) {
-      failure = "the gripper closed without holding " + c.world.curie(c.param("Object"));
+    if (!held || *held != c[skill.Object]) {
+      failure = "the gripper closed without holding " + c.world.curie(c[skill.Object]);
       return Status::failure;
     }
-    c.set_value(c.param("Gripper"), S + "ContainerState", {"Full", "http://www.w3.org/2001/XMLSchema#string"});
+    c.set_value(c[skill.Gripper], kContainerState, {"Full", kXsdString});
     return Status::success;
   }
 };
 
-class WmMoveObject : public runtime::Primitive {
+class WmMoveObjectImpl : public PrimitiveOf<WmMoveObject> {
  public:
   Status execute(PrimitiveContext& c) override {
-    c.unrelate(c.param("StartLocation"), S + "contain", c.param("Object"));
-    c.relate(c.param("TargetLocation"), S + "contain", c.param("Object"));
+    c.unrelate(c[skill.StartLocation], kContain, c[skill.Object]);
+    c.relate(c[skill.TargetLocation], kContain, c[skill.Object]);
     return Status::success;
   }
 };
 
-class WmSetRelation : public runtime::Primitive {
+class WmSetRelationImpl : public PrimitiveOf<WmSetRelation> {
  public:
   Status execute(PrimitiveContext& c) override {
-    const bool set = c.param("RelationState") != "false" && c.param("RelationState") != "0";
+    const bool set = c[skill.RelationState] != "false" && c[skill.RelationState] != "0";
     if (set)
-      c.relate(c.param("Src"), c.param("Relation"), c.param("Dst"));
+      c.relate(c[skill.Src], c[skill.Relation], c[skill.Dst]);
     else
-      c.unrelate(c.param("Src"), c.param("Relation"), c.param("Dst"));
+      c.unrelate(c[skill.Src], c[skill.Relation], c[skill.Dst]);
     return Status::success;
   }
 };
 
-class WmSetProperties : public runtime::Primitive {
+class WmSetPropertiesImpl : public PrimitiveOf<WmSetProperties> {
  public:
   Status execute(PrimitiveContext& c) override {
-    c.set_value(c.param("Src"), c.param("Property"), {c.param("Value"), ""});
+    c.set_value(c[skill.Src], c[skill.Property], {c[skill.Value], ""});
     return Status::success;
   }
 };
 
-template <class P>
-runtime::PrimitiveFactory factory() {
-  return [] { return std::make_unique<P>(); };
+template <class I>
+std::pair<std::string, runtime::PrimitiveFactory> implementation() {
+  return {std::string(I::skill_type::name), [] { return std::make_unique<I>(); }};
 }
 
 }  // namespace
 
 std::map<std::string, runtime::PrimitiveFactory> primitives() {
-  return {{"move_arm", factory<MoveArm>()},
-          {"gripper_open", factory<GripperOpen>()},
-          {"gripper_close", factory<GripperClose>()},
-          {"wm_move_object", factory<WmMoveObject>()},
-          {"wm_set_relation", factory<WmSetRelation>()},
-          {"wm_set_properties", factory<WmSetProperties>()}};
+  return {implementation<MoveArmImpl>(),       implementation<GripperOpenImpl>(),
+          implementation<GripperCloseImpl>(),  implementation<WmMoveObjectImpl>(),
+          implementation<WmSetRelationImpl>(), implementation<WmSetPropertiesImpl>()};
 }
 
 }  // namespace ezs::library

@@ -75,7 +75,10 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   };
   env.after_plan = [&](double t, const planner::PlanResult& r) { recorder.on_plan(t, r); };
   recorder.sample(env.sim());
-  runtime::Executor executor(primitives(), *l.scene, env, recorder);
+  // The library's primitives, and those of the launcher's own list (ezs::runtime::PrimitiveOf<S>).
+  std::map<std::string, runtime::PrimitiveFactory> implementations = primitives();
+  implementations.merge(skills.implementations());
+  runtime::Executor executor(std::move(implementations), *l.scene, env, recorder);
   outcome.simulated = true;
   int signal = 0;
   {

@@ -10,9 +10,11 @@ const std::string kEmpty;
 constexpr int kMaxCompoundDepth = 64;  // a cycle is a launch error (compound-cycle); this only bounds the stack
 }  // namespace
 
-const std::string& PrimitiveContext::param(std::string_view name) const {
-  const int i = skill.param_index(name);
+const std::string& PrimitiveContext::value_at(int i) const {
   return i >= 0 && static_cast<std::size_t>(i) < params.size() ? params[static_cast<std::size_t>(i)] : kEmpty;
+}
+const std::string& PrimitiveContext::param(std::string_view name) const {
+  return value_at(skill.param_index(name));
 }
 void PrimitiveContext::relate(const std::string& s, const std::string& p, const std::string& o) const {
   if (world.relate(s, p, o))

@@ -30,6 +30,7 @@ CheckedLaunch check_launch_trees(const LaunchInputs& in) {
   if (in.skills != nullptr) out.trees = build_launch_trees(in.task, *in.skills, in.config, report);
   check_configured_trees(in, out.trees, report);
   if (in.task != nullptr) check_task(in, out.trees, report);
+  check_implementations(in, out.trees, report);
   return out;
 }
 

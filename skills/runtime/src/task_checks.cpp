@@ -2,6 +2,9 @@
 // of the right class that exists, a literal of its datatype, a known term), the compound-skill tree rules
 // applied to the task tree, and a warning for inferred parameters the scene cannot ground.
 
+#include <functional>
+#include <set>
+
 #include "ezskiros/runtime/class_lattice.hpp"
 #include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
@@ -152,6 +155,28 @@ void check_configured_trees(const LaunchInputs& in, const LaunchTrees& trees, Re
     for (const auto& p : check_tree(*s.info, t->view()))
       report.error(p.code, p.file, static_cast<int>(p.line), p.message);
   }
+}
+
+void check_implementations(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {
+  if (in.skills == nullptr || !trees.task) return;
+  std::set<const skill_info*> seen;
+  // The task's tree, then the tree of each compound skill it reaches: every primitive that could start.
+  std::function<void(const any_tree&, const std::string& where)> visit = [&](const any_tree& t,
+                                                                             const std::string& where) {
+    for (const auto& n : t.nodes) {
+      if (n.kind != node_kind::skill || n.skill == nullptr || !seen.insert(n.skill).second) continue;
+      if (const any_tree* sub = trees.tree_of(n.skill)) {
+        visit(*sub, "compound skill '" + std::string(n.skill->name) + "' has the child");
+        continue;
+      }
+      const RegisteredSkill* s = in.skills->find(n.skill->name);
+      if (s != nullptr && s->implemented) continue;
+      report.error("missing-primitive", n.at.file, static_cast<int>(n.at.line),
+                   where + " '" + std::string(n.skill->name) +
+                       "', a primitive skill this program has no implementation of: it would fail when it starts");
+    }
+  };
+  visit(trees.task->records, "the task has the skill");
 }
 
 }  // namespace ezs::runtime

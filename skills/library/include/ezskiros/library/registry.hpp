@@ -7,9 +7,27 @@
 
 namespace ezs::library {
 
+template <class... S>
+struct skill_list {};
+
+/// The library's primitive skills: implemented by library::primitives() (skills/library/src/primitives.cpp).
+using primitive_skills = skill_list<MoveArm, GripperOpen, GripperClose, WmSetRelation, WmSetProperties, WmMoveObject>;
+/// The library's compound skills.
+using compound_skills = skill_list<Pick, Place, PickAndPlace>;
+
+namespace detail {
+template <class... P, class... C>
+runtime::SkillRegistry make(skill_list<P...>, skill_list<C...>) {
+  static_assert(check_descriptions<P..., C...>());
+  runtime::SkillRegistry r;
+  (r.add<P>(/*implemented=*/true), ...);
+  (r.add<C>(), ...);
+  return r;
+}
+}  // namespace detail
+
 inline runtime::SkillRegistry registry() {
-  return runtime::make_registry<MoveArm, GripperOpen, GripperClose, WmSetRelation, WmSetProperties, WmMoveObject, Pick,
-                                Place, PickAndPlace>();
+  return detail::make(primitive_skills{}, compound_skills{});
 }
 
 }  // namespace ezs::library

@@ -1,6 +1,7 @@
 // A primitive skill's implementation: what the executor calls while a primitive skill node runs.
 #pragma once
 
+#include <concepts>
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,8 +23,14 @@ struct PrimitiveContext {
   const skill_info& skill;
   const Binding& params;  // by parameter index: element IRIs, literal text, term IRIs
   std::string path;
-  /// The value of the parameter called `name` ("" if unbound).
+  /// The value of parameter `p`, a member of the skill's description: `c[skill.Target]` in a PrimitiveOf<S>
+  /// (an element IRI, a literal's text or a term IRI; "" if unbound).
+  template <class P>
+  requires requires(const P& q) { q.ezs_index; }
+  [[nodiscard]] const std::string& operator[](const P& p) const { return value_at(p.ezs_index); }
+  /// The value of the parameter called `name` ("" if unbound): for code that has only the name.
   [[nodiscard]] const std::string& param(std::string_view name) const;
+  [[nodiscard]] const std::string& value_at(int index) const;
   /// Applies world-model changes in one step and reports them.
   void relate(const std::string& s, const std::string& p, const std::string& o) const;
   void unrelate(const std::string& s, const std::string& p, const std::string& o) const;
@@ -44,5 +51,29 @@ class Primitive {
 };
 
 using PrimitiveFactory = std::function<std::unique_ptr<Primitive>()>;
+
+/// The implementation of primitive skill S, written next to its description and passed to ezs::launch:
+///
+///   struct Inspect : ezs::Skill<Inspect> { ... EZS_REQUIRED(skiros::Product, Object); ... };
+///   struct InspectImpl : ezs::runtime::PrimitiveOf<Inspect> {
+///     Status execute(ezs::runtime::PrimitiveContext& c) override { ... c[skill.Object] ... }
+///   };
+///   int main(int argc, char** argv) { return ezs::launch<InspectImpl, Pick>(argc, argv); }
+///
+/// Its parameters are read through the description's members (`skill.Object`), so a misspelled one does not
+/// compile.
+template <class S>
+class PrimitiveOf : public Primitive {
+ public:
+  using skill_type = S;
+
+ protected:
+  const S skill = S();  // value-initialized in place (no copy: its parameters know their owner)
+};
+
+template <class T>
+concept primitive_implementation = std::derived_from<T, Primitive> && requires {
+  typename T::skill_type;
+} && std::derived_from<T, PrimitiveOf<typename T::skill_type>>;
 
 }  // namespace ezs::runtime

@@ -3,12 +3,15 @@
 #pragma once
 
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <ezskiros/dsl/tree_report.hpp>
 #include <ezskiros/ezskiros.hpp>
+
+#include "ezskiros/runtime/primitive.hpp"
 
 namespace ezs::runtime {
 
@@ -17,18 +20,40 @@ struct RegisteredSkill {
   any_tree (*tree)(const LaunchConfig&) = nullptr;  // empty for primitives
   bool compound = false;
   bool configured = false;  // its tree depends on launch configuration
+  /// Primitives: whether the program that runs the skills implements it, and, where this registry carries it,
+  /// the implementation (a user's PrimitiveOf<S>; the library's come from library::primitives()).
+  bool implemented = false;
+  PrimitiveFactory implementation;
 };
 
 class SkillRegistry {
  public:
+  /// Adds skill S (its description). Two skills with one name are an error, never a replacement: throws
+  /// std::invalid_argument (a launcher's list is checked at compile time instead).
   template <skill_description S>
-  void add() {
+  void add(bool implemented = false) {
     RegisteredSkill r;
     r.info = &skill_info_v<S>;
     r.tree = &tree_of<S>;
     r.compound = static_compound<S> || configured_compound<S>;
     r.configured = configured_compound<S>;
-    skills_[std::string(S::name)] = r;
+    r.implemented = implemented;
+    if (!skills_.emplace(std::string(S::name), r).second)
+      throw std::invalid_argument("two skills are named '" + std::string(S::name) +
+                                  "' [docs/troubleshooting.md#duplicate-skill]");
+  }
+  /// Adds the skill that implementation I implements, with I as its implementation.
+  template <primitive_implementation I>
+  void add_implementation() {
+    add<typename I::skill_type>(true);
+    skills_.at(std::string(I::skill_type::name)).implementation = [] { return std::make_unique<I>(); };
+  }
+  /// The implementations this registry carries, by skill name.
+  [[nodiscard]] std::map<std::string, PrimitiveFactory> implementations() const {
+    std::map<std::string, PrimitiveFactory> out;
+    for (const auto& [n, s] : skills_)
+      if (s.implementation) out.emplace(n, s.implementation);
+    return out;
   }
   [[nodiscard]] const RegisteredSkill* find(std::string_view name) const {
     auto it = skills_.find(std::string(name));
