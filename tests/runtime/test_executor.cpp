@@ -29,6 +29,27 @@ class SayImpl : public ezs::runtime::Primitive {
   }
 };
 
+std::vector<std::string> calls;  // what Wait's implementation was called with, in order
+
+struct Wait : ezs::Skill<Wait> {
+  static constexpr std::string_view name = "wait";
+  constexpr void description() {}
+};
+
+class WaitImpl : public ezs::runtime::PrimitiveOf<Wait> {
+ public:
+  ezs::runtime::Status on_start(ezs::runtime::PrimitiveContext&) override {
+    calls.push_back("on_start");
+    return ezs::runtime::Status::running;
+  }
+  ezs::runtime::Status execute(ezs::runtime::PrimitiveContext&) override {
+    calls.push_back("execute");
+    return ezs::runtime::Status::running;  // forever, until preempted
+  }
+  void on_preempt(ezs::runtime::PrimitiveContext&) override { calls.push_back("on_preempt"); }
+  void on_end(ezs::runtime::PrimitiveContext&) override { calls.push_back("on_end"); }
+};
+
 // Its tree depends on configuration; the value it says is built from a configured one (a temporary string).
 struct Announce : ezs::Skill<Announce> {
   static constexpr std::string_view name = "announce";
@@ -38,6 +59,17 @@ struct Announce : ezs::Skill<Announce> {
       return ezs::sequence_star(ezs::child<Say>(ezs::specify<"Text">(std::string("label: ") + c.get("label"))),
                                 ezs::child<Say>(ezs::specify<"Text">(c.get("label"))));
     return ezs::sequence_star(ezs::child<Say>(ezs::specify<"Text">(std::string_view("once"))));
+  }
+};
+
+// A retry count from configuration: what the compiler cannot see is checked when the tree is built at launch.
+constexpr unsigned kRetryLine = __LINE__ + 5;  // the retry_on_fail call
+struct Retrying : ezs::Skill<Retrying> {
+  static constexpr std::string_view name = "retrying";
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::LaunchConfig& c) const {
+    return ezs::retry_on_fail(std::stoi(c.get("retries", "1")),
+                              ezs::child<Say>(ezs::specify<"Text">(std::string_view("again"))));
   }
 };
 
@@ -168,6 +200,52 @@ TEST_CASE("two skills with one name in a registry are an error, never a replacem
   r.add<Say>();
   CHECK_THROWS_WITH_AS(r.add<Say>(), "two skills are named 'say' [docs/troubleshooting.md#duplicate-skill]",
                        std::invalid_argument);
+}
+
+TEST_CASE("a primitive its parent stops ticking gets on_preempt, then on_end; the node fails as preempted") {
+  auto world = demo_world();
+  ezs::runtime::SkillRegistry registry;
+  registry.add_implementation<WaitImpl>();
+  registry.add<Say>(true);
+  const auto task = ezs::runtime::read_task_text(
+      "<task name=\"t\">\n<parallel_fs>\n<skill type=\"wait\"/>\n<sequence_star>\n<skill type=\"say\" Text=\"a\"/>\n"
+      "<skill type=\"say\" Text=\"b\"/>\n</sequence_star>\n</parallel_fs>\n</task>\n",
+      "t.xml");
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
+  ezs_test::FakeEnvironment env;
+  Tree observer;
+  calls.clear();
+  said.clear();
+  auto impl = implementations();
+  impl.merge(registry.implementations());
+  ezs::runtime::Executor executor(std::move(impl), *world.scene, env, observer);
+  const auto result = executor.run(trees);
+  CHECK(result.status == ezs::runtime::Status::success);  // the sequence finished first
+  CHECK(said == std::vector<std::string>{"a", "b"});
+  CHECK(calls == std::vector<std::string>{"on_start", "execute", "on_preempt", "on_end"});
+  CHECK(observer.states ==
+        std::vector<std::string>{
+            "t/parallel_fs@2:running", "t/parallel_fs@2/wait@3:running", "t/parallel_fs@2/sequence_star@4:running",
+            "t/parallel_fs@2/sequence_star@4/say@5:running", "t/parallel_fs@2/sequence_star@4/say@5:success",
+            "t/parallel_fs@2/sequence_star@4/say@6:running", "t/parallel_fs@2/sequence_star@4/say@6:success",
+            "t/parallel_fs@2/sequence_star@4:success", "t/parallel_fs@2/wait@3:failure", "t/parallel_fs@2:success"});
+}
+
+TEST_CASE("retry-count: a configured retry count out of range is a launch error naming the line") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Say>(true);
+  registry.add<Retrying>();
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(nullptr, registry, {{"retries", "-1"}}, report);
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].code == "retry-count");
+  CHECK(report.problems[0].line == static_cast<int>(kRetryLine));
+  CHECK(report.problems[0].message == "compound skill 'retrying': retry_on_fail(-1, ...) needs 0..1000 retries");
+  CHECK_FALSE(trees.runnable);
+  ezs::runtime::Report fine;
+  CHECK(ezs::runtime::build_launch_trees(nullptr, registry, {{"retries", "1000"}}, fine).runnable);
+  CHECK(fine.problems.empty());
 }
 
 TEST_CASE("a compound skill that contains itself is reported at launch and does not run") {

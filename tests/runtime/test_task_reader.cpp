@@ -48,7 +48,11 @@ TEST_CASE("bad task files: an error with file and line, never a crash") {
         "t.xml:2: error: <skill> needs a type attribute (the skill's name)");
   CHECK(error("<task>\n<skill type=\"a\"/></task>") == "t.xml:1: error: <task> needs a name attribute");
   CHECK(error("<task name=\"t\"><retry_on_fail n=\"x\"><skill type=\"a\"/></retry_on_fail></task>") ==
-        "t.xml:1: error: <retry_on_fail> needs n=\"<0..1000>\"");
+        "t.xml:1: error: <retry_on_fail> needs n=\"<0..1000>\" [docs/troubleshooting.md#retry-count]");
+  for (const char* n : {"-1", "1001", "99999999999999999999"})
+    CHECK(error(std::string("<task name=\"t\">\n<retry_on_fail n=\"") + n +
+                "\"><skill type=\"a\"/></retry_on_fail></task>") ==
+          "t.xml:2: error: <retry_on_fail> needs n=\"<0..1000>\" [docs/troubleshooting.md#retry-count]");
   CHECK(error(std::string("\x00\x01\x02binary", 9)).rfind("t.xml:1: error: not well-formed XML", 0) == 0);
   CHECK(error("<plan/>") == "t.xml:1: error: the root element is <plan>, not <task>");
   std::string deep = "<task name=\"t\">";

@@ -21,6 +21,7 @@ inline void parent_and_child_parameter_classes_cannot_both_hold__see_troubleshoo
 inline void
 pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction() {}
 inline void two_skills_share_a_name__see_troubleshooting_md_duplicate_skill() {}
+inline void retry_count_is_outside_0_to_1000__see_troubleshooting_md_retry_count() {}
 inline void too_many_nodes_in_one_tree__see_troubleshooting_md_capacity() {}
 inline void too_many_parameters_in_one_skill__see_troubleshooting_md_capacity() {}
 inline void too_many_conditions_in_one_set__see_troubleshooting_md_capacity() {}

@@ -253,10 +253,17 @@ EZS_PROCESSOR_(parallel_ff, parallel_ff)
 EZS_PROCESSOR_(parallel_fs, parallel_fs)
 #undef EZS_PROCESSOR_
 
-/// Its child, retried up to `n` times after a failure.
+/// The most retries `retry_on_fail` takes, in `expand()` and in task files (docs/processors.md).
+inline constexpr int max_retries = 1000;
+
+/// Its child, retried up to `n` times after a failure (0 <= n <= max_retries).
 template <tree_node Child>
-constexpr auto retry_on_fail(int n, const Child& c) {
-  return detail::processor<node_kind::retry_on_fail>(n, {}, c);
+constexpr auto retry_on_fail(int n, const Child& c, const char* file = __builtin_FILE(),
+                             unsigned line = __builtin_LINE()) {
+  // Out of range at compile time: an error at this call; in a tree built at launch: a launch error (retry-count).
+  if (__builtin_is_constant_evaluated() && (n < 0 || n > max_retries))
+    diagnostic::retry_count_is_outside_0_to_1000__see_troubleshooting_md_retry_count();
+  return detail::processor<node_kind::retry_on_fail>(n, {file, line}, c);
 }
 /// Its child; a failure is reported as success.
 template <tree_node Child>

@@ -149,16 +149,32 @@ class CycleFinder {
   }
 };
 
+/// A tree built at launch can carry what the compiler would have refused: a retry count out of range.
+bool retry_counts_in_range(const skill_info& owner, const any_tree& t, Report& report) {
+  bool ok = true;
+  for (const auto& n : t.nodes)
+    if (n.kind == node_kind::retry_on_fail && (n.retries < 0 || n.retries > max_retries)) {
+      report.error("retry-count", n.at.file, static_cast<int>(n.at.line),
+                   "compound skill '" + std::string(owner.name) + "': retry_on_fail(" + std::to_string(n.retries) +
+                       ", ...) needs 0.." + std::to_string(max_retries) + " retries");
+      ok = false;
+    }
+  return ok;
+}
+
 }  // namespace
 
 LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, const LaunchConfig& config,
                                Report& report) {
   LaunchTrees out;
+  bool retries_ok = true;
   for (const auto& name : skills.names()) {
     const RegisteredSkill& s = *skills.find(name);
-    if (s.compound) out.compounds.emplace(s.info, s.tree(config));
+    if (!s.compound) continue;
+    const any_tree& t = out.compounds.emplace(s.info, s.tree(config)).first->second;
+    retries_ok = retry_counts_in_range(*s.info, t, report) && retries_ok;
   }
-  out.runnable = CycleFinder(out, report).run();
+  out.runnable = CycleFinder(out, report).run() && retries_ok;
   if (task != nullptr) {
     out.task.emplace();
     out.task->name = task->name;

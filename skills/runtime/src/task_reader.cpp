@@ -121,7 +121,9 @@ class Reader {
       const std::string count = attr(n, "n");
       char* end = nullptr;
       const long v = std::strtol(count.c_str(), &end, 10);
-      if (count.empty() || *end != '\0' || v < 0 || v > 1000) fail(n, "<retry_on_fail> needs n=\"<0..1000>\"");
+      if (count.empty() || *end != '\0' || v < 0 || v > max_retries)
+        fail(n, "<retry_on_fail> needs n=\"<0.." + std::to_string(max_retries) +
+                    ">\" [docs/troubleshooting.md#retry-count]");
       out.retries = static_cast<int>(v);
     }
     for (xmlNode* c = n->children; c != nullptr; c = c->next)
