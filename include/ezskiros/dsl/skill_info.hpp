@@ -4,7 +4,6 @@
 #pragma once
 
 #include <cstddef>
-#include <span>
 #include <string_view>
 
 #include <ezskiros/dsl/description_rules.hpp>
@@ -14,6 +13,17 @@ namespace ezs {
 
 /// Which compile-time diagnostic to raise against a child's parameter (tree rules).
 enum class blame_kind : std::uint8_t { bound_twice, remap_clash, unprovided, incompatible, sibling_contradiction };
+
+/// A read-only run of records (std::span without its header's compile cost).
+template <class T>
+struct record_span {
+  const T* items = nullptr;
+  std::size_t count = 0;
+  [[nodiscard]] constexpr std::size_t size() const { return count; }
+  [[nodiscard]] constexpr const T& operator[](std::size_t i) const { return items[i]; }
+  [[nodiscard]] constexpr const T* begin() const { return items; }
+  [[nodiscard]] constexpr const T* end() const { return items + count; }
+};
 
 struct skill_info {
   std::string_view name;
@@ -31,8 +41,8 @@ struct skill_info {
       if (params[i].name == n) return static_cast<int>(i);
     return -1;
   }
-  [[nodiscard]] constexpr std::span<const param_record> parameters() const { return {params, param_count}; }
-  [[nodiscard]] constexpr std::span<const condition_record> set(condition_set_id id) const {
+  [[nodiscard]] constexpr record_span<param_record> parameters() const { return {params, param_count}; }
+  [[nodiscard]] constexpr record_span<condition_record> set(condition_set_id id) const {
     const auto k = static_cast<std::size_t>(id);
     return {sets[k], set_sizes[k]};
   }
