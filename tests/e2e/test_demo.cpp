@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -99,6 +100,14 @@ TEST_CASE("the record describes the scene as simulated and the run: link poses p
   const auto j = nlohmann::json::parse(std::ifstream(path));
   CHECK(j["format"] == "ezskiros-record/2");
   CHECK(j["report"].is_null());  // a clean launch
+  // The whole tree, before it ran: the task's root, pick and place, their trees (a sequence_star of 6 and 5).
+  std::set<std::string> tree;
+  for (const auto& n : j["tree"]) tree.insert(n["node"].get<std::string>());
+  CHECK(tree.size() == 1 + (2 + 6) + (2 + 5));
+  CHECK(j["tree"][0]["node"] == "demo/sequence_star@3");
+  CHECK(j["tree"][0]["parent"] == "demo");
+  CHECK(tree.count("demo/sequence_star@3/place@5/sequence_star#0/wm_move_object#5") == 1);
+  for (const auto& e : j["events"]) CHECK(tree.count(e["node"].get<std::string>()) == 1);
   const auto& links = j["scene"]["links"];
   REQUIRE(links.size() == 10);  // the URDF's links with shapes: base to wrist_3, tool0, two fingers
   CHECK(links[0]["name"] == "base_link");

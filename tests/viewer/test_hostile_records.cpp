@@ -49,6 +49,12 @@ TEST_CASE("deep JSON, huge numbers and wrongly typed elements are refused, never
   CHECK(
       refusal("tcp_type.json", replaced(ezs_test::minimal_record(), "\"tcp_path\": [[0,0,0]]", "\"tcp_path\": [1]")) ==
       ":15: error: /trajectories/0/tcp_path/0: a tool path point is [x, y, z] (3 numbers)");
+  CHECK(refusal("tree_type.json",
+                replaced(ezs_test::minimal_record(), "\"events\":", "\"tree\": {\"node\": 1},\n\"events\":"))
+            .find("/tree: expected an array") != std::string::npos);
+  CHECK(refusal("tree_node.json", replaced(ezs_test::minimal_record(),
+                                           "\"events\":", "\"tree\": [{\"node\": 1, \"parent\": \"\"}],\n\"events\":"))
+            .find("/tree/0/node: expected a string, found 1") != std::string::npos);
 }
 
 TEST_CASE("fuzz regression: a shape without \"pose\" (a const json's operator[] on a missing key)") {
