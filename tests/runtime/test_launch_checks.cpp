@@ -111,6 +111,43 @@ TEST_CASE("task: a literal of the wrong datatype") {
         "skill 'wm_set_relation' parameter 'RelationState' is \"maybe\", which is not a boolean (xsd:boolean)");
 }
 
+TEST_CASE("task: a relation given as a term is held against its domain and range (the EzSkiROS paper's example)") {
+  const std::string task =
+      "<task name=\"mark\">\n  <skill type=\"wm_set_relation\" Src=\"skiros:Product-9\" Relation=\"cora:robotPart\"\n"
+      "         Dst=\"skiros:TableSpot-6\"/>\n</task>\n";
+  const auto r = run_checks(demo_scene(), task, "term_relation");
+  std::vector<std::string> found;
+  for (const auto& p : r.report.problems)
+    if (p.code == "term-relation") {
+      CHECK(p.line == 3);
+      found.push_back(p.message);
+    }
+  CHECK(found == std::vector<std::string>{
+                     "skill 'wm_set_relation': Src skiros:Product-9 (a skiros:Product) is outside the domain of "
+                     "Relation cora:robotPart (sumo:Device)",
+                     "skill 'wm_set_relation': Dst skiros:TableSpot-6 (a skiros:TableSpot) is outside the range of "
+                     "Relation cora:robotPart (cora:Robot)"});
+  // The relation the task means is clean.
+  const auto fine = run_checks(
+      demo_scene(),
+      "<task name=\"mark\">\n  <skill type=\"wm_set_relation\" Src=\"skiros:TableSpot-6\" Relation=\"skiros:contain\" "
+      "Dst=\"skiros:Product-9\"/>\n</task>\n",
+      "term_relation_fine");
+  for (const auto& p : fine.report.problems) CHECK(p.code != "term-relation");
+}
+
+TEST_CASE("task: a data property given as a term: the value must be of its datatype") {
+  const std::string task =
+      "<task name=\"weigh\">\n  <skill type=\"wm_set_properties\" Src=\"skiros:Product-9\" Property=\"skiros:Weight\" "
+      "Value=\"heavy\"/>\n</task>\n";
+  const auto r = run_checks(demo_scene(), task, "term_data");
+  const auto& p = r.only("term-relation");
+  CHECK(p.line == 2);
+  CHECK(p.message ==
+        "skill 'wm_set_properties': Value is \"heavy\", which is not a number (the range of Property skiros:Weight, "
+        "xsd:float)");
+}
+
 TEST_CASE("task: the compound-skill tree rules apply to task trees (remapped twice)") {
   const std::string task =
       "<task name=\"t\">\n  <param name=\"Cup\" type=\"skiros:Product\" value=\"skiros:Product-9\"/>\n"

@@ -25,5 +25,6 @@ inline void retry_count_is_outside_0_to_1000__see_troubleshooting_md_retry_count
 inline void too_many_nodes_in_one_tree__see_troubleshooting_md_capacity() {}
 inline void too_many_parameters_in_one_skill__see_troubleshooting_md_capacity() {}
 inline void too_many_conditions_in_one_set__see_troubleshooting_md_capacity() {}
+inline void too_many_term_relations_in_one_skill__see_troubleshooting_md_capacity() {}
 
 }  // namespace ezs::diagnostic

@@ -148,9 +148,32 @@ constexpr param_type param_type_of() {
 
 namespace detail {
 struct no_relations {};
+
+/// What an ezs::property_term parameter can say in description(): its value is a property that relates the
+/// value of `subject` to the value of `object` (wm_set_relation's `Relation.relates(Src, Dst)`). The launch checks
+/// hold the property's domain and range against the elements given (docs/launch-checks.md). Only a property
+/// term has it, so it never hides a generated relation member of the same name.
+template <class Self>
+struct term_relations {
+  template <class S, class O>
+  requires requires(const S& s, const O& o) {
+    s.ezs_index;
+    o.ezs_index;
+  }
+  constexpr void relates(const S& subject, const O& object, const char* file = __builtin_FILE(),
+                         unsigned line = __builtin_LINE()) const {
+    const Self& self = static_cast<const Self&>(*this);
+    self.ezs_owner->ezs_add_term_relation({self.ezs_index, subject.ezs_index, object.ezs_index, {file, line}});
+  }
+};
+
 template <class Self, class Class>
 struct relations_of {
   using type = no_relations;
+};
+template <class Self>
+struct relations_of<Self, property_term> {
+  using type = term_relations<Self>;
 };
 template <class Self, class Class>
 requires ontology_class<Class>

@@ -48,6 +48,16 @@ struct param_record {
   source_line at;
 };
 
+/// A description's "parameter `property` (an ezs::property_term) relates `subject` to `object`": the relation
+/// a skill such as wm_set_relation writes, checked against the property's domain and range where the values
+/// are known (docs/launch-checks.md#relations-given-as-terms).
+struct term_relation_record {
+  int property = -1;
+  int subject = -1;
+  int object = -1;
+  source_line at;
+};
+
 /// The CURIE and IRI of a class or property, one object per entity: records point at it, which keeps them
 /// small (constant evaluation copies them) and makes "the same property" a pointer comparison.
 struct entity_names {

@@ -18,6 +18,7 @@ class skill_base;
 class param_base {
  public:
   param_record ezs_record;
+  skill_base* ezs_owner;
   int ezs_index;
 
   constexpr param_base(skill_base* owner, param_record record);
@@ -41,6 +42,7 @@ class param_base {
 class skill_base {
  public:
   static constexpr std::size_t max_params = 32;
+  static constexpr std::size_t max_term_relations = 8;
 
   condition_set pre;   // must hold before the skill starts (inferred parameters are grounded from these)
   condition_set hold;  // must hold on every tick while it runs
@@ -52,6 +54,18 @@ class skill_base {
   [[nodiscard]] constexpr std::size_t param_count() const { return param_count_; }
   [[nodiscard]] constexpr const param_base& param(std::size_t i) const { return *params_[i]; }
   [[nodiscard]] constexpr const param_record* param_records() const { return records_; }
+  [[nodiscard]] constexpr std::size_t term_relation_count() const { return term_relation_count_; }
+  [[nodiscard]] constexpr const term_relation_record* term_relations() const { return term_relations_; }
+
+  /// Called by `Relation.relates(Src, Dst)` in description().
+  constexpr void ezs_add_term_relation(const term_relation_record& r) {
+    if (term_relation_count_ == max_term_relations) {
+      if (__builtin_is_constant_evaluated())
+        diagnostic::too_many_term_relations_in_one_skill__see_troubleshooting_md_capacity();
+      throw capacity_exceeded{"more than 8 relations given as terms in one skill"};
+    }
+    term_relations_[term_relation_count_++] = r;
+  }
 
   /// Called by each parameter's constructor, in declaration order: the index is the parameter's identity in
   /// condition records.
@@ -74,10 +88,12 @@ class skill_base {
   const param_base* params_[max_params]{};
   param_record records_[max_params]{};
   std::size_t param_count_ = 0;
+  term_relation_record term_relations_[max_term_relations]{};
+  std::size_t term_relation_count_ = 0;
 };
 
 constexpr param_base::param_base(skill_base* owner, param_record record)
-    : ezs_record(record), ezs_index(owner->ezs_register(this)) {}
+    : ezs_record(record), ezs_owner(owner), ezs_index(owner->ezs_register(this)) {}
 
 /// The CRTP base of a skill description: `struct Pick : ezs::Skill<Pick> { ... }`.
 template <class Self>

@@ -31,6 +31,8 @@ struct skill_info {
   param_record params[skill_base::max_params]{};
   std::size_t set_sizes[3]{};
   condition_record sets[3][condition_set::capacity]{};
+  std::size_t term_relation_count = 0;
+  term_relation_record term_relations[skill_base::max_term_relations]{};
   /// Raises the diagnostic `kind` against parameter `param` of this skill type (compile time only: it calls
   /// a non-constexpr function through the parameter, which names it).
   void (*blame)(int param, blame_kind kind) = nullptr;
@@ -90,6 +92,8 @@ consteval skill_info make_skill_info() {
     info.set_sizes[k] = sets[k]->size();
     for (std::size_t i = 0; i < sets[k]->size(); ++i) info.sets[k][i] = (*sets[k])[i];
   }
+  info.term_relation_count = skill.term_relation_count();
+  for (std::size_t i = 0; i < skill.term_relation_count(); ++i) info.term_relations[i] = skill.term_relations()[i];
   info.blame = &blame_child_param<S>;
   return info;
 }

@@ -4,35 +4,11 @@
 
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/literals.hpp"
+#include "ezskiros/runtime/type_constraints.hpp"
 
 namespace ezs::runtime {
 
-namespace {
-
 using ontology::TypeConstraint;
-
-/// Some class of the element satisfies every axiom of the constraint.
-bool satisfies(const WorldModel& w, const Element& e, const TypeConstraint& tc) {
-  for (const auto& axiom : tc) {
-    bool any = false;
-    for (const auto& c : axiom) any |= w.is_a(e, c);
-    if (!any) return false;
-  }
-  return true;
-}
-
-std::string describe(const ontology::OntologyModel& m, const TypeConstraint& tc) {
-  std::string out;
-  for (const auto& axiom : tc) {
-    if (!out.empty()) out += " and ";
-    std::string u;
-    for (const auto& c : axiom) u += (u.empty() ? "" : " or ") + m.curie(c);
-    out += u;
-  }
-  return out;
-}
-
-}  // namespace
 
 void check_scene(const WorldModel& w, const std::string& file, Report& report) {
   const ontology::OntologyModel& m = w.ontology();

@@ -40,7 +40,7 @@ struct WmSetRelation : ezs::Skill<WmSetRelation> {
   EZS_REQUIRED(ezs::property_term, Relation);
   EZS_REQUIRED(sumo::Object, Dst);
   EZS_OPTIONAL(ezs::xsd::boolean, RelationState);
-  constexpr void description() {}
+  constexpr void description() { Relation.relates(Src, Dst); }  // Src Relation Dst: in its domain and range
 };
 
 /// SkiROS2's wm_set_properties: sets a data property of an element.
@@ -49,7 +49,7 @@ struct WmSetProperties : ezs::Skill<WmSetProperties> {
   EZS_REQUIRED(sumo::Object, Src);
   EZS_REQUIRED(ezs::property_term, Property);
   EZS_REQUIRED(ezs::xsd::literal, Value);
-  constexpr void description() {}
+  constexpr void description() { Property.relates(Src, Value); }  // Value of the property's datatype
 };
 
 /// SkiROS2's wm_move_object: Object leaves StartLocation and is contained by TargetLocation (a location or a
