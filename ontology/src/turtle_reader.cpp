@@ -1,4 +1,5 @@
 #include "ezskiros/ontology/turtle_reader.hpp"
+#include "ezskiros/ontology/utf8.hpp"
 
 #include <serd/serd.h>
 
@@ -88,6 +89,12 @@ extern "C" SerdStatus on_statement(void* handle, SerdStatementFlags, const SerdN
                                    const SerdNode* lang) {
   auto* r = static_cast<Reader*>(handle);
   Triple t{r->term(s), r->term(p), r->term(o), r->source.line};
+  // serd decodes a surrogate escape (\uD800) into bytes that are not UTF-8; nothing ill-formed goes further.
+  for (const Term* term : {&t.subject, &t.predicate, &t.object})
+    if (first_invalid_utf8(term->value) != std::string::npos && r->error.empty()) {
+      r->error = "a term that is not well-formed UTF-8 (a surrogate escape such as \\uD800, or invalid bytes)";
+      r->error_line = r->source.line;
+    }
   if (t.object.is_literal()) {
     if (datatype != nullptr) t.object.datatype = r->term(datatype).value;
     if (lang != nullptr) t.object.lang = str(lang);

@@ -6,6 +6,7 @@
 
 #include "../test_support.hpp"
 #include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/utf8.hpp"
 
 using namespace ezs::ontology;
 
@@ -49,4 +50,24 @@ TEST_CASE("Turtle: binary data is refused") {
   const std::string text("@prefix ex: <http://e/#> .\n\0\x01\x02", 30);
   CHECK_THROWS_WITH_AS((void)read_turtle_text(text, "bin.ttl"),
                        "bin.ttl:2: error: not Turtle: the file contains a NUL byte (binary data?)", InputError);
+}
+
+TEST_CASE("a surrogate escape (\\uD800) is refused: it would put bytes that are not UTF-8 into headers") {
+  CHECK_THROWS_WITH_AS((void)read_turtle_text("@prefix e: <http://e/#> .\ne:a e:p \"x\\uD800y\" .\n", "sur.ttl"),
+                       "sur.ttl:2: error: not valid Turtle: a term that is not well-formed UTF-8 (a surrogate escape "
+                       "such as \\uD800, or invalid bytes)",
+                       InputError);
+  CHECK(read_turtle_text("@prefix e: <http://e/#> .\ne:a e:p \"x\\u00E9\\U0001F600y\" .\n", "ok.ttl").triples.size() ==
+        1);
+}
+
+TEST_CASE("first_invalid_utf8: overlong forms, surrogates, truncation and values past U+10FFFF") {
+  CHECK(first_invalid_utf8("plain ascii") == std::string_view::npos);
+  CHECK(first_invalid_utf8("caf\xC3\xA9 \xF0\x9F\x98\x80") == std::string_view::npos);
+  CHECK(first_invalid_utf8("a\xC0\xAF") == 1);         // overlong '/'
+  CHECK(first_invalid_utf8("ab\xED\xA0\x80") == 2);    // U+D800
+  CHECK(first_invalid_utf8("\xE2\x82") == 0);          // truncated
+  CHECK(first_invalid_utf8("\xF4\x90\x80\x80") == 0);  // U+110000
+  CHECK(first_invalid_utf8("\xE0\x80\xAF") == 0);      // overlong 3-byte
+  CHECK(first_invalid_utf8("x\x80") == 1);             // a lone continuation byte
 }
