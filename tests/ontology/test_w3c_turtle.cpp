@@ -63,7 +63,8 @@ TEST_CASE("W3C Turtle suite: positive tests accepted, negative tests refused") {
   const auto tests = manifest();
   REQUIRE(tests.size() == 313);
   std::map<std::string, int> passed, total;
-  for (const auto& [id, c] : tests) {
+  for (const auto& entry : tests) {
+    const Case& c = entry.second;  // not a structured binding: clang 14 cannot capture one (CAPTURE's lambda)
     CAPTURE(c.action);
     const bool positive = c.type == "TestTurtlePositiveSyntax" || c.type == "TestTurtleEval";
     std::string why;

@@ -16,7 +16,7 @@ using runtime::PrimitiveOf;
 using runtime::Status;
 
 const std::string kAt(skiros::at::iri), kContain(skiros::contain::iri), kContainerState(skiros::ContainerState::iri);
-const std::string kXsdString = kXsdString;
+const std::string kXsdString = "http://www.w3.org/2001/XMLSchema#string";
 
 SimEnvironment& env(PrimitiveContext& c) {
   return dynamic_cast<SimEnvironment&>(c.environment);
