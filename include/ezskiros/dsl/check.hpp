@@ -48,13 +48,14 @@ struct tree_compile_time_reporter {
 
   constexpr void blame(int node, int child_param, blame_kind kind) { tree.nodes[node].skill->blame(child_param, kind); }
   constexpr void unknown_child_param(int, int) {}  // rejected where it is written (child_checks.hpp)
-  constexpr void bound_twice(int node, int p) { blame(node, p, blame_kind::bound_twice); }
-  constexpr void remap_clash(int node, int p) { blame(node, p, blame_kind::remap_clash); }
-  constexpr void unprovided(int node, int p) { blame(node, p, blame_kind::unprovided); }
-  constexpr void incompatible(int node, int p, int /*parent*/) { blame(node, p, blame_kind::incompatible); }
-  constexpr void sibling_contradiction(int node, int p, int, int, int) {
-    blame(node, p, blame_kind::sibling_contradiction);
+  // One member per row of EZS_TREE_DIAGNOSTICS: the rule's details (the launch message's) are not needed here.
+#define EZS_TREE_REPORT_(kind, member, function)     \
+  template <class... Details>                        \
+  constexpr void kind(int node, int p, Details...) { \
+    blame(node, p, blame_kind::kind);                \
   }
+  EZS_TREE_DIAGNOSTICS(EZS_TREE_REPORT_)
+#undef EZS_TREE_REPORT_
 };
 
 }  // namespace detail

@@ -244,22 +244,12 @@ class param final : public subject<Class> {
   constexpr void report_duplicate_name() const override {
     diagnostic::parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter();
   }
-  constexpr void report_bound_twice() const override {
-    diagnostic::child_parameter_bound_twice__see_troubleshooting_md_bound_twice();
+#define EZS_REPORT_OVERRIDE_(kind, member, function) \
+  constexpr void member() const override {           \
+    diagnostic::function();                          \
   }
-  constexpr void report_remap_onto_existing_name() const override {
-    diagnostic::remap_makes_two_child_parameters_share_one_parent_parameter__see_troubleshooting_md_remap_clash();
-  }
-  constexpr void report_required_not_provided() const override {
-    diagnostic::required_child_parameter_is_not_provided__see_troubleshooting_md_unprovided_parameter();
-  }
-  constexpr void report_incompatible_with_parent() const override {
-    diagnostic::parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes();
-  }
-  constexpr void report_pre_contradicts_earlier_post() const override {
-    diagnostic::
-        pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction();
-  }
+  EZS_TREE_DIAGNOSTICS(EZS_REPORT_OVERRIDE_)
+#undef EZS_REPORT_OVERRIDE_
 };
 
 /// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by the line it was declared on.

@@ -29,11 +29,9 @@ class param_base {
   constexpr virtual void report_contradiction() const = 0;
   constexpr virtual void report_functional_conflict() const = 0;
   constexpr virtual void report_duplicate_name() const = 0;
-  constexpr virtual void report_bound_twice() const = 0;
-  constexpr virtual void report_remap_onto_existing_name() const = 0;
-  constexpr virtual void report_required_not_provided() const = 0;
-  constexpr virtual void report_incompatible_with_parent() const = 0;
-  constexpr virtual void report_pre_contradicts_earlier_post() const = 0;
+#define EZS_REPORT_MEMBER_(kind, member, function) constexpr virtual void member() const = 0;
+  EZS_TREE_DIAGNOSTICS(EZS_REPORT_MEMBER_)
+#undef EZS_REPORT_MEMBER_
 
  protected:
   constexpr ~param_base() = default;

@@ -12,7 +12,9 @@
 namespace ezs {
 
 /// Which compile-time diagnostic to raise against a child's parameter (tree rules).
-enum class blame_kind : std::uint8_t { bound_twice, remap_clash, unprovided, incompatible, sibling_contradiction };
+#define EZS_BLAME_KIND_(kind, member, function) kind,
+enum class blame_kind : std::uint8_t { EZS_TREE_DIAGNOSTICS(EZS_BLAME_KIND_) };
+#undef EZS_BLAME_KIND_
 
 /// A read-only run of records (std::span without its header's compile cost).
 template <class T>
@@ -61,21 +63,12 @@ constexpr void blame_child_param(int param, blame_kind kind) {
   if (param < 0 || static_cast<std::size_t>(param) >= child.param_count()) return;  // a skill may have none
   const param_base& p = child.param(static_cast<std::size_t>(param));
   switch (kind) {
-    case blame_kind::bound_twice:
-      p.report_bound_twice();
-      break;
-    case blame_kind::remap_clash:
-      p.report_remap_onto_existing_name();
-      break;
-    case blame_kind::unprovided:
-      p.report_required_not_provided();
-      break;
-    case blame_kind::incompatible:
-      p.report_incompatible_with_parent();
-      break;
-    case blame_kind::sibling_contradiction:
-      p.report_pre_contradicts_earlier_post();
-      break;
+#define EZS_BLAME_CASE_(kind, member, function) \
+  case blame_kind::kind:                        \
+    p.member();                                 \
+    break;
+    EZS_TREE_DIAGNOSTICS(EZS_BLAME_CASE_)
+#undef EZS_BLAME_CASE_
   }
 }
 
