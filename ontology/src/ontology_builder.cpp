@@ -91,7 +91,8 @@ class Builder {
       const std::string& s = t.subject.value;
       if (type == kOwl + "Ontology") {
         model_.ontologies.push_back({s, g.file});
-      } else if (type == kOwl + "Class" || type == kRdfs + "Class") {
+      } else if (type == kOwl + "Class" || type == kRdfs + "Class" || type == kOwl + "class") {
+        // owl:class (lower case) is not OWL, but SkiROS2 writes it for skill classes in every scene it saves.
         ClassInfo& c = klass(s, where);
         if (!c.declared) c.where = where;
         c.declared = true;

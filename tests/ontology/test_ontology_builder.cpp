@@ -129,3 +129,18 @@ TEST_CASE("the fingerprint changes with what the types depend on, not with file 
   CHECK(a.fingerprint() == b.fingerprint());
   CHECK(a.fingerprint() != c.fingerprint());
 }
+
+TEST_CASE("owl:class (lower case), as SkiROS2 writes skill classes into the scenes it saves, declares a class") {
+  Diagnostics diag;
+  const OntologyModel m = build_model({read_turtle_text("@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
+                                                        "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
+                                                        "@prefix e: <http://e/#> .\n"
+                                                        "e:Pick a owl:class ; rdfs:subClassOf e:Skill .\n"
+                                                        "e:Skill a owl:Class .\n",
+                                                        "scene.ttl")},
+                                      diag);
+  REQUIRE(m.classes.count("http://e/#Pick") == 1);
+  CHECK(m.classes.at("http://e/#Pick").declared);
+  CHECK(m.is_subclass("http://e/#Pick", "http://e/#Skill"));
+  CHECK(diag.warnings().empty());
+}

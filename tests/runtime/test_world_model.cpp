@@ -118,10 +118,13 @@ TEST_CASE("the real SkiROS2 scenes load (and round-trip)") {
   const auto onto = ezs::ontology::load_ontology({owl, {}}, diag);
   for (const char* scene :
        {"examples_planning_scene.turtle", "pyrobosim_p1_scene.turtle", "skill_learning_simulation.turtle"}) {
-    CAPTURE(scene);
+    CAPTURE(std::string(scene));
     WorldModel w(onto);
     add_scene_graph(w, ezs::ontology::read_turtle(ezs_test::shared(std::string("scenes/") + scene)));
-    CHECK(w.size() > 5);
+    CHECK(w.size() >= 5);
+    // SkiROS2 writes its skill classes as `a owl:class` (lower case): schema, not elements of a class "owl:class".
+    for (const auto& [id, e] : w.elements()) CHECK(e.type != "http://www.w3.org/2002/07/owl#class");
+    CHECK(w.find("http://rvmi.aau.dk/ontologies/skiros.owl#Pick") == nullptr);
     ezs_test::TempDir dir("real_scene");
     save_scene(w, dir.file("s.turtle"));
     WorldModel again(onto);

@@ -23,6 +23,7 @@ const std::string kOwl = ontology::vocab::owl;
 
 bool is_schema_type(const std::string& t) {
   static const std::set<std::string> schema = {kOwl + "Class",
+                                               kOwl + "class",  // not OWL, but what SkiROS2 writes for skills
                                                kRdfs + "Class",
                                                kOwl + "ObjectProperty",
                                                kOwl + "DatatypeProperty",
