@@ -4,7 +4,6 @@
 
 namespace ezs::ontology {
 
-namespace {
 /// A message goes to a terminal or a log one line per diagnostic: a line break or an escape sequence from
 /// an input (an IRI, a file name) must not start a line that looks like another diagnostic or drive the
 /// terminal. Control characters are shown as <U+XXXX>; everything else is kept.
@@ -22,7 +21,6 @@ std::string one_line(const std::string& text) {
   }
   return out;
 }
-}  // namespace
 
 std::string SourceLoc::str() const {
   if (line > 0) return file + ":" + std::to_string(line);

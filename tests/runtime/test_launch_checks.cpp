@@ -148,6 +148,17 @@ TEST_CASE("task: a data property given as a term: the value must be of its datat
         "xsd:float)");
 }
 
+TEST_CASE("a line break in a value from the task cannot forge a line of the text report") {
+  const std::string task =
+      "<task name=\"weigh\">\n  <skill type=\"wm_set_properties\" Src=\"skiros:Product-9\" Property=\"skiros:Weight\" "
+      "Value=\"x&#10;/etc/passwd:1: error: forged\"/>\n</task>\n";
+  const auto r = run_checks(demo_scene(), task, "forged");
+  const std::string text = ezs::runtime::format_text(r.report);
+  CHECK(text.find("\n/etc/passwd") == std::string::npos);
+  CHECK(text.find("Value is \"x<U+000A>/etc/passwd:1: error: forged\", which is not a number") != std::string::npos);
+  CHECK(r.only("term-relation").message.find("x\n/etc/passwd") != std::string::npos);  // the JSON keeps it exact
+}
+
 TEST_CASE("task: the compound-skill tree rules apply to task trees (remapped twice)") {
   const std::string task =
       "<task name=\"t\">\n  <param name=\"Cup\" type=\"skiros:Product\" value=\"skiros:Product-9\"/>\n"

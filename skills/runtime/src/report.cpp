@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ezskiros/ontology/diagnostics.hpp"
+
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -41,11 +43,13 @@ std::string format_text(const Report& r) {
   for (const Problem* p : grouped(r)) {
     if (p->file != file) {
       file = p->file;
-      out << (file.empty() ? "(no file)" : file) << "\n";
+      out << (file.empty() ? "(no file)" : ontology::one_line(file)) << "\n";
     }
     out << "  "
-        << (p->file.empty() ? std::string() : p->file + (p->line > 0 ? ":" + std::to_string(p->line) : "") + ": ")
-        << (p->severity == Severity::error ? "error" : "warning") << ": " << p->message << " [" << p->code << "]\n";
+        << (p->file.empty() ? std::string()
+                            : ontology::one_line(p->file) + (p->line > 0 ? ":" + std::to_string(p->line) : "") + ": ")
+        << (p->severity == Severity::error ? "error" : "warning") << ": " << ontology::one_line(p->message) << " ["
+        << p->code << "]\n";
   }
   out << r.count(Severity::error) << " error(s), " << r.count(Severity::warning) << " warning(s)\n";
   return out.str();

@@ -8,6 +8,10 @@
 
 namespace ezs::ontology {
 
+/// `text` on one line, for a terminal or a log: control characters (a line break, an escape sequence from an
+/// input) are shown as <U+XXXX>, so no input can start a line that looks like another diagnostic.
+std::string one_line(const std::string& text);
+
 struct SourceLoc {
   std::string file;
   int line = 0;  // 0: the input format gives no line (e.g. a whole-file problem)
