@@ -1,6 +1,6 @@
-# The ontology part: triples, IRIs, the readers (RDF/XML via libxml2, Turtle via serd), the ontology model and
-# loader, errors with file and line, input limits and atomic writes. Everything that reads or writes files
-# uses it; it knows nothing of C++ headers (that is codegen/).
+# The ontology part: triples, IRIs, the readers (RDF/XML via libxml2; Turtle, TriG, N-Triples and N-Quads via
+# serd) and format detection, the ontology model and loader, errors with file and line, input limits and atomic
+# writes. Everything that reads or writes files uses it; it knows nothing of C++ headers (that is codegen/).
 find_package(LibXml2 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SERD REQUIRED IMPORTED_TARGET serd-0)
@@ -10,6 +10,8 @@ add_library(ezskiros_ontology STATIC
   src/diagnostics.cpp
   src/input_file.cpp
   src/iri.cpp
+  src/rdf_file.cpp
+  src/rdf_format.cpp
   src/rdf_xml_reader.cpp
   src/turtle_reader.cpp
   src/ontology_model.cpp

@@ -1,5 +1,6 @@
 #include "ezskiros/ontology/ontology_loader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -13,10 +14,6 @@ namespace ezs::ontology {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 struct Import {
   std::string iri;
@@ -39,18 +36,52 @@ std::string strip_hash(std::string iri) {
   return iri;
 }
 
-}  // namespace
+// The extensions an imported ontology's file may have, in the order tried after the bare name.
+const char* const kExtensions[] = {".owl", ".ttl", ".rdf", ".owx", ".ofn", ".nt", ".nq", ".trig", ".xml", ".turtle"};
 
-RdfGraph read_rdf_file(const std::string& path) {
-  if (ends_with(path, ".ttl") || ends_with(path, ".turtle")) return read_turtle(path);
-  if (ends_with(path, ".owl") || ends_with(path, ".rdf") || ends_with(path, ".xml")) return read_rdf_xml(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0}, "cannot open file");
-  char c = ' ';
-  while (in.get(c) && std::isspace(static_cast<unsigned char>(c)) != 0) {
+/// The first `name` or `name` + a known extension in the search path's directories.
+std::string find_by_name(const std::vector<std::string>& search_path, const std::string& name) {
+  if (name.empty()) return {};
+  for (const auto& dir : search_path) {
+    std::vector<std::string> candidates{name};
+    for (const char* ext : kExtensions) candidates.push_back(name + ext);
+    for (const auto& candidate : candidates) {
+      std::error_code ec;
+      if (fs::is_regular_file(fs::path(dir) / candidate, ec)) return (fs::path(dir) / candidate).string();
+    }
   }
-  return c == '<' ? read_rdf_xml(path) : read_turtle(path);
+  return {};
 }
+
+/// The first file (by name, per directory) in the search path that declares ontology `iri`: an import whose
+/// file is named otherwise (`skiros.owl` imported as <http://.../skiros/skiros>, a copy in another syntax).
+/// Files that do not read are skipped: they are not what this import asked for.
+std::string find_by_ontology_iri(const std::vector<std::string>& search_path, const std::string& iri) {
+  for (const auto& dir : search_path) {
+    std::error_code ec;
+    std::vector<fs::path> files;
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+      const std::string ext = it->path().extension().string();
+      const bool known =
+          std::any_of(std::begin(kExtensions), std::end(kExtensions), [&](const char* e) { return ext == e; });
+      if (known && it->is_regular_file(ec)) files.push_back(it->path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      try {
+        std::set<std::string> provides;
+        std::vector<Import> imports;
+        ontology_header(read_rdf_file(f.string()), provides, imports);
+        for (const auto& p : provides)
+          if (strip_hash(p) == strip_hash(iri)) return f.string();
+      } catch (const InputError&) {
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
 
 std::vector<RdfGraph> load_graphs(const LoadOptions& options, Diagnostics& diag) {
   std::vector<RdfGraph> graphs;
@@ -65,6 +96,9 @@ std::vector<RdfGraph> load_graphs(const LoadOptions& options, Diagnostics& diag)
     if (!seen_files.insert(key).second) return;
     if (!fs::is_regular_file(path, ec)) throw InputError({path, 0}, "cannot open file: no such file");
     graphs.push_back(read_rdf_file(path));
+    if (graphs.back().named_graph_triples > 0)
+      diag.warn({path, 0}, std::to_string(graphs.back().named_graph_triples) +
+                               " statements in named graphs ignored: ezskiros reads the default graph");
     std::set<std::string> provides;
     std::vector<Import> imports;
     ontology_header(graphs.back(), provides, imports);
@@ -73,30 +107,23 @@ std::vector<RdfGraph> load_graphs(const LoadOptions& options, Diagnostics& diag)
   };
 
   for (const auto& f : options.files) load(f);
-  // Imports: resolved against what was loaded, then the search path by the IRI's last segment. The
-  // provided set makes import cycles terminate.
+  // Imports: resolved against what was loaded, then the search path by the IRI's last segment (bare or
+  // with a known extension), then by the ontology IRI the files there declare. The provided set makes
+  // import cycles terminate.
   while (!pending.empty()) {
     const Import imp = pending.front();
     pending.erase(pending.begin());
     if (provided.count(strip_hash(imp.iri))) continue;
     std::string name = strip_hash(imp.iri);
     name = name.substr(name.find_last_of('/') + 1);
-    std::string found;
-    for (const auto& dir : options.search_path) {
-      for (const std::string& candidate : {name, name + ".owl", name + ".ttl"}) {
-        std::error_code ec;
-        if (!candidate.empty() && fs::is_regular_file(fs::path(dir) / candidate, ec)) {
-          found = (fs::path(dir) / candidate).string();
-          break;
-        }
-      }
-      if (!found.empty()) break;
-    }
+    std::string found = find_by_name(options.search_path, name);
+    if (found.empty()) found = find_by_ontology_iri(options.search_path, imp.iri);
     if (found.empty()) {
       std::string dirs;
       for (const auto& d : options.search_path) dirs += (dirs.empty() ? "" : ", ") + d;
-      throw InputError(imp.where, "owl:imports <" + imp.iri + "> not found: no file given declares that " +
-                                      "ontology and no '" + name + "' is on the search path" +
+      throw InputError(imp.where, "owl:imports <" + imp.iri + "> not found: no file given or on the search path " +
+                                      "declares that ontology and no '" + name +
+                                      "' (bare or with a known extension) is on the search path" +
                                       (dirs.empty() ? " (empty)" : " (" + dirs + ")") +
                                       "; pass the file or add its directory with --search-path");
     }

@@ -1,24 +1,29 @@
-// A DOM walk over the RDF/XML grammar (W3C RDF 1.1 XML Syntax): node elements, property elements,
-// rdf:parseType Resource/Collection/Literal, rdf:about/ID/nodeID/resource/datatype, xml:base, xml:lang and
-// property attributes. What OWL files use; reification (rdf:ID on property elements) is ignored.
+// A DOM walk over the RDF/XML grammar (W3C RDF 1.1 XML Syntax, section 7): node elements, property
+// elements of every form, rdf:parseType Resource/Collection/Literal (exclusive-canonical XML literals),
+// rdf:about/ID/nodeID/resource/datatype, reification by rdf:ID on property elements, xml:base, xml:lang and
+// property attributes; the grammar's errors (syntax names out of place, conflicting attributes, rdf:ID
+// given twice, IDs that are not XML names) are refused with their line.
 #include "ezskiros/ontology/rdf_xml_reader.hpp"
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 #include <libxml/xmlerror.h>
 
-#include <algorithm>
-#include <cstring>
-
 #include <libxml/entities.h>
-#include <filesystem>
-#include <fstream>
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
 #include <limits>
-#include <sstream>
+#include <map>
+#include <optional>
+#include <set>
+#include <vector>
 
 #include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/ontology/input_file.hpp"
 #include "ezskiros/ontology/limits.hpp"
+#include "ezskiros/ontology/utf8.hpp"
 
 namespace ezs::ontology {
 
@@ -58,6 +63,147 @@ std::string ns_of(const xmlAttr* a) {
   return a->ns != nullptr ? str(a->ns->href) : std::string();
 }
 
+bool is_space(const std::string& s) {
+  return s.find_first_not_of(" \t\r\n") == std::string::npos;
+}
+
+/// XML 1.0 (5th edition) NameStartChar without ':' (an NCName's first character).
+bool is_name_start(char32_t c) {
+  return (c >= 'A' && c <= 'Z') || c == '_' || (c >= 'a' && c <= 'z') || (c >= 0xC0 && c <= 0xD6) ||
+         (c >= 0xD8 && c <= 0xF6) || (c >= 0xF8 && c <= 0x2FF) || (c >= 0x370 && c <= 0x37D) ||
+         (c >= 0x37F && c <= 0x1FFF) || (c >= 0x200C && c <= 0x200D) || (c >= 0x2070 && c <= 0x218F) ||
+         (c >= 0x2C00 && c <= 0x2FEF) || (c >= 0x3001 && c <= 0xD7FF) || (c >= 0xF900 && c <= 0xFDCF) ||
+         (c >= 0xFDF0 && c <= 0xFFFD) || (c >= 0x10000 && c <= 0xEFFFF);
+}
+bool is_name_char(char32_t c) {
+  return is_name_start(c) || c == '-' || c == '.' || (c >= '0' && c <= '9') || c == 0xB7 ||
+         (c >= 0x300 && c <= 0x36F) || (c >= 0x203F && c <= 0x2040);
+}
+
+/// An XML NCName: what rdf:ID and rdf:nodeID values must be.
+bool is_ncname(const std::string& s) {
+  std::size_t i = 0;
+  char32_t c = 0;
+  for (bool first = true; i < s.size(); first = false)
+    if (!next_code_point(s, i, c) || !(first ? is_name_start(c) : is_name_char(c))) return false;
+  return !s.empty();
+}
+
+// The rdf: names that are syntax, never a node element, property element or property attribute
+// (RDF 1.1 XML Syntax, section 7.2.2-7.2.5: coreSyntaxTerms and oldTerms).
+bool is_core_or_old(const std::string& local) {
+  for (const char* n :
+       {"RDF", "ID", "about", "parseType", "resource", "nodeID", "datatype", "aboutEach", "aboutEachPrefix", "bagID"})
+    if (local == n) return true;
+  return false;
+}
+
+/// Exclusive XML canonicalization (the XMLLiteral lexical form RDF 1.1 asks for) of an element's content:
+/// namespaces declared where first visibly used, attributes sorted, empty elements written open/close,
+/// comments dropped, characters escaped as c14n does.
+const xmlAttr* attr_named(const xmlNode* n, const std::string& ns, const char* local) {
+  for (const xmlAttr* a = n->properties; a != nullptr; a = a->next)
+    if (ns_of(a) == ns && std::strcmp(reinterpret_cast<const char*>(a->name), local) == 0) return a;
+  return nullptr;
+}
+
+class ExclusiveC14n {
+ public:
+  std::string content(const xmlNode* parent) {
+    std::string out;
+    for (const xmlNode* c = parent->children; c != nullptr; c = c->next) node(c, {}, out);
+    return out;
+  }
+
+ private:
+  using Scope = std::map<std::string, std::string>;  // prefix -> namespace rendered by an output ancestor
+
+  static std::string escape_text(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+      if (c == '&')
+        out += "&amp;";
+      else if (c == '<')
+        out += "&lt;";
+      else if (c == '>')
+        out += "&gt;";
+      else if (c == '\r')
+        out += "&#xD;";
+      else
+        out += c;
+    }
+    return out;
+  }
+  static std::string escape_attr(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+      if (c == '&')
+        out += "&amp;";
+      else if (c == '<')
+        out += "&lt;";
+      else if (c == '"')
+        out += "&quot;";
+      else if (c == '\t')
+        out += "&#x9;";
+      else if (c == '\n')
+        out += "&#xA;";
+      else if (c == '\r')
+        out += "&#xD;";
+      else
+        out += c;
+    }
+    return out;
+  }
+  static std::string prefix_of(const xmlNs* ns) {
+    return ns != nullptr && ns->prefix != nullptr ? str(ns->prefix) : "";
+  }
+  static std::string qname(const xmlNs* ns, const xmlChar* name) {
+    const std::string p = prefix_of(ns);
+    return p.empty() ? str(name) : p + ":" + str(name);
+  }
+
+  void node(const xmlNode* n, const Scope& scope, std::string& out) {
+    if (n->type == XML_TEXT_NODE || n->type == XML_CDATA_SECTION_NODE) {
+      out += escape_text(str(n->content));
+    } else if (n->type == XML_PI_NODE) {
+      out += "<?" + str(n->name) + (n->content != nullptr && *n->content != 0 ? " " + str(n->content) : "") + "?>";
+    } else if (n->type == XML_ELEMENT_NODE) {
+      element(n, scope, out);
+    }
+  }
+
+  void element(const xmlNode* n, const Scope& inherited, std::string& out) {
+    Scope scope = inherited;
+    std::map<std::string, std::string> declare;  // prefix -> namespace, sorted by prefix (default first)
+    auto use = [&](const xmlNs* ns) {
+      const std::string prefix = prefix_of(ns), uri = ns != nullptr ? str(ns->href) : "";
+      if (prefix == "xml") return;
+      const auto it = scope.find(prefix);
+      if (it == scope.end() ? !uri.empty() : it->second != uri) {
+        declare[prefix] = uri;
+        scope[prefix] = uri;
+      }
+    };
+    use(n->ns);
+    std::vector<std::pair<std::pair<std::string, std::string>, std::string>> attrs;  // (ns, local) -> rendered
+    for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) {
+      if (a->ns != nullptr) use(a->ns);
+      xmlChar* v = xmlNodeListGetString(a->doc, a->children, 1);
+      attrs.push_back({{a->ns != nullptr ? str(a->ns->href) : "", str(a->name)},
+                       qname(a->ns, a->name) + "=\"" + escape_attr(str(v)) + "\""});
+      xmlFree(v);
+    }
+    std::sort(attrs.begin(), attrs.end());
+    out += "<" + qname(n->ns, n->name);
+    for (const auto& [prefix, uri] : declare)
+      out += std::string(" xmlns") + (prefix.empty() ? "" : ":" + prefix) + "=\"" + escape_attr(uri) + "\"";
+    for (const auto& a : attrs) out += " " + a.second;
+    out += ">";
+    for (const xmlNode* c = n->children; c != nullptr; c = c->next) node(c, scope, out);
+    out += "</" + qname(n->ns, n->name) + ">";
+  }
+};
+
 class Walker {
  public:
   Walker(RdfGraph& g, std::string name) : graph_(g), name_(std::move(name)) {}
@@ -65,34 +211,66 @@ class Walker {
   void document(xmlNode* root, const std::string& base) {
     const std::string b = base_of(root, base);
     if (ns_of(root) == kRdf && str(root->name) == "RDF") {
-      for (xmlNode* c = root->children; c != nullptr; c = c->next)
-        if (c->type == XML_ELEMENT_NODE) node_element(c, b, lang_of(root, ""));
+      for (const xmlAttr* a = root->properties; a != nullptr; a = a->next)
+        if (kind_of(a) != Attr::ignored) fail(root, "rdf:RDF takes no attributes but xml:lang and xml:base");
+      for (xmlNode* c = root->children; c != nullptr; c = c->next) {
+        if (c->type == XML_ELEMENT_NODE)
+          node_element(c, b, lang_of(root, ""));
+        else if (is_text(c))
+          fail(c, "text directly inside rdf:RDF: only node elements belong there");
+      }
     } else {
       node_element(root, b, "");
     }
   }
 
  private:
+  enum class Attr { ignored, about, id, node_id, resource, datatype, parse_type, property, forbidden };
+
   RdfGraph& graph_;
   std::string name_;
   int blank_counter_ = 0;
+  std::set<std::string> ids_;  // rdf:ID IRIs given so far: each may be given once
 
   [[noreturn]] void fail(const xmlNode* n, const std::string& msg) const {
-    throw InputError({name_, static_cast<int>(xmlGetLineNo(n))}, msg);
+    throw InputError({name_, static_cast<int>(xmlGetLineNo(n))}, "not valid RDF/XML: " + msg);
+  }
+
+  static bool is_text(const xmlNode* c) {
+    return (c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) && !is_space(str(c->content));
   }
 
   Term fresh_blank() { return {Term::Kind::blank, "_:" + name_ + "#g" + std::to_string(++blank_counter_), {}, {}}; }
-  Term named_blank(const std::string& id) const { return {Term::Kind::blank, "_:" + name_ + "#" + id, {}, {}}; }
+  Term named_blank(const xmlNode* at, const std::string& id) const {
+    if (!is_ncname(id)) fail(at, "rdf:nodeID '" + id + "' is not an XML name (NCName)");
+    return {Term::Kind::blank, "_:" + name_ + "#" + id, {}, {}};
+  }
   static Term iri(std::string v) { return {Term::Kind::iri, std::move(v), {}, {}}; }
+
+  Term id_iri(const xmlNode* at, const std::string& id, const std::string& base) {
+    if (!is_ncname(id)) fail(at, "rdf:ID '" + id + "' is not an XML name (NCName)");
+    std::string v = resolve_iri(base, "#" + id);
+    if (!ids_.insert(v).second) fail(at, "rdf:ID '" + id + "' is given twice (both name <" + v + ">)");
+    return iri(std::move(v));
+  }
 
   void emit(const Term& s, const std::string& p, const Term& o, const xmlNode* at) {
     graph_.triples.push_back({s, iri(p), o, static_cast<int>(xmlGetLineNo(at))});
   }
 
+  /// The statement s p o, reified as `reify` when the property element has an rdf:ID.
+  void emit_statement(const Term& s, const std::string& p, const Term& o, const xmlNode* at,
+                      const std::optional<Term>& reify) {
+    emit(s, p, o, at);
+    if (!reify) return;
+    emit(*reify, kRdf + "type", iri(kRdf + "Statement"), at);
+    emit(*reify, kRdf + "subject", s, at);
+    emit(*reify, kRdf + "predicate", iri(p), at);
+    emit(*reify, kRdf + "object", o, at);
+  }
+
   static const xmlAttr* attr(const xmlNode* n, const std::string& ns, const char* local) {
-    for (const xmlAttr* a = n->properties; a != nullptr; a = a->next)
-      if (ns_of(a) == ns && std::strcmp(reinterpret_cast<const char*>(a->name), local) == 0) return a;
-    return nullptr;
+    return attr_named(n, ns, local);
   }
   static std::string value(const xmlAttr* a) {
     if (a == nullptr) return {};
@@ -111,116 +289,210 @@ class Walker {
   }
   static std::string element_iri(const xmlNode* n) { return ns_of(n) + str(n->name); }
 
-  static bool is_syntax_attr(const xmlAttr* a) {
+  /// What an attribute is (RDF 1.1 XML Syntax 6.1.4 and 7.2): xml: attributes and unqualified ones whose
+  /// names begin with "xml" are ignored; unqualified attributes otherwise are not RDF/XML.
+  Attr kind_of(const xmlAttr* a) const {
+    const std::string ns = ns_of(a), local = str(a->name);
+    if (ns == kXml) return Attr::ignored;
+    if (ns.empty()) {
+      std::string lower = local.substr(0, 3);
+      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+      if (lower == "xml") return Attr::ignored;
+      return Attr::forbidden;
+    }
+    if (ns != kRdf) return Attr::property;
+    if (local == "about") return Attr::about;
+    if (local == "ID") return Attr::id;
+    if (local == "nodeID") return Attr::node_id;
+    if (local == "resource") return Attr::resource;
+    if (local == "datatype") return Attr::datatype;
+    if (local == "parseType") return Attr::parse_type;
+    if (local == "li" || local == "Description" || is_core_or_old(local)) return Attr::forbidden;
+    return Attr::property;
+  }
+  [[noreturn]] void forbidden(const xmlNode* at, const xmlAttr* a) const {
     const std::string ns = ns_of(a);
-    if (ns == kXml) return true;
-    if (ns.empty()) return true;  // unqualified attributes are not RDF (RDF/XML forbids them)
-    if (ns != kRdf) return false;
-    const std::string local = str(a->name);
-    return local == "about" || local == "ID" || local == "nodeID" || local == "resource" || local == "datatype" ||
-           local == "parseType" || local == "type";
+    fail(at, (ns.empty() ? "attribute '" + str(a->name) + "' has no namespace"
+                         : "rdf:" + str(a->name) + " is not allowed as an attribute") +
+                 " on <" + str(at->name) + ">");
   }
 
-  Term subject_of(const xmlNode* n, const std::string& base) {
-    if (const xmlAttr* a = attr(n, kRdf, "about")) return iri(resolve_iri(base, value(a)));
-    if (const xmlAttr* a = attr(n, kRdf, "ID")) return iri(resolve_iri(base, "#" + value(a)));
-    if (const xmlAttr* a = attr(n, kRdf, "nodeID")) return named_blank(value(a));
-    return fresh_blank();
+  /// A property attribute's triple: rdf:type names a class (an IRI), every other one a literal.
+  void property_attribute(const Term& s, const xmlAttr* a, const xmlNode* at, const std::string& base,
+                          const std::string& lang) {
+    const std::string p = ns_of(a) + str(a->name);
+    if (p == kRdf + "type")
+      emit(s, p, iri(resolve_iri(base, value(a))), at);
+    else
+      emit(s, p, {Term::Kind::literal, value(a), {}, lang}, at);
   }
 
   Term node_element(xmlNode* n, const std::string& inherited_base, const std::string& inherited_lang) {
-    if (n->ns == nullptr) fail(n, "element <" + str(n->name) + "> has no namespace: not RDF/XML");
+    if (n->ns == nullptr) fail(n, "element <" + str(n->name) + "> has no namespace");
+    const std::string local = str(n->name);
+    if (ns_of(n) == kRdf && (local == "li" || is_core_or_old(local)))
+      fail(n, "rdf:" + local + " cannot be a node element");
     const std::string base = base_of(n, inherited_base);
     const std::string lang = lang_of(n, inherited_lang);
-    Term s = subject_of(n, base);
-    if (!(ns_of(n) == kRdf && str(n->name) == "Description")) emit(s, kRdf + "type", iri(element_iri(n)), n);
-    if (const xmlAttr* t = attr(n, kRdf, "type")) emit(s, kRdf + "type", iri(resolve_iri(base, value(t))), n);
+    std::optional<Term> s;
+    int identifying = 0;
     for (const xmlAttr* a = n->properties; a != nullptr; a = a->next) {
-      if (is_syntax_attr(a)) continue;
-      emit(s, ns_of(a) + str(a->name), {Term::Kind::literal, value(a), {}, lang}, n);
+      switch (kind_of(a)) {
+        case Attr::about:
+          s = iri(resolve_iri(base, value(a)));
+          ++identifying;
+          break;
+        case Attr::id:
+          s = id_iri(n, value(a), base);
+          ++identifying;
+          break;
+        case Attr::node_id:
+          s = named_blank(n, value(a));
+          ++identifying;
+          break;
+        case Attr::resource:
+        case Attr::datatype:
+        case Attr::parse_type:
+        case Attr::forbidden:
+          forbidden(n, a);
+        default:
+          break;
+      }
     }
+    if (identifying > 1) fail(n, "<" + local + "> has more than one of rdf:about, rdf:ID and rdf:nodeID");
+    if (!s) s = fresh_blank();
+    if (!(ns_of(n) == kRdf && local == "Description")) emit(*s, kRdf + "type", iri(element_iri(n)), n);
+    for (const xmlAttr* a = n->properties; a != nullptr; a = a->next)
+      if (kind_of(a) == Attr::property) property_attribute(*s, a, n, base, lang);
     int li = 0;
     for (xmlNode* c = n->children; c != nullptr; c = c->next) {
-      if (c->type == XML_ELEMENT_NODE) property_element(s, c, base, lang, li);
+      if (c->type == XML_ELEMENT_NODE)
+        property_element(*s, c, base, lang, li);
+      else if (is_text(c))
+        fail(c, "text inside node element <" + local + ">: a property element was expected");
     }
-    return s;
+    return *s;
   }
 
   void property_element(const Term& s, xmlNode* p, const std::string& inherited_base, const std::string& inherited_lang,
                         int& li) {
-    if (p->ns == nullptr) fail(p, "property element <" + str(p->name) + "> has no namespace: not RDF/XML");
+    if (p->ns == nullptr) fail(p, "property element <" + str(p->name) + "> has no namespace");
+    const std::string local = str(p->name);
+    if (ns_of(p) == kRdf && (local == "Description" || is_core_or_old(local)))
+      fail(p, "rdf:" + local + " cannot be a property element");
     const std::string base = base_of(p, inherited_base);
     const std::string lang = lang_of(p, inherited_lang);
     std::string pred = element_iri(p);
     if (pred == kRdf + "li") pred = kRdf + "_" + std::to_string(++li);
 
-    if (const xmlAttr* r = attr(p, kRdf, "resource")) {
-      emit(s, pred, iri(resolve_iri(base, value(r))), p);
-      return;
-    }
-    if (const xmlAttr* r = attr(p, kRdf, "nodeID")) {
-      emit(s, pred, named_blank(value(r)), p);
-      return;
-    }
-    const std::string parse_type = value(attr(p, kRdf, "parseType"));
-    if (parse_type == "Resource") {
-      Term o = fresh_blank();
-      emit(s, pred, o, p);
-      int inner_li = 0;
-      for (xmlNode* c = p->children; c != nullptr; c = c->next)
-        if (c->type == XML_ELEMENT_NODE) property_element(o, c, base, lang, inner_li);
-      return;
-    }
-    if (parse_type == "Collection") {
-      collection(s, pred, p, base, lang);
-      return;
-    }
-    if (parse_type == "Literal") {
-      std::string xml;
-      for (xmlNode* c = p->children; c != nullptr; c = c->next) {
-        xmlBufferPtr buf = xmlBufferCreate();
-        xmlNodeDump(buf, p->doc, c, 0, 0);
-        xml += str(xmlBufferContent(buf));
-        xmlBufferFree(buf);
+    const xmlAttr *id = nullptr, *node_id = nullptr, *resource = nullptr, *datatype = nullptr, *parse_type = nullptr;
+    std::vector<const xmlAttr*> properties;
+    for (const xmlAttr* a = p->properties; a != nullptr; a = a->next) {
+      switch (kind_of(a)) {
+        case Attr::id:
+          id = a;
+          break;
+        case Attr::node_id:
+          node_id = a;
+          break;
+        case Attr::resource:
+          resource = a;
+          break;
+        case Attr::datatype:
+          datatype = a;
+          break;
+        case Attr::parse_type:
+          parse_type = a;
+          break;
+        case Attr::property:
+          properties.push_back(a);
+          break;
+        case Attr::about:
+        case Attr::forbidden:
+          forbidden(p, a);
+        case Attr::ignored:
+          break;
       }
-      emit(s, pred, {Term::Kind::literal, xml, kRdf + "XMLLiteral", {}}, p);
-      return;
     }
+    const std::optional<Term> reify = id != nullptr ? std::optional<Term>(id_iri(p, value(id), base)) : std::nullopt;
     xmlNode* child_element = nullptr;
+    bool has_text = false;
     for (xmlNode* c = p->children; c != nullptr; c = c->next) {
-      if (c->type != XML_ELEMENT_NODE) continue;
-      if (child_element != nullptr) fail(c, "property element <" + str(p->name) + "> holds more than one node");
-      child_element = c;
+      if (c->type == XML_ELEMENT_NODE) {
+        if (child_element != nullptr && parse_type == nullptr)
+          fail(c, "property element <" + local + "> holds more than one node element");
+        child_element = c;
+      } else if (c->type == XML_TEXT_NODE || c->type == XML_CDATA_SECTION_NODE) {
+        has_text = has_text || !str(c->content).empty();
+      }
+    }
+
+    if (parse_type != nullptr) {
+      if (node_id != nullptr || resource != nullptr || datatype != nullptr || !properties.empty())
+        fail(p, "rdf:parseType on <" + local +
+                    "> cannot be combined with rdf:resource, rdf:nodeID, rdf:datatype "
+                    "or property attributes");
+      const std::string type = value(parse_type);
+      if (type == "Resource") {
+        Term o = fresh_blank();
+        emit_statement(s, pred, o, p, reify);
+        int inner_li = 0;
+        for (xmlNode* c = p->children; c != nullptr; c = c->next) {
+          if (c->type == XML_ELEMENT_NODE)
+            property_element(o, c, base, lang, inner_li);
+          else if (is_text(c))
+            fail(c, "text inside rdf:parseType=\"Resource\": a property element was expected");
+        }
+      } else if (type == "Collection") {
+        emit_statement(s, pred, collection(p, base, lang), p, reify);
+      } else {  // "Literal", and every other value (RDF 1.1 XML Syntax 7.2.20)
+        emit_statement(s, pred, {Term::Kind::literal, ExclusiveC14n().content(p), kRdf + "XMLLiteral", {}}, p, reify);
+      }
+      return;
     }
     if (child_element != nullptr) {
-      emit(s, pred, node_element(child_element, base, lang), p);
+      for (xmlNode* c = p->children; c != nullptr; c = c->next)
+        if (is_text(c)) fail(c, "property element <" + local + "> holds both text and a node element");
+      if (node_id != nullptr || resource != nullptr || datatype != nullptr || !properties.empty())
+        fail(p, "property element <" + local +
+                    "> holds a node element and has rdf:resource, rdf:nodeID, "
+                    "rdf:datatype or property attributes");
+      emit_statement(s, pred, node_element(child_element, base, lang), p, reify);
       return;
     }
-    // Property attributes on an empty property element describe a fresh blank node.
-    bool has_property_attrs = false;
-    for (const xmlAttr* a = p->properties; a != nullptr; a = a->next) has_property_attrs |= !is_syntax_attr(a);
-    if (has_property_attrs) {
-      Term o = fresh_blank();
-      emit(s, pred, o, p);
-      for (const xmlAttr* a = p->properties; a != nullptr; a = a->next)
-        if (!is_syntax_attr(a)) emit(o, ns_of(a) + str(a->name), {Term::Kind::literal, value(a), {}, lang}, p);
+    if (has_text || (datatype != nullptr && resource == nullptr && node_id == nullptr && properties.empty())) {
+      if (node_id != nullptr || resource != nullptr || !properties.empty())
+        fail(p, "property element <" + local +
+                    "> holds text and has rdf:resource, rdf:nodeID or property "
+                    "attributes");
+      xmlChar* text = xmlNodeGetContent(p);
+      const std::string dt = datatype != nullptr ? resolve_iri(base, value(datatype)) : std::string();
+      emit_statement(s, pred, {Term::Kind::literal, str(text), dt, dt.empty() ? lang : std::string()}, p, reify);
+      xmlFree(text);
       return;
     }
-    xmlChar* text = xmlNodeGetContent(p);
-    const std::string datatype = value(attr(p, kRdf, "datatype"));
-    emit(s, pred,
-         {Term::Kind::literal, str(text), datatype.empty() ? std::string() : resolve_iri(base, datatype),
-          datatype.empty() ? lang : std::string()},
-         p);
-    xmlFree(text);
+    // An empty property element: an empty literal, or a resource that property attributes describe.
+    if (datatype != nullptr)
+      fail(p, "rdf:datatype on <" + local + "> with rdf:resource, rdf:nodeID or property attributes");
+    if (resource != nullptr && node_id != nullptr)
+      fail(p, "property element <" + local + "> has both rdf:resource and rdf:nodeID");
+    if (resource == nullptr && node_id == nullptr && properties.empty()) {
+      emit_statement(s, pred, {Term::Kind::literal, "", {}, lang}, p, reify);
+      return;
+    }
+    const Term o = resource != nullptr  ? iri(resolve_iri(base, value(resource)))
+                   : node_id != nullptr ? named_blank(p, value(node_id))
+                                        : fresh_blank();
+    emit_statement(s, pred, o, p, reify);
+    for (const xmlAttr* a : properties) property_attribute(o, a, p, base, lang);
   }
 
-  void collection(const Term& s, const std::string& pred, xmlNode* p, const std::string& base,
-                  const std::string& lang) {
+  Term collection(xmlNode* p, const std::string& base, const std::string& lang) {
     Term head = iri(kRdf + "nil");
     Term previous;
     bool first = true;
     for (xmlNode* c = p->children; c != nullptr; c = c->next) {
+      if (is_text(c)) fail(c, "text inside rdf:parseType=\"Collection\": node elements were expected");
       if (c->type != XML_ELEMENT_NODE) continue;
       Term cell = fresh_blank();
       if (first) {
@@ -233,7 +505,7 @@ class Walker {
       previous = cell;
     }
     if (!first) emit(previous, kRdf + "rest", iri(kRdf + "nil"), p);
-    emit(s, pred, head, p);
+    return head;
   }
 };
 
@@ -258,13 +530,32 @@ void refuse_external_entities(xmlDocPtr doc, const std::string& text, const std:
   }
 }
 
-std::string default_base(const std::string& name) {
-  std::error_code ec;
-  const auto abs = std::filesystem::absolute(name, ec);
-  return "file://" + (ec ? name : abs.string());
+/// XML that is not RDF: say what it looks like rather than fail on its first element.
+void refuse_other_xml(const xmlNode* root, const std::string& name) {
+  const std::string local = str(root->name), ns = ns_of(root);
+  const int line = static_cast<int>(xmlGetLineNo(root));
+  if (ns == vocab::owl && local == "Ontology" && attr_named(root, kRdf, "about") == nullptr &&
+      attr_named(root, kRdf, "ID") == nullptr)
+    throw InputError({name, line},
+                     "this is OWL/XML (root element owl:Ontology), which ezskiros does not read yet; "
+                     "convert it to Turtle or RDF/XML (e.g. with ROBOT or Protege)");
+  if (!ns.empty()) return;
+  std::string what;
+  if (local == "robot")
+    what = " (a URDF robot description?)";
+  else if (local == "sdf")
+    what = " (an SDF world?)";
+  else if (local == "launch")
+    what = " (a ROS launch file?)";
+  else if (local == "html")
+    what = " (a web page?)";
+  else if (local == "root" || local == "BehaviorTree")
+    what = " (a task or behaviour tree?)";
+  throw InputError({name, line}, "not RDF/XML: the root element <" + local + "> has no namespace" + what +
+                                     "; an ontology's root is rdf:RDF");
 }
 
-RdfGraph parse(const std::string& text, const std::string& name) {
+RdfGraph parse(const std::string& text, const std::string& name, const std::string& base_iri) {
   xmlInitParser();
   ErrorCollector errors;
   xmlSetStructuredErrorFunc(&errors, collect_xml_error);
@@ -291,7 +582,8 @@ RdfGraph parse(const std::string& text, const std::string& name) {
     refuse_external_entities(doc, text, name);
     xmlNode* root = xmlDocGetRootElement(doc);
     if (root == nullptr) throw InputError({name, 0}, "not RDF/XML: no root element");
-    Walker(graph, name).document(root, default_base(name));
+    refuse_other_xml(root, name);
+    Walker(graph, name).document(root, base_iri.empty() ? file_base_iri(name) : base_iri);
   } catch (...) {
     xmlFreeDoc(doc);
     throw;
@@ -303,11 +595,11 @@ RdfGraph parse(const std::string& text, const std::string& name) {
 }  // namespace
 
 RdfGraph read_rdf_xml(const std::string& path) {
-  return parse(read_input_file(path, limits::input_bytes), path);
+  return parse(read_input_file(path, limits::input_bytes), path, "");
 }
 
-RdfGraph read_rdf_xml_text(const std::string& text, const std::string& name) {
-  return parse(text, name);
+RdfGraph read_rdf_xml_text(const std::string& text, const std::string& name, const std::string& base_iri) {
+  return parse(text, name, base_iri);
 }
 
 }  // namespace ezs::ontology

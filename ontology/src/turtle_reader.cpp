@@ -49,6 +49,7 @@ extern "C" int source_error(void*) {
 struct Reader {
   RdfGraph graph;
   SerdEnv* env = nullptr;
+  std::string base;  // resolved here, not by serd: serd keeps "/." segments RFC 3986 removes
   Source source;
   std::string error;
   int error_line = 0;
@@ -56,6 +57,7 @@ struct Reader {
   Term term(const SerdNode* n) {
     switch (n->type) {
       case SERD_URI:
+        return {Term::Kind::iri, resolve_iri(base, str(n)), {}, {}};
       case SERD_CURIE: {
         SerdNode expanded = serd_env_expand_node(env, n);
         if (expanded.buf == nullptr) {
@@ -78,23 +80,40 @@ struct Reader {
   }
 };
 
+SerdNode uri_node(const std::string& s) {
+  return serd_node_from_string(SERD_URI, reinterpret_cast<const uint8_t*>(s.c_str()));
+}
 extern "C" SerdStatus on_base(void* handle, const SerdNode* uri) {
-  return serd_env_set_base_uri(static_cast<Reader*>(handle)->env, uri);
+  auto* r = static_cast<Reader*>(handle);
+  r->base = resolve_iri(r->base, str(uri));
+  const SerdNode node = uri_node(r->base);
+  return serd_env_set_base_uri(r->env, &node);
 }
 extern "C" SerdStatus on_prefix(void* handle, const SerdNode* name, const SerdNode* uri) {
-  return serd_env_set_prefix(static_cast<Reader*>(handle)->env, name, uri);
+  auto* r = static_cast<Reader*>(handle);
+  const std::string resolved = resolve_iri(r->base, str(uri));
+  const SerdNode node = uri_node(resolved);
+  return serd_env_set_prefix(r->env, name, &node);
 }
-extern "C" SerdStatus on_statement(void* handle, SerdStatementFlags, const SerdNode*, const SerdNode* s,
+extern "C" SerdStatus on_statement(void* handle, SerdStatementFlags, const SerdNode* graph, const SerdNode* s,
                                    const SerdNode* p, const SerdNode* o, const SerdNode* datatype,
                                    const SerdNode* lang) {
   auto* r = static_cast<Reader*>(handle);
+  if (graph != nullptr && graph->type != SERD_NOTHING) {  // N-Quads/TriG: the default graph is the ontology
+    ++r->graph.named_graph_triples;
+    return SERD_SUCCESS;
+  }
   Triple t{r->term(s), r->term(p), r->term(o), r->source.line};
-  // serd decodes a surrogate escape (\uD800) into bytes that are not UTF-8; nothing ill-formed goes further.
-  for (const Term* term : {&t.subject, &t.predicate, &t.object})
-    if (first_invalid_utf8(term->value) != std::string::npos && r->error.empty()) {
+  // serd decodes a surrogate escape (\uD800) into bytes that are not UTF-8, and \u0000 into a NUL that
+  // would end a C string in a generated header or a message: nothing of the kind goes further.
+  for (const Term* term : {&t.subject, &t.predicate, &t.object}) {
+    if (!r->error.empty()) break;
+    if (first_invalid_utf8(term->value) != std::string::npos)
       r->error = "a term that is not well-formed UTF-8 (a surrogate escape such as \\uD800, or invalid bytes)";
-      r->error_line = r->source.line;
-    }
+    else if (term->value.find('\0') != std::string::npos)
+      r->error = "a term holding U+0000 (NUL), which ezskiros refuses (docs/hardening.md)";
+    if (!r->error.empty()) r->error_line = r->source.line;
+  }
   if (t.object.is_literal()) {
     if (datatype != nullptr) t.object.datatype = r->term(datatype).value;
     if (lang != nullptr) t.object.lang = str(lang);
@@ -117,10 +136,17 @@ extern "C" SerdStatus on_error(void* handle, const SerdError* e) {
   return SERD_SUCCESS;
 }
 
-std::string base_for(const std::string& name) {
-  std::error_code ec;
-  const auto abs = std::filesystem::absolute(name, ec);
-  return "file://" + (ec ? name : abs.string());
+SerdSyntax syntax_of(RdfFormat format) {
+  switch (format) {
+    case RdfFormat::n_triples:
+      return SERD_NTRIPLES;
+    case RdfFormat::n_quads:
+      return SERD_NQUADS;
+    case RdfFormat::trig:
+      return SERD_TRIG;
+    default:
+      return SERD_TURTLE;
+  }
 }
 
 /// serd reads nested blank nodes `[ ... ]` and collections `( ... )` by recursion, one stack frame group
@@ -166,42 +192,48 @@ void check_nesting(const std::string& text, const std::string& name) {
   }
 }
 
-RdfGraph parse(const std::string& text, const std::string& name) {
+RdfGraph parse(const std::string& text, const std::string& name, RdfFormat format, const std::string& base_iri) {
+  const std::string syntax = format_name(format);
   if (text.find('\0') != std::string::npos) {
     const auto at = text.find('\0');
     throw InputError({name, 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'))},
-                     "not Turtle: the file contains a NUL byte (binary data?)");
+                     "not " + syntax + ": the file contains a NUL byte (binary data?)");
   }
   check_nesting(text, name);
   Reader r;
   r.graph.file = name;
   r.source.text = &text;
-  const std::string base = base_for(name);
-  SerdNode base_node = serd_node_from_string(SERD_URI, reinterpret_cast<const uint8_t*>(base.c_str()));
+  r.base = base_iri.empty() ? file_base_iri(name) : base_iri;
+  SerdNode base_node = uri_node(r.base);
   r.env = serd_env_new(&base_node);
-  SerdReader* reader = serd_reader_new(SERD_TURTLE, &r, nullptr, on_base, on_prefix, on_statement, nullptr);
+  SerdReader* reader = serd_reader_new(syntax_of(format), &r, nullptr, on_base, on_prefix, on_statement, nullptr);
   serd_reader_set_error_sink(reader, on_error, &r);
   serd_reader_set_strict(reader, true);
-  SerdStatus st = serd_reader_start_source_stream(reader, read_source, source_error, &r.source,
-                                                  reinterpret_cast<const uint8_t*>(name.c_str()), 1);
-  if (st == SERD_SUCCESS) st = serd_reader_read_chunk(reader);
-  while (st == SERD_SUCCESS && r.error.empty()) st = serd_reader_read_chunk(reader);
-  serd_reader_end_stream(reader);
+  // The whole document at once: serd 0.30's chunked reading parses every chunk as Turtle, whatever the
+  // syntax (an N-Quads graph label is then "missing ';' or '.'").
+  const SerdStatus st = serd_reader_read_source(reader, read_source, source_error, &r.source,
+                                                reinterpret_cast<const uint8_t*>(name.c_str()), 1);
   serd_reader_free(reader);
   serd_env_free(r.env);
-  if (!r.error.empty()) throw InputError({name, r.error_line}, "not valid Turtle: " + r.error);
-  if (st != SERD_SUCCESS && st != SERD_FAILURE) throw InputError({name, r.source.line}, "not valid Turtle");
+  if (!r.error.empty()) throw InputError({name, r.error_line}, "not valid " + syntax + ": " + r.error);
+  // SERD_FAILURE without an error is the end of input before any statement: an empty document.
+  if (st != SERD_SUCCESS && st != SERD_FAILURE) throw InputError({name, r.source.line}, "not valid " + syntax);
   return std::move(r.graph);
 }
 
 }  // namespace
 
 RdfGraph read_turtle(const std::string& path) {
-  return parse(read_input_file(path, limits::input_bytes), path);
+  return parse(read_input_file(path, limits::input_bytes), path, RdfFormat::turtle, "");
 }
 
 RdfGraph read_turtle_text(const std::string& text, const std::string& name) {
-  return parse(text, name);
+  return parse(text, name, RdfFormat::turtle, "");
+}
+
+RdfGraph read_turtle_family_text(const std::string& text, const std::string& name, RdfFormat format,
+                                 const std::string& base_iri) {
+  return parse(text, name, format, base_iri);
 }
 
 }  // namespace ezs::ontology

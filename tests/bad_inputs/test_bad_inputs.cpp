@@ -87,7 +87,8 @@ TEST_CASE("huge literals load; 1 MB identifiers are refused") {
 
 TEST_CASE("fuzz regression: a typing axiom naming a W3C IRI that is no class (mangled namespaces)") {
   // Found by fuzz_rdf_xml: the owl: and xsd: namespaces mangled, so a range named no class the model had and
-  // the header writer threw std::out_of_range. Now: a warning, and the axiom constrains nothing.
+  // the header writer threw std::out_of_range. Now: a warning, and the axiom constrains nothing. (The
+  // fuzzer's stray text inside node elements was removed: the reader now refuses it, as RDF/XML does.)
   ezs_test::TempDir dir("fuzz_w3c");
   const std::string out = dir.path.string();
   const auto run = ezs_test::run_command(

@@ -5,7 +5,8 @@ add_executable(test_ontology
   test_ontology_builder.cpp
   test_ontology_loader.cpp
   test_skiros2_real.cpp
-  test_w3c_turtle.cpp)
+  test_rdf_formats.cpp
+  test_w3c_rdf.cpp)
 target_link_libraries(test_ontology PRIVATE ezskiros_ontology ezs_doctest_main)
 target_compile_definitions(test_ontology PRIVATE
   EZS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -27,8 +27,9 @@ TEST_CASE("an import that is neither given nor on the search path is an error at
   opt.search_path = {ezs_test::data("search")};
   CHECK_THROWS_WITH_AS((void)load_graphs(opt, diag),
                        (ezs_test::data("missing_import.owl") +
-                        ":5: error: owl:imports <http://example.org/nowhere.owl> not found: no file given declares "
-                        "that ontology and no 'nowhere.owl' is on the search path (" +
+                        ":5: error: owl:imports <http://example.org/nowhere.owl> not found: no file given or on the "
+                        "search path declares that ontology and no 'nowhere.owl' (bare or with a known extension) is "
+                        "on the search path (" +
                         ezs_test::data("search") + "); pass the file or add its directory with --search-path")
                            .c_str(),
                        InputError);

@@ -1,4 +1,4 @@
-// Loads a set of ontology files (RDF/XML or Turtle, by extension or content) and the files their
+// Loads a set of ontology files (any syntax rdf_file.hpp reads) and the files their
 // owl:imports name, found among the files given or on a search path, into one OntologyModel.
 #pragma once
 
@@ -7,6 +7,7 @@
 
 #include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/ontology/ontology_model.hpp"
+#include "ezskiros/ontology/rdf_file.hpp"
 #include "ezskiros/ontology/rdf_graph.hpp"
 
 namespace ezs::ontology {
@@ -15,10 +16,6 @@ struct LoadOptions {
   std::vector<std::string> files;
   std::vector<std::string> search_path;  // directories searched for an import's file name
 };
-
-/// Reads one file, choosing the syntax by extension (.ttl/.turtle: Turtle; .owl/.rdf/.xml: RDF/XML) or, for
-/// other names, by its first character.
-RdfGraph read_rdf_file(const std::string& path);
 
 /// All files and their imports, in a deterministic order (the given order, then imports as met).
 std::vector<RdfGraph> load_graphs(const LoadOptions& options, Diagnostics& diag);

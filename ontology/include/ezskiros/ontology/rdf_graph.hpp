@@ -2,6 +2,7 @@
 // interprets them; nothing downstream knows which syntax a file was written in.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct Triple {
 struct RdfGraph {
   std::string file;  // the path it was read from, for messages
   std::vector<Triple> triples;
+  std::size_t named_graph_triples = 0;  // N-Quads/TriG statements outside the default graph, not in `triples`
 };
 
 namespace vocab {
@@ -38,7 +40,10 @@ inline constexpr const char* xsd = "http://www.w3.org/2001/XMLSchema#";
 inline constexpr const char* xml = "http://www.w3.org/XML/1998/namespace";
 }  // namespace vocab
 
-/// Resolves `ref` against `base` (RFC 3986, the cases RDF files use: absolute, fragment, empty, relative path).
+/// Resolves `ref` against `base` (RFC 3986 section 5.2, with dot-segment removal).
 std::string resolve_iri(const std::string& base, const std::string& ref);
+
+/// The base IRI of a file read without one: file:// and its absolute path.
+std::string file_base_iri(const std::string& path);
 
 }  // namespace ezs::ontology

@@ -11,7 +11,8 @@ namespace ezs::ontology {
 /// Reads `path`. Throws InputError (file:line) when it is not well-formed XML or not RDF/XML.
 RdfGraph read_rdf_xml(const std::string& path);
 
-/// Same, from text already in memory; `name` is used in messages and as the default base IRI.
-RdfGraph read_rdf_xml_text(const std::string& text, const std::string& name);
+/// Same, from text already in memory; `name` is used in messages and, when `base_iri` is empty, for the
+/// base IRI (file_base_iri).
+RdfGraph read_rdf_xml_text(const std::string& text, const std::string& name, const std::string& base_iri = "");
 
 }  // namespace ezs::ontology

@@ -1,0 +1,42 @@
+#include "ezskiros/ontology/rdf_file.hpp"
+
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/input_file.hpp"
+#include "ezskiros/ontology/limits.hpp"
+#include "ezskiros/ontology/rdf_xml_reader.hpp"
+#include "ezskiros/ontology/turtle_reader.hpp"
+
+namespace ezs::ontology {
+
+RdfGraph read_rdf_text(const std::string& text, const std::string& name, RdfFormat format,
+                       const std::string& base_iri) {
+  switch (format) {
+    case RdfFormat::rdf_xml:
+    case RdfFormat::owl_xml:
+      return read_rdf_xml_text(text, name, base_iri);
+    case RdfFormat::owl_functional:
+      throw InputError({name, 1},
+                       "this is OWL Functional Syntax, which ezskiros does not read yet; convert it to "
+                       "Turtle or RDF/XML (e.g. with ROBOT or Protege)");
+    default:
+      return read_turtle_family_text(text, name, format, base_iri);
+  }
+}
+
+RdfGraph read_rdf_file(const std::string& path) {
+  const std::string text = read_input_file(path, limits::input_bytes);
+  const RdfFormat format = detect_rdf_format(text, path);
+  if (format != RdfFormat::turtle) return read_rdf_text(text, path, format);
+  // N-Quads cannot be told from Turtle before reading: a file that is no Turtle but is N-Quads is N-Quads.
+  try {
+    return read_rdf_text(text, path, format);
+  } catch (const InputError& turtle_error) {
+    try {
+      return read_rdf_text(text, path, RdfFormat::n_quads);
+    } catch (const InputError&) {
+      throw turtle_error;
+    }
+  }
+}
+
+}  // namespace ezs::ontology
