@@ -10,6 +10,9 @@ add_library(ezskiros_ontology STATIC
   src/diagnostics.cpp
   src/input_file.cpp
   src/iri.cpp
+  src/owl_functional_reader.cpp
+  src/owl_structure.cpp
+  src/owl_xml_reader.cpp
   src/rdf_file.cpp
   src/rdf_format.cpp
   src/rdf_xml_reader.cpp

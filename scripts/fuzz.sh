@@ -6,7 +6,7 @@ set -eu
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-600}
 [ $# -gt 0 ] && shift
-TARGETS=${*:-"rdf_xml turtle task launch record scene_sim"}
+TARGETS=${*:-"rdf_xml owl_functional turtle task launch record scene_sim"}
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEZS_BUILD_FUZZ=ON \
   -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_SIM=ON > /dev/null
 cmake --build build-fuzz --parallel 2 --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done)
@@ -15,7 +15,8 @@ seed() {
   d=build-fuzz/corpus/$1
   mkdir -p "$d"
   case $1 in
-    rdf_xml) cp tests/ontology/data/*.owl tests/ontology/data/search/*.owl "$d"/ ;;
+    rdf_xml) cp tests/ontology/data/*.owl tests/ontology/data/search/*.owl tests/ontology/data/owl2/*.owx "$d"/ ;;
+    owl_functional) cp tests/ontology/data/owl2/*.ofn "$d"/ ;;
     turtle) cp tests/ontology/data/*.ttl ontologies/*.ttl skills/app/demo/*.turtle "$d"/ ;;
     task) cp skills/app/demo/*.xml "$d"/ ;;
     launch) { sed '/^@prefix/d' skills/app/demo/workcell.turtle; printf '\0'; cat skills/app/demo/pick_and_place.xml; } > "$d"/demo ;;

@@ -3,6 +3,7 @@
 #include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/ontology/input_file.hpp"
 #include "ezskiros/ontology/limits.hpp"
+#include "ezskiros/ontology/owl_functional_reader.hpp"
 #include "ezskiros/ontology/rdf_xml_reader.hpp"
 #include "ezskiros/ontology/turtle_reader.hpp"
 
@@ -15,9 +16,7 @@ RdfGraph read_rdf_text(const std::string& text, const std::string& name, RdfForm
     case RdfFormat::owl_xml:
       return read_rdf_xml_text(text, name, base_iri);
     case RdfFormat::owl_functional:
-      throw InputError({name, 1},
-                       "this is OWL Functional Syntax, which ezskiros does not read yet; convert it to "
-                       "Turtle or RDF/XML (e.g. with ROBOT or Protege)");
+      return read_owl_functional_text(text, name, base_iri);
     default:
       return read_turtle_family_text(text, name, format, base_iri);
   }

@@ -2,7 +2,8 @@
 // elements of every form, rdf:parseType Resource/Collection/Literal (exclusive-canonical XML literals),
 // rdf:about/ID/nodeID/resource/datatype, reification by rdf:ID on property elements, xml:base, xml:lang and
 // property attributes; the grammar's errors (syntax names out of place, conflicting attributes, rdf:ID
-// given twice, IDs that are not XML names) are refused with their line.
+// given twice, IDs that are not XML names) are refused with their line. A document whose root is OWL/XML's
+// <Ontology> goes to owl_xml_reader.cpp instead.
 #include "ezskiros/ontology/rdf_xml_reader.hpp"
 
 #include <libxml/parser.h>
@@ -24,6 +25,7 @@
 #include "ezskiros/ontology/input_file.hpp"
 #include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/ontology/utf8.hpp"
+#include "owl_xml_reader.hpp"
 
 namespace ezs::ontology {
 
@@ -530,15 +532,19 @@ void refuse_external_entities(xmlDocPtr doc, const std::string& text, const std:
   }
 }
 
+/// OWL/XML's root is owl:Ontology with OWL/XML's own attributes; as an RDF/XML node element it would have
+/// rdf: attributes (rdf:about) and no unqualified ones.
+bool is_owl_xml(const xmlNode* root) {
+  if (ns_of(root) != vocab::owl || str(root->name) != "Ontology") return false;
+  for (const xmlAttr* a = root->properties; a != nullptr; a = a->next)
+    if (ns_of(a) == kRdf) return false;
+  return true;
+}
+
 /// XML that is not RDF: say what it looks like rather than fail on its first element.
 void refuse_other_xml(const xmlNode* root, const std::string& name) {
   const std::string local = str(root->name), ns = ns_of(root);
   const int line = static_cast<int>(xmlGetLineNo(root));
-  if (ns == vocab::owl && local == "Ontology" && attr_named(root, kRdf, "about") == nullptr &&
-      attr_named(root, kRdf, "ID") == nullptr)
-    throw InputError({name, line},
-                     "this is OWL/XML (root element owl:Ontology), which ezskiros does not read yet; "
-                     "convert it to Turtle or RDF/XML (e.g. with ROBOT or Protege)");
   if (!ns.empty()) return;
   std::string what;
   if (local == "robot")
@@ -583,7 +589,11 @@ RdfGraph parse(const std::string& text, const std::string& name, const std::stri
     xmlNode* root = xmlDocGetRootElement(doc);
     if (root == nullptr) throw InputError({name, 0}, "not RDF/XML: no root element");
     refuse_other_xml(root, name);
-    Walker(graph, name).document(root, base_iri.empty() ? file_base_iri(name) : base_iri);
+    const std::string base = base_iri.empty() ? file_base_iri(name) : base_iri;
+    if (is_owl_xml(root))
+      graph = read_owl_xml_document(root, name, base);
+    else
+      Walker(graph, name).document(root, base);
   } catch (...) {
     xmlFreeDoc(doc);
     throw;

@@ -4,6 +4,7 @@
 
 #include "../test_support.hpp"
 #include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/input_file.hpp"
 #include "ezskiros/ontology/ontology_loader.hpp"
 #include "ezskiros/ontology/rdf_file.hpp"
 #include "ezskiros/ontology/rdf_format.hpp"
@@ -123,4 +124,62 @@ TEST_CASE("an import is found by file name in any syntax, or by the ontology IRI
     CHECK(graphs[1].file == dir.file(std::string(sub) + (std::string(sub) == "by_name" ? "/o.nt" : "/copy.rdf")));
     CHECK(diag.warnings().empty());
   }
+}
+
+TEST_CASE("OWL Functional Syntax and OWL/XML give the triples the OWL 2 mapping to RDF prescribes") {
+  const RdfGraph expected = read_rdf_file(ezs_test::data("owl2/workcell.ttl"));
+  for (const char* file : {"owl2/workcell.ofn", "owl2/workcell.owx"}) {
+    CAPTURE(file);
+    const std::string path = ezs_test::data(file);
+    const RdfGraph g = read_rdf_file(path);
+    CHECK(ezs_test::graph_difference(g, expected) == "");
+  }
+  // By content: the same text under an RDF/XML name is still OWL Functional Syntax.
+  ezs_test::TempDir dir("formats_owl2");
+  dir.write("functional.owl", read_input_file(ezs_test::data("owl2/workcell.ofn"), 1 << 20));
+  CHECK(ezs_test::graph_difference(read_rdf_file(dir.file("functional.owl")), expected) == "");
+}
+
+TEST_CASE("OWL Functional Syntax and OWL/XML errors name the file and line") {
+  ezs_test::TempDir dir("formats_owl2_errors");
+  const std::string head = "Prefix(:=<http://ex.org/o#>)\nOntology(<http://ex.org/o>\n";
+  dir.write("axiom.ofn", head + "  SubClassOf(:A :B)\n  SubClassOfx(:A :B)\n)\n");
+  dir.write("prefix.ofn", head + "  SubClassOf(:A ex:B)\n)\n");
+  dir.write("open.ofn", head + "  SubClassOf(:A :B\n");
+  dir.write("arity.ofn", head + "\n  ObjectPropertyDomain(:p)\n)\n");
+  std::string deep = head + "SubClassOf(:A ";
+  for (int i = 0; i < 200; ++i) deep += "ObjectComplementOf(";
+  dir.write("deep.ofn", deep + ":B" + std::string(200, ')') + "))\n");
+  dir.write("other.owx",
+            "<?xml version=\"1.0\"?>\n<Ontology xmlns=\"http://www.w3.org/2002/07/owl#\">\n"
+            "  <Declaration><Class IRI=\"http://ex.org/A\"/></Declaration>\n"
+            "  <x:Thing xmlns:x=\"http://ex.org/x\"/>\n</Ontology>\n");
+  CHECK(refusal(dir.file("axiom.ofn")) == dir.file("axiom.ofn") + ":4: error: 'SubClassOfx' is not an OWL 2 axiom");
+  CHECK(refusal(dir.file("prefix.ofn")) ==
+        dir.file("prefix.ofn") + ":3: error: not valid OWL Functional Syntax: undeclared prefix in 'ex:B'");
+  CHECK(refusal(dir.file("open.ofn")) ==
+        dir.file("open.ofn") +
+            ":4: error: not valid OWL Functional Syntax: the end of the file inside SubClassOf(...)");
+  CHECK(refusal(dir.file("arity.ofn")) ==
+        dir.file("arity.ofn") + ":4: error: ObjectPropertyDomain takes 2 arguments, not 1");
+  CHECK(refusal(dir.file("deep.ofn")) ==
+        dir.file("deep.ofn") +
+            ":3: error: not valid OWL Functional Syntax: expressions nested more than 128 deep (docs/hardening.md, "
+            "\"Limits\")");
+  CHECK(refusal(dir.file("other.owx")) ==
+        dir.file("other.owx") + ":4: error: not valid OWL/XML: element <Thing> is not in the OWL namespace");
+}
+
+TEST_CASE("an ontology in OWL Functional Syntax loads into the model like any other") {
+  Diagnostics diag;
+  LoadOptions opt;
+  opt.files = {ezs_test::data("owl2/workcell.ofn"), ezs_test::data("owl2/workcell.owx")};
+  opt.search_path = {};
+  // workcell imports <http://ex.org/base>: give it, so the import resolves among the files given.
+  ezs_test::TempDir dir("formats_owl2_load");
+  dir.write("base.ofn", "Ontology(<http://ex.org/base>)\n");
+  opt.files.push_back(dir.file("base.ofn"));
+  const OntologyModel m = load_ontology(opt, diag);
+  CHECK(m.classes.count("http://ex.org/workcell#Arm") == 1);
+  CHECK(m.properties.count("http://ex.org/workcell#hasPart") == 1);
 }

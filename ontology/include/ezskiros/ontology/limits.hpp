@@ -18,6 +18,8 @@ inline constexpr std::size_t record_bytes = std::size_t{256} << 20;
 inline constexpr std::size_t iri_bytes = 8192;
 /// Nested blank nodes and collections in Turtle (serd recurses per level; real ontologies nest under 10).
 inline constexpr int turtle_nesting = 128;
+/// Nested expressions in OWL Functional Syntax and OWL/XML (the mapping recurses per level, as serd does).
+inline constexpr int owl_nesting = 128;
 /// JSON nesting in a record (a record is 5 levels deep).
 inline constexpr int json_nesting = 64;
 /// Elements in one scene.
