@@ -33,6 +33,7 @@ InputError::InputError(SourceLoc where, const std::string& message)
 void Diagnostics::warn(SourceLoc where, std::string message) {
   warnings_.push_back((where.file.empty() ? std::string() : one_line(where.str()) + ": ") +
                       "warning: " + one_line(message));
+  entries_.push_back({std::move(where), std::move(message)});
 }
 
 }  // namespace ezs::ontology

@@ -38,6 +38,7 @@ class Builder {
  private:
   const std::vector<RdfGraph>& graphs_;
   Diagnostics& diag_;
+  std::set<std::string> lower_case_class_files_;  // files already warned about owl:class
   OntologyModel model_;
   std::unordered_map<std::string, std::vector<const Triple*>> blank_;  // blank subject -> its triples
   // Classes and properties referenced before (or without) a declaration, with the first place and why.
@@ -92,7 +93,12 @@ class Builder {
       if (type == kOwl + "Ontology") {
         model_.ontologies.push_back({s, g.file});
       } else if (type == kOwl + "Class" || type == kRdfs + "Class" || type == kOwl + "class") {
-        // owl:class (lower case) is not OWL, but SkiROS2 writes it for skill classes in every scene it saves.
+        // owl:class (lower case) is not OWL, but SkiROS2 writes it for skill classes in every scene it saves:
+        // read as owl:Class, said once per file.
+        if (type == kOwl + "class" && lower_case_class_files_.insert(g.file).second)
+          diag_.warn(where,
+                     "'owl:class' (lower case) is not OWL; read as owl:Class here and in the rest of this "
+                     "file (SkiROS2 writes it when it saves a scene); write owl:Class");
         ClassInfo& c = klass(s, where);
         if (!c.declared) c.where = where;
         c.declared = true;

@@ -7,7 +7,7 @@ target_compile_definitions(test_app PRIVATE
   EZS_SHARED_DIR="${EZS_SHARED_DIR}"
   EZS_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/ontology/data")
 ezskiros_warnings(test_app)
-doctest_discover_tests(test_app TEST_PREFIX "app.")
+doctest_discover_tests(test_app TEST_PREFIX "app." PROPERTIES SKIP_RETURN_CODE 77)
 
 # The programs themselves: usage errors exit 64 everywhere; ezskiros-gen is `gen` alone; --help exits 0.
 add_test(NAME app.cli.unknown_command COMMAND ezskiros frobnicate)

@@ -1,6 +1,7 @@
 // `ezskiros check` through the command layer: exit codes, the text report grouped by file, the JSON report.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "../command_runner.hpp"
@@ -56,4 +57,32 @@ TEST_CASE("exit 2 for unusable input: truncated, binary, unknown prefixes, missi
   const Run usage = check({"--task", kTask});
   CHECK(usage.code == ezs::app::exit_code::usage);
   CHECK(usage.err == "ezskiros check: --scene is required\nRun 'ezskiros check --help' for its options.\n");
+}
+
+TEST_CASE("the real SkiROS2 files with ontologies/ezskiros.ttl as an overlay: no drift for any compiled skill") {
+  ezs_test::require_shared();
+  const Run r =
+      check({"--scene", kScene, "--task", kTask, "--ontology", ezs_test::shared("owl/skiros.owl"),
+             ezs_test::shared("owl/skirosExtra.owl"), ezs_test::shared("owl/IEEE-1872-2015/RParts.owl"),
+             ezs_test::shared("owl/IEEE-1872-2015/cora.owl"), ezs_test::shared("owl/IEEE-1872-2015/coraX.owl"),
+             ezs_test::shared("owl/IEEE-1872-2015/sumo.owl"), EZS_PROJECT_ONTOLOGY});
+  CHECK(r.code == 0);
+  // The real set declares far more than the skills use; that difference is a warning, and the only one.
+  CHECK(r.out.find("0 error(s), 1 warning(s)") != std::string::npos);
+  CHECK(r.out.find("differs from the compiled one") != std::string::npos);
+  CHECK(r.out.find("in entities no compiled skill uses [ontology-drift]") != std::string::npos);
+}
+
+TEST_CASE("what reading the files warns about is in the report, at its line") {
+  ezs_test::TempDir dir("check_load_warnings");
+  const std::string scene = ezs_test::slurp(kScene);
+  dir.write("s.turtle", scene + "\nskiros:Product a owl:class .\nskiros:Part a owl:class .\n");
+  const Run r = check({"--scene", dir.file("s.turtle"), "--task", kTask});
+  const int line = 1 + static_cast<int>(std::count(scene.begin(), scene.end(), '\n')) + 1;
+  CHECK(r.code == 0);
+  CHECK(r.out ==
+        dir.file("s.turtle") + "\n  " + dir.file("s.turtle") + ":" + std::to_string(line) +
+            ": warning: 'owl:class' (lower case) is not OWL; read as owl:Class here and in the rest of this "
+            "file (SkiROS2 writes it when it saves a scene); write owl:Class [ontology-warning]\n0 error(s), 1 "
+            "warning(s)\n");
 }

@@ -32,6 +32,20 @@ if(EXISTS ${EZS_SHARED_DIR}/owl/skiros.owl)
     ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/coraX.owl)
   ezskiros_compile_test(NAME generated_skiros2_real SOURCE generated_skiros2_real.cpp EXPECT pass
     INCLUDES ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/ezs_test_skiros2_real/include)
+  # The same six files with ontologies/ezskiros.ttl as an overlay, generated under the name the library
+  # includes (<ezskiros/onto/skiros.hpp>): the library's skills compile against it.
+  ezskiros_add_ontology(ezs_test_skiros2_overlay NAME skiros OWL
+    ${EZS_SHARED_DIR}/owl/skiros.owl
+    ${EZS_SHARED_DIR}/owl/skirosExtra.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/RParts.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/cora.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/coraX.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/sumo.owl
+    ${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl)
+  ezskiros_compile_test(NAME library_on_real_skiros2 SOURCE library_on_real_skiros2.cpp EXPECT pass
+    INCLUDES ${CMAKE_CURRENT_BINARY_DIR}/ezs_test_skiros2_overlay/include ${PROJECT_SOURCE_DIR}/include
+      ${PROJECT_SOURCE_DIR}/skills/library/include ${PROJECT_SOURCE_DIR}/skills/runtime/include
+      ${PROJECT_SOURCE_DIR}/ontology/include)
 else()
   add_test(NAME compile.generated_skiros2_real.skipped
     COMMAND ${CMAKE_COMMAND} -E echo "../shared/skiros2 is absent: skipped")

@@ -142,5 +142,9 @@ TEST_CASE("owl:class (lower case), as SkiROS2 writes skill classes into the scen
   REQUIRE(m.classes.count("http://e/#Pick") == 1);
   CHECK(m.classes.at("http://e/#Pick").declared);
   CHECK(m.is_subclass("http://e/#Pick", "http://e/#Skill"));
-  CHECK(diag.warnings().empty());
+  // Once per file, at the first one, naming the fix.
+  REQUIRE(diag.warnings().size() == 1);
+  CHECK(diag.warnings()[0] ==
+        "scene.ttl:4: warning: 'owl:class' (lower case) is not OWL; read as owl:Class here and in the rest of this "
+        "file (SkiROS2 writes it when it saves a scene); write owl:Class");
 }

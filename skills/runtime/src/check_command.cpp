@@ -20,6 +20,7 @@ LoadedLaunch load_launch(const LaunchOptions& o, const std::string& default_onto
   l.scene_file = o.scene;
   add_scene_graph(*l.scene, scene_graph);
   if (!o.task.empty()) l.task = read_task(o.task);
+  l.load_warnings = diag.entries();
   return l;
 }
 
@@ -38,7 +39,13 @@ CheckedLaunch check_loaded(const LoadedLaunch& l, const SkillRegistry& skills, c
   in.scene_file = l.scene_file;
   in.task = l.task ? &*l.task : nullptr;
   in.config = config;
-  return check_launch_trees(in);
+  CheckedLaunch checked = check_launch_trees(in);
+  // What reading the files found comes first: it is about the input the other checks then read.
+  std::vector<Problem> problems;
+  for (const auto& w : l.load_warnings)
+    problems.push_back({Severity::warning, "ontology-warning", w.where.file, w.where.line, w.message});
+  checked.report.problems.insert(checked.report.problems.begin(), problems.begin(), problems.end());
+  return checked;
 }
 
 }  // namespace ezs::runtime

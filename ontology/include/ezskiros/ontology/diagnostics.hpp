@@ -32,11 +32,19 @@ class InputError : public std::runtime_error {
 /// Collects warnings (usable input with a problem worth telling) in the order they were found.
 class Diagnostics {
  public:
+  struct Warning {
+    SourceLoc where;
+    std::string message;
+  };
   void warn(SourceLoc where, std::string message);
+  /// "file:line: warning: message", one line each.
   [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
+  /// The same, with place and message apart (for a report that formats them itself).
+  [[nodiscard]] const std::vector<Warning>& entries() const { return entries_; }
 
  private:
   std::vector<std::string> warnings_;
+  std::vector<Warning> entries_;
 };
 
 }  // namespace ezs::ontology

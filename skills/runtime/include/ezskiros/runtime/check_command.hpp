@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 
 namespace ezs::runtime {
@@ -19,6 +20,7 @@ struct LoadedLaunch {
   std::unique_ptr<WorldModel> scene;
   std::string scene_file;
   std::optional<Task> task;
+  std::vector<ontology::Diagnostics::Warning> load_warnings;  // from reading the ontology and scene files
 };
 
 struct LaunchOptions {
