@@ -83,6 +83,7 @@ class Writer {
     properties();
     surface();
     close_outer();
+    value_restrictions();
     return out_.str();
   }
 
@@ -363,6 +364,42 @@ class Writer {
     }
     out_ << ">;\n  using inverse = " << (p.inverse.empty() ? "::ezs::none" : qualified(*p.inverse.begin())) << ";\n"
          << "  static constexpr bool functional = " << (p.functional ? "true" : "false") << ";\n};\n";
+  }
+
+  /// owl:allValuesFrom restrictions: one specialization of ezs::value_restriction per class that has one
+  /// (itself or through an ancestor) and property it applies to (the restricted one or a sub-property),
+  /// naming what the values must be for a subject of that class. Only classes under a restricted one are
+  /// visited: the cost follows the restrictions, not the ontology's size.
+  void value_restrictions() {
+    std::set<std::string> restricted_classes, restricted_properties;
+    for (const auto& [iri, c] : model_.classes)
+      for (const auto& [p, tc] : c.value_restrictions) {
+        restricted_classes.insert(model_.canonical(iri));
+        restricted_properties.insert(p);
+      }
+    if (restricted_classes.empty()) return;
+    std::vector<std::string> properties;  // object properties a restriction applies to
+    for (const auto& [iri, p] : model_.properties) {
+      if (p.kind != PropertyKind::object || names_.properties.count(iri) == 0) continue;
+      for (const auto& r : restricted_properties)
+        if (model_.is_subproperty(iri, r)) {
+          properties.push_back(iri);
+          break;
+        }
+    }
+    out_ << "\n// owl:allValuesFrom restrictions: what a property's values must be for subjects of a class.\n";
+    for (const auto& [iri, c] : model_.classes) {
+      if (names_.classes.count(iri) == 0 || model_.canonical(iri) != iri) continue;
+      const auto& anc = model_.ancestors(iri);
+      if (std::none_of(anc.begin(), anc.end(), [&](const std::string& a) { return restricted_classes.count(a) != 0; }))
+        continue;
+      for (const auto& p : properties) {
+        const TypeConstraint tc = model_.value_restriction(iri, p);
+        if (tc.empty()) continue;
+        out_ << "template <>\nstruct ezs::value_restriction<" << qualified(p) << ", " << qualified_class(iri)
+             << "> {\n  using type = " << class_constraint(tc) << ";\n};\n";
+      }
+    }
   }
 
   void surface() {

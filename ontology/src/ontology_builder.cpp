@@ -161,6 +161,23 @@ class Builder {
     return std::nullopt;
   }
 
+  /// An owl:Restriction with owl:onProperty P and owl:allValuesFrom a named class or union of them: (P, the
+  /// classes). Other restrictions (someValuesFrom, cardinalities) say what must exist, not what may: not
+  /// modelled.
+  std::optional<std::pair<std::string, std::vector<std::string>>> all_values_from(const Term& t) const {
+    if (!t.is_blank()) return std::nullopt;
+    auto it = blank_.find(t.value);
+    if (it == blank_.end()) return std::nullopt;
+    std::optional<std::string> on;
+    std::optional<std::vector<std::string>> filler;
+    for (const Triple* u : it->second) {
+      if (u->predicate.value == kOwl + "onProperty" && u->object.is_iri()) on = u->object.value;
+      if (u->predicate.value == kOwl + "allValuesFrom") filler = named_classes(u->object);
+    }
+    if (!on || !filler || filler->empty()) return std::nullopt;
+    return std::pair{*on, *filler};
+  }
+
   std::optional<std::vector<std::string>> list_of_iris(const Term& head) const {
     std::vector<std::string> out;
     Term cur = head;
@@ -194,6 +211,11 @@ class Builder {
           c.parents.insert(t.object.value);
           c.parent_where.try_emplace(t.object.value, where);
           reference_class(t.object.value, where, "a super-class of", s);
+        } else if (auto r = all_values_from(t.object)) {
+          TypeConstraint& tc = c.value_restrictions[r->first];
+          if (std::find(tc.begin(), tc.end(), r->second) == tc.end()) tc.push_back(r->second);
+          property(r->first, where);
+          for (const auto& f : r->second) reference_class(f, where, "the owl:allValuesFrom of a restriction on", s);
         }
       } else if (p == kOwl + "equivalentClass" && t.object.is_iri()) {
         klass(s, where).equivalent.insert(t.object.value);

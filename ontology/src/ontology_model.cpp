@@ -169,6 +169,26 @@ TypeConstraint OntologyModel::effective_range_uncached(const std::string& proper
   return without_implied(*this, inherited_axioms(*this, property, &PropertyInfo::range));
 }
 
+TypeConstraint OntologyModel::value_restriction(const std::string& subject_class, const std::string& property) const {
+  TypeConstraint out;
+  const std::vector<std::string> supers = super_properties_closure(*this, property);
+  auto add_from = [&](const std::string& cls) {
+    auto c = classes.find(cls);
+    if (c == classes.end()) return;
+    for (const auto& q : supers)
+      if (auto r = c->second.value_restrictions.find(q); r != c->second.value_restrictions.end())
+        for (const auto& axiom : r->second)
+          if (std::find(out.begin(), out.end(), axiom) == out.end()) out.push_back(axiom);
+  };
+  // ancestors() are canonical IRIs; a restriction may sit on any member of an equivalence group.
+  for (const auto& a : ancestors(subject_class)) {
+    add_from(a);
+    if (auto m = members_.find(a); m != members_.end())
+      for (const auto& member : m->second) add_from(member);
+  }
+  return without_implied(*this, out);
+}
+
 std::string OntologyModel::typing(const std::string& iri, bool curies) const {
   auto name = [&](const std::string& x) { return curies ? curie(x) : x; };
   auto constraint = [&](const TypeConstraint& tc) {
@@ -188,6 +208,7 @@ std::string OntologyModel::typing(const std::string& iri, bool curies) const {
     std::string out = "class; parents:";
     for (const auto& p : parents) out += " " + p;
     if (parents.empty()) out += " -";
+    for (const auto& [p, tc] : c->second.value_restrictions) out += "; " + name(p) + " only " + constraint(tc);
     return out;
   }
   if (auto p = properties.find(iri); p != properties.end()) {
@@ -262,6 +283,14 @@ std::uint64_t OntologyModel::fingerprint() const {
     for (const auto& p : c.parents) f.add(p);
     f.add("|");
     for (const auto& d : c.disjoint) f.add(d);
+    for (const auto& [p, tc] : c.value_restrictions) {
+      f.add("R");
+      f.add(p);
+      for (const auto& axiom : tc) {
+        f.add("(");
+        for (const auto& x : axiom) f.add(x);
+      }
+    }
   }
   for (const auto& [iri, p] : properties) {
     f.add(p.kind == PropertyKind::object ? "O" : "D");

@@ -86,3 +86,25 @@ TEST_CASE("what reading the files warns about is in the report, at its line") {
             "file (SkiROS2 writes it when it saves a scene); write owl:Class [ontology-warning]\n0 error(s), 1 "
             "warning(s)\n");
 }
+
+TEST_CASE("SkiROS2's own scenes break none of the overlay's typing axioms") {
+  // What remains are classes and properties of ontologies these scenes come with but ../shared does not
+  // hold (pyrobosim's rooms and doors, SkiROS2's skill-description classes): docs/launch-checks.md.
+  ezs_test::require_shared();
+  for (const char* scene : {"scenes/examples_planning_scene.turtle", "scenes/pyrobosim_p1_scene.turtle",
+                            "scenes/skill_learning_simulation.turtle"}) {
+    CAPTURE(scene);
+    const Run r =
+        check({"--scene", ezs_test::shared(scene), "--ontology", ezs_test::shared("owl/skiros.owl"),
+               ezs_test::shared("owl/skirosExtra.owl"), ezs_test::shared("owl/IEEE-1872-2015/RParts.owl"),
+               ezs_test::shared("owl/IEEE-1872-2015/cora.owl"), ezs_test::shared("owl/IEEE-1872-2015/coraX.owl"),
+               ezs_test::shared("owl/IEEE-1872-2015/sumo.owl"), EZS_PROJECT_ONTOLOGY});
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.find(": error: ") == std::string::npos) continue;
+      CAPTURE(line);
+      const bool unknown = line.ends_with("[unknown-class]") || line.ends_with("[unknown-property]");
+      CHECK(unknown);
+    }
+  }
+}

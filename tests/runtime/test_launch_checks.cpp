@@ -24,7 +24,7 @@ TEST_CASE("scene: an element of a class the ontology does not declare") {
   CHECK(p.message == "skiros:Obstacle-8 is of class skiros:Obstacel, which the ontology does not declare");
 }
 
-TEST_CASE("scene: a relation whose object is outside the range (hasA: skiros:TransformationPose)") {
+TEST_CASE("scene: a relation whose object is outside the range (hasA: a pose or a device)") {
   const auto r = run_checks(replaced(demo_scene(), "skiros:hasA skiros:GraspingPose-12, skiros:ApproachPose-13",
                                      "skiros:hasA skiros:GraspingPose-12, skiros:ApproachPose-13, skiros:TableSpot-6"),
                             demo_task(), "range");
@@ -32,7 +32,28 @@ TEST_CASE("scene: a relation whose object is outside the range (hasA: skiros:Tra
   CHECK(p.line == 64);
   CHECK(p.message ==
         "skiros:TableSpot-6 (skiros:TableSpot) is outside the range of skiros:hasA "
-        "(skiros:TransformationPose), as the object of skiros:Product-9");
+        "(skiros:TransformationPose or sumo:Device), as the object of skiros:Product-9");
+}
+
+TEST_CASE("scene: a value the subject's class restricts (owl:allValuesFrom: a product hasA only poses)") {
+  const auto r =
+      run_checks(replaced(demo_scene(), "skiros:hasA skiros:GraspingPose-12, skiros:ApproachPose-13",
+                          "skiros:hasA skiros:GraspingPose-12, skiros:ApproachPose-13, rparts:GripperEffector-5"),
+                 demo_task(), "restriction");
+  const auto& p = r.only("scene-restriction");
+  CHECK(p.line == 64);
+  CHECK(p.message ==
+        "rparts:GripperEffector-5 (rparts:GripperEffector) cannot be the skiros:hasA of skiros:Product-9: a "
+        "skiros:Product has only skiros:TransformationPose as its skiros:hasA");
+}
+
+TEST_CASE("scene: what SkiROS2's own scenes state is legal: a robot hasA its parts") {
+  // pyrobosim_p1_scene.turtle and skill_learning_simulation.turtle (../shared/skiros2/scenes) write these.
+  const auto r = run_checks(replaced(demo_scene(), "cora:Robot-2 a cora:Robot, owl:NamedIndividual ;",
+                                     "cora:Robot-2 a cora:Robot, owl:NamedIndividual ;\n    skiros:hasA "
+                                     "rparts:GripperEffector-5, rparts:ArmDevice-3 ;"),
+                            demo_task(), "skiros2_idioms");
+  CHECK(r.report.problems.empty());
 }
 
 TEST_CASE("scene: a relation whose subject is outside the domain (robotPart: sumo:Device)") {

@@ -79,6 +79,15 @@ template <class P>
 using inverse_t = typename P::inverse;  // ezs::none when there is none
 template <class P>
 inline constexpr bool functional_v = P::functional;
+/// What the values of property P must be for a subject of class C, beyond P's range: the owl:allValuesFrom
+/// restrictions C inherits (`skiros:Manipulatable`: `skiros:hasA` only `skiros:TransformationPose`). The
+/// generated header specializes it for each class and property a restriction applies to.
+template <class P, class C>
+struct value_restriction {
+  using type = thing;
+};
+template <class P, class C>
+using value_restriction_t = typename value_restriction<P, C>::type;
 template <class T>
 inline constexpr std::string_view iri_v = T::iri;
 template <class T>
@@ -169,16 +178,25 @@ concept subject_in_domain = subclass_of<class_of_t<Subject>, domain_t<Property>>
 /// The object's class is in the property's rdfs:range.
 template <class Property, class Object>
 concept object_in_range = subclass_of<class_of_t<Object>, range_t<Property>>;
+
+/// The object's class satisfies what the subject's class restricts the property's values to
+/// (owl:allValuesFrom), e.g. a manipulatable thing hasA only poses.
+template <class Property, class Subject, class Object>
+concept object_allowed_for_subject =
+    subclass_of<class_of_t<Object>, value_restriction_t<Property, class_of_t<Subject>>>;
 #else
 template <class Property, class Subject>
 concept subject_in_domain = true;
 template <class Property, class Object>
 concept object_in_range = true;
+template <class Property, class Subject, class Object>
+concept object_allowed_for_subject = true;
 #endif
 
 /// `Subject.property(Object)` is a legal relation.
 template <class Property, class Subject, class Object>
-concept valid_relation = subject_in_domain<Property, Subject> && object_in_range<Property, Object>;
+concept valid_relation = subject_in_domain<Property, Subject> && object_in_range<Property, Object> &&
+    object_allowed_for_subject<Property, Subject, Object>;
 
 /// `Subject.property()` names a data property the subject may have.
 template <class Property, class Subject>

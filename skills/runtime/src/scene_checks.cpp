@@ -89,10 +89,19 @@ void check_scene(const WorldModel& w, const std::string& file, Report& report) {
         const TypeConstraint range = m.effective_range(r->property);
         const auto oc = m.classes.find(o->type);
         const bool object_known = oc != m.classes.end() && oc->second.declared;  // else reported as unknown-class
-        if (object_known && !satisfies(w, *o, range))
+        if (object_known && !satisfies(w, *o, range)) {
           report.error("scene-range", file, r->line,
                        w.curie(o->id) + " (" + m.curie(o->type) + ") is outside the range of " + m.curie(r->property) +
                            " (" + describe(m, range) + "), as the object of " + who);
+        } else if (object_known && known) {
+          // What the subject's class restricts the property's values to (owl:allValuesFrom).
+          const TypeConstraint only = m.value_restriction(e.type, r->property);
+          if (!satisfies(w, *o, only))
+            report.error("scene-restriction", file, r->line,
+                         w.curie(o->id) + " (" + m.curie(o->type) + ") cannot be the " + m.curie(r->property) + " of " +
+                             who + ": a " + m.curie(e.type) + " has only " + describe(m, only) + " as its " +
+                             m.curie(r->property));
+        }
       }
       if (p->second.functional && ++rel_count[r->property] == 2)
         report.error("functional-property", file, r->line,

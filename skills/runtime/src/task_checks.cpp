@@ -93,10 +93,17 @@ class TaskChecker {
       const ontology::TypeConstraint range = m.effective_range(property);
       if (p->second.kind == ontology::PropertyKind::object) {
         const Element* o = world().find(object);
+        const ontology::TypeConstraint only =
+            e != nullptr ? m.value_restriction(e->type, property) : ontology::TypeConstraint{};
         if (o != nullptr && !satisfies(world(), *o, range))
           report_.error("term-relation", file_, line,
                         head + name(r.object) + " " + m.curie(object) + " (a " + m.curie(o->type) +
                             ") is outside the range of " + rel + " (" + describe(m, range) + ")");
+        else if (o != nullptr && !satisfies(world(), *o, only))
+          report_.error("term-relation", file_, line,
+                        head + name(r.object) + " " + m.curie(object) + " (a " + m.curie(o->type) + ") cannot be the " +
+                            rel + " of " + m.curie(subject) + ": a " + m.curie(e->type) + " has only " +
+                            describe(m, only) + " as its " + m.curie(property));
         else if (o == nullptr && s.params[r.object].type == param_type::literal)
           report_.error(
               "term-relation", file_, line,

@@ -20,7 +20,10 @@ using TypeConstraint = std::vector<std::vector<std::string>>;
 
 struct ClassInfo {
   std::string iri;
-  std::set<std::string> parents;                  // named rdfs:subClassOf (restrictions are not modelled)
+  std::set<std::string> parents;  // named rdfs:subClassOf
+  // owl:allValuesFrom restrictions the class is a subclass of: property -> what its values must be
+  // (`skiros:Manipulatable rdfs:subClassOf [owl:onProperty skiros:hasA; owl:allValuesFrom skiros:TransformationPose]`).
+  std::map<std::string, TypeConstraint> value_restrictions;
   std::map<std::string, SourceLoc> parent_where;  // where each subClassOf axiom was written
   std::set<std::string> equivalent;               // named owl:equivalentClass
   std::set<std::string> disjoint;                 // owl:disjointWith
@@ -77,6 +80,10 @@ class OntologyModel {
   /// the property's own datatype if it has one, else the nearest super-property's.
   [[nodiscard]] TypeConstraint effective_domain(const std::string& property) const;
   [[nodiscard]] TypeConstraint effective_range(const std::string& property) const;
+  /// What the values of `property` must be for a subject of class `subject_class`: the owl:allValuesFrom
+  /// restrictions of the class and its ancestors on the property or any of its super-properties (the
+  /// values of P are values of every Q it is a sub-property of). Empty: no restriction.
+  [[nodiscard]] TypeConstraint value_restriction(const std::string& subject_class, const std::string& property) const;
   /// Classes declared disjoint (directly or through super-classes).
   [[nodiscard]] bool disjoint(const std::string& a, const std::string& b) const;
 
