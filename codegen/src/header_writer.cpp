@@ -21,6 +21,9 @@ namespace vocab = ontology::vocab;
 
 namespace {
 
+const char* const kOnceSentinel =
+    "ezs_namespace_is_generated_by_one_header_only__see_ontology_codegen_md_overlapping_ontologies";
+
 std::string quoted(const std::string& s) {
   return cpp_string_literal(s);
 }
@@ -154,6 +157,10 @@ class Writer {
     for (auto& [ns, ids] : by_ns) {
       std::sort(ids.begin(), ids.end());
       out_ << "namespace " << ns << " {\n";
+      // Defined by every generated header that declares this namespace: two headers of overlapping
+      // ontologies in one translation unit fail first here, with a name that says what to do, instead of
+      // with hundreds of redefinitions.
+      out_ << "struct " << kOnceSentinel << " {};\n";
       for (const auto& id : ids) out_ << "struct " << id << ";\n";
       out_ << "}  // namespace " << ns << "\n";
     }

@@ -46,6 +46,22 @@ if(EXISTS ${EZS_SHARED_DIR}/owl/skiros.owl)
     INCLUDES ${CMAKE_CURRENT_BINARY_DIR}/ezs_test_skiros2_overlay/include ${PROJECT_SOURCE_DIR}/include
       ${PROJECT_SOURCE_DIR}/skills/library/include ${PROJECT_SOURCE_DIR}/skills/runtime/include
       ${PROJECT_SOURCE_DIR}/ontology/include)
+  # Overlapping ontologies: one header for the closure works; two overlapping headers fail with the fix named.
+  ezskiros_add_ontology(ezs_test_robi_closure NAME skiros OWL
+    ${EZS_SHARED_DIR}/scenes/pyrobosim_robi_robot_description.owl
+    ${EZS_SHARED_DIR}/owl/skiros.owl
+    ${EZS_SHARED_DIR}/owl/skirosExtra.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/RParts.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/cora.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/coraX.owl
+    ${EZS_SHARED_DIR}/owl/IEEE-1872-2015/sumo.owl
+    ${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl)
+  ezskiros_compile_test(NAME overlapping_closure SOURCE overlapping_closure.cpp EXPECT pass
+    INCLUDES ${CMAKE_CURRENT_BINARY_DIR}/ezs_test_robi_closure/include ${PROJECT_SOURCE_DIR}/include
+      ${PROJECT_SOURCE_DIR}/skills/library/include ${PROJECT_SOURCE_DIR}/skills/runtime/include
+      ${PROJECT_SOURCE_DIR}/ontology/include)
+  ezskiros_compile_fail_test(SOURCE compile_fail/overlapping_headers.cpp
+    INCLUDES ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/ezs_test_skiros2_real/include ${onto_include})
 else()
   add_test(NAME compile.generated_skiros2_real.skipped
     COMMAND ${CMAKE_COMMAND} -E echo "../shared/skiros2 is absent: skipped")
