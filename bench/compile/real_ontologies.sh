@@ -30,7 +30,8 @@ measure() {  # measure LABEL NAME FILES...
   shift 2
   mkdir -p "$work/$name/ezskiros/onto"
   gen=$(best "$GEN" --owl "$@" --out "$work/$name/ezskiros/onto" --name "$name" --quiet)
-  entities=$(grep -E '^struct [A-Za-z_0-9]+ (: |\{)' "$work/$name/ezskiros/onto/$name.hpp" | grep -vc '^struct ezs_' || true)
+  # What gen says it wrote: "(N classes, M properties)".
+  entities=$("$GEN" --owl "$@" --out "$work/$name/ezskiros/onto" --name "$name" 2>&1 | sed -n 's/.*(\([0-9]* classes, [0-9]* properties\)).*/\1/p')
   bytes=$(wc -c < "$work/$name/ezskiros/onto/$name.hpp")
   printf '#include <ezskiros/ezskiros.hpp>\n#include <ezskiros/onto/%s.hpp>\n' "$name" > "$work/$name.cpp"
   gxx=$(best g++ -std=c++20 -fsyntax-only -Iinclude "-I$work/$name" "$work/$name.cpp")
