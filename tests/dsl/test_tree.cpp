@@ -34,6 +34,46 @@ struct Drop : ezs::Skill<Drop> {
   }
 };
 
+// Sibling rules reason about elements: Leave's Foo and Arrive's Bar are different places (#21).
+struct Leave : ezs::Skill<Leave> {
+  static constexpr std::string_view name = "leave";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_INFERRED(skiros::Location, Foo);
+  constexpr void description() {
+    pre += Robot.at(Foo);
+    post += ~Robot.at(Foo);
+  }
+};
+struct Arrive : ezs::Skill<Arrive> {
+  static constexpr std::string_view name = "arrive";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_INFERRED(skiros::Location, Bar);
+  constexpr void description() { pre += Robot.at(Bar); }
+};
+struct ArriveAtFoo : ezs::Skill<ArriveAtFoo> {  // the same name as Leave's place: the same element
+  static constexpr std::string_view name = "arrive_at_foo";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_INFERRED(skiros::Location, Foo);
+  constexpr void description() { pre += Robot.at(Foo); }
+};
+struct Travel : ezs::Skill<Travel> {
+  static constexpr std::string_view name = "travel";
+  EZS_REQUIRED(cora::Robot, Robot);
+  constexpr void description() {}
+  constexpr auto expand() const { return ezs::sequence(ezs::child<Leave>(), ezs::child<Arrive>()); }
+};
+EZS_SKILL_CHECK(Travel);  // compiles: the rule that once rejected it compared parameter positions
+struct Bounce : ezs::Skill<Bounce> {
+  static constexpr std::string_view name = "bounce";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Home);
+  constexpr void description() {}
+  // Both children's place is the parent's Home: leaving it and then requiring to be there contradicts.
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Leave>(ezs::remap<"Foo">(Home)), ezs::child<Arrive>(ezs::remap<"Bar">(Home)));
+  }
+};
+
 struct Fetch : ezs::Skill<Fetch> {
   static constexpr std::string_view name = "fetch";
   EZS_REQUIRED(rparts::ArmDevice, Arm);
@@ -83,6 +123,22 @@ TEST_CASE("the tree as records: processors, pre-order layout, skills and binding
   CHECK(t.bindings[0].kind == ezs::binding_kind::remap);
   CHECK(t.bindings[0].parent_param == ezs::trace_of<Fetch>().param_index("GraspPose"));
   CHECK(ezs::check_tree(ezs::trace_of<Fetch>(), t.view()).empty());
+}
+
+TEST_CASE("sibling rules reason about elements, not parameter positions") {
+  // Different unbound parameters of different children: different elements, no contradiction.
+  CHECK(ezs::check_tree(ezs::trace_of<Travel>(), ezs::tree_of<Travel>().view()).empty());
+  // The same element through a shared parent parameter: the contradiction stays.
+  const auto bounce = ezs::check_tree(ezs::trace_of<Bounce>(), ezs::tree_of<Bounce>().view());
+  REQUIRE(bounce.size() == 1);
+  CHECK(bounce[0].code == "sibling-contradiction");
+  CHECK(bounce[0].message.find("contradicts post-condition 1 of the earlier sibling 'leave'") != std::string::npos);
+  // The same name, unbound in both: shared by name between siblings, the same element.
+  ezs::any_tree same_name = ezs::tree_of<Travel>();
+  same_name.nodes[2].skill = &ezs::trace_of<ArriveAtFoo>();
+  const auto shared = ezs::check_tree(ezs::trace_of<Travel>(), same_name.view());
+  REQUIRE(shared.size() == 1);
+  CHECK(shared[0].code == "sibling-contradiction");
 }
 
 TEST_CASE("a tree that depends on launch configuration is checked at launch, with the same rules") {

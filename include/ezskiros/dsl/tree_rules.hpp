@@ -137,8 +137,32 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
   }
 }
 
-/// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement
-/// guarantees false in its post-conditions.
+/// Whether a child parameter of node `a` and one of node `b` (both already mapped to the parent's terms by
+/// in_parent_terms) stand for the same element. The same parent parameter is the same element; a constant
+/// (specify) is the same as an equal constant; a parameter the parent does not bind at all is local to its
+/// child, the same as another child's only when both have the same name (siblings share a value by name, as
+/// provided_by_earlier_sibling says). Two unbound parameters of different names are different elements.
+constexpr bool same_element(const tree_view& t, const node_record& a, int a_child_param, int a_parent,
+                            const node_record& b, int b_child_param, int b_parent) {
+  if (a_parent != b_parent) return false;
+  if (a_parent >= 0 || a_child_param < 0 || b_child_param < 0) return true;
+  const std::string_view an = a.skill->params[a_child_param].name, bn = b.skill->params[b_child_param].name;
+  if (a_parent == kUnbound) return an == bn;
+  const binding_record* ab = binding_for(t, a, an);
+  const binding_record* bb = binding_for(t, b, bn);
+  if (ab == nullptr || bb == nullptr || ab->kind != bb->kind) return false;
+  switch (ab->kind) {
+    case binding_kind::specify_element:
+      return ab->element == bb->element;
+    case binding_kind::specify_term:
+      return ab->term == bb->term || (ab->term != nullptr && bb->term != nullptr && ab->term->iri == bb->term->iri);
+    default:
+      return false;  // literals: no element to compare
+  }
+}
+
+/// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
+/// the same elements, guarantees false in its post-conditions.
 template <class Reporter>
 constexpr void check_sibling_contradictions(const description_view& parent, const tree_view& t, int seq,
                                             Reporter& report) {
@@ -155,8 +179,13 @@ constexpr void check_sibling_contradictions(const description_view& parent, cons
         if (t.nodes[earlier].kind != node_kind::skill) continue;
         const node_record& en = t.nodes[earlier];
         for (std::size_t q = 0; q < en.skill->set_sizes[2]; ++q) {
-          const condition_record post = in_parent_terms(parent, t, en, en.skill->sets[2][q]);
-          if (post.subject >= 0 && same_statement(pre, post)) {
+          const condition_record& post_child = en.skill->sets[2][q];
+          const condition_record post = in_parent_terms(parent, t, en, post_child);
+          const condition_record& pre_child = ln.skill->sets[0][k];
+          const bool same_object =
+              pre.kind != condition_kind::relation ||
+              same_element(t, ln, pre_child.object, pre.object, en, post_child.object, post.object);
+          if (post.subject >= 0 && same_statement(pre, post) && same_object) {
             verdict_node = earlier;
             verdict_post = q;
           }
