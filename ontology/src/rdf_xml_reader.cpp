@@ -120,34 +120,21 @@ class ExclusiveC14n {
  private:
   using Scope = std::map<std::string, std::string>;  // prefix -> namespace rendered by an output ancestor
 
-  static std::string escape_text(const std::string& s) {
+  /// c14n's escaping: text escapes & < > and CR; attribute values & < " and TAB, LF, CR.
+  static std::string escape(const std::string& s, bool attribute) {
     std::string out;
     for (char c : s) {
       if (c == '&')
         out += "&amp;";
       else if (c == '<')
         out += "&lt;";
-      else if (c == '>')
+      else if (c == '>' && !attribute)
         out += "&gt;";
-      else if (c == '\r')
-        out += "&#xD;";
-      else
-        out += c;
-    }
-    return out;
-  }
-  static std::string escape_attr(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-      if (c == '&')
-        out += "&amp;";
-      else if (c == '<')
-        out += "&lt;";
-      else if (c == '"')
+      else if (c == '"' && attribute)
         out += "&quot;";
-      else if (c == '\t')
+      else if (c == '\t' && attribute)
         out += "&#x9;";
-      else if (c == '\n')
+      else if (c == '\n' && attribute)
         out += "&#xA;";
       else if (c == '\r')
         out += "&#xD;";
@@ -166,7 +153,7 @@ class ExclusiveC14n {
 
   void node(const xmlNode* n, const Scope& scope, std::string& out) {
     if (n->type == XML_TEXT_NODE || n->type == XML_CDATA_SECTION_NODE) {
-      out += escape_text(str(n->content));
+      out += escape(str(n->content), false);
     } else if (n->type == XML_PI_NODE) {
       out += "<?" + str(n->name) + (n->content != nullptr && *n->content != 0 ? " " + str(n->content) : "") + "?>";
     } else if (n->type == XML_ELEMENT_NODE) {
@@ -192,13 +179,13 @@ class ExclusiveC14n {
       if (a->ns != nullptr) use(a->ns);
       xmlChar* v = xmlNodeListGetString(a->doc, a->children, 1);
       attrs.push_back({{a->ns != nullptr ? str(a->ns->href) : "", str(a->name)},
-                       qname(a->ns, a->name) + "=\"" + escape_attr(str(v)) + "\""});
+                       qname(a->ns, a->name) + "=\"" + escape(str(v), true) + "\""});
       xmlFree(v);
     }
     std::sort(attrs.begin(), attrs.end());
     out += "<" + qname(n->ns, n->name);
     for (const auto& [prefix, uri] : declare)
-      out += std::string(" xmlns") + (prefix.empty() ? "" : ":" + prefix) + "=\"" + escape_attr(uri) + "\"";
+      out += std::string(" xmlns") + (prefix.empty() ? "" : ":" + prefix) + "=\"" + escape(uri, true) + "\"";
     for (const auto& a : attrs) out += " " + a.second;
     out += ">";
     for (const xmlNode* c = n->children; c != nullptr; c = c->next) node(c, scope, out);

@@ -16,6 +16,16 @@ Run check(const std::vector<std::string>& args) {
 }
 const std::string kScene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
 const std::string kTask = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
+
+/// `--ontology` with the six real SkiROS2 files and the project's ontology as an overlay, after `args`.
+std::vector<std::string> with_real_skiros2(std::vector<std::string> args) {
+  args.push_back("--ontology");
+  for (const char* f : {"owl/skiros.owl", "owl/skirosExtra.owl", "owl/IEEE-1872-2015/RParts.owl",
+                        "owl/IEEE-1872-2015/cora.owl", "owl/IEEE-1872-2015/coraX.owl", "owl/IEEE-1872-2015/sumo.owl"})
+    args.push_back(ezs_test::shared(f));
+  args.push_back(EZS_PROJECT_ONTOLOGY);
+  return args;
+}
 }  // namespace
 
 TEST_CASE("exit 0 when clean") {
@@ -61,11 +71,7 @@ TEST_CASE("exit 2 for unusable input: truncated, binary, unknown prefixes, missi
 
 TEST_CASE("the real SkiROS2 files with ontologies/ezskiros.ttl as an overlay: no drift for any compiled skill") {
   ezs_test::require_shared();
-  const Run r =
-      check({"--scene", kScene, "--task", kTask, "--ontology", ezs_test::shared("owl/skiros.owl"),
-             ezs_test::shared("owl/skirosExtra.owl"), ezs_test::shared("owl/IEEE-1872-2015/RParts.owl"),
-             ezs_test::shared("owl/IEEE-1872-2015/cora.owl"), ezs_test::shared("owl/IEEE-1872-2015/coraX.owl"),
-             ezs_test::shared("owl/IEEE-1872-2015/sumo.owl"), EZS_PROJECT_ONTOLOGY});
+  const Run r = check(with_real_skiros2({"--scene", kScene, "--task", kTask}));
   CHECK(r.code == 0);
   // The real set declares far more than the skills use; that difference is a warning, and the only one.
   CHECK(r.out.find("0 error(s), 1 warning(s)") != std::string::npos);
@@ -94,11 +100,7 @@ TEST_CASE("SkiROS2's own scenes break none of the overlay's typing axioms") {
   for (const char* scene : {"scenes/examples_planning_scene.turtle", "scenes/pyrobosim_p1_scene.turtle",
                             "scenes/skill_learning_simulation.turtle"}) {
     CAPTURE(scene);
-    const Run r =
-        check({"--scene", ezs_test::shared(scene), "--ontology", ezs_test::shared("owl/skiros.owl"),
-               ezs_test::shared("owl/skirosExtra.owl"), ezs_test::shared("owl/IEEE-1872-2015/RParts.owl"),
-               ezs_test::shared("owl/IEEE-1872-2015/cora.owl"), ezs_test::shared("owl/IEEE-1872-2015/coraX.owl"),
-               ezs_test::shared("owl/IEEE-1872-2015/sumo.owl"), EZS_PROJECT_ONTOLOGY});
+    const Run r = check(with_real_skiros2({"--scene", ezs_test::shared(scene)}));
     std::istringstream lines(r.out);
     for (std::string line; std::getline(lines, line);) {
       if (line.find(": error: ") == std::string::npos) continue;
