@@ -181,6 +181,103 @@ concept binding_argument = requires {
 };
 }  // namespace detail
 
+// ---- relations given as terms (`Relation.relates(Src, Dst)` in the child's description) --------------------
+namespace detail {
+/// The position among a child<>'s arguments of the one that binds the child parameter `name`, or -1.
+template <class... Args>
+constexpr int argument_for(std::string_view name) {
+  constexpr std::string_view names[] = {std::string_view(), Args::child_param...};
+  for (std::size_t i = 1; i < sizeof...(Args) + 1; ++i)
+    if (names[i] == name) return static_cast<int>(i) - 1;
+  return -1;
+}
+template <int I, class T, class... Ts>
+struct nth_type {
+  using type = typename nth_type<I - 1, Ts...>::type;
+};
+template <class T, class... Ts>
+struct nth_type<0, T, Ts...> {
+  using type = T;
+};
+
+/// The class of an element a remap or specify binds to a parent parameter; none for anything else.
+template <class V>
+struct bound_element_class {
+  using type = none;
+};
+template <class V>
+requires requires {
+  typename V::ezs_tag;
+  typename V::ezs_class;
+}
+struct bound_element_class<V> {
+  using type = typename V::ezs_class;
+};
+
+struct unconstrained_property {
+  using domain = thing;
+  using range = thing;
+};
+
+/// Term relation R of `Child` with the child<> arguments `Args`: the property when a specify fixes it to an
+/// object property, and the classes of the parent parameters its subject and object are bound to. `checkable`
+/// only when all three are known here; otherwise the launch check decides (term-relation).
+template <bool Exists, class Child, std::size_t R, class... Args>
+struct term_relation_binding_of {  // the child declares no relation R: nothing to check, nothing computed
+  using checked_property = unconstrained_property;
+  using checked_subject = thing;
+  using checked_object = thing;
+};
+template <class Child, std::size_t R, class... Args>
+struct term_relation_binding_of<true, Child, R, Args...> {
+  static constexpr const skill_info& info = skill_info_v<Child>;
+  static constexpr int p = argument_for<Args...>(info.params[info.term_relations[R].property].name);
+  static constexpr int s = argument_for<Args...>(info.params[info.term_relations[R].subject].name);
+  static constexpr int o = argument_for<Args...>(info.params[info.term_relations[R].object].name);
+  template <int I>
+  using value_t = std::conditional_t<(I >= 0), typename nth_type<(I >= 0 ? I : 0), Args...>::type::value_type, none>;
+  using property = value_t<p>;
+  using subject = typename bound_element_class<value_t<s>>::type;
+  using object = typename bound_element_class<value_t<o>>::type;
+  static constexpr bool checkable = p >= 0 && s >= 0 && o >= 0 && ObjectProperty<property> &&
+                                    !std::same_as<subject, none> && !std::same_as<object, none>;
+  // What the concepts below see: the real types, or (not checkable here) a relation that constrains nothing,
+  // so that the check is a plain conjunction and a failure prints its types.
+  using checked_property = std::conditional_t<checkable, property, unconstrained_property>;
+  using checked_subject = std::conditional_t<checkable, subject, thing>;
+  using checked_object = std::conditional_t<checkable, object, thing>;
+};
+template <class Child, std::size_t R, class... Args>
+using term_relation_binding =
+    term_relation_binding_of<(R < skill_info_v<Child>.term_relation_count), Child, R, Args...>;
+}  // namespace detail
+
+/// The subject of a relation given as a term is in that property's domain, the object in its range and in
+/// what the subject's class allows: `specify<"Relation">(cora::robotPart{})` with `Src` bound to a Product
+/// fails here, naming the property and both classes (docs/troubleshooting.md#term-relation).
+template <class Property, class SubjectClass>
+concept term_subject_in_domain = subclass_of<SubjectClass, domain_t<Property>>;
+template <class Property, class ObjectClass>
+concept term_object_in_range = subclass_of<ObjectClass, range_t<Property>>;
+template <class Property, class SubjectClass, class ObjectClass>
+concept term_object_allowed_for_subject = subclass_of<ObjectClass, value_restriction_t<Property, SubjectClass>>;
+
+/// One relation, its classes as template arguments so that a failure prints them.
+template <class Property, class SubjectClass, class ObjectClass>
+concept term_relation_fits = term_subject_in_domain<Property, SubjectClass> &&
+    term_object_in_range<Property, ObjectClass> && term_object_allowed_for_subject<Property, SubjectClass, ObjectClass>;
+
+/// Every relation `Child` declares with `relates` (the first two; skills declare one), for the arguments of
+/// one child<> call.
+template <class Child, class... Args>
+concept term_relations_fit =
+    term_relation_fits < typename detail::term_relation_binding<Child, 0, Args...>::checked_property,
+typename detail::term_relation_binding<Child, 0, Args...>::checked_subject,
+    typename detail::term_relation_binding<Child, 0, Args...>::checked_object >
+        &&term_relation_fits<typename detail::term_relation_binding<Child, 1, Args...>::checked_property,
+                             typename detail::term_relation_binding<Child, 1, Args...>::checked_subject,
+                             typename detail::term_relation_binding<Child, 1, Args...>::checked_object>;
+
 /// A remap or specify that is valid for `Child` (with EZS_NO_CHECKS: any remap or specify).
 #ifndef EZS_NO_CHECKS
 template <class Arg, class Child>

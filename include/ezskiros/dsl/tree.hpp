@@ -173,35 +173,37 @@ constexpr tree<1, 0> child() {
   return detail::make_child<Child>();
 }
 template <skill_description Child, class A1>
-requires child_argument_of<A1, Child>
+requires child_argument_of<A1, Child> && term_relations_fit<Child, A1>
 constexpr tree<1, 1> child(const A1& a1) {
   return detail::make_child<Child>(a1);
 }
 template <skill_description Child, class A1, class A2>
-requires child_argument_of<A1, Child> && child_argument_of<A2, Child>
+requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && term_relations_fit<Child, A1, A2>
 constexpr tree<1, 2> child(const A1& a1, const A2& a2) {
   return detail::make_child<Child>(a1, a2);
 }
 template <skill_description Child, class A1, class A2, class A3>
-requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child>
+requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
+    term_relations_fit<Child, A1, A2, A3>
 constexpr tree<1, 3> child(const A1& a1, const A2& a2, const A3& a3) {
   return detail::make_child<Child>(a1, a2, a3);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-    child_argument_of<A4, Child>
+    child_argument_of<A4, Child> && term_relations_fit<Child, A1, A2, A3, A4>
 constexpr tree<1, 4> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4) {
   return detail::make_child<Child>(a1, a2, a3, a4);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4, class A5>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-    child_argument_of<A4, Child> && child_argument_of<A5, Child>
+    child_argument_of<A4, Child> && child_argument_of<A5, Child> && term_relations_fit<Child, A1, A2, A3, A4, A5>
 constexpr tree<1, 5> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5) {
   return detail::make_child<Child>(a1, a2, a3, a4, a5);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4, class A5, class A6>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-    child_argument_of<A4, Child> && child_argument_of<A5, Child> && child_argument_of<A6, Child>
+    child_argument_of<A4, Child> && child_argument_of<A5, Child> && child_argument_of<A6, Child> &&
+    term_relations_fit<Child, A1, A2, A3, A4, A5, A6>
 constexpr tree<1, 6> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5, const A6& a6) {
   return detail::make_child<Child>(a1, a2, a3, a4, a5, a6);
 }
