@@ -51,6 +51,7 @@ void OntologyModel::finish() {
   members_.clear();
   domain_cache_.clear();
   range_cache_.clear();
+  restriction_cache_.clear();
   for (const auto& [iri, c] : classes) {
     const std::string root = find(iri);
     if (root == iri) continue;
@@ -170,6 +171,9 @@ TypeConstraint OntologyModel::effective_range_uncached(const std::string& proper
 }
 
 TypeConstraint OntologyModel::value_restriction(const std::string& subject_class, const std::string& property) const {
+  // Asked once per scene relation at launch: computed once per (class, property).
+  const auto key = std::pair{subject_class, property};
+  if (auto c = restriction_cache_.find(key); c != restriction_cache_.end()) return c->second;
   TypeConstraint out;
   const std::vector<std::string> supers = super_properties_closure(*this, property);
   auto add_from = [&](const std::string& cls) {
@@ -186,7 +190,7 @@ TypeConstraint OntologyModel::value_restriction(const std::string& subject_class
     if (auto m = members_.find(a); m != members_.end())
       for (const auto& member : m->second) add_from(member);
   }
-  return without_implied(*this, out);
+  return restriction_cache_[key] = without_implied(*this, out);
 }
 
 std::string OntologyModel::typing(const std::string& iri, bool curies) const {

@@ -22,9 +22,10 @@ bool xml_name_char(char c) {
          (static_cast<unsigned char>(c) >= 0x80);
 }
 
-/// The first byte that is not a byte-order mark, white space or (when `hash_comments`) a `#` comment.
-std::size_t first_content(const std::string& text, bool hash_comments) {
-  std::size_t i = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;
+/// The first byte from `from` on that is not a byte-order mark (at the start), white space or (when
+/// `hash_comments`) a `#` comment.
+std::size_t first_content(const std::string& text, std::size_t from, bool hash_comments) {
+  std::size_t i = from == 0 && text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : from;
   while (i < text.size()) {
     if (space(text[i])) {
       ++i;
@@ -108,10 +109,10 @@ const char* format_name(RdfFormat format) {
 RdfFormat detect_rdf_format(const std::string& text, const std::string& path) {
   const bool turtle_family_extension = ends_with(path, ".ttl") || ends_with(path, ".turtle") ||
                                        ends_with(path, ".nt") || ends_with(path, ".nq") || ends_with(path, ".trig");
-  const std::size_t xml_start = first_content(text, false);
+  const std::size_t xml_start = first_content(text, 0, false);
   if (looks_like_xml(text, xml_start, turtle_family_extension)) return RdfFormat::rdf_xml;
 
-  const std::size_t at = first_content(text, true);
+  const std::size_t at = first_content(text, 0, true);
   const int line = line_at(text, at);
   for (const char* word : {"Prefix", "Ontology", "Import", "Declaration"})
     if (starts_with_word(text, at, word, '(')) return RdfFormat::owl_functional;
@@ -121,7 +122,7 @@ RdfFormat detect_rdf_format(const std::string& text, const std::string& path) {
                                          ":'), which ezskiros does not read; convert it to Turtle, RDF/XML or "
                                          "OWL Functional Syntax (e.g. with ROBOT or Protege)");
   if (at < text.size() && text[at] == '{') {
-    const std::size_t next = first_content(text.substr(at + 1), false) + at + 1;
+    const std::size_t next = first_content(text, at + 1, false);
     if (next >= text.size() || text[next] == '"' || text[next] == '}')
       throw InputError({path, line},
                        "this looks like JSON (JSON-LD?), which ezskiros does not read; convert it "

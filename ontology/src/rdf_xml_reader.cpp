@@ -258,9 +258,6 @@ class Walker {
     emit(*reify, kRdf + "object", o, at);
   }
 
-  static const xmlAttr* attr(const xmlNode* n, const std::string& ns, const char* local) {
-    return attr_named(n, ns, local);
-  }
   static std::string value(const xmlAttr* a) {
     if (a == nullptr) return {};
     xmlChar* v = xmlNodeListGetString(a->doc, a->children, 1);
@@ -269,11 +266,11 @@ class Walker {
     return s;
   }
   static std::string base_of(const xmlNode* n, const std::string& inherited) {
-    const xmlAttr* a = attr(n, kXml, "base");
+    const xmlAttr* a = attr_named(n, kXml, "base");
     return a != nullptr ? resolve_iri(inherited, value(a)) : inherited;
   }
   static std::string lang_of(const xmlNode* n, const std::string& inherited) {
-    const xmlAttr* a = attr(n, kXml, "lang");
+    const xmlAttr* a = attr_named(n, kXml, "lang");
     return a != nullptr ? value(a) : inherited;
   }
   static std::string element_iri(const xmlNode* n) { return ns_of(n) + str(n->name); }

@@ -104,6 +104,7 @@ class OntologyModel {
   std::map<std::string, std::string> canonical_;
   std::map<std::string, std::vector<std::string>> members_;  // canonical -> the other members of its group
   mutable std::map<std::string, TypeConstraint> domain_cache_, range_cache_;
+  mutable std::map<std::pair<std::string, std::string>, TypeConstraint> restriction_cache_;  // (class, property)
   mutable std::map<std::string, std::set<std::string>> ancestors_;
 };
 
