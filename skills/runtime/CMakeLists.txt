@@ -1,6 +1,7 @@
 # The run-time side: world model and scenes, task files, grounding, the launch checker.
 find_package(LibXml2 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(yaml-cpp REQUIRED)
 add_library(ezskiros_runtime STATIC
   src/world_model.cpp
   src/scene_io.cpp
@@ -15,6 +16,10 @@ add_library(ezskiros_runtime STATIC
   src/scene_checks.cpp
   src/scene_value_checks.cpp
   src/task_checks.cpp
+  src/term_relation_checks.cpp
+  src/config_checks.cpp
+  src/config_traces.cpp
+  src/config_file.cpp
   src/check_command.cpp
   src/launch_trees.cpp
   src/behaviour_node.cpp
@@ -31,5 +36,5 @@ add_library(ezskiros_runtime STATIC
   src/executor.cpp)
 add_library(ezskiros::runtime ALIAS ezskiros_runtime)
 target_include_directories(ezskiros_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ezskiros_runtime PUBLIC ezskiros_ontology ezskiros::dsl PRIVATE LibXml2::LibXml2 nlohmann_json::nlohmann_json)
+target_link_libraries(ezskiros_runtime PUBLIC ezskiros_ontology ezskiros::dsl PRIVATE LibXml2::LibXml2 nlohmann_json::nlohmann_json yaml-cpp)
 ezskiros_warnings(ezskiros_runtime)

@@ -169,3 +169,27 @@ TEST_CASE(
   sim.run_for(0.5);
   CHECK((sim.joints() - q1).cwiseAbs().maxCoeff() < 1e-3);
 }
+
+TEST_CASE("stow takes its place from the configuration file and runs: the cup ends on spot_b, and hold keeps it") {
+  library::RunOptions o = demo(1);
+  o.launch.task = std::string(EZS_DEMO_DIR) + "/stow.xml";
+  o.launch.config_file = std::string(EZS_DEMO_DIR) + "/stow.yaml";
+  {
+    std::ostringstream out, err;
+    const auto r = library::run_session(o, out, err);
+    const std::string log = out.str() + err.str();
+    REQUIRE_MESSAGE(r.exit_code == 0, log);
+    const Eigen::Isometry3d cup = r.environment->sim().object_pose(S + "Product-9");
+    CHECK((cup.translation() - Eigen::Vector3d(0.45, -0.3, 0.05)).norm() < 0.02);
+    CHECK(r.loaded->scene->holds(S + "TableSpot-7", S + "contain", S + "Product-9"));
+    CHECK_FALSE(r.environment->sim().held().has_value());
+  }
+  // --config overrides the file: the other alternative, which needs no place.
+  o.launch.config.set("stow.release", "hold");
+  std::ostringstream out, err;
+  const auto r = library::run_session(o, out, err);
+  const std::string log = out.str() + err.str();
+  REQUIRE_MESSAGE(r.exit_code == 0, log);
+  CHECK(r.loaded->scene->holds(R + "GripperEffector-5", S + "contain", S + "Product-9"));
+  CHECK(r.environment->sim().held().has_value());
+}

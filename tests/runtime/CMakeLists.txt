@@ -1,4 +1,5 @@
 add_executable(test_runtime test_world_model.cpp test_task_reader.cpp test_grounding.cpp test_launch_checks.cpp
+  test_config_checks.cpp
   test_scene_value_checks.cpp
   test_processors.cpp test_executor.cpp)
 target_link_libraries(test_runtime PRIVATE ezskiros_runtime ezskiros_library ezs_doctest_main)

@@ -105,6 +105,7 @@ struct binds_a_parameter {};
 struct binds_a_class {};
 struct binds_a_property {};
 struct binds_a_literal {};
+struct binds_a_configured_value {};  // LaunchConfig::get<C>: checked as a C
 
 namespace detail {
 template <class V>
@@ -129,6 +130,13 @@ template <class V>
 requires(ObjectProperty<V> || DataProperty<V>) struct bound_value_of<V> {
   using type = binds_a_property;
 };
+template <class V>
+requires requires {
+  typename V::ezs_configured;
+}
+struct bound_value_of<V> {
+  using type = binds_a_configured_value;
+};
 /// The type the bound value is checked as: a parameter's class, else the value's own type.
 template <class V>
 struct checked_type {
@@ -140,6 +148,13 @@ requires requires {
 }
 struct checked_type<V> {
   using type = class_of_t<V>;
+};
+template <class V>
+requires requires {
+  typename V::ezs_configured;
+}
+struct checked_type<V> {
+  using type = typename V::ezs_configured;
 };
 
 template <class Kind, class Value, class ChildParameterType>
@@ -161,11 +176,20 @@ template <class V, class ChildType>
 struct binding_check<binds_a_literal, V, ChildType> {
   static constexpr bool fits = value_of_datatype<V, ChildType>;
 };
+// A configured value read as a C: an element of a class that can coincide with the child's, a literal of the
+// child's datatype, or a term of the child's kind.
+template <class C, class ChildType>
+struct binding_check<binds_a_configured_value, C, ChildType> {
+  static constexpr bool fits = (ontology_class<C> && ontology_class<ChildType>)
+                                   ? (std::derived_from<C, ChildType> || std::derived_from<ChildType, C>)
+                                   : (std::same_as<C, ChildType> || std::same_as<ChildType, xsd::literal>);
+};
 }  // namespace detail
 
 /// The bound value fits the child's parameter: a parameter whose class can coincide with the child's (one is
 /// a subclass of the other), a class for an ezs::class_term, a property for an ezs::property_term, a literal
-/// of its datatype. See docs/troubleshooting.md#binding_fits.
+/// of its datatype, a configured value read as one of these (LaunchConfig::get<C>). See
+/// docs/troubleshooting.md#binding_fits.
 template <class Kind, class Value, class ChildParameterType>
 concept binding_fits = detail::binding_check<Kind, Value, ChildParameterType>::fits;
 
@@ -212,6 +236,13 @@ requires requires {
 }
 struct bound_element_class<V> {
   using type = typename V::ezs_class;
+};
+template <class V>
+requires requires {
+  typename V::ezs_configured;
+} && ontology_class<typename V::ezs_configured>
+struct bound_element_class<V> {
+  using type = typename V::ezs_configured;
 };
 
 struct unconstrained_property {

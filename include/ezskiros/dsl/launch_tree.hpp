@@ -4,38 +4,17 @@
 #pragma once
 
 #include <deque>
-#include <initializer_list>
 #include <memory>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
+#include <ezskiros/dsl/launch_config.hpp>
 #include <ezskiros/dsl/tree.hpp>
 
 namespace ezs {
 
 // ---- trees that depend on launch configuration -----------------------------------------------------------
-/// Launch configuration values (key, value), as strings: what `expand(const ezs::LaunchConfig&)` reads.
-/// A value it returns lives as long as the configuration: a tree may keep a view of it.
-class LaunchConfig {
- public:
-  LaunchConfig() = default;
-  LaunchConfig(std::initializer_list<std::pair<std::string, std::string>> values) : values_(values) {}
-  void set(std::string key, std::string value) { values_.emplace_back(std::move(key), std::move(value)); }
-  /// The value of `key` (the last one set), or `fallback`.
-  [[nodiscard]] const std::string& get(std::string_view key, std::string_view fallback = {}) const {
-    for (auto it = values_.rbegin(); it != values_.rend(); ++it)
-      if (it->first == key) return it->second;
-    return fallbacks_->emplace_back(fallback);
-  }
-
- private:
-  // deques: adding a value never moves the ones handed out.
-  std::deque<std::pair<std::string, std::string>> values_;
-  std::shared_ptr<std::deque<std::string>> fallbacks_ = std::make_shared<std::deque<std::string>>();
-};
-
 /// A tree of any size, at run time: what `expand(const LaunchConfig&)` returns, since its shape depends on
 /// values the compiler does not have. It owns every string its records name (values from the configuration,
 /// element ids, file names), so it can outlive the values it was built from.
@@ -51,6 +30,7 @@ struct any_tree {
     for (auto& b : bindings) {
       b.child_param = keep(b.child_param);
       b.element = keep(b.element);
+      b.config_key = keep(b.config_key);
       b.value.text = keep(b.value.text);
       b.at.file = keep_file(b.at.file);
     }

@@ -42,6 +42,7 @@ struct binding_record {
   param_type term_type = param_type::element;  // specify_term: class_term or property_term
   literal_value value;                         // specify_literal
   std::string_view element;                    // specify_element: the element id as written
+  std::string_view config_key;                 // a configured value's key (LaunchConfig::get<C>), else empty
   source_line at;
 };
 
@@ -124,7 +125,7 @@ template <class C>
 inline constexpr class_value<C> type{};
 
 /// The child's parameter `Name` is fixed to `v`: a parent parameter, a class (ezs::type<C>), a property
-/// (`skiros::at{}`), or a literal of the child parameter's datatype.
+/// (`skiros::at{}`), a literal of the child parameter's datatype, or a configured value (LaunchConfig::get<C>).
 template <fixed_string Name, class V>
 constexpr specify_arg<Name, detail::specify_value_t<V>> specify(const V& v, const char* file = __builtin_FILE(),
                                                                 unsigned line = __builtin_LINE()) {
@@ -132,7 +133,15 @@ constexpr specify_arg<Name, detail::specify_value_t<V>> specify(const V& v, cons
   r.child_param = Name.view();
   r.at = {file, line};
   using T = detail::specify_value_t<V>;
-  if constexpr (requires { typename T::ezs_tag; }) {
+  if constexpr (requires { typename T::ezs_configured; }) {  // LaunchConfig::get<C>: checked at launch
+    constexpr param_type type = param_type_of<typename T::ezs_configured>();
+    r.kind = type == param_type::element   ? binding_kind::specify_element
+             : type == param_type::literal ? binding_kind::specify_literal
+                                           : binding_kind::specify_term;
+    if (type != param_type::element && type != param_type::literal) r.term_type = type;
+    r.element = v.text;
+    r.config_key = v.key;
+  } else if constexpr (requires { typename T::ezs_tag; }) {
     r.kind = binding_kind::specify_param;
     r.parent_param = v.ezs_index;
   } else if constexpr (requires { typename T::ezs_term; }) {

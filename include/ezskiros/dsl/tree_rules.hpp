@@ -155,7 +155,9 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
     case binding_kind::specify_element:
       return ab->element == bb->element;
     case binding_kind::specify_term:
-      return ab->term == bb->term || (ab->term != nullptr && bb->term != nullptr && ab->term->iri == bb->term->iri);
+      // A term written in a task file or read from configuration has only its text.
+      if (ab->term == nullptr || bb->term == nullptr) return ab->term == bb->term && ab->element == bb->element;
+      return ab->term->iri == bb->term->iri;
     default:
       return false;  // literals: no element to compare
   }

@@ -45,7 +45,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     return outcome;
   }
   // The trees are built once, here: the checks read them and the executor runs them.
-  runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), options.launch.config);
+  runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), l.config);
   outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
     out << (options.launch.format == "json" ? runtime::format_json(outcome.report)

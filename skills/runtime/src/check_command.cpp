@@ -2,6 +2,7 @@
 
 #include "ezskiros/ontology/ontology_builder.hpp"
 #include "ezskiros/ontology/ontology_loader.hpp"
+#include "ezskiros/runtime/config_file.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 
 namespace ezs::runtime {
@@ -21,12 +22,15 @@ LoadedLaunch load_launch(const LaunchOptions& o, const std::string& default_onto
   add_scene_graph(*l.scene, scene_graph);
   if (!o.task.empty()) l.task = read_task(o.task);
   l.load_warnings = diag.entries();
+  if (!o.config_file.empty()) read_config_file(o.config_file, l.config);
+  for (const auto& e : o.config.entries()) l.config.set(e.key, e.value, e.from);
   return l;
 }
 
 Report check(const LaunchOptions& o, const SkillRegistry& skills, const CompiledOntology& compiled,
              const std::string& default_ontology) {
-  return check_loaded(load_launch(o, default_ontology), skills, compiled, o.config).report;
+  const LoadedLaunch l = load_launch(o, default_ontology);
+  return check_loaded(l, skills, compiled, l.config).report;
 }
 
 CheckedLaunch check_loaded(const LoadedLaunch& l, const SkillRegistry& skills, const CompiledOntology& compiled,

@@ -3,6 +3,8 @@
 // executor all read one form.
 #include "ezskiros/runtime/launch_trees.hpp"
 
+#include <exception>
+
 #include "ezskiros/runtime/launch_checker.hpp"
 
 namespace ezs::runtime {
@@ -171,8 +173,18 @@ LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, co
   for (const auto& name : skills.names()) {
     const RegisteredSkill& s = *skills.find(name);
     if (!s.compound) continue;
-    const any_tree& t = out.compounds.emplace(s.info, s.tree(config)).first->second;
-    retries_ok = retry_counts_in_range(*s.info, t, report) && retries_ok;
+    // A fresh log of reads: the configuration checks trace the skill themselves (config_traces.hpp).
+    const LaunchConfig c = config.traced();
+    try {
+      const any_tree& t = out.compounds.emplace(s.info, s.tree(c)).first->second;
+      retries_ok = retry_counts_in_range(*s.info, t, report) && retries_ok;
+    } catch (const std::exception& e) {  // a configured value expand() could not use (std::stoi, ...)
+      const source_line at = c.uses().empty() ? source_line{} : c.uses().back().at;
+      report.error("configured-tree", at.file, static_cast<int>(at.line),
+                   "compound skill '" + std::string(s.info->name) + "': expand() threw \"" + e.what() +
+                       "\" after reading the configuration here");
+      retries_ok = false;
+    }
   }
   out.runnable = CycleFinder(out, report).run() && retries_ok;
   if (task != nullptr) {

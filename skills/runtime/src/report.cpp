@@ -51,6 +51,7 @@ std::string format_text(const Report& r) {
         << (p->severity == Severity::error ? "error" : "warning") << ": " << ontology::one_line(p->message) << " ["
         << p->code << "]\n";
   }
+  for (const auto& n : r.notes) out << "note: " << ontology::one_line(n) << "\n";
   out << r.count(Severity::error) << " error(s), " << r.count(Severity::warning) << " warning(s)\n";
   return out.str();
 }
@@ -69,6 +70,7 @@ std::string format_json(const Report& r) {
     e["message"] = p->message;
     j["problems"].push_back(e);
   }
+  j["notes"] = r.notes;
   return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 

@@ -74,7 +74,9 @@ Binding SkillNode::from_parent() const {
     for (std::size_t q = 0; q < parent_.param_count; ++q)
       if (parent_.params[q].name == name && !value_of(static_cast<int>(q)).empty())
         b[p] = value_of(static_cast<int>(q));
-    if (!b[p].empty() || parent_.shared == nullptr) continue;
+    // What an earlier sibling grounded, except for an inferred parameter: the node grounds that from its own
+    // pre-conditions (pick's ApproachPose is the cup's; place's, in the same tree, is the target's).
+    if (!b[p].empty() || parent_.shared == nullptr || skill_.params[p].kind == param_kind::inferred) continue;
     if (auto it = parent_.shared->find(std::string(name)); it != parent_.shared->end()) b[p] = it->second;
   }
   return b;

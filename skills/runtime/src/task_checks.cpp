@@ -9,7 +9,7 @@
 #include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/literals.hpp"
-#include "ezskiros/runtime/type_constraints.hpp"
+#include "ezskiros/runtime/term_relation_checks.hpp"
 
 namespace ezs::runtime {
 
@@ -67,53 +67,6 @@ class TaskChecker {
             "task parameter '" + p.name + "' is " + p.value + ", a " + world().curie(e->type) + ", not a " + p.type);
       param_records_.push_back(r);
       param_values_.push_back(e != nullptr ? iri : std::string());
-    }
-  }
-
-  /// A description's `Relation.relates(Src, Dst)` with all three given: the property's domain and range (or,
-  /// for a data property, its datatype) hold for the values (docs/troubleshooting.md#term-relation).
-  void term_relations(const skill_info& s, const Binding& binding, int line) {
-    const ontology::OntologyModel& m = *in_.loaded;
-    for (std::size_t i = 0; i < s.term_relation_count; ++i) {
-      const term_relation_record& r = s.term_relations[i];
-      const std::string& property = binding[static_cast<std::size_t>(r.property)];
-      const std::string& subject = binding[static_cast<std::size_t>(r.subject)];
-      const std::string& object = binding[static_cast<std::size_t>(r.object)];
-      const auto p = m.properties.find(property);
-      if (property.empty() || subject.empty() || object.empty() || p == m.properties.end()) continue;
-      const std::string head = "skill '" + std::string(s.name) + "': ";
-      const std::string rel = std::string(s.params[r.property].name) + " " + m.curie(property);
-      const auto name = [&](int param) { return std::string(s.params[param].name); };
-      const Element* e = world().find(subject);
-      const ontology::TypeConstraint domain = m.effective_domain(property);
-      if (e != nullptr && !satisfies(world(), *e, domain))
-        report_.error("term-relation", file_, line,
-                      head + name(r.subject) + " " + m.curie(subject) + " (a " + m.curie(e->type) +
-                          ") is outside the domain of " + rel + " (" + describe(m, domain) + ")");
-      const ontology::TypeConstraint range = m.effective_range(property);
-      if (p->second.kind == ontology::PropertyKind::object) {
-        const Element* o = world().find(object);
-        const ontology::TypeConstraint only =
-            e != nullptr ? m.value_restriction(e->type, property) : ontology::TypeConstraint{};
-        if (o != nullptr && !satisfies(world(), *o, range))
-          report_.error("term-relation", file_, line,
-                        head + name(r.object) + " " + m.curie(object) + " (a " + m.curie(o->type) +
-                            ") is outside the range of " + rel + " (" + describe(m, range) + ")");
-        else if (o != nullptr && !satisfies(world(), *o, only))
-          report_.error("term-relation", file_, line,
-                        head + name(r.object) + " " + m.curie(object) + " (a " + m.curie(o->type) + ") cannot be the " +
-                            rel + " of " + m.curie(subject) + ": a " + m.curie(e->type) + " has only " +
-                            describe(m, only) + " as its " + m.curie(property));
-        else if (o == nullptr && s.params[r.object].type == param_type::literal)
-          report_.error(
-              "term-relation", file_, line,
-              head + rel + " is an object property; " + name(r.object) + " is the literal \"" + object + "\"");
-      } else if (range.size() == 1 && range.front().size() == 1) {
-        if (const std::string why = literal_problem(object, *range.front().begin()); !why.empty())
-          report_.error("term-relation", file_, line,
-                        head + name(r.object) + " is \"" + object + "\", which " + why + " (the range of " + rel +
-                            ", " + m.curie(*range.front().begin()) + ")");
-      }
     }
   }
 
@@ -177,7 +130,8 @@ class TaskChecker {
       }
     }
     if (!usable) return;
-    term_relations(s, binding, static_cast<int>(n.at.line));
+    check_term_relations(s, binding, *in_.loaded, world(),
+                         {"skill '" + std::string(s.name) + "': ", {}, file_, static_cast<int>(n.at.line)}, report_);
     bool has_inferred = false;
     for (std::size_t i = 0; i < s.param_count; ++i) has_inferred |= s.params[i].kind == param_kind::inferred;
     if (!has_inferred) return;
@@ -193,17 +147,6 @@ class TaskChecker {
 void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {
   if (in.task == nullptr || !trees.task || in.scene == nullptr || in.loaded == nullptr) return;
   TaskChecker(in, *trees.task, report).run();
-}
-
-void check_configured_trees(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {
-  if (in.skills == nullptr) return;
-  for (const auto& name : in.skills->names()) {
-    const RegisteredSkill& s = *in.skills->find(name);
-    const any_tree* t = trees.tree_of(s.info);
-    if (!s.configured || t == nullptr) continue;
-    for (const auto& p : check_tree(*s.info, t->view()))
-      report.error(p.code, p.file, static_cast<int>(p.line), p.message);
-  }
 }
 
 void check_implementations(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {

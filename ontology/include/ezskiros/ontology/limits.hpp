@@ -22,6 +22,10 @@ inline constexpr int turtle_nesting = 128;
 inline constexpr int owl_nesting = 128;
 /// JSON nesting in a record (a record is 5 levels deep).
 inline constexpr int json_nesting = 64;
+/// A launch configuration file (`--config-file`): a few dozen keys.
+inline constexpr std::size_t config_bytes = std::size_t{1} << 20;
+/// The traces of one configured compound skill: one per combination of its choices' alternatives.
+inline constexpr std::size_t configuration_traces = 64;
 /// Elements in one scene.
 inline constexpr std::size_t scene_elements = 200000;
 /// Classes plus properties in one generated header.

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <ezskiros/library/pick_place.hpp>
+#include <ezskiros/library/stow.hpp>
 
 #include "ezskiros/runtime/skill_registry.hpp"
 
@@ -13,7 +14,7 @@ struct skill_list {};
 /// The library's primitive skills: implemented by library::primitives() (skills/library/src/primitives.cpp).
 using primitive_skills = skill_list<MoveArm, GripperOpen, GripperClose, WmSetRelation, WmSetProperties, WmMoveObject>;
 /// The library's compound skills.
-using compound_skills = skill_list<Pick, Place, PickAndPlace>;
+using compound_skills = skill_list<Pick, Place, PickAndPlace, Stow>;
 
 namespace detail {
 template <class... P, class... C>

@@ -21,6 +21,7 @@ struct LoadedLaunch {
   std::string scene_file;
   std::optional<Task> task;
   std::vector<ontology::Diagnostics::Warning> load_warnings;  // from reading the ontology and scene files
+  LaunchConfig config;  // the configuration file's values, then the options' (a later value wins)
 };
 
 struct LaunchOptions {
@@ -28,10 +29,12 @@ struct LaunchOptions {
   std::vector<std::string> ontologies;  // empty: the default ontology
   std::vector<std::string> search_path;
   std::string format = "text";
-  LaunchConfig config;
+  std::string config_file;  // --config-file: YAML (config_file.hpp)
+  LaunchConfig config;      // --config KEY=VALUE: overrides the file's values
 };
 
-/// Loads ontology + scene (its schema part joins the ontology) + task. Throws ontology::InputError.
+/// Loads ontology + scene (its schema part joins the ontology) + task + configuration file. Throws
+/// ontology::InputError.
 LoadedLaunch load_launch(const LaunchOptions& options, const std::string& default_ontology);
 
 /// The launch checks on what `loaded` holds: the one place LaunchInputs are assembled from a loaded launch

@@ -19,6 +19,8 @@ struct Problem {
 
 struct Report {
   std::vector<Problem> problems;
+  /// What the checks did that a reader may want to know, not a problem: "compound skill 'stow': 2 trace(s)...".
+  std::vector<std::string> notes;
   void error(std::string code, std::string file, int line, std::string message) {
     problems.push_back({Severity::error, std::move(code), std::move(file), line, std::move(message)});
   }
@@ -32,8 +34,9 @@ struct Report {
 /// Problems grouped by file (in first-seen order), sorted by line within a file:
 ///   scene.ttl
 ///     scene.ttl:12: error: ... [unknown-class]
+/// then the notes ("note: ..."), then the counts.
 std::string format_text(const Report& r);
-/// {"errors": N, "warnings": M, "problems": [{"severity","code","file","line","message"}...]}
+/// {"errors": N, "warnings": M, "problems": [{"severity","code","file","line","message"}...], "notes": [...]}
 std::string format_json(const Report& r);
 
 }  // namespace ezs::runtime
