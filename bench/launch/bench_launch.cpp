@@ -14,6 +14,7 @@
 #include "ezskiros/ontology/turtle_reader.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 #include "ezskiros/runtime/class_lattice.hpp"
+#include "ezskiros/runtime/config_traces.hpp"
 #include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/scene_io.hpp"
 #include "scene_gen.hpp"
@@ -31,13 +32,16 @@ struct Fixture {
   std::string dir;
   ezs::runtime::LoadedLaunch loaded;
   ezs::runtime::SkillRegistry skills = ezs::library::registry();
-  Fixture(int elements, int instances) {
+  ezs::LaunchConfig config;
+  Fixture(int elements, int instances, bool stows = false) {
     dir = std::filesystem::temp_directory_path() /
           ("ezs_bench_" + std::to_string(elements) + "_" + std::to_string(instances));
     std::filesystem::create_directories(dir);
     std::ofstream(dir + "/scene.turtle") << ezs_bench::scene_text(slurp(std::string(EZS_DEMO_DIR) + "/workcell.turtle"),
                                                                   elements);
-    std::ofstream(dir + "/task.xml") << ezs_bench::task_text(instances);
+    std::ofstream(dir + "/task.xml") << (stows ? ezs_bench::stow_task_text(instances)
+                                               : ezs_bench::task_text(instances));
+    if (stows) config.set("stow.location", "skiros:TableSpot-7");
     ezs::runtime::LaunchOptions o;
     o.scene = dir + "/scene.turtle";
     o.task = dir + "/task.xml";
@@ -51,6 +55,7 @@ struct Fixture {
     in.scene = loaded.scene.get();
     in.scene_file = dir + "/scene.turtle";
     in.task = &*loaded.task;
+    in.config = config;
     return ezs::runtime::check_launch(in);
   }
 };
@@ -80,6 +85,32 @@ BENCHMARK(BM_LaunchChecks)
     ->Args({10000, 1000})
     ->Args({100000, 1000})
     ->Unit(benchmark::kMillisecond);
+
+/// The same, the task made of the configured stow: its tree traced once per alternative of its choice, every
+/// read solved, the configured place held against the scene (docs/launch-checks.md#configured-values).
+void BM_LaunchChecksConfigured(benchmark::State& state) {
+  const Fixture f(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), /*stows=*/true);
+  for (auto _ : state) {
+    auto report = f.check();
+    if (report.has_errors()) state.SkipWithError("the generated scene or task has errors");
+    benchmark::DoNotOptimize(report);
+  }
+  state.counters["elements"] = static_cast<double>(f.loaded.scene->size());
+}
+BENCHMARK(BM_LaunchChecksConfigured)->Args({10000, 1000})->Unit(benchmark::kMillisecond);
+
+/// The symbolic trace alone: stow's expand() once per alternative of its choice.
+void BM_TraceStow(benchmark::State& state) {
+  const ezs::runtime::SkillRegistry skills = ezs::library::registry();
+  const ezs::runtime::RegisteredSkill& stow = *skills.find("stow");
+  ezs::LaunchConfig config;
+  config.set("stow.location", "skiros:TableSpot-7");
+  for (auto _ : state) {
+    auto traces = ezs::runtime::trace_configurations(stow, config, 64);
+    benchmark::DoNotOptimize(traces);
+  }
+}
+BENCHMARK(BM_TraceStow)->Unit(benchmark::kMicrosecond);
 
 void BM_GroundPick(benchmark::State& state) {
   const Fixture f(static_cast<int>(state.range(0)), 2);

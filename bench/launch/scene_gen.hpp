@@ -35,6 +35,17 @@ inline std::string scene_text(const std::string& demo, int elements) {
 }
 
 /// A task of `n` skill instances (pick/place pairs on the demo's cup and spots, in sequences of 10).
+/// A task of n stow instances: the library's configured compound skill, traced at launch
+/// (docs/launch-checks.md#configured-values).
+inline std::string stow_task_text(int n) {
+  std::ostringstream t;
+  t << "<task name=\"many_stows\">\n<sequence>\n";
+  for (int i = 0; i < n; ++i)
+    t << "<skill type=\"stow\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>\n";
+  t << "</sequence>\n</task>\n";
+  return t.str();
+}
+
 inline std::string task_text(int n) {
   std::ostringstream t;
   t << "<task name=\"many\">\n<sequence>\n";

@@ -130,15 +130,22 @@ void check_containment(const WorldModel& w, const std::string& file, Report& rep
       report.error("two-containers", file, by[1]->line,
                    w.curie(id) + " is contained by " + w.curie(by[0]->subject) + " and by " + w.curie(by[1]->subject) +
                        ": an element is in one place (SkiROS2's scene tree)");
-  // A cycle: walk up from every element; reported once, at the relation that closes it.
+  // A cycle: walk up from every element; reported once, at the relation that closes it. A walk that reaches
+  // the top settles every element on its way: walks that meet one stop there (linear in the scene, not in
+  // the scene times its depth).
   std::set<std::string> reported;
+  std::set<std::string> settled;
   for (const auto& [start, by] : containers) {
+    if (settled.count(start)) continue;
     std::vector<std::string> path{start};
     std::set<std::string> seen{start};
+    bool ends = true;
     for (std::string at = start; containers.count(at);) {
       const Relation* up = containers.at(at).front();
       at = up->subject;
+      if (settled.count(at)) break;
       if (seen.count(at)) {
+        ends = false;
         if (at != start || reported.count(start)) break;
         std::string chain;
         for (const auto& p : path) chain += w.curie(p) + " in ";
@@ -150,6 +157,7 @@ void check_containment(const WorldModel& w, const std::string& file, Report& rep
       seen.insert(at);
       path.push_back(at);
     }
+    if (ends) settled.insert(path.begin(), path.end());
   }
 }
 
