@@ -38,6 +38,8 @@ function(ezskiros_compile_test)
 endfunction()
 
 find_program(EZS_CLANGD_PATH NAMES clangd clangd-14)
+# What an editor shows (EXPECT-CLANGD-EDITOR) is read over the language server protocol by a Node.js script.
+find_program(EZS_NODE_PATH NAMES node nodejs)
 
 # ezskiros_compile_fail_test(SOURCE <file> INCLUDES <dir>... [DEPENDS ...])
 # ctest tests compile_fail.<name>.{gcc,clang,clangd}: see cmake/CompileFail.cmake for the expectations format.
@@ -60,7 +62,7 @@ function(ezskiros_compile_fail_test)
     set(kind ${CMAKE_MATCH_1})
     set(tool ${CMAKE_MATCH_2})
     add_test(NAME compile_fail.${name}.${kind}
-      COMMAND ${CMAKE_COMMAND} -DTOOL=${tool} -DKIND=${kind} -DSOURCE=${src} "-DINCLUDES=${ARG_INCLUDES}"
+      COMMAND ${CMAKE_COMMAND} -DTOOL=${tool} -DKIND=${kind} -DSOURCE=${src} "-DINCLUDES=${ARG_INCLUDES}" -DNODE=${EZS_NODE_PATH}
               -DWORK=${CMAKE_CURRENT_BINARY_DIR}/clangd_work/${name} -P ${PROJECT_SOURCE_DIR}/cmake/CompileFail.cmake)
     set_tests_properties(compile_fail.${name}.${kind} PROPERTIES LABELS compile_fail)
   endforeach()

@@ -32,13 +32,15 @@ struct compile_time_reporter {
     skill.param(static_cast<std::size_t>(p)).report_unlinked_inferred_parameter();
   }
   constexpr void contradiction(condition_set_id set, int /*first*/, int second) {
-    skill.param(static_cast<std::size_t>(subject(set, second))).report_contradiction();
+    const condition_record& c = at(set, second);
+    skill.param(static_cast<std::size_t>(c.subject)).report_contradiction(c);
   }
   constexpr void functional_conflict(condition_set_id set, int /*first*/, int second) {
-    skill.param(static_cast<std::size_t>(subject(set, second))).report_functional_conflict();
+    const condition_record& c = at(set, second);
+    skill.param(static_cast<std::size_t>(c.subject)).report_functional_conflict(c);
   }
-  [[nodiscard]] constexpr int subject(condition_set_id set, int i) const {
-    return view.sets[static_cast<int>(set)][i].subject;
+  [[nodiscard]] constexpr const condition_record& at(condition_set_id set, int i) const {
+    return view.sets[static_cast<int>(set)][i];
   }
 };
 

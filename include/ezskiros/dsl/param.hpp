@@ -7,6 +7,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include <ezskiros/dsl/diagnostics.hpp>
 #include <ezskiros/dsl/skill_base.hpp>
 #include <ezskiros/onto/vocabulary.hpp>
 
@@ -75,7 +76,7 @@ struct typed_value {
 
 /// `Subject.Property()`: a data property of a parameter, to compare with a literal. The operators are
 /// non-templates, so that a wrong value type is one clear candidate, not a list of templates.
-template <class Property>
+template <class Property, class SubjectClass>
 struct data_ref {
   using value_type = typed_value<range_t<Property>>;
   int subject;
@@ -85,6 +86,7 @@ struct data_ref {
     condition_record r{};
     r.kind = condition_kind::data;
     r.property = &names_of<Property>;
+    r.blame = &diagnostic::on_condition_v<Property, SubjectClass, range_t<Property>>;
     r.functional = Property::functional;
     r.subject = subject;
     r.op = op;
@@ -198,6 +200,7 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
     condition_record r{};
     r.kind = condition_kind::relation;
     r.property = &names_of<Property>;
+    r.blame = &diagnostic::on_condition_v<Property, Class, class_of_t<Object>>;
     r.functional = Property::functional;
     r.subject = ezs_index;
     r.object = object.ezs_index;
@@ -206,7 +209,7 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
   }
   /// Used by the generated data members: `Subject.property()`.
   template <class Property>
-  constexpr data_ref<Property> ezs_data(const char* file, unsigned line) const {
+  constexpr data_ref<Property, Class> ezs_data(const char* file, unsigned line) const {
     return {ezs_index, {file, line}};
   }
 
@@ -235,11 +238,16 @@ class param final : public subject<Class> {
     diagnostic::
         inferred_parameter_is_not_linked_to_a_required_or_optional_one__see_troubleshooting_md_unlinked_inferred();
   }
-  constexpr void report_contradiction() const override {
-    diagnostic::condition_is_both_asserted_and_negated__see_troubleshooting_md_contradiction();
+  // About one condition: its blame names the property and both classes (diagnostics.hpp); clang prints the
+  // parameter too ('&skill.Gripper->report_contradiction(...)').
+  constexpr void report_contradiction(const condition_record& c) const override {
+    if (c.blame == nullptr) diagnostic::condition_is_both_asserted_and_negated__see_troubleshooting_md_contradiction();
+    c.blame->contradiction();
   }
-  constexpr void report_functional_conflict() const override {
-    diagnostic::functional_property_has_two_values_for_one_subject__see_troubleshooting_md_functional_conflict();
+  constexpr void report_functional_conflict(const condition_record& c) const override {
+    if (c.blame == nullptr)
+      diagnostic::functional_property_has_two_values_for_one_subject__see_troubleshooting_md_functional_conflict();
+    c.blame->functional_conflict();
   }
   constexpr void report_duplicate_name() const override {
     diagnostic::parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter();

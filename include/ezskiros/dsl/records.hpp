@@ -8,6 +8,10 @@
 
 namespace ezs {
 
+namespace diagnostic {
+struct condition_blame;  // diagnostics.hpp
+}  // namespace diagnostic
+
 /// Which C++ literals a value of an XSD datatype may be written as.
 enum class value_kind : std::uint8_t { any, string, number, integer, boolean };
 
@@ -97,6 +101,8 @@ struct condition_record {
   const entity_names* type = nullptr;      // on_type: the class the parameter must have
   literal_value value;                     // data
   source_line at;
+  /// Names the property and classes in a compile-time diagnostic about this condition (diagnostics.hpp).
+  const diagnostic::condition_blame* blame = nullptr;
 };
 
 }  // namespace ezs

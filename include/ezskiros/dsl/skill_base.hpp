@@ -26,8 +26,8 @@ class param_base {
   param_base& operator=(const param_base&) = delete;
 
   constexpr virtual void report_unlinked_inferred_parameter() const = 0;
-  constexpr virtual void report_contradiction() const = 0;
-  constexpr virtual void report_functional_conflict() const = 0;
+  constexpr virtual void report_contradiction(const condition_record& c) const = 0;
+  constexpr virtual void report_functional_conflict(const condition_record& c) const = 0;
   constexpr virtual void report_duplicate_name() const = 0;
 #define EZS_REPORT_MEMBER_(kind, member, function) constexpr virtual void member() const = 0;
   EZS_TREE_DIAGNOSTICS(EZS_REPORT_MEMBER_)

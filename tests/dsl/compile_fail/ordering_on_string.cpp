@@ -2,7 +2,7 @@
 // clang-format off
 // < needs a numeric datatype; ContainerState is xsd:string.
 // EXPECT-ALL: ContainerState
-// EXPECT-GCC: no match for 'operator<' \(operand types are 'ezs::data_ref<skiros::ContainerState>'
+// EXPECT-GCC: no match for 'operator<' \(operand types are 'ezs::data_ref<skiros::ContainerState, 
 // EXPECT-GCC: required for the satisfaction of 'ordered_datatype<typename Property::range>' .with Property = skiros::ContainerState.
 // EXPECT-CLANG: because 'range_t<skiros::ContainerState>' \(aka 'ezs::xsd::string'\) does not satisfy 'ordered_datatype'
 // EXPECT-CLANGD: Line [0-9]+: invalid operands to binary expression
