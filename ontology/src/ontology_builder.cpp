@@ -178,6 +178,24 @@ class Builder {
     return std::pair{*on, *filler};
   }
 
+  /// An owl:Restriction on a property that names classes: owl:someValuesFrom, owl:allValuesFrom or a qualified
+  /// cardinality's owl:onClass, a named class or a union of them (ClassInfo::class_relations).
+  std::optional<std::pair<std::string, std::vector<std::string>>> class_relation(const Term& t) const {
+    if (!t.is_blank()) return std::nullopt;
+    auto it = blank_.find(t.value);
+    if (it == blank_.end()) return std::nullopt;
+    std::optional<std::string> on;
+    std::optional<std::vector<std::string>> filler;
+    for (const Triple* u : it->second) {
+      const std::string& p = u->predicate.value;
+      if (p == kOwl + "onProperty" && u->object.is_iri()) on = u->object.value;
+      if (p == kOwl + "someValuesFrom" || p == kOwl + "allValuesFrom" || p == kOwl + "onClass")
+        filler = named_classes(u->object);
+    }
+    if (!on || !filler || filler->empty()) return std::nullopt;
+    return std::pair{*on, *filler};
+  }
+
   std::optional<std::vector<std::string>> list_of_iris(const Term& head) const {
     std::vector<std::string> out;
     Term cur = head;
@@ -211,11 +229,16 @@ class Builder {
           c.parents.insert(t.object.value);
           c.parent_where.try_emplace(t.object.value, where);
           reference_class(t.object.value, where, "a super-class of", s);
-        } else if (auto r = all_values_from(t.object)) {
-          TypeConstraint& tc = c.value_restrictions[r->first];
-          if (std::find(tc.begin(), tc.end(), r->second) == tc.end()) tc.push_back(r->second);
-          property(r->first, where);
-          for (const auto& f : r->second) reference_class(f, where, "the owl:allValuesFrom of a restriction on", s);
+        } else {
+          if (auto r = class_relation(t.object)) {
+            c.class_relations[r->first].insert(r->second.begin(), r->second.end());
+          }
+          if (auto r = all_values_from(t.object)) {
+            TypeConstraint& tc = c.value_restrictions[r->first];
+            if (std::find(tc.begin(), tc.end(), r->second) == tc.end()) tc.push_back(r->second);
+            property(r->first, where);
+            for (const auto& f : r->second) reference_class(f, where, "the owl:allValuesFrom of a restriction on", s);
+          }
         }
       } else if (p == kOwl + "equivalentClass" && t.object.is_iri()) {
         klass(s, where).equivalent.insert(t.object.value);

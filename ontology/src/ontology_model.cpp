@@ -193,6 +193,20 @@ TypeConstraint OntologyModel::value_restriction(const std::string& subject_class
   return restriction_cache_[key] = without_implied(*this, out);
 }
 
+bool OntologyModel::relates_classes(const std::string& subject_class, const std::string& property,
+                                    const std::string& object_class) const {
+  auto related = [&](const std::string& a, const std::string& b) { return is_subclass(a, b) || is_subclass(b, a); };
+  for (const auto& [iri, info] : classes) {
+    if (info.class_relations.empty() || !related(iri, subject_class)) continue;
+    for (const auto& [p, fillers] : info.class_relations) {
+      if (!is_subproperty(p, property)) continue;
+      for (const auto& f : fillers)
+        if (related(f, object_class)) return true;
+    }
+  }
+  return false;
+}
+
 std::string OntologyModel::typing(const std::string& iri, bool curies) const {
   auto name = [&](const std::string& x) { return curies ? curie(x) : x; };
   auto constraint = [&](const TypeConstraint& tc) {

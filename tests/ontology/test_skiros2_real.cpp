@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <set>
 
 #include "../test_support.hpp"
 #include "ezskiros/ontology/ontology_loader.hpp"
@@ -55,6 +56,20 @@ TEST_CASE("SkiROS2: the hierarchy and the typing the skills rely on") {
   CHECK(m.curie("http://www.inf.ufrgs.br/phi-group/ontologies/coraX.owl#PhysicalEnvironment") ==
         "corax:PhysicalEnvironment");
   CHECK(m.expand("skiros:Product") == SKIROS + "Product");
+}
+
+TEST_CASE("SkiROS2: the class-level relations its abstract conditions ask about (someValuesFrom restrictions)") {
+  ezs_test::require_shared();
+  Diagnostics diag;
+  const OntologyModel m = load_ontology({six(), {}}, diag);
+  // skiros.owl: cora:Robot ⊑ skiros:hasA some sumo:Device; skiros:Container ⊑ sumo:isLocationOf some
+  // skiros:Manipulatable; sumo:Agent ⊑ skiros:hasSkill some skiros:Skill.
+  CHECK(m.classes.at(CORA + "Robot").class_relations.at(SKIROS + "hasA") == std::set<std::string>{SUMO + "Device"});
+  CHECK(m.relates_classes(CORA + "Robot", SKIROS + "hasA", RPARTS + "GripperEffector"));  // a Device
+  CHECK(m.relates_classes(SKIROS + "Container", SUMO + "isLocationOf", SKIROS + "Product"));
+  CHECK(m.relates_classes(CORA + "Robot", SKIROS + "hasSkill", SKIROS + "Skill"));  // inherited from sumo:Agent
+  CHECK_FALSE(m.relates_classes(SKIROS + "Product", SKIROS + "hasSkill", SKIROS + "Skill"));
+  CHECK_FALSE(m.relates_classes(CORA + "Robot", SKIROS + "contain", RPARTS + "GripperEffector"));
 }
 
 TEST_CASE("SkiROS2: skiros.owl alone resolves its imports on the search path") {

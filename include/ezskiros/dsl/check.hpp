@@ -39,6 +39,9 @@ struct compile_time_reporter {
     const condition_record& c = at(set, second);
     skill.param(static_cast<std::size_t>(c.subject)).report_functional_conflict(c);
   }
+  constexpr void generated_not_optional(int i) {
+    skill.param(static_cast<std::size_t>(at(condition_set_id::post, i).subject)).report_generated_not_optional();
+  }
   [[nodiscard]] constexpr const condition_record& at(condition_set_id set, int i) const {
     return view.sets[static_cast<int>(set)][i];
   }

@@ -42,6 +42,11 @@ inline std::string condition_text(const condition_record& c, const param_record*
       return neg + "on_type<" + std::string(c.type->curie) + ">(" + name(c.subject) + ")";
     case condition_kind::any_of:
       return "any_of(...)";
+    case condition_kind::abstract_relation:
+      return neg + "abstract_relation<" + std::string(c.property->curie) + ">(" + name(c.subject) + ", " +
+             name(c.object) + ")";
+    case condition_kind::generate:
+      return neg + "generate(" + name(c.subject) + ")";
   }
   return "?";
 }

@@ -1,5 +1,6 @@
-// Conditions that are not written as members: has-property, is-specified, on-type (SkiROS2's
-// ConditionHasProperty, ConditionIsSpecified, ConditionOnType). Relations and data comparisons are members of
+// Conditions that are not written as members: has-property, is-specified, on-type, abstract relations and
+// generate (SkiROS2's ConditionHasProperty, ConditionIsSpecified, ConditionOnType, AbstractConditionRelation,
+// ConditionGenerate). Relations and data comparisons are members of
 // parameters (generated), or free calls of the property type: `skiros::hasA(Object, GraspPose)`.
 #pragma once
 
@@ -48,6 +49,41 @@ constexpr condition on_type(const Subject& subject, const char* file = __builtin
   condition_record r{};
   r.kind = condition_kind::on_type;
   r.type = &names_of<Type>;
+  r.subject = subject.ezs_index;
+  r.at = {file, line};
+  return {r};
+}
+
+/// The ontology relates the classes of the two elements by `Property` (SkiROS2's AbstractConditionRelation):
+/// `abstract_relation<skiros::hasA>(Robot, Gripper)` holds when a class of the robot's (one it is a subclass or
+/// a super-class of) has a restriction on skiros:hasA (`cora:Robot ⊑ skiros:hasA some sumo:Device`) whose
+/// class is one of the gripper's. It asks the ontology, not the scene: "can a robot have a gripper", not "does
+/// this robot have this gripper". Checked like `Subject.property(Object)`: domain, range, owl:allValuesFrom.
+template <class Property, class Subject, class Object>
+requires valid_relation<Property, Subject, Object>
+constexpr condition abstract_relation(const Subject& subject, const Object& object, const char* file = __builtin_FILE(),
+                                      unsigned line = __builtin_LINE()) {
+  condition_record r{};
+  r.kind = condition_kind::abstract_relation;
+  r.property = &names_of<Property>;
+  r.blame = &diagnostic::on_condition_v<Property, class_of_t<Subject>, class_of_t<Object>>;
+  r.subject = subject.ezs_index;
+  r.object = object.ezs_index;
+  r.at = {file, line};
+  return {r};
+}
+
+/// The skill creates the element (SkiROS2's ConditionGenerate): as a post-condition, the parameter is bound,
+/// when the skill succeeds, to an element of the world model that the skill added (a primitive calls
+/// `PrimitiveContext::create`). Holds when the parameter is bound to an element of the world model. Only an
+/// EZS_OPTIONAL parameter can be generated: a required or inferred one is an element that exists before the
+/// skill starts (docs/troubleshooting.md#generate-not-optional).
+template <class Subject>
+requires ontology_class<class_of_t<Subject>>
+constexpr condition generate(const Subject& subject, const char* file = __builtin_FILE(),
+                             unsigned line = __builtin_LINE()) {
+  condition_record r{};
+  r.kind = condition_kind::generate;
   r.subject = subject.ezs_index;
   r.at = {file, line};
   return {r};

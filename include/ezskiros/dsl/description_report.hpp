@@ -62,6 +62,14 @@ class description_reporter {
             "' two values: " + detail::describe(trace_, a) + " (line " + std::to_string(a.at.line) + ") and " +
             detail::describe(trace_, b));
   }
+  void generated_not_optional(int i) {
+    const condition_record& c = trace_.set(condition_set_id::post)[static_cast<std::size_t>(i)];
+    const param_record& r = param(c.subject);
+    add("generate-not-optional", c.at,
+        "skill '" + std::string(trace_.name) + "': post-condition " + detail::describe(trace_, c) + " generates " +
+            (r.kind == param_kind::required ? "required" : "inferred") + " parameter '" + std::string(r.name) +
+            "', an element that exists before the skill starts; declare it EZS_OPTIONAL");
+  }
 
   [[nodiscard]] const std::vector<description_problem>& problems() const { return problems_; }
 

@@ -43,12 +43,14 @@ constexpr bool same_statement(const condition_record& a, const condition_record&
   if (a.kind != b.kind || a.subject != b.subject) return false;
   switch (a.kind) {
     case condition_kind::relation:
+    case condition_kind::abstract_relation:
       return same_entity(a.property, b.property) && a.object == b.object;
     case condition_kind::data:
       return same_entity(a.property, b.property) && normalize(a).op == normalize(b).op && a.value == b.value;
     case condition_kind::has_property:
       return same_entity(a.property, b.property);
     case condition_kind::is_specified:
+    case condition_kind::generate:
       return true;
     case condition_kind::on_type:
       return same_entity(a.type, b.type);
@@ -135,11 +137,24 @@ constexpr void contradictions(const description_view& d, Reporter& report) {
   }
 }
 
+/// A post-condition `generate(P)` on a parameter that is not EZS_OPTIONAL: a required parameter is given by the
+/// caller and an inferred one grounded before the skill starts, so neither is an element the skill creates.
+template <class Reporter>
+constexpr void generated_not_optional(const description_view& d, Reporter& report) {
+  const condition_record* post = d.sets[2];
+  for_each_top_level(post, d.set_sizes[2], [&](std::size_t i) {
+    const condition_record& c = post[i];
+    if (c.kind != condition_kind::generate || !c.positive || c.subject < 0) return;
+    if (d.params[c.subject].kind != param_kind::optional) report.generated_not_optional(static_cast<int>(i));
+  });
+}
+
 template <class Reporter>
 constexpr void all(const description_view& d, Reporter& report) {
   duplicate_names(d, report);
   unlinked_inferred(d, report);
   contradictions(d, report);
+  generated_not_optional(d, report);
 }
 
 }  // namespace rules

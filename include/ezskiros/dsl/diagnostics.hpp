@@ -70,6 +70,7 @@ template <class Property, class Subject, class Object>
 inline constexpr on_condition<Property, Subject, Object> on_condition_v{};
 
 inline void parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter() {}
+inline void generated_parameter_must_be_optional__see_troubleshooting_md_generate_not_optional() {}
 inline void two_skills_share_a_name__see_troubleshooting_md_duplicate_skill() {}
 inline void retry_count_is_outside_0_to_1000__see_troubleshooting_md_retry_count() {}
 inline void too_many_nodes_in_one_tree__see_troubleshooting_md_capacity() {}

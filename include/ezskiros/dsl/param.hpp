@@ -252,6 +252,9 @@ class param final : public subject<Class> {
   constexpr void report_duplicate_name() const override {
     diagnostic::parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter();
   }
+  constexpr void report_generated_not_optional() const override {
+    diagnostic::generated_parameter_must_be_optional__see_troubleshooting_md_generate_not_optional();
+  }
 #define EZS_REPORT_OVERRIDE_(kind, member, function) \
   constexpr void member() const override {           \
     diagnostic::function();                          \

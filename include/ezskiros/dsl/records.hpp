@@ -77,7 +77,18 @@ constexpr bool same_entity(const entity_names* a, const entity_names* b) {
   return a->iri == b->iri;
 }
 
-enum class condition_kind : std::uint8_t { relation, data, has_property, is_specified, on_type, any_of };
+/// SkiROS2's condition kinds: ConditionRelation, ConditionProperty, ConditionHasProperty, ConditionIsSpecified,
+/// ConditionOnType, AbstractConditionRelation, ConditionGenerate; any_of is the DSL's or-condition.
+enum class condition_kind : std::uint8_t {
+  relation,
+  data,
+  has_property,
+  is_specified,
+  on_type,
+  any_of,
+  abstract_relation,
+  generate
+};
 enum class compare_op : std::uint8_t { eq, ne, lt, le, gt, ge };
 
 /// A literal a data condition compares with, typed by the C++ value the user wrote.
@@ -96,8 +107,8 @@ struct condition_record {
   compare_op op = compare_op::eq;          // data
   std::uint8_t alternatives = 0;           // any_of: the records that follow and belong to it
   int subject = -1;                        // parameter index
-  int object = -1;                         // parameter index (relation)
-  const entity_names* property = nullptr;  // relation, data, has_property
+  int object = -1;                         // parameter index (relation, abstract_relation)
+  const entity_names* property = nullptr;  // relation, abstract_relation, data, has_property
   const entity_names* type = nullptr;      // on_type: the class the parameter must have
   literal_value value;                     // data
   source_line at;

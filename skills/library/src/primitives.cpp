@@ -1,9 +1,11 @@
-// The primitives of the library, written as users write theirs (ezs::runtime::PrimitiveOf<S>): move_arm plans
-// and executes, the gripper opens and closes in the simulation, the world-model utilities change the world model
-// in one step. Parameters are read through the descriptions' members, ontology terms through the generated ::iri.
+// The primitives of the library that act in the simulation, written as users write theirs
+// (ezs::runtime::PrimitiveOf<S>): move_arm plans and executes, the gripper opens and closes; with the world-model
+// utilities (world_model_primitives.cpp), they are what primitives() gives the executor. Parameters are read through
+// the descriptions' members, ontology terms through the generated ::iri.
 #include <cstdio>
 
 #include <ezskiros/library/primitives.hpp>
+#include <ezskiros/library/world_model_primitives.hpp>
 
 #include "ezskiros/library/sim_environment.hpp"
 
@@ -15,7 +17,7 @@ using runtime::PrimitiveContext;
 using runtime::PrimitiveOf;
 using runtime::Status;
 
-const std::string kAt(skiros::at::iri), kContain(skiros::contain::iri), kContainerState(skiros::ContainerState::iri);
+const std::string kAt(skiros::at::iri), kContainerState(skiros::ContainerState::iri);
 const std::string kXsdString = "http://www.w3.org/2001/XMLSchema#string";
 
 SimEnvironment& env(PrimitiveContext& c) {
@@ -92,35 +94,6 @@ class GripperCloseImpl : public PrimitiveOf<GripperClose> {
   }
 };
 
-class WmMoveObjectImpl : public PrimitiveOf<WmMoveObject> {
- public:
-  Status execute(PrimitiveContext& c) override {
-    c.unrelate(c[skill.StartLocation], kContain, c[skill.Object]);
-    c.relate(c[skill.TargetLocation], kContain, c[skill.Object]);
-    return Status::success;
-  }
-};
-
-class WmSetRelationImpl : public PrimitiveOf<WmSetRelation> {
- public:
-  Status execute(PrimitiveContext& c) override {
-    const bool set = c[skill.RelationState] != "false" && c[skill.RelationState] != "0";
-    if (set)
-      c.relate(c[skill.Src], c[skill.Relation], c[skill.Dst]);
-    else
-      c.unrelate(c[skill.Src], c[skill.Relation], c[skill.Dst]);
-    return Status::success;
-  }
-};
-
-class WmSetPropertiesImpl : public PrimitiveOf<WmSetProperties> {
- public:
-  Status execute(PrimitiveContext& c) override {
-    c.set_value(c[skill.Src], c[skill.Property], {c[skill.Value], ""});
-    return Status::success;
-  }
-};
-
 template <class I>
 std::pair<std::string, runtime::PrimitiveFactory> implementation() {
   return {std::string(I::skill_type::name), [] { return std::make_unique<I>(); }};
@@ -129,9 +102,9 @@ std::pair<std::string, runtime::PrimitiveFactory> implementation() {
 }  // namespace
 
 std::map<std::string, runtime::PrimitiveFactory> primitives() {
-  return {implementation<MoveArmImpl>(),       implementation<GripperOpenImpl>(),
-          implementation<GripperCloseImpl>(),  implementation<WmMoveObjectImpl>(),
-          implementation<WmSetRelationImpl>(), implementation<WmSetPropertiesImpl>()};
+  std::map<std::string, runtime::PrimitiveFactory> all = world_model_primitives();
+  all.insert({implementation<MoveArmImpl>(), implementation<GripperOpenImpl>(), implementation<GripperCloseImpl>()});
+  return all;
 }
 
 }  // namespace ezs::library

@@ -69,6 +69,11 @@ Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t
     }
     case condition_kind::is_specified:
       return result(bound(c.subject) != nullptr);
+    case condition_kind::generate: {
+      // Unbound is false, not unknown: the skill was to bind it to the element it created.
+      const std::string* s = bound(c.subject);
+      return result(s != nullptr && world.find(*s) != nullptr);
+    }
     default:
       break;
   }
@@ -95,6 +100,14 @@ Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t
     }
     case condition_kind::on_type:
       return result(e != nullptr && world.is_a(*e, std::string(c.type->iri)));
+    case condition_kind::abstract_relation: {
+      // Between the elements' classes, in the ontology: SkiROS2 asks the same of each parameter's type.
+      const std::string* o = bound(c.object);
+      if (o == nullptr) return Truth::unknown;
+      const Element* eo = world.find(*o);
+      return result(e != nullptr && eo != nullptr &&
+                    world.ontology().relates_classes(e->type, std::string(c.property->iri), eo->type));
+    }
     default:
       return Truth::unknown;
   }

@@ -7,6 +7,7 @@ namespace ezs::runtime {
 
 namespace {
 const std::string kEmpty;
+const std::string kContain = "http://rvmi.aau.dk/ontologies/skiros.owl#contain";
 constexpr int kMaxCompoundDepth = 64;  // a cycle is a launch error (compound-cycle); this only bounds the stack
 }  // namespace
 
@@ -23,6 +24,15 @@ void PrimitiveContext::relate(const std::string& s, const std::string& p, const 
 void PrimitiveContext::unrelate(const std::string& s, const std::string& p, const std::string& o) const {
   if (world.unrelate(s, p, o))
     observer.on_world_change(environment.time(), "- " + world.curie(s) + " " + world.curie(p) + " " + world.curie(o));
+}
+std::string PrimitiveContext::create(int index, const std::string& class_iri, const std::string& container) const {
+  Element e;
+  e.type = class_iri;
+  const std::string id = world.add(std::move(e)).id;
+  observer.on_world_change(environment.time(), "+ " + world.curie(id) + " a " + world.curie(class_iri));
+  relate(container, kContain, id);
+  if (index >= 0 && static_cast<std::size_t>(index) < params.size()) params[static_cast<std::size_t>(index)] = id;
+  return id;
 }
 void PrimitiveContext::set_value(const std::string& id, const std::string& p, const Literal& v) const {
   if (world.set_value(id, p, v))

@@ -24,6 +24,10 @@ struct ClassInfo {
   // owl:allValuesFrom restrictions the class is a subclass of: property -> what its values must be
   // (`skiros:Manipulatable rdfs:subClassOf [owl:onProperty skiros:hasA; owl:allValuesFrom skiros:TransformationPose]`).
   std::map<std::string, TypeConstraint> value_restrictions;
+  // Every restriction the class is a subclass of that names classes (owl:someValuesFrom, owl:allValuesFrom, a
+  // qualified cardinality's owl:onClass): property -> those classes (`cora:Robot ⊑ skiros:hasA some sumo:Device`).
+  // What SkiROS2's abstract relations ask; not part of the generated types (nor of the fingerprint).
+  std::map<std::string, std::set<std::string>> class_relations;
   std::map<std::string, SourceLoc> parent_where;  // where each subClassOf axiom was written
   std::set<std::string> equivalent;               // named owl:equivalentClass
   std::set<std::string> disjoint;                 // owl:disjointWith
@@ -84,6 +88,12 @@ class OntologyModel {
   /// restrictions of the class and its ancestors on the property or any of its super-properties (the
   /// values of P are values of every Q it is a sub-property of). Empty: no restriction.
   [[nodiscard]] TypeConstraint value_restriction(const std::string& subject_class, const std::string& property) const;
+  /// SkiROS2's AbstractConditionRelation: a class `subject_class` is a subclass or a super-class of has a
+  /// restriction (class_relations) on `property` or a sub-property of it, naming a class that is a subclass or a
+  /// super-class of `object_class`. "Can a cora:Robot skiros:hasA a rparts:GripperEffector?" holds through
+  /// `cora:Robot ⊑ skiros:hasA some sumo:Device` and `rparts:GripperEffector ⊑ sumo:Device`.
+  [[nodiscard]] bool relates_classes(const std::string& subject_class, const std::string& property,
+                                     const std::string& object_class) const;
   /// Classes declared disjoint (directly or through super-classes).
   [[nodiscard]] bool disjoint(const std::string& a, const std::string& b) const;
 

@@ -33,6 +33,20 @@ struct GripperClose : ezs::Skill<GripperClose> {
   }
 };
 
+/// Adds an element of class `Type` inside `Container` and binds `Element` to it: SkiROS2's ConditionGenerate
+/// (the element the post-condition asks for is created by the skill). `Type` must be a subclass of `Element`'s
+/// class; an `Element` the caller already bound is refused.
+struct WmAddElement : ezs::Skill<WmAddElement> {
+  static constexpr std::string_view name = "wm_add_element";
+  EZS_REQUIRED(skiros::Location, Container);
+  EZS_REQUIRED(ezs::class_term, Type);
+  EZS_OPTIONAL(skiros::Manipulatable, Element);
+  constexpr void description() {
+    post += ezs::generate(Element);
+    post += Container.contain(Element);
+  }
+};
+
 /// SkiROS2's wm_set_relation: sets (or, with RelationState false, removes) Src Relation Dst in the world model.
 struct WmSetRelation : ezs::Skill<WmSetRelation> {
   static constexpr std::string_view name = "wm_set_relation";

@@ -12,7 +12,8 @@ template <class... S>
 struct skill_list {};
 
 /// The library's primitive skills: implemented by library::primitives() (skills/library/src/primitives.cpp).
-using primitive_skills = skill_list<MoveArm, GripperOpen, GripperClose, WmSetRelation, WmSetProperties, WmMoveObject>;
+using primitive_skills =
+    skill_list<MoveArm, GripperOpen, GripperClose, WmSetRelation, WmSetProperties, WmMoveObject, WmAddElement>;
 /// The library's compound skills.
 using compound_skills = skill_list<Pick, Place, PickAndPlace, Stow>;
 

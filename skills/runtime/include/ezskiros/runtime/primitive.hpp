@@ -21,7 +21,7 @@ struct PrimitiveContext {
   Environment& environment;
   ExecutionObserver& observer;
   const skill_info& skill;
-  const Binding& params;  // by parameter index: element IRIs, literal text, term IRIs
+  Binding& params;  // by parameter index: element IRIs, literal text, term IRIs (create() binds one)
   std::string path;
   /// The value of parameter `p`, a member of the skill's description: `c[skill.Target]` in a PrimitiveOf<S>
   /// (an element IRI, a literal's text or a term IRI; "" if unbound).
@@ -35,6 +35,10 @@ struct PrimitiveContext {
   void relate(const std::string& s, const std::string& p, const std::string& o) const;
   void unrelate(const std::string& s, const std::string& p, const std::string& o) const;
   void set_value(const std::string& id, const std::string& p, const Literal& v) const;
+  /// Adds an element of class `class_iri` (with the next SkiROS2-style id of its class) inside `container`
+  /// (skiros:contain) and binds parameter `index` to it: how a primitive makes its post-condition
+  /// `generate(P)` hold. Returns the new element's IRI.
+  std::string create(int index, const std::string& class_iri, const std::string& container) const;
 };
 
 /// The calls, in order: on_start once; execute on every tick while it returns running; on_end once after
