@@ -11,6 +11,7 @@ add_library(ezskiros_runtime STATIC
   src/grounding.cpp
   src/literals.cpp
   src/report.cpp
+  src/description_warnings.cpp
   src/launch_checker.cpp
   src/drift_checks.cpp
   src/scene_checks.cpp

@@ -2,6 +2,8 @@
 
 #include <ezskiros/dsl/child_checks.hpp>
 
+#include "ezskiros/runtime/description_warnings.hpp"
+
 namespace ezs::runtime {
 
 std::string closest_name(const std::string& name, const std::vector<std::string>& candidates) {
@@ -27,7 +29,10 @@ CheckedLaunch check_launch_trees(const LaunchInputs& in) {
     check_scene_values(*in.scene, in.scene_file, report);
     if (in.task != nullptr) check_runnable(*in.scene, in.scene_file, report);
   }
-  if (in.skills != nullptr) out.trees = build_launch_trees(in.task, *in.skills, in.config, report);
+  if (in.skills != nullptr) {
+    out.trees = build_launch_trees(in.task, *in.skills, in.config, report);
+    check_description_warnings(*in.skills, out.trees, report);
+  }
   check_configured_trees(in, out.trees, report);
   if (in.task != nullptr) check_task(in, out.trees, report);
   check_implementations(in, out.trees, report);

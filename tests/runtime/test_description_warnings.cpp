@@ -1,0 +1,106 @@
+// What compiles but is usually a mistake, warned about at launch (description_warnings.cpp): exact messages,
+// at the line of the condition.
+#include <doctest/doctest.h>
+
+#include <ezskiros/ezskiros.hpp>
+#include <ezskiros/library/registry.hpp>
+#include <ezskiros/onto/skiros.hpp>
+
+#include "ezskiros/runtime/description_warnings.hpp"
+
+namespace {
+
+constexpr unsigned kTwiceLine = __LINE__ + 7;  // the second Robot.at(Start)
+struct Drive : ezs::Skill<Drive> {
+  static constexpr std::string_view name = "drive";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  constexpr void description() {
+    pre += Robot.at(Start);
+    pre += Robot.at(Start);
+    post += Robot.at(Start);  // pre-and-post
+  }
+};
+
+// Leave's post is about the robot's old place; Arrive's about the new one. The compound promises the robot at
+// Target, which Arrive gives; and at Home, which nothing gives.
+struct Leave : ezs::Skill<Leave> {
+  static constexpr std::string_view name = "leave";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, From);
+  constexpr void description() {
+    pre += Robot.at(From);
+    post += ~Robot.at(From);
+  }
+};
+struct Arrive : ezs::Skill<Arrive> {
+  static constexpr std::string_view name = "arrive";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, To);
+  constexpr void description() { post += Robot.at(To); }
+};
+constexpr unsigned kHomeLine = __LINE__ + 9;
+struct Relocate : ezs::Skill<Relocate> {
+  static constexpr std::string_view name = "relocate";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  EZS_REQUIRED(skiros::Location, Home);
+  constexpr void description() {
+    post += Robot.at(Target);
+    post += Home.contain(Start);
+  }
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Leave>(ezs::remap<"From">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Target)));
+  }
+};
+
+std::vector<std::string> warnings(const ezs::runtime::SkillRegistry& registry) {
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(nullptr, registry, {}, report);
+  REQUIRE(report.problems.empty());
+  ezs::runtime::check_description_warnings(registry, trees, report);
+  std::vector<std::string> out;
+  for (const auto& p : report.problems) {
+    CHECK(p.severity == ezs::runtime::Severity::warning);
+    out.push_back(p.code + " " + p.file + ":" + std::to_string(p.line) + ": " + p.message);
+  }
+  return out;
+}
+
+const std::string here = __FILE__;
+
+}  // namespace
+
+TEST_CASE("duplicate-condition and pre-and-post: the same condition twice, and a condition that holds throughout") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Drive>();
+  CHECK(warnings(registry) ==
+        std::vector<std::string>{
+            "duplicate-condition " + here + ":" + std::to_string(kTwiceLine) +
+                ": skill 'drive': pre-condition Robot.skiros:at(Start) is written twice (first at line " +
+                std::to_string(kTwiceLine - 1) + ")",
+            "pre-and-post " + here + ":" + std::to_string(kTwiceLine + 1) +
+                ": skill 'drive': Robot.skiros:at(Start) is both a pre-condition (line " +
+                std::to_string(kTwiceLine - 1) +
+                ") and a post-condition: a condition that holds throughout is a hold condition",
+            "pre-and-post " + here + ":" + std::to_string(kTwiceLine + 1) +
+                ": skill 'drive': Robot.skiros:at(Start) is both a pre-condition (line " + std::to_string(kTwiceLine) +
+                ") and a post-condition: a condition that holds throughout is a hold condition"});
+}
+
+TEST_CASE("post-not-established: a compound's post-condition no child gives, through the remaps") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Leave>();
+  registry.add<Arrive>();
+  registry.add<Relocate>();
+  CHECK(warnings(registry) ==
+        std::vector<std::string>{"post-not-established " + here + ":" + std::to_string(kHomeLine) +
+                                 ": compound skill 'relocate': no child of its tree establishes its post-condition "
+                                 "Home.skiros:contain(Start) (no child's post-condition says so, and no child "
+                                 "without post-conditions is given both its parameters)"});
+}
+
+TEST_CASE("the library's skills raise none of these warnings") {
+  CHECK(warnings(ezs::library::registry()).empty());
+}
