@@ -4,6 +4,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(yaml-cpp REQUIRED)
 add_library(ezskiros_runtime STATIC
   src/world_model.cpp
+  src/frames.cpp
   src/scene_io.cpp
   src/class_lattice.cpp
   src/task_reader.cpp

@@ -128,3 +128,31 @@ TEST_CASE("sizes, weights and positions past what ODE can simulate are refused (
       run_checks(replaced(demo_scene(), kCupWeight, "skiros:Weight \"0.0001\"^^xsd:float"), demo_task(), "edge");
   CHECK_FALSE(edge.report.has_errors());
 }
+
+TEST_CASE("frames: a BaseFrameId that names no element, and frames that contain themselves") {
+  const std::string grasp = "rdfs:label \"grasp_cup\" ; skiros:BaseFrameId \"skiros:Product-9\"^^xsd:string ;";
+  const auto unknown = run_checks(
+      replaced(demo_scene(), grasp, "rdfs:label \"grasp_cup\" ; skiros:BaseFrameId \"skiros:Cup-1\"^^xsd:string ;"),
+      demo_task(), "frame");
+  const auto& u = unknown.only("unknown-frame");
+  CHECK(u.line == 75);
+  CHECK(u.message ==
+        "skiros:GraspingPose-12's skiros:BaseFrameId \"skiros:Cup-1\" names no element (no "
+        "skiros:FrameId, CURIE or IRI is that; \"\", \"world\" and \"map\" are the world frame)");
+  // The cup in the frame of its own grasp pose, which is in the cup's: one error, at the BaseFrameId that closes it.
+  const auto cycle = run_checks(
+      replaced(demo_scene(), kCupWeight, kCupWeight + " ; skiros:BaseFrameId \"skiros:GraspingPose-12\"^^xsd:string"),
+      demo_task(), "cycle");
+  const auto& c = cycle.only("frame-cycle");
+  CHECK(c.line == 62);  // the cup's BaseFrameId
+  CHECK(c.message ==
+        "frames form a cycle: skiros:GraspingPose-12 in skiros:Product-9 in skiros:GraspingPose-12 "
+        "(each pose is given in the frame its skiros:BaseFrameId names)");
+  for (const char* world : {"", "world", "map"}) {
+    const auto ok = run_checks(
+        replaced(demo_scene(), grasp,
+                 std::string("rdfs:label \"grasp_cup\" ; skiros:BaseFrameId \"") + world + "\"^^xsd:string ;"),
+        demo_task(), "world");
+    for (const auto& p : ok.report.problems) CHECK(p.code != "unknown-frame");
+  }
+}

@@ -1,6 +1,7 @@
 #include "ezskiros/library/sim_environment.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace ezs::library {
@@ -28,23 +29,56 @@ Eigen::Isometry3d down() {
 }
 }  // namespace
 
-Eigen::Isometry3d element_pose(const runtime::WorldModel& w, const std::string& id) {
-  Eigen::Isometry3d t = down();
+namespace {
+/// The element's own pose, in its base frame; `oriented` says whether it gives an orientation.
+Eigen::Isometry3d local_pose(const runtime::WorldModel& w, const runtime::Element& e, bool& oriented) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(number(w, e, "PositionX").value_or(0), number(w, e, "PositionY").value_or(0),
+                                    number(w, e, "PositionZ").value_or(0));
+  oriented = false;
+  if (const auto qw = number(w, e, "OrientationW")) {
+    Eigen::Quaterniond q(*qw, number(w, e, "OrientationX").value_or(0), number(w, e, "OrientationY").value_or(0),
+                         number(w, e, "OrientationZ").value_or(0));
+    if (q.norm() > 1e-6) {
+      t.linear() = q.normalized().toRotationMatrix();
+      oriented = true;
+    }
+  }
+  return t;
+}
+constexpr int kMaxFrameDepth = 64;
+constexpr double kMoved = 0.005;  // metres: an object farther than this from its world-model pose has moved  // the
+                                  // launch check refuses cycles (frame-cycle); this only bounds the walk
+}  // namespace
+
+Eigen::Isometry3d element_frame(const runtime::WorldModel& w, const runtime::FrameIndex& frames,
+                                const std::string& id) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  bool oriented = false;
   const runtime::Element* e = w.find(id);
-  if (e == nullptr) return t;
-  t.translation() = Eigen::Vector3d(number(w, *e, "PositionX").value_or(0), number(w, *e, "PositionY").value_or(0),
-                                    number(w, *e, "PositionZ").value_or(0));
-  const auto qw = number(w, *e, "OrientationW");
-  if (qw) {
-    Eigen::Quaterniond q(*qw, number(w, *e, "OrientationX").value_or(0), number(w, *e, "OrientationY").value_or(0),
-                         number(w, *e, "OrientationZ").value_or(0));
-    if (q.norm() > 1e-6) t.linear() = q.normalized().toRotationMatrix();
+  for (int depth = 0; e != nullptr && depth < kMaxFrameDepth; ++depth) {
+    t = local_pose(w, *e, oriented) * t;
+    const runtime::BaseFrame f = frames.base_frame(*e);
+    e = f.kind == runtime::BaseFrame::Kind::element ? w.find(f.element) : nullptr;
   }
   return t;
 }
 
+Eigen::Isometry3d element_pose(const runtime::WorldModel& w, const runtime::FrameIndex& frames, const std::string& id) {
+  Eigen::Isometry3d t = element_frame(w, frames, id);
+  bool oriented = false;
+  if (const runtime::Element* e = w.find(id)) local_pose(w, *e, oriented);
+  if (!oriented) t.linear() = down().linear();
+  return t;
+}
+
+Eigen::Isometry3d element_pose(const runtime::WorldModel& w, const std::string& id) {
+  return element_pose(w, runtime::FrameIndex(w), id);
+}
+
 sim::SceneSpec scene_from_world(const runtime::WorldModel& w) {
   sim::SceneSpec scene;
+  const runtime::FrameIndex frames(w);
   for (const auto& [id, e] : w.elements()) {
     const std::string shape = text(w, e, "Shape");
     if (shape.empty()) continue;
@@ -62,7 +96,7 @@ sim::SceneSpec scene_from_world(const runtime::WorldModel& w) {
       s.size = {x, y, z};
     }
     s.origin = Eigen::Isometry3d::Identity();
-    s.origin.translation() = element_pose(w, id).translation();
+    s.origin.translation() = element_frame(w, frames, id).translation();
     const bool movable = w.is_a(e, S + "Manipulatable");
     scene.objects.push_back({id, s, movable ? number(w, e, "Weight").value_or(0.2) : 0.0, w.curie(id)});
   }
@@ -114,11 +148,12 @@ planner::PlanResult SimEnvironment::plan_to(const Eigen::Isometry3d& target) {
 std::string SimEnvironment::support_of(const runtime::WorldModel& world, const std::string& object) const {
   const Eigen::Vector3d p = sim_->object_pose(object).translation();
   // The nearest location under it (a table spot), else a workstation whose top it lies on, else the scene.
+  const runtime::FrameIndex frames(world);
   std::string best;
   double best_d = 0.08;
   for (const runtime::Element* l : world.of_class(S + "Location")) {
     if (world.is_a(*l, S + "TransformationPose") || world.is_a(*l, S + "Workstation")) continue;
-    const Eigen::Vector3d lp = element_pose(world, l->id).translation();
+    const Eigen::Vector3d lp = element_frame(world, frames, l->id).translation();
     const double d = std::hypot(lp.x() - p.x(), lp.y() - p.y());
     if (d < best_d && std::abs(lp.z() - p.z()) < 0.15) {
       best_d = d;
@@ -127,7 +162,7 @@ std::string SimEnvironment::support_of(const runtime::WorldModel& world, const s
   }
   if (!best.empty()) return best;
   for (const runtime::Element* l : world.of_class(S + "Workstation")) {
-    const Eigen::Vector3d c = element_pose(world, l->id).translation();
+    const Eigen::Vector3d c = element_frame(world, frames, l->id).translation();
     const double hx = number(world, *l, "SizeX").value_or(0) / 2, hy = number(world, *l, "SizeY").value_or(0) / 2;
     if (std::abs(p.x() - c.x()) <= hx && std::abs(p.y() - c.y()) <= hy && p.z() > c.z() && p.z() < c.z() + 0.3)
       return l->id;
@@ -156,6 +191,48 @@ void SimEnvironment::perceive(runtime::WorldModel& world, runtime::ExecutionObse
   if (last_held_ && !held && sim_->closing() && world.find(*last_held_) != nullptr)
     relocate(world, observer, *last_held_, "perceived: dropped");
   last_held_ = held;
+  // Where loose objects came to rest: one that has not moved since the last tick but lies away from where the
+  // world model has it (placed, dropped, pushed) is written back in its base frame, so that what is attached to
+  // it (its grasp and approach poses, given in its frame) moves with it.
+  std::optional<runtime::FrameIndex> frames;
+  for (const auto& o : scene_.objects) {
+    if (o.mass <= 0 || (held && *held == o.id) || world.find(o.id) == nullptr) continue;
+    const Eigen::Isometry3d now = sim_->object_pose(o.id);
+    const auto last = last_position_.find(o.id);
+    const bool resting = last != last_position_.end() && (now.translation() - last->second).norm() < 1e-4;
+    last_position_[o.id] = now.translation();
+    if (!resting) continue;
+    if (!frames) frames.emplace(world);
+    if ((element_frame(world, *frames, o.id).translation() - now.translation()).norm() < kMoved) continue;
+    record_pose(world, observer, o.id, now);
+  }
+}
+
+void SimEnvironment::record_pose(runtime::WorldModel& world, runtime::ExecutionObserver& observer,
+                                 const std::string& object, const Eigen::Isometry3d& pose) {
+  const runtime::FrameIndex frames(world);
+  const runtime::Element* e = world.find(object);
+  const runtime::BaseFrame f = frames.base_frame(*e);
+  const Eigen::Isometry3d base = f.kind == runtime::BaseFrame::Kind::element ? element_frame(world, frames, f.element)
+                                                                             : Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d local = base.inverse() * pose;
+  const Eigen::Quaterniond q(local.linear());
+  const std::pair<const char*, double> values[] = {{"PositionX", local.translation().x()},
+                                                   {"PositionY", local.translation().y()},
+                                                   {"PositionZ", local.translation().z()},
+                                                   {"OrientationX", q.x()},
+                                                   {"OrientationY", q.y()},
+                                                   {"OrientationZ", q.z()},
+                                                   {"OrientationW", q.w()}};
+  for (const auto& [name, v] : values) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    world.set_value(object, S + name, {text, "http://www.w3.org/2001/XMLSchema#float"});
+  }
+  char where[96];
+  std::snprintf(where, sizeof where, "(%.3f, %.3f, %.3f)", pose.translation().x(), pose.translation().y(),
+                pose.translation().z());
+  observer.on_world_change(time(), "= " + world.curie(object) + " at " + where + " (perceived at rest)");
 }
 
 void SimEnvironment::settle(runtime::WorldModel& world, runtime::ExecutionObserver& observer, double seconds) {

@@ -1,12 +1,14 @@
 // The scene's values against what the simulation and the skill manager can use: finite numbers, positive
 // sizes and weights, unit orientations, known shapes, and SkiROS2's scene tree (every element in at most
 // one container, no containment cycles). Whatever these refuse never reaches ODE or the planner.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
 #include <optional>
 #include <set>
 
+#include "ezskiros/runtime/frames.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 
 namespace ezs::runtime {
@@ -161,6 +163,51 @@ void check_containment(const WorldModel& w, const std::string& file, Report& rep
   }
 }
 
+/// SkiROS2's frame tree: every BaseFrameId names an element (or the world), and no chain of them comes back to
+/// where it started (reported once, at the BaseFrameId that closes it).
+void check_frames(const WorldModel& w, const std::string& file, Report& report) {
+  const FrameIndex frames(w);
+  std::map<std::string, BaseFrame> parent;  // element -> its base frame, where it names an element
+  for (const auto& [id, e] : w.elements()) {
+    BaseFrame f = frames.base_frame(e);
+    if (f.kind == BaseFrame::Kind::unknown)
+      report.error("unknown-frame", file, f.line ? f.line : e.line,
+                   w.curie(id) + "'s skiros:BaseFrameId \"" + f.name +
+                       "\" names no element (no skiros:FrameId, CURIE or IRI is that; \"\", \"world\" and \"map\" "
+                       "are the world frame)");
+    else if (f.kind == BaseFrame::Kind::element)
+      parent.emplace(id, std::move(f));
+  }
+  std::set<std::string> settled;  // elements whose chain reaches the world
+  for (const auto& [start, first] : parent) {
+    std::vector<std::string> path{start};
+    std::set<std::string> seen{start};
+    bool cycle = false, loops = false;  // back to start; into a cycle elsewhere (its members report it)
+    for (std::string at = start; parent.count(at) && !settled.count(at);) {
+      at = parent.at(at).element;
+      if (seen.count(at)) {
+        cycle = at == start;
+        loops = !cycle;
+        break;
+      }
+      seen.insert(at);
+      path.push_back(at);
+    }
+    if (!cycle) {
+      if (!loops) settled.insert(path.begin(), path.end());
+      continue;
+    }
+    // Reported from the chain's smallest id only, so a cycle of n frames is one error.
+    if (*std::min_element(path.begin(), path.end()) != start) continue;
+    std::string chain;
+    for (const auto& p : path) chain += w.curie(p) + " in ";
+    const BaseFrame& closing = parent.at(path.back());
+    report.error("frame-cycle", file, closing.line,
+                 "frames form a cycle: " + chain + w.curie(start) +
+                     " (each pose is given in the frame its skiros:BaseFrameId names)");
+  }
+}
+
 }  // namespace
 
 void check_scene_values(const WorldModel& w, const std::string& file, Report& report) {
@@ -170,6 +217,7 @@ void check_scene_values(const WorldModel& w, const std::string& file, Report& re
     check_shape(w, e, file, report);
   }
   check_containment(w, file, report);
+  check_frames(w, file, report);
 }
 
 void check_runnable(const WorldModel& w, const std::string& file, Report& report) {

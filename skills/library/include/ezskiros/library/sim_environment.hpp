@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "ezskiros/planner/motion_planner.hpp"
 #include "ezskiros/runtime/executor.hpp"
+#include "ezskiros/runtime/frames.hpp"
 #include "ezskiros/sim/ode_collision_checker.hpp"
 #include "ezskiros/sim/sim_world.hpp"
 
@@ -20,8 +22,15 @@ namespace ezs::library {
 /// manipulatable objects; the rest is static).
 sim::SceneSpec scene_from_world(const runtime::WorldModel& world);
 
-/// The pose of an element: its PositionX/Y/Z and, if given, OrientationX/Y/Z/W; else the tool pointing down.
+/// The pose of an element in the world: its PositionX/Y/Z and OrientationX/Y/Z/W in the frame its
+/// skiros:BaseFrameId names, through the frame tree (runtime/frames.hpp); where the element gives no orientation,
+/// the tool pointing down (the convention of the library's target poses).
 Eigen::Isometry3d element_pose(const runtime::WorldModel& world, const std::string& id);
+Eigen::Isometry3d element_pose(const runtime::WorldModel& world, const runtime::FrameIndex& frames,
+                               const std::string& id);
+/// The element's frame in the world: its pose composed up the frame tree; no orientation is the identity.
+Eigen::Isometry3d element_frame(const runtime::WorldModel& world, const runtime::FrameIndex& frames,
+                                const std::string& id);
 
 struct Disturbance {
   double at = 0;  // simulated seconds
@@ -65,7 +74,11 @@ class SimEnvironment : public runtime::Environment {
   [[nodiscard]] std::string support_of(const runtime::WorldModel& world, const std::string& object) const;
   void relocate(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object,
                 const char* why);
+  /// Writes where an object lies into the world model, in its base frame, and reports it.
+  void record_pose(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object,
+                   const Eigen::Isometry3d& pose);
   std::optional<std::string> last_held_;
+  std::map<std::string, Eigen::Vector3d> last_position_;  // each loose object's position at the previous tick
 };
 
 /// The primitives of the library, for the executor.

@@ -1,0 +1,113 @@
+// Tasks of many steps in the simulated workcell, and the frame tree they rely on: poses are given in the frame
+// their skiros:BaseFrameId names, an object that comes to rest somewhere new is written back into the world
+// model, so what is attached to it (its grasp and approach poses) moves with it.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "../test_support.hpp"
+#include "ezskiros/library/run_session.hpp"
+#include "ezskiros/runtime/check_command.hpp"
+
+using namespace ezs;
+
+namespace {
+const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
+const std::string kData = EZS_TEST_DATA;
+
+library::RunOptions task(const std::string& scene, const std::string& task_file, std::uint64_t seed) {
+  library::RunOptions o;
+  o.default_ontology = EZS_PROJECT_ONTOLOGY;
+  o.launch.scene = scene;
+  o.launch.task = task_file;
+  o.seed = seed;
+  o.quiet = true;
+  return o;
+}
+
+/// Where the simulation has `object`, against where `spot` is in the world model (a cup's centre is 5 cm above).
+double miss(const library::RunOutcome& r, const std::string& object, const std::string& spot) {
+  const runtime::WorldModel& world = *r.loaded->scene;
+  const Eigen::Vector3d target =
+      library::element_frame(world, runtime::FrameIndex(world), S + spot).translation() + Eigen::Vector3d(0, 0, 0.05);
+  return (r.environment->sim().object_pose(S + object).translation() - target).norm();
+}
+
+/// The world model agrees with the simulation about where `object` is, to 5 mm.
+void world_model_agrees(const library::RunOutcome& r, const std::string& object) {
+  const runtime::WorldModel& world = *r.loaded->scene;
+  const Eigen::Vector3d known = library::element_frame(world, runtime::FrameIndex(world), S + object).translation();
+  CHECK((known - r.environment->sim().object_pose(S + object).translation()).norm() < 0.005);
+}
+}  // namespace
+
+TEST_CASE("there and back again: the cup to spot_b, then onto spot_a, which the first pick emptied") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    CAPTURE(seed);
+    std::ostringstream out, err;
+    const auto r = library::run_session(task(kData + "/relay.turtle", kData + "/there_and_back.xml", seed), out, err);
+    REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));
+    CHECK(miss(r, "Product-9", "TableSpot-6") < 0.02);
+    CHECK(r.loaded->scene->holds(S + "TableSpot-6", S + "contain", S + "Product-9"));
+    CHECK_FALSE(r.loaded->scene->holds(S + "TableSpot-7", S + "contain", S + "Product-9"));
+    world_model_agrees(r, "Product-9");
+  }
+}
+
+TEST_CASE("two objects one after the other: the cup to spot_b, then the mug onto spot_a, emptied by the first") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    CAPTURE(seed);
+    std::ostringstream out, err;
+    const auto r = library::run_session(task(kData + "/relay.turtle", kData + "/two_cups.xml", seed), out, err);
+    REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));
+    CHECK(miss(r, "Product-9", "TableSpot-7") < 0.02);
+    CHECK(miss(r, "Product-16", "TableSpot-6") < 0.02);
+    CHECK(r.loaded->scene->holds(S + "TableSpot-6", S + "contain", S + "Product-16"));
+    CHECK(r.loaded->scene->holds(S + "TableSpot-7", S + "contain", S + "Product-9"));
+    world_model_agrees(r, "Product-9");
+    world_model_agrees(r, "Product-16");
+  }
+}
+
+TEST_CASE("the demo workcell: pick, place, pick, place (the grasp poses follow the cup)") {
+  ezs_test::TempDir dir("pick_place_twice");
+  const std::string file = dir.file("twice.xml");
+  const std::string pp =
+      "<skill type=\"pick_and_place\" Object=\"skiros:Product-9\" "
+      "Gripper=\"rparts:GripperEffector-5\" Target=\"skiros:TableSpot-7\"/>\n";
+  std::ofstream(file) << "<task name=\"twice\">\n<sequence_star>\n" << pp << pp << "</sequence_star>\n</task>\n";
+  std::ostringstream out, err;
+  const auto r = library::run_session(task(std::string(EZS_DEMO_DIR) + "/workcell.turtle", file, 1), out, err);
+  REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));
+  CHECK(miss(r, "Product-9", "TableSpot-7") < 0.02);
+  // The grasp pose, given in the cup's frame, is where the cup now is: 2 cm above its centre on spot_b.
+  const runtime::WorldModel& world = *r.loaded->scene;
+  const Eigen::Vector3d grasp =
+      library::element_frame(world, runtime::FrameIndex(world), S + "GraspingPose-12").translation();
+  CHECK((grasp - r.environment->sim().object_pose(S + "Product-9").translation() - Eigen::Vector3d(0, 0, 0.02)).norm() <
+        0.005);
+  world_model_agrees(r, "Product-9");
+}
+
+TEST_CASE("the real SkiROS2 scene's nested frames resolve to the poses computed by hand") {
+  ezs_test::require_shared();
+  runtime::LaunchOptions o;
+  o.ontologies = {ezs_test::shared("owl/skiros.owl"), ezs_test::shared("owl/skirosExtra.owl")};
+  for (const char* f : {"RParts.owl", "cora.owl", "coraX.owl", "sumo.owl"})
+    o.ontologies.push_back(ezs_test::shared(std::string("owl/IEEE-1872-2015/") + f));
+  o.scene = ezs_test::shared("scenes/skill_learning_simulation.turtle");
+  const auto loaded = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  const runtime::WorldModel& world = *loaded.scene;
+  const runtime::FrameIndex frames(world);
+  // skiros:Container-4: at (0.5, 0, 0.05) in "world", turned half a turn about y (q = (w, x, y, z) = (~0, 0, -1, ~0)).
+  // skiros:ObservationPose-5: (0, 0, -0.4) in skiros:Container-4's frame, so 0.4 m above the container's origin.
+  const Eigen::Isometry3d container = library::element_frame(world, frames, S + "Container-4");
+  const Eigen::Isometry3d pose = library::element_frame(world, frames, S + "ObservationPose-5");
+  CHECK((container.translation() - Eigen::Vector3d(0.5, 0, 0.05)).norm() < 1e-6);
+  CHECK((pose.translation() - Eigen::Vector3d(0.5, 0, 0.45)).norm() < 1e-6);
+  CHECK((pose.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d(0, 0, -1)).norm() < 1e-6);
+  CHECK(frames.base_frame(*world.find(S + "ObservationPose-5")).element == S + "Container-4");
+  CHECK(frames.base_frame(*world.find("http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice-2")).element ==
+        "http://www.inf.ufrgs.br/phi-group/ontologies/cora.owl#Robot-1");
+}
