@@ -6,7 +6,7 @@ set -eu
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-600}
 [ $# -gt 0 ] && shift
-TARGETS=${*:-"rdf_xml owl_functional turtle task launch record scene_sim"}
+TARGETS=${*:-"rdf_xml owl_functional turtle task config launch record scene_sim"}
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEZS_BUILD_FUZZ=ON \
   -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_SIM=ON > /dev/null
 cmake --build build-fuzz --parallel 2 --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done)
@@ -19,6 +19,7 @@ seed() {
     owl_functional) cp tests/ontology/data/owl2/*.ofn "$d"/ ;;
     turtle) cp tests/ontology/data/*.ttl ontologies/*.ttl skills/app/demo/*.turtle "$d"/ ;;
     task) cp skills/app/demo/*.xml "$d"/ ;;
+    config) cp skills/app/demo/*.yaml "$d"/ ;;
     launch) { sed '/^@prefix/d' skills/app/demo/workcell.turtle; printf '\0'; cat skills/app/demo/pick_and_place.xml; } > "$d"/demo ;;
     record) cp tests/fuzz/seeds/record/*.json "$d"/ ;;
     # Appended to the demo workcell: elements and values that override or add to it.

@@ -1,5 +1,5 @@
 # libFuzzer targets (clang++ only): configure a separate build with -DEZS_BUILD_FUZZ=ON (scripts/fuzz.sh does).
-foreach(target rdf_xml owl_functional turtle task)
+foreach(target rdf_xml owl_functional turtle task config)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE ezskiros_codegen ezskiros_runtime)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
