@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <initializer_list>
 #include <unordered_map>
 
 #include "ezskiros/ontology/prefixes.hpp"
@@ -161,26 +162,10 @@ class Builder {
     return std::nullopt;
   }
 
-  /// An owl:Restriction with owl:onProperty P and owl:allValuesFrom a named class or union of them: (P, the
-  /// classes). Other restrictions (someValuesFrom, cardinalities) say what must exist, not what may: not
-  /// modelled.
-  std::optional<std::pair<std::string, std::vector<std::string>>> all_values_from(const Term& t) const {
-    if (!t.is_blank()) return std::nullopt;
-    auto it = blank_.find(t.value);
-    if (it == blank_.end()) return std::nullopt;
-    std::optional<std::string> on;
-    std::optional<std::vector<std::string>> filler;
-    for (const Triple* u : it->second) {
-      if (u->predicate.value == kOwl + "onProperty" && u->object.is_iri()) on = u->object.value;
-      if (u->predicate.value == kOwl + "allValuesFrom") filler = named_classes(u->object);
-    }
-    if (!on || !filler || filler->empty()) return std::nullopt;
-    return std::pair{*on, *filler};
-  }
-
-  /// An owl:Restriction on a property that names classes: owl:someValuesFrom, owl:allValuesFrom or a qualified
-  /// cardinality's owl:onClass, a named class or a union of them (ClassInfo::class_relations).
-  std::optional<std::pair<std::string, std::vector<std::string>>> class_relation(const Term& t) const {
+  /// An owl:Restriction with owl:onProperty P and one of `quantifiers` (owl:allValuesFrom, ...) naming a class or
+  /// a union of them: (P, the classes).
+  std::optional<std::pair<std::string, std::vector<std::string>>> restriction(
+      const Term& t, std::initializer_list<const char*> quantifiers) const {
     if (!t.is_blank()) return std::nullopt;
     auto it = blank_.find(t.value);
     if (it == blank_.end()) return std::nullopt;
@@ -189,11 +174,19 @@ class Builder {
     for (const Triple* u : it->second) {
       const std::string& p = u->predicate.value;
       if (p == kOwl + "onProperty" && u->object.is_iri()) on = u->object.value;
-      if (p == kOwl + "someValuesFrom" || p == kOwl + "allValuesFrom" || p == kOwl + "onClass")
-        filler = named_classes(u->object);
+      for (const char* q : quantifiers)
+        if (p == kOwl + q) filler = named_classes(u->object);
     }
     if (!on || !filler || filler->empty()) return std::nullopt;
     return std::pair{*on, *filler};
+  }
+  /// What the values of P may be (owl:allValuesFrom). Other restrictions say what must exist, not what may.
+  std::optional<std::pair<std::string, std::vector<std::string>>> all_values_from(const Term& t) const {
+    return restriction(t, {"allValuesFrom"});
+  }
+  /// The classes a restriction relates its class to by P, whatever it says of them (ClassInfo::class_relations).
+  std::optional<std::pair<std::string, std::vector<std::string>>> class_relation(const Term& t) const {
+    return restriction(t, {"someValuesFrom", "allValuesFrom", "onClass"});
   }
 
   std::optional<std::vector<std::string>> list_of_iris(const Term& head) const {

@@ -31,23 +31,25 @@ inline ezs::runtime::CompiledOntology compiled() {
   return ezs::library::compiled_ontology();
 }
 
+/// The one problem of `report` with this code (throws, printing the report, if there is not exactly one).
+inline const ezs::runtime::Problem& only_problem(const ezs::runtime::Report& report, const std::string& code) {
+  const ezs::runtime::Problem* found = nullptr;
+  int n = 0;
+  for (const auto& p : report.problems)
+    if (p.code == code) {
+      found = &p;
+      ++n;
+    }
+  if (n != 1)
+    throw std::runtime_error("expected one '" + code + "' problem, found " + std::to_string(n) + ":\n" +
+                             ezs::runtime::format_text(report));
+  return *found;
+}
+
 struct LaunchRun {
   ezs::runtime::Report report;
   std::string scene_file, task_file;
-  /// The one problem with this code (the test fails if there is not exactly one).
-  [[nodiscard]] const ezs::runtime::Problem& only(const std::string& code) const {
-    const ezs::runtime::Problem* found = nullptr;
-    int n = 0;
-    for (const auto& p : report.problems)
-      if (p.code == code) {
-        found = &p;
-        ++n;
-      }
-    if (n != 1)
-      throw std::runtime_error("expected one '" + code + "' problem, found " + std::to_string(n) + ":\n" +
-                               ezs::runtime::format_text(report));
-    return *found;
-  }
+  [[nodiscard]] const ezs::runtime::Problem& only(const std::string& code) const { return only_problem(report, code); }
 };
 
 inline LaunchRun run_checks(const std::string& scene, const std::string& task, const std::string& tag,

@@ -15,6 +15,7 @@
 #include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 #include "ezskiros/runtime/config_file.hpp"
+#include "launch_fixture.hpp"
 
 namespace {
 
@@ -102,17 +103,8 @@ const std::string kTest = "test_config_checks.cpp";
 struct Checked {
   ezs::runtime::Report report;
   [[nodiscard]] std::string text() const { return ezs::runtime::format_text(report); }
-  /// The message of the one problem with this code (throws, printing the report, if there is not exactly one).
   [[nodiscard]] const ezs::runtime::Problem& only(const std::string& code) const {
-    const ezs::runtime::Problem* found = nullptr;
-    int n = 0;
-    for (const auto& p : report.problems)
-      if (p.code == code) {
-        found = &p;
-        ++n;
-      }
-    if (n != 1) throw std::runtime_error("expected one '" + code + "', found " + std::to_string(n) + ":\n" + text());
-    return *found;
+    return ezs_test::only_problem(report, code);
   }
 };
 
