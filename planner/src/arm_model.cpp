@@ -2,11 +2,17 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "ezskiros/planner/urdf_resources.hpp"
+
 #include <Eigen/Dense>
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace ezs::planner {
 
@@ -47,22 +53,81 @@ std::optional<Shape> to_shape(const urdf::Collision& c) {
   }
 }
 
+struct ChainScore {
+  int revolute = 0, prismatic = 0, links = 0;
+  [[nodiscard]] auto key() const { return std::tuple(revolute, -prismatic, links); }
+};
+
+/// The leaf whose chain from the root has the most revolute joints, then the fewest prismatic ones (a finger is
+/// no tip), then the most links. Several equally long chains: the first by name, and a warning naming them.
+std::string longest_chain_tip(const urdf::ModelInterface& model, const std::string& path,
+                              std::vector<std::string>& warnings) {
+  std::vector<std::pair<ChainScore, std::string>> leaves;
+  for (const auto& [name, link] : model.links_) {
+    if (!link->child_links.empty()) continue;
+    ChainScore s;
+    for (urdf::LinkConstSharedPtr l = link; l && l->parent_joint; l = l->getParent()) {
+      const int type = l->parent_joint->type;
+      s.revolute += type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS;
+      s.prismatic += type == urdf::Joint::PRISMATIC;
+      ++s.links;
+    }
+    leaves.emplace_back(s, name);
+  }
+  if (leaves.empty()) throw std::runtime_error(path + ": no links");
+  std::sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
+    return a.first.key() != b.first.key() ? a.first.key() > b.first.key() : a.second < b.second;
+  });
+  std::string tied;
+  for (const auto& [s, name] : leaves)
+    if (s.key() == leaves.front().first.key()) tied += (tied.empty() ? "" : ", ") + name;
+  if (tied != leaves.front().second)
+    warnings.push_back(path + ": the longest serial chains end at " + tied + "; the tip is " + leaves.front().second +
+                       " (--tip chooses another)");
+  return leaves.front().second;
+}
+
+/// Every mesh the URDF names must be found (a collision mesh that is not is an error, a visual one a warning).
+/// Returns the links with collision meshes.
+std::set<std::string> check_meshes(const std::string& path, const std::vector<std::string>& package_paths,
+                                   std::vector<std::string>& warnings) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  std::set<std::string> with_meshes;
+  for (const UrdfMesh& m : urdf_meshes(path)) {
+    if (resolve_resource(m.filename, dir, package_paths)) {
+      if (m.collision) with_meshes.insert(m.link);
+      continue;
+    }
+    const std::string what =
+        path + ":" + std::to_string(m.line) + ": link '" + m.link + "': " + (m.collision ? "collision" : "visual") +
+        " mesh '" + m.filename + "' not found" +
+        (m.filename.rfind("package://", 0) == 0 ? " (on the package path: --package-path DIR, ROS_PACKAGE_PATH)" : "");
+    if (m.collision) throw std::runtime_error(what);
+    warnings.push_back(what + "; the link is drawn without it");
+  }
+  return with_meshes;
+}
+
 }  // namespace
 
-ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip) {
+ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_name,
+                             const std::vector<std::string>& package_paths) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open the robot description");
   std::ostringstream text;
   text << in.rdbuf();
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
   if (!model) throw std::runtime_error(path + ": not a valid URDF robot description");
+  ArmModel arm;
+  arm.source_ = path;
+  const std::string tip = tip_name.empty() ? longest_chain_tip(*model, path, arm.warnings_) : tip_name;
   urdf::LinkConstSharedPtr tip_link = model->getLink(tip);
   if (!tip_link) throw std::runtime_error(path + ": no link '" + tip + "' (the tool centre point)");
+  const std::set<std::string> with_meshes = check_meshes(path, package_paths, arm.warnings_);
 
   // The chain base -> tip, then every other link hanging off it (the fingers).
   std::vector<urdf::LinkConstSharedPtr> chain;
   for (urdf::LinkConstSharedPtr l = tip_link; l; l = l->getParent()) chain.insert(chain.begin(), l);
-  ArmModel arm;
   std::map<std::string, int> index;
   auto add_link = [&](const urdf::LinkConstSharedPtr& l) {
     Link link;
@@ -112,6 +177,14 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip) {
         for (const auto& grandchild : child->child_links)
           if (!index.count(grandchild->name)) add_link(grandchild);
       }
+  std::string unseen;
+  for (const Link& l : arm.links_)
+    if (l.shapes.empty() && with_meshes.count(l.name)) unseen += (unseen.empty() ? "" : ", ") + l.name;
+  if (!unseen.empty())
+    arm.warnings_.push_back(path +
+                            ": collision meshes are not collided with yet (boxes, cylinders and spheres are): "
+                            "the planner and the simulation see no collision geometry for " +
+                            unseen);
   if (arm.limits_.size() != 6)
     throw std::runtime_error(path + ": the chain to '" + tip + "' has " + std::to_string(arm.limits_.size()) +
                              " revolute joints; ezskiros plans for 6");

@@ -19,11 +19,12 @@ ezskiros_warnings(ezskiros-gen)
 set_target_properties(ezskiros-gen PROPERTIES EXPORT_NAME ezskiros-gen)
 
 # check and run (and demo): the launcher library. The ontology loaded at launch unless --ontology says
-# otherwise is defined here once: the installed copy for an installed build, else the source tree's.
+# otherwise is defined here once: the installed copy beside an installed executable (runtime::data_file), else
+# the source tree's.
 add_library(ezskiros_check_command STATIC src/check_command.cpp)
 target_link_libraries(ezskiros_check_command PUBLIC ezskiros_command_line ezskiros_runtime ezskiros_library)
 target_compile_definitions(ezskiros_check_command PRIVATE
-  EZS_DEFAULT_ONTOLOGY="$<IF:$<BOOL:${EZS_INSTALLED_ONTOLOGY}>,${CMAKE_INSTALL_FULL_DATADIR}/ezskiros/ezskiros.ttl,${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl>")
+  EZS_DEFAULT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl")
 ezskiros_warnings(ezskiros_check_command)
 if(EZS_BUILD_SIM)
   add_library(ezskiros_launcher STATIC src/run_commands.cpp)
@@ -54,3 +55,8 @@ endif()
 ezskiros_warnings(ezskiros)
 install(TARGETS ezskiros RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl DESTINATION ${CMAKE_INSTALL_DATADIR}/ezskiros)
+if(EZS_BUILD_SIM)
+  # What an installed `ezskiros demo` runs, found beside the executable (library::data_file).
+  install(FILES ${PROJECT_SOURCE_DIR}/sim/data/ezs_ur5.urdf DESTINATION ${CMAKE_INSTALL_DATADIR}/ezskiros)
+  install(FILES demo/workcell.turtle demo/pick_and_place.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/ezskiros/demo)
+endif()

@@ -19,3 +19,13 @@ execute_process(COMMAND ${WORK}/build/consumer RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the consumer returned ${rc}")
 endif()
+
+# An installed `ezskiros demo` runs outside the source tree: the workcell, the task and the arm from the prefix.
+if(EXISTS ${prefix}/bin/ezskiros AND EXISTS ${prefix}/share/ezskiros/demo/workcell.turtle)
+  execute_process(COMMAND ${prefix}/bin/ezskiros demo --quiet --record ${WORK}/demo.json WORKING_DIRECTORY ${WORK}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "scene ${prefix}/share/ezskiros/demo/workcell.turtle"
+     OR NOT out MATCHES "task 'demo' succeeded")
+    message(FATAL_ERROR "the installed demo did not run from ${prefix} (exit ${rc}):\n${out}${err}")
+  endif()
+endif()

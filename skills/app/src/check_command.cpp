@@ -10,7 +10,7 @@
 namespace ezs::app {
 
 std::string default_ontology() {
-  return EZS_DEFAULT_ONTOLOGY;
+  return runtime::data_file("ezskiros.ttl", EZS_DEFAULT_ONTOLOGY);
 }
 
 runtime::CompiledOntology compiled_ontology() {

@@ -18,6 +18,13 @@ void add_run_options(CLI::App& sub, RunArgs& a) {
   sub.add_option("--record", a.options.record, "write the run to this JSON file (docs/record-format.md)");
   sub.add_option("--seed", a.options.seed, "the simulation's seed (runs are deterministic for a seed)");
   sub.add_flag("--quiet", a.options.quiet, "print no progress, only the outcome");
+  sub.add_option("--robot", a.options.robot.urdf, "the robot to drive: a URDF file (default: the demo's own arm)");
+  sub.add_option("--tip", a.options.robot.tip,
+                 "the robot's tool centre point link (default: the tip of its longest serial chain)");
+  sub.add_option("--package-path", a.options.robot.package_paths,
+                 "where package:// files of the URDF are (repeatable; then ROS_PACKAGE_PATH)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 }  // namespace

@@ -4,11 +4,14 @@
 
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <ostream>
 
 #include "ezskiros/library/compiled_ontology.hpp"
 #include "ezskiros/library/recorder.hpp"
 #include "ezskiros/library/stop_on_signal.hpp"
+#include "ezskiros/planner/urdf_resources.hpp"
 
 namespace ezs::library {
 
@@ -44,6 +47,13 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     err << "ezskiros run: --task is required\n";
     return outcome;
   }
+  std::optional<planner::ArmModel> arm;
+  try {
+    arm = load_robot(options.robot, err);
+  } catch (const std::runtime_error& e) {
+    err << "error: " << e.what() << "\n";
+    return outcome;
+  }
   // The trees are built once, here: the checks read them and the executor runs them.
   runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), l.config);
   outcome.report = checked.report;
@@ -65,7 +75,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     err << l.scene_file << ": error: the scene has no rparts:ArmDevice to drive\n";
     return outcome;
   }
-  outcome.environment = std::make_unique<SimEnvironment>(*l.scene, arms.front()->id, options.seed);
+  outcome.environment = std::make_unique<SimEnvironment>(*l.scene, arms.front()->id, options.seed, std::move(*arm));
   SimEnvironment& env = *outcome.environment;
   if (options.disturbance) env.schedule(*options.disturbance);
   recorder.describe(env.arm(), env.scene());
@@ -107,11 +117,28 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   return outcome;
 }
 
+std::string demo_arm_urdf() {
+  return runtime::data_file("ezs_ur5.urdf", EZS_ARM_URDF);
+}
+
+planner::ArmModel load_robot(const RobotOptions& robot, std::ostream& err) {
+  std::vector<std::string> paths = robot.package_paths;
+  for (auto& p : planner::ros_package_path()) paths.push_back(std::move(p));
+  const std::string urdf = robot.urdf.empty() ? demo_arm_urdf() : robot.urdf;
+  planner::ArmModel arm = planner::ArmModel::from_urdf(urdf, robot.tip, paths);
+  for (const auto& w : arm.warnings()) err << "warning: " << w << "\n";
+  if (arm.finger_limits().empty())
+    throw std::runtime_error(urdf + ": the robot has no gripper: no prismatic finger joints hang off the chain to '" +
+                             arm.links()[static_cast<std::size_t>(arm.tip_link())].name +
+                             "' (the simulation grasps with the URDF's own fingers)");
+  return arm;
+}
+
 std::string demo_scene() {
-  return std::string(EZS_DEMO_DIR) + "/workcell.turtle";
+  return runtime::data_file("demo/workcell.turtle", std::string(EZS_DEMO_DIR) + "/workcell.turtle");
 }
 std::string demo_task() {
-  return std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
+  return runtime::data_file("demo/pick_and_place.xml", std::string(EZS_DEMO_DIR) + "/pick_and_place.xml");
 }
 
 }  // namespace ezs::library

@@ -103,8 +103,9 @@ sim::SceneSpec scene_from_world(const runtime::WorldModel& w) {
   return scene;
 }
 
-SimEnvironment::SimEnvironment(const runtime::WorldModel& world, const std::string& arm_id, std::uint64_t seed)
-    : arm_(planner::ArmModel::from_urdf(EZS_ARM_URDF)), scene_(scene_from_world(world)), seed_(seed) {
+SimEnvironment::SimEnvironment(const runtime::WorldModel& world, const std::string& arm_id, std::uint64_t seed,
+                               planner::ArmModel arm)
+    : arm_(std::move(arm)), scene_(scene_from_world(world)), seed_(seed) {
   // The arm starts where the world model says it is (skiros:at a pose).
   planner::Joints home;
   home << 0.0, -1.2, 1.6, -1.97, -1.57, 0.0;

@@ -1,5 +1,7 @@
 #include "ezskiros/runtime/check_command.hpp"
 
+#include <filesystem>
+
 #include "ezskiros/ontology/ontology_builder.hpp"
 #include "ezskiros/ontology/ontology_loader.hpp"
 #include "ezskiros/runtime/config_file.hpp"
@@ -50,6 +52,16 @@ CheckedLaunch check_loaded(const LoadedLaunch& l, const SkillRegistry& skills, c
     problems.push_back({Severity::warning, "ontology-warning", w.where.file, w.where.line, w.message});
   checked.report.problems.insert(checked.report.problems.begin(), problems.begin(), problems.end());
   return checked;
+}
+
+std::string data_file(const std::string& name, const std::string& in_source) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed = exe.parent_path().parent_path() / "share" / "ezskiros" / name;
+    if (std::filesystem::is_regular_file(installed, ec)) return installed.string();
+  }
+  return in_source;
 }
 
 }  // namespace ezs::runtime

@@ -53,13 +53,21 @@ class ArmModel {
  public:
   static constexpr double kDefaultAcceleration = 3.0;  // rad/s^2 (URDF gives velocity limits only)
 
-  /// Reads `path`; throws std::runtime_error naming the file when it is not a 6-joint serial arm.
-  static ArmModel from_urdf(const std::string& path, const std::string& tip = "tcp");
+  /// Reads the URDF `path`: the serial chain from its root to `tip` (empty: the tip of its longest serial chain,
+  /// the most revolute joints, finger joints last), and the links hanging off that chain (the gripper's fingers).
+  /// Mesh files resolve on `package_paths` (urdf_resources.hpp). Throws std::runtime_error naming the file (and
+  /// the line, for a collision mesh that is not found) when it is not a 6-joint serial arm; what is usable but
+  /// incomplete (a visual mesh not found, collision geometry only as meshes) is in warnings().
+  static ArmModel from_urdf(const std::string& path, const std::string& tip = "",
+                            const std::vector<std::string>& package_paths = {});
 
   [[nodiscard]] const std::vector<Link>& links() const { return links_; }
   [[nodiscard]] const std::vector<JointLimits>& limits() const { return limits_; }
   [[nodiscard]] const std::vector<JointLimits>& finger_limits() const { return finger_limits_; }
   [[nodiscard]] int tip_link() const { return tip_; }
+  /// Where it was read from, and what reading it warned about ("ur5.urdf:74: ...").
+  [[nodiscard]] const std::string& source() const { return source_; }
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
   [[nodiscard]] bool within_limits(const Joints& q) const;
 
   /// The frame of every link in the base frame, for joint values q and finger opening (0: closed).
@@ -80,6 +88,8 @@ class ArmModel {
   std::vector<JointLimits> limits_;
   std::vector<JointLimits> finger_limits_;
   int tip_ = -1;
+  std::string source_;
+  std::vector<std::string> warnings_;
   std::optional<Joints> solve_from(const Eigen::Isometry3d& target, Joints q) const;
 };
 

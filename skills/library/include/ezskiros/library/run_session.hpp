@@ -14,8 +14,17 @@
 
 namespace ezs::library {
 
+/// The robot the simulation drives: a URDF (empty: the demo's own arm, demo_arm_urdf()), its tool centre point
+/// link (empty: the tip of its longest serial chain) and where its package:// meshes are (then ROS_PACKAGE_PATH).
+struct RobotOptions {
+  std::string urdf;
+  std::string tip;
+  std::vector<std::string> package_paths;
+};
+
 struct RunOptions {
   runtime::LaunchOptions launch;
+  RobotOptions robot;
   std::string record;  // a JSON file to write the run to (docs/record-format.md), or empty
   std::uint64_t seed = 1;
   bool quiet = false;
@@ -35,6 +44,15 @@ struct RunOutcome {
 };
 
 RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostream& err);
+
+/// Reads the robot: its arm model, with what reading it warned about printed to `err`. Throws
+/// std::runtime_error naming the URDF (and its line) for a robot the simulation cannot drive, one without a
+/// gripper included.
+planner::ArmModel load_robot(const RobotOptions& robot, std::ostream& err);
+
+/// The demo's own arm (a UR5-class arm with a parallel gripper): installed beside the demo workcell
+/// (share/ezskiros), else the source tree's.
+std::string demo_arm_urdf();
 
 /// The built-in workcell and task (skills/app/demo), for `ezskiros demo`.
 std::string demo_scene();

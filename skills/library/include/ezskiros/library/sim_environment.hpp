@@ -39,7 +39,8 @@ struct Disturbance {
 
 class SimEnvironment : public runtime::Environment {
  public:
-  SimEnvironment(const runtime::WorldModel& world, const std::string& arm_id, std::uint64_t seed);
+  SimEnvironment(const runtime::WorldModel& world, const std::string& arm_id, std::uint64_t seed,
+                 planner::ArmModel arm);
 
   void advance() override;
   [[nodiscard]] double time() const override { return sim_->time(); }

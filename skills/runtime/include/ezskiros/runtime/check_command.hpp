@@ -46,4 +46,8 @@ CheckedLaunch check_loaded(const LoadedLaunch& loaded, const SkillRegistry& skil
 Report check(const LaunchOptions& options, const SkillRegistry& skills, const CompiledOntology& compiled,
              const std::string& default_ontology);
 
+/// A data file of an installed ezskiros (PREFIX/share/ezskiros/NAME beside PREFIX/bin/ezskiros), else
+/// `in_source`, the source tree's copy: an installed `ezskiros demo` runs outside the source tree.
+std::string data_file(const std::string& name, const std::string& in_source);
+
 }  // namespace ezs::runtime

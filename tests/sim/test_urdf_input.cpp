@@ -1,0 +1,84 @@
+// The robot as an input: a URDF's tip, its meshes on the package path, and what it lacks, said with the file and
+// the line (the real UR5 of ../shared/robots, example-robot-data; skipped without it).
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "ezskiros/planner/arm_model.hpp"
+#include "ezskiros/planner/urdf_resources.hpp"
+
+using ezs::planner::ArmModel;
+
+namespace {
+const std::string kRobots = EZS_ROBOTS_DIR;
+const std::string kUr5 = kRobots + "/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf";
+
+bool have_robots() {
+  if (std::filesystem::exists(kUr5)) return true;
+  MESSAGE("../shared/robots is absent: skipped");
+  return false;
+}
+std::string load_error(const std::string& path, const std::vector<std::string>& package_paths) {
+  try {
+    (void)ArmModel::from_urdf(path, "", package_paths);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("without --tip, the tip is the end of the longest serial chain: the demo arm's tcp, not a finger") {
+  const ArmModel arm = ArmModel::from_urdf(EZS_ARM_URDF);
+  CHECK(arm.links()[static_cast<std::size_t>(arm.tip_link())].name == "tcp");
+  CHECK(arm.warnings().empty());
+  CHECK(arm.finger_limits().size() == 2);
+}
+
+TEST_CASE("the real UR5: meshes on the package path, two equally long chains, collision meshes not collided yet") {
+  if (!have_robots()) return;
+  const ArmModel arm = ArmModel::from_urdf(kUr5, "", {kRobots});
+  CHECK(arm.limits().size() == 6);
+  CHECK(arm.links()[static_cast<std::size_t>(arm.tip_link())].name == "ee_link");
+  REQUIRE(arm.warnings().size() == 2);
+  CHECK(arm.warnings()[0] == kUr5 +
+                                 ": the longest serial chains end at ee_link, tool0; the tip is ee_link (--tip "
+                                 "chooses another)");
+  CHECK(arm.warnings()[1] ==
+        kUr5 +
+            ": collision meshes are not collided with yet (boxes, cylinders and spheres are): the planner and the "
+            "simulation see no collision geometry for base_link, shoulder_link, upper_arm_link, forearm_link, "
+            "wrist_1_link, wrist_2_link, wrist_3_link");
+  const ArmModel tool0 = ArmModel::from_urdf(kUr5, "tool0", {kRobots});
+  CHECK(tool0.links()[static_cast<std::size_t>(tool0.tip_link())].name == "tool0");
+  CHECK(tool0.warnings().size() == 1);
+  CHECK(tool0.finger_limits().empty());  // no gripper
+}
+
+TEST_CASE("a collision mesh not on the package path is an error with the URDF's line; ROS_PACKAGE_PATH is read") {
+  if (!have_robots()) return;
+  CHECK(load_error(kUr5, {}) ==
+        kUr5 +
+            ":52: link 'base_link': collision mesh "
+            "'package://example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl' not found (on the "
+            "package path: --package-path DIR, ROS_PACKAGE_PATH)");
+  ::setenv("ROS_PACKAGE_PATH", ("/nonexistent::" + kRobots + ":").c_str(), 1);
+  CHECK(ezs::planner::ros_package_path() == std::vector<std::string>{"/nonexistent", kRobots});
+  ::unsetenv("ROS_PACKAGE_PATH");
+  CHECK(ezs::planner::ros_package_path().empty());
+}
+
+TEST_CASE("resources: package://, file:// and relative paths; no climbing out of a package") {
+  if (!have_robots()) return;
+  const std::string stl = "example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl";
+  CHECK(ezs::planner::resolve_resource("package://" + stl, "/", {"/nonexistent", kRobots}) == kRobots + "/" + stl);
+  CHECK(ezs::planner::resolve_resource("file://" + kRobots + "/" + stl, "/", {}) == kRobots + "/" + stl);
+  CHECK(ezs::planner::resolve_resource(stl, kRobots, {}) == kRobots + "/" + stl);
+  CHECK_FALSE(
+      ezs::planner::resolve_resource("package://example-robot-data/../example-robot-data/LICENSE", "/", {kRobots})
+          .has_value());
+  CHECK_FALSE(ezs::planner::resolve_resource("package://missing/x.stl", "/", {kRobots}).has_value());
+}
