@@ -180,11 +180,12 @@ TEST_CASE("each read of the configuration is solved against the values and the s
     const Checked c =
         check<Relate>(dir, "relate:\n  src: skiros:Product-99\n  relation: skiros:sits_on\n  dst: skiros:Product-9\n");
     REQUIRE(c.report.problems.size() == 2);
-    CHECK(c.report.problems[1].message ==
+    // In source order, whichever order the compiler evaluated the reads in (the arguments of one child<>).
+    CHECK(c.report.problems[0].message ==
           "configuration 'relate.src' is skiros:Product-99, which is not in the scene (given at " + cfg +
               ":2; compound skill 'relate' reads it as an element of class sumo:Object at " + at(kRelateLine) + ")");
-    CHECK(c.report.problems[1].line == 2);
-    CHECK(c.report.problems[0].message ==
+    CHECK(c.report.problems[0].line == 2);
+    CHECK(c.report.problems[1].message ==
           "configuration 'relate.relation' is skiros:sits_on, which the ontology does not declare as a property "
           "(given at " +
               cfg + ":3; compound skill 'relate' reads it as a property at " + at(kRelateLine + 1) + ")");

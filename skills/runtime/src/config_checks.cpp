@@ -144,19 +144,28 @@ class ConfigChecker {
     const ConfigTrace* running = nullptr;
     for (const ConfigTrace& t : traced.traces)
       if (selected(t)) running = &t;
-    for (const auto& u : traced.uses) {
+    // In source order, not read order: the arguments of one child<> call are evaluated in an order the
+    // compilers choose differently (g++ from the last, clang++ from the first), and the report must not differ.
+    std::vector<const config_use*> in_source_order;
+    for (const auto& u : traced.uses) in_source_order.push_back(&u);
+    std::stable_sort(in_source_order.begin(), in_source_order.end(), [](const config_use* a, const config_use* b) {
+      return std::tuple(std::string_view(a->at.file), a->at.line, std::string_view(a->key)) <
+             std::tuple(std::string_view(b->at.file), b->at.line, std::string_view(b->key));
+    });
+    for (const config_use* u : in_source_order) {
       const bool needed = reached_.count(s.info) != 0 &&
                           (running == nullptr || std::any_of(running->uses.begin(), running->uses.end(),
-                                                             [&](const config_use& r) { return same_use(r, u); }));
-      use(s, u, needed);
+                                                             [&](const config_use& r) { return same_use(r, *u); }));
+      use(s, *u, needed);
     }
     uses_ = nullptr;
   }
 
   static source_line first_choice_read(const ConfigTraces& traced) {
+    const config_use* first = nullptr;
     for (const auto& u : traced.uses)
-      if (u.read == config_read::choice) return u.at;
-    return {};
+      if (u.read == config_read::choice && (first == nullptr || u.at.line < first->at.line)) first = &u;
+    return first != nullptr ? first->at : source_line{};
   }
 
   /// Whether trace `t` fixed each choice to what the configuration selects (given, or the choice's fallback):
