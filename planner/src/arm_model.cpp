@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "ezskiros/planner/mesh_loader.hpp"
 #include "ezskiros/planner/urdf_resources.hpp"
 
 #include <Eigen/Dense>
@@ -25,7 +26,14 @@ Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
   return t;
 }
 
-std::optional<Shape> to_shape(const urdf::Collision& c) {
+/// Where a URDF's meshes are, and each mesh file read once (a URDF may name one mesh for several links).
+struct MeshFiles {
+  std::string urdf_dir;
+  const std::vector<std::string>* package_paths;
+  std::map<std::string, std::shared_ptr<const TriangleMesh>> loaded;
+};
+
+std::optional<Shape> to_shape(const urdf::Collision& c, MeshFiles& files) {
   Shape s;
   s.origin = to_eigen(c.origin);
   if (!c.geometry) return std::nullopt;
@@ -48,8 +56,22 @@ std::optional<Shape> to_shape(const urdf::Collision& c) {
       s.size = {sp.radius, 0, 0};
       return s;
     }
+    case urdf::Geometry::MESH: {
+      const auto& me = static_cast<const urdf::Mesh&>(*c.geometry);
+      const auto path = resolve_resource(me.filename, files.urdf_dir, *files.package_paths);
+      if (!path) return std::nullopt;  // check_meshes has reported it with its line
+      const Eigen::Vector3d scale(me.scale.x, me.scale.y, me.scale.z);
+      const std::string key =
+          *path + " " + std::to_string(scale.x()) + " " + std::to_string(scale.y()) + " " + std::to_string(scale.z());
+      auto& mesh = files.loaded[key];
+      if (!mesh) mesh = std::make_shared<const TriangleMesh>(load_mesh(*path, scale));
+      s.kind = Shape::Kind::mesh;
+      s.mesh = mesh;
+      s.size = mesh->max - mesh->min;
+      return s;
+    }
     default:
-      return std::nullopt;  // meshes: not supported (primitive shapes only)
+      return std::nullopt;
   }
 }
 
@@ -88,16 +110,11 @@ std::string longest_chain_tip(const urdf::ModelInterface& model, const std::stri
 }
 
 /// Every mesh the URDF names must be found (a collision mesh that is not is an error, a visual one a warning).
-/// Returns the links with collision meshes.
-std::set<std::string> check_meshes(const std::string& path, const std::vector<std::string>& package_paths,
-                                   std::vector<std::string>& warnings) {
+void check_meshes(const std::string& path, const std::vector<std::string>& package_paths,
+                  std::vector<std::string>& warnings) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  std::set<std::string> with_meshes;
   for (const UrdfMesh& m : urdf_meshes(path)) {
-    if (resolve_resource(m.filename, dir, package_paths)) {
-      if (m.collision) with_meshes.insert(m.link);
-      continue;
-    }
+    if (resolve_resource(m.filename, dir, package_paths)) continue;
     const std::string what =
         path + ":" + std::to_string(m.line) + ": link '" + m.link + "': " + (m.collision ? "collision" : "visual") +
         " mesh '" + m.filename + "' not found" +
@@ -105,7 +122,6 @@ std::set<std::string> check_meshes(const std::string& path, const std::vector<st
     if (m.collision) throw std::runtime_error(what);
     warnings.push_back(what + "; the link is drawn without it");
   }
-  return with_meshes;
 }
 
 }  // namespace
@@ -123,7 +139,8 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
   const std::string tip = tip_name.empty() ? longest_chain_tip(*model, path, arm.warnings_) : tip_name;
   urdf::LinkConstSharedPtr tip_link = model->getLink(tip);
   if (!tip_link) throw std::runtime_error(path + ": no link '" + tip + "' (the tool centre point)");
-  const std::set<std::string> with_meshes = check_meshes(path, package_paths, arm.warnings_);
+  check_meshes(path, package_paths, arm.warnings_);
+  MeshFiles files{std::filesystem::path(path).parent_path().string(), &package_paths, {}};
 
   // The chain base -> tip, then every other link hanging off it (the fingers).
   std::vector<urdf::LinkConstSharedPtr> chain;
@@ -133,9 +150,9 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
     Link link;
     link.name = l->name;
     for (const auto& c : l->collision_array)
-      if (auto s = to_shape(*c)) link.shapes.push_back(*s);
+      if (auto s = to_shape(*c, files)) link.shapes.push_back(*s);
     if (l->collision && l->collision_array.empty())
-      if (auto s = to_shape(*l->collision)) link.shapes.push_back(*s);
+      if (auto s = to_shape(*l->collision, files)) link.shapes.push_back(*s);
     if (l->inertial) {
       link.mass = l->inertial->mass;
       link.com = to_eigen(l->inertial->origin).translation();
@@ -177,14 +194,6 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
         for (const auto& grandchild : child->child_links)
           if (!index.count(grandchild->name)) add_link(grandchild);
       }
-  std::string unseen;
-  for (const Link& l : arm.links_)
-    if (l.shapes.empty() && with_meshes.count(l.name)) unseen += (unseen.empty() ? "" : ", ") + l.name;
-  if (!unseen.empty())
-    arm.warnings_.push_back(path +
-                            ": collision meshes are not collided with yet (boxes, cylinders and spheres are): "
-                            "the planner and the simulation see no collision geometry for " +
-                            unseen);
   if (arm.limits_.size() != 6)
     throw std::runtime_error(path + ": the chain to '" + tip + "' has " + std::to_string(arm.limits_.size()) +
                              " revolute joints; ezskiros plans for 6");

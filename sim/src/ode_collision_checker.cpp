@@ -8,14 +8,14 @@ OdeCollisionChecker::OdeCollisionChecker(const planner::ArmModel& arm, const Sce
   space_ = dSimpleSpaceCreate(nullptr);  // simple space: a deterministic pair order
   for (std::size_t l = 0; l < arm.links().size(); ++l)
     for (const auto& shape : arm.links()[l].shapes) {
-      dGeomID g = make_geom(space_, shape);
+      dGeomID g = make_geom(space_, shape, meshes_);
       owners_.push_back({GeomOwner::Kind::arm, static_cast<int>(l), -1, arm.links()[l].name});
       dGeomSetData(g, &owners_.back());
       arm_geoms_.emplace_back(g, shape);
       arm_geom_link_.push_back(static_cast<int>(l));
     }
   for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
-    dGeomID g = make_geom(space_, scene_.objects[o].shape);
+    dGeomID g = make_geom(space_, scene_.objects[o].shape, meshes_);
     place_geom(g, scene_.objects[o].shape.origin);
     owners_.push_back({GeomOwner::Kind::object, -1, static_cast<int>(o),
                        scene_.objects[o].label.empty() ? scene_.objects[o].id : scene_.objects[o].label});
@@ -53,6 +53,8 @@ void resize(dGeomID g, const planner::Shape& s, double shrink) {
       break;
     case planner::Shape::Kind::sphere:
       dGeomSphereSetRadius(g, s.size.x() - shrink);
+      break;
+    case planner::Shape::Kind::mesh:  // scene objects are primitive shapes; a mesh is checked as it is
       break;
   }
 }

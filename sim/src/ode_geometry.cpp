@@ -9,8 +9,25 @@ void ensure_ode() {
   std::call_once(once, [] { dInitODE2(0); });
 }
 
-dGeomID make_geom(dSpaceID space, const planner::Shape& shape) {
+MeshData::~MeshData() {
+  for (dTriMeshDataID d : data_) dGeomTriMeshDataDestroy(d);
+}
+
+dTriMeshDataID MeshData::add(const planner::TriangleMesh& mesh) {
+  static_assert(sizeof(dTriIndex) == sizeof(std::uint32_t), "ODE's triangle indices are 32-bit");
+  dTriMeshDataID d = dGeomTriMeshDataCreate();
+  // ODE reads the arrays in place: the mesh is shared and lives as long as the arm model.
+  dGeomTriMeshDataBuildDouble(d, mesh.vertices.data(), 3 * sizeof(double), static_cast<int>(mesh.vertices.size() / 3),
+                              mesh.triangles.data(), static_cast<int>(mesh.triangles.size()),
+                              3 * sizeof(std::uint32_t));
+  data_.push_back(d);
+  return d;
+}
+
+dGeomID make_geom(dSpaceID space, const planner::Shape& shape, MeshData& meshes) {
   switch (shape.kind) {
+    case planner::Shape::Kind::mesh:
+      return dCreateTriMesh(space, meshes.add(*shape.mesh), nullptr, nullptr, nullptr);
     case planner::Shape::Kind::box:
       return dCreateBox(space, shape.size.x(), shape.size.y(), shape.size.z());
     case planner::Shape::Kind::cylinder:

@@ -37,6 +37,9 @@ void set_mass(dBodyID b, const planner::Shape& shape, double mass) {
     case planner::Shape::Kind::sphere:
       dMassSetSphereTotal(&m, mass, shape.size.x());
       break;
+    case planner::Shape::Kind::mesh:  // its bounding box: a link's own inertia comes from the URDF
+      dMassSetBoxTotal(&m, mass, shape.size.x(), shape.size.y(), shape.size.z());
+      break;
   }
   dBodySetMass(b, &m);
 }
@@ -70,7 +73,7 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
     set_body_pose(b, frames[l]);
     link_body_[l] = b;
     for (const auto& shape : link.shapes) {
-      dGeomID g = make_geom(space_, shape);
+      dGeomID g = make_geom(space_, shape, meshes_);
       dGeomSetBody(g, b);
       const Eigen::Vector3d p = shape.origin.translation();
       dGeomSetOffsetPosition(g, p.x(), p.y(), p.z());
@@ -125,7 +128,7 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
   // The scene.
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
     const ObjectSpec& spec = scene.objects[o];
-    dGeomID g = make_geom(space_, spec.shape);
+    dGeomID g = make_geom(space_, spec.shape, meshes_);
     dBodyID b = nullptr;
     if (spec.mass > 0) {
       b = dBodyCreate(world_);

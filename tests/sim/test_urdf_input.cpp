@@ -9,6 +9,7 @@
 
 #include "ezskiros/planner/arm_model.hpp"
 #include "ezskiros/planner/urdf_resources.hpp"
+#include "ezskiros/sim/ode_collision_checker.hpp"
 
 using ezs::planner::ArmModel;
 
@@ -38,24 +39,60 @@ TEST_CASE("without --tip, the tip is the end of the longest serial chain: the de
   CHECK(arm.finger_limits().size() == 2);
 }
 
-TEST_CASE("the real UR5: meshes on the package path, two equally long chains, collision meshes not collided yet") {
+TEST_CASE("the real UR5: meshes on the package path become collision geometry; two equally long chains") {
   if (!have_robots()) return;
   const ArmModel arm = ArmModel::from_urdf(kUr5, "", {kRobots});
   CHECK(arm.limits().size() == 6);
   CHECK(arm.links()[static_cast<std::size_t>(arm.tip_link())].name == "ee_link");
-  REQUIRE(arm.warnings().size() == 2);
+  REQUIRE(arm.warnings().size() == 1);
   CHECK(arm.warnings()[0] == kUr5 +
                                  ": the longest serial chains end at ee_link, tool0; the tip is ee_link (--tip "
                                  "chooses another)");
-  CHECK(arm.warnings()[1] ==
-        kUr5 +
-            ": collision meshes are not collided with yet (boxes, cylinders and spheres are): the planner and the "
-            "simulation see no collision geometry for base_link, shoulder_link, upper_arm_link, forearm_link, "
-            "wrist_1_link, wrist_2_link, wrist_3_link");
+  // Every link of the chain with a collision mesh has it as a triangle mesh (binary STL, read with Assimp).
+  int meshes = 0;
+  for (const auto& l : arm.links())
+    for (const auto& shape : l.shapes) {
+      if (shape.kind != ezs::planner::Shape::Kind::mesh) continue;  // ee_link: a 1 cm box
+      CAPTURE(l.name);
+      CHECK(shape.mesh->triangles.size() % 3 == 0);
+      CHECK(shape.mesh->triangles.size() > 3 * 400);
+      CHECK((shape.size.array() > 0.02).all());  // the base is 2.4 cm thick
+      CHECK((shape.size.array() < 0.6).all());   // the upper arm is 54 cm long
+      ++meshes;
+    }
+  CHECK(meshes == 7);  // base, shoulder, upper arm, forearm, three wrist links
   const ArmModel tool0 = ArmModel::from_urdf(kUr5, "tool0", {kRobots});
   CHECK(tool0.links()[static_cast<std::size_t>(tool0.tip_link())].name == "tool0");
-  CHECK(tool0.warnings().size() == 1);
+  CHECK(tool0.warnings().empty());
   CHECK(tool0.finger_limits().empty());  // no gripper
+}
+
+TEST_CASE("the UR5's meshes are what the planner's checker collides: a box inside the upper arm, one beside it") {
+  if (!have_robots()) return;
+  const ArmModel arm = ArmModel::from_urdf(kUr5, "tool0", {kRobots});
+  ezs::planner::Joints q;
+  q << 0, -1.57, 0, -1.57, 0, 0;  // the upper arm and the forearm straight up
+  const std::vector<Eigen::Isometry3d> frames = arm.link_frames(q);
+  std::size_t upper = 0;
+  while (arm.links()[upper].name != "upper_arm_link") ++upper;
+  const auto& shape = arm.links()[upper].shapes.front();
+  // A 10 cm cube at the centre of the upper arm's mesh (a triangle mesh is a surface: the cube crosses it), and
+  // the same cube 40 cm to the side.
+  const Eigen::Vector3d centre = frames[upper] * shape.origin * ((shape.mesh->min + shape.mesh->max) / 2);
+  auto scene_with_box_at = [](const Eigen::Vector3d& at) {
+    ezs::sim::SceneSpec scene;
+    ezs::planner::Shape box;
+    box.size = Eigen::Vector3d(0.1, 0.1, 0.1);
+    box.origin.translation() = at;
+    scene.objects.push_back({"box", box, 0.0, "box"});
+    return scene;
+  };
+  const auto inside = scene_with_box_at(centre);
+  const auto beside = scene_with_box_at(centre + Eigen::Vector3d(0.4, 0.4, 0));
+  const ezs::sim::OdeCollisionChecker hit(arm, inside), miss(arm, beside);
+  CHECK(hit.in_collision(q));
+  CHECK(hit.describe(q).find("upper_arm_link") != std::string::npos);
+  CHECK_FALSE(miss.in_collision(q));
 }
 
 TEST_CASE("a collision mesh not on the package path is an error with the URDF's line; ROS_PACKAGE_PATH is read") {

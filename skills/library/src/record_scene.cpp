@@ -35,6 +35,13 @@ nlohmann::ordered_json shape_json(const planner::Shape& shape) {
       j["type"] = "sphere";
       j["radius"] = shape.size.x();
       break;
+    case planner::Shape::Kind::mesh: {
+      // The page draws a collision mesh as its bounding box (docs/record-format.md).
+      j["type"] = "box";
+      j["size"] = {shape.size.x(), shape.size.y(), shape.size.z()};
+      j["pose"] = pose_json(shape.origin * Eigen::Translation3d((shape.mesh->min + shape.mesh->max) / 2));
+      return j;
+    }
   }
   j["pose"] = pose_json(shape.origin);
   return j;

@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
+#include <memory>
 #include <optional>
 #include <random>
 #include <string>
@@ -12,11 +14,20 @@
 
 namespace ezs::planner {
 
+/// A collision mesh: triangles over vertices, in the shape's frame (the URDF's scale applied).
+struct TriangleMesh {
+  std::vector<double> vertices;                                                  // x y z per vertex
+  std::vector<std::uint32_t> triangles;                                          // three vertex indices per triangle
+  Eigen::Vector3d min = Eigen::Vector3d::Zero(), max = Eigen::Vector3d::Zero();  // the bounding box
+};
+
 struct Shape {
-  enum class Kind { box, cylinder, sphere };
+  enum class Kind { box, cylinder, sphere, mesh };
   Kind kind = Kind::box;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();            // box: x y z; cylinder: radius, length, -; sphere: radius
+  // box: x y z; cylinder: radius, length, -; sphere: radius; mesh: its bounding box's extents
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
+  std::shared_ptr<const TriangleMesh> mesh;                  // mesh: shared by every copy of the arm
 };
 
 struct Link {

@@ -34,6 +34,7 @@ class OdeCollisionChecker : public planner::CollisionChecker {
  private:
   const planner::ArmModel& arm_;
   SceneSpec scene_;
+  MeshData meshes_;  // destroyed after the space (its destructor runs first), as ODE needs
   dSpaceID space_ = nullptr;
   std::vector<std::pair<dGeomID, planner::Shape>> arm_geoms_;  // with the shape's link-relative origin
   std::vector<int> arm_geom_link_;

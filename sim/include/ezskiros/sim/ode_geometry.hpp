@@ -5,6 +5,7 @@
 #include <ode/ode.h>
 
 #include <string>
+#include <vector>
 
 #include "ezskiros/planner/arm_model.hpp"
 
@@ -18,8 +19,22 @@ struct GeomOwner {
   std::string name;  // link name or element id
 };
 
-/// A geom for `shape` in `space` (placed later by the caller).
-dGeomID make_geom(dSpaceID space, const planner::Shape& shape);
+/// The triangle data of the mesh geoms of one ODE space: it must outlive them, so the owner of the space
+/// destroys the space first and this after it (declare it before the space's handle).
+class MeshData {
+ public:
+  MeshData() = default;
+  MeshData(const MeshData&) = delete;
+  MeshData& operator=(const MeshData&) = delete;
+  ~MeshData();
+  dTriMeshDataID add(const planner::TriangleMesh& mesh);
+
+ private:
+  std::vector<dTriMeshDataID> data_;
+};
+
+/// A geom for `shape` in `space` (placed later by the caller); a mesh's triangles are kept in `meshes`.
+dGeomID make_geom(dSpaceID space, const planner::Shape& shape, MeshData& meshes);
 
 /// Sets a geom's world pose.
 void place_geom(dGeomID g, const Eigen::Isometry3d& pose);

@@ -70,6 +70,7 @@ class SimWorld {
   const planner::ArmModel& arm_;
   SimOptions options_;
   dWorldID world_ = nullptr;
+  MeshData meshes_;  // destroyed after the space (its destructor runs first), as ODE needs
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   std::vector<dBodyID> link_body_;       // per link (nullptr: no body, e.g. the tcp frame)

@@ -1,0 +1,44 @@
+#include "ezskiros/planner/mesh_loader.hpp"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <stdexcept>
+
+namespace ezs::planner {
+
+TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
+  Assimp::Importer importer;
+  // Points and lines are no collision geometry; node transforms are baked in, so the meshes are in the file's frame.
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                     aiProcess_SortByPType | aiProcess_PreTransformVertices);
+  if (scene == nullptr) throw std::runtime_error(path + ": cannot read the mesh: " + importer.GetErrorString());
+  TriangleMesh m;
+  std::size_t triangles = 0;
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) triangles += scene->mMeshes[i]->mNumFaces;
+  if (triangles > kMaxMeshTriangles)
+    throw std::runtime_error(path + ": " + std::to_string(triangles) + " triangles; a collision mesh has at most " +
+                             std::to_string(kMaxMeshTriangles));
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    const aiMesh* mesh = scene->mMeshes[i];
+    const auto base = static_cast<std::uint32_t>(m.vertices.size() / 3);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      const Eigen::Vector3d q(p.x * scale.x(), p.y * scale.y(), p.z * scale.z());
+      m.vertices.insert(m.vertices.end(), {q.x(), q.y(), q.z()});
+      m.min = m.vertices.size() == 3 ? q : m.min.cwiseMin(q);
+      m.max = m.vertices.size() == 3 ? q : m.max.cwiseMax(q);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      for (unsigned k = 0; k < 3; ++k) m.triangles.push_back(base + face.mIndices[k]);
+    }
+  }
+  if (m.triangles.empty()) throw std::runtime_error(path + ": the mesh has no triangles");
+  return m;
+}
+
+}  // namespace ezs::planner
