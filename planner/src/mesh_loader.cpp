@@ -4,11 +4,16 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <filesystem>
 #include <stdexcept>
 
 namespace ezs::planner {
 
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
+  std::error_code ec;
+  if (const auto bytes = std::filesystem::file_size(path, ec); !ec && bytes > kMaxMeshBytes)
+    throw std::runtime_error(path + ": " + std::to_string(bytes >> 20) + " MiB; a collision mesh file has at most " +
+                             std::to_string(kMaxMeshBytes >> 20) + " MiB");
   Assimp::Importer importer;
   // Points and lines are no collision geometry; node transforms are baked in, so the meshes are in the file's frame.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);

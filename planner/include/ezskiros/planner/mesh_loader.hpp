@@ -2,6 +2,7 @@
 // checks and the simulation (ODE triangle meshes).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include <Eigen/Core>
@@ -13,9 +14,11 @@ namespace ezs::planner {
 /// At most this many triangles in one collision mesh: a real arm link has thousands; more is no link's
 /// collision geometry, and would make every collision check slow (docs/hardening.md, "Limits").
 inline constexpr std::size_t kMaxMeshTriangles = 200000;
+/// And at most this many bytes of file, checked before Assimp reads it all into memory.
+inline constexpr std::uintmax_t kMaxMeshBytes = 64u << 20;
 
 /// Every triangle of the file at `path`, scaled by `scale`. Throws std::runtime_error naming the file when
-/// it cannot be read, has no triangles or has more than kMaxMeshTriangles.
+/// it cannot be read, has no triangles, or is past kMaxMeshBytes or kMaxMeshTriangles.
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale);
 
 }  // namespace ezs::planner
