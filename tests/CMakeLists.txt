@@ -29,6 +29,11 @@ if(EZS_HAVE_VIEWER)
   add_subdirectory(viewer)
 endif()
 
+# Every doctest case runs under ctest: no name with a ';' (tests/format/CheckTestNames.cmake).
+add_test(NAME format.test_case_names COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/format/CheckTestNames.cmake)
+set_tests_properties(format.test_case_names PROPERTIES LABELS format)
+
 # The sources follow .clang-format (tests/format/CheckFormat.cmake).
 find_program(EZS_CLANG_FORMAT clang-format)
 if(EZS_CLANG_FORMAT)

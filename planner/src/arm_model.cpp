@@ -81,7 +81,8 @@ struct ChainScore {
 };
 
 /// The leaf whose chain from the root has the most revolute joints, then the fewest prismatic ones (a finger is
-/// no tip), then the most links. Several equally long chains: the first by name, and a warning naming them.
+/// no tip), then the most links. Several equally long chains: tool0, else the first by name, and a warning
+/// naming them.
 std::string longest_chain_tip(const urdf::ModelInterface& model, const std::string& path,
                               std::vector<std::string>& warnings) {
   std::vector<std::pair<ChainScore, std::string>> leaves;
@@ -97,8 +98,11 @@ std::string longest_chain_tip(const urdf::ModelInterface& model, const std::stri
     leaves.emplace_back(s, name);
   }
   if (leaves.empty()) throw std::runtime_error(path + ": no links");
+  // Ties: ROS-Industrial's flange frame tool0 first (z out of the flange, where a gripper mounts), then by name.
   std::sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
-    return a.first.key() != b.first.key() ? a.first.key() > b.first.key() : a.second < b.second;
+    if (a.first.key() != b.first.key()) return a.first.key() > b.first.key();
+    if ((a.second == "tool0") != (b.second == "tool0")) return a.second == "tool0";
+    return a.second < b.second;
   });
   std::string tied;
   for (const auto& [s, name] : leaves)
@@ -239,6 +243,43 @@ Eigen::Matrix<double, 6, 6> ArmModel::jacobian(const Joints& q) const {
     jac.block<3, 1>(3, l.arm_joint) = z;
   }
   return jac;
+}
+
+void ArmModel::mount_parallel_gripper() {
+  const int mount = tip_;
+  auto box = [](double x, double y, double z, const Eigen::Vector3d& at) {
+    Shape s;
+    s.kind = Shape::Kind::box;
+    s.size = {x, y, z};
+    s.origin.translation() = at;
+    return s;
+  };
+  auto add = [&](const std::string& name, const Eigen::Vector3d& at, double mass) -> Link& {
+    Link l;
+    l.name = name;
+    l.parent = mount;
+    l.origin.translation() = at;
+    l.mass = mass;
+    l.inertia = Eigen::Matrix3d::Identity() * 1e-5;
+    links_.push_back(l);
+    return links_.back();
+  };
+  Link& palm = add("ezs_gripper_palm", Eigen::Vector3d::Zero(), 0.3);
+  palm.com = {0, 0, 0.02};
+  palm.shapes.push_back(box(0.10, 0.04, 0.04, {0, 0, 0.02}));
+  const int palm_index = static_cast<int>(links_.size()) - 1;
+  // The fingers and the tcp hang off the palm, a body in the simulation (the tip may be a frame without mass).
+  for (int side : {0, 1}) {
+    const double sign = side == 0 ? 1 : -1;
+    Link& f = add(side == 0 ? "ezs_finger_left" : "ezs_finger_right", {sign * 0.005, 0, 0.065}, 0.05);
+    f.parent = palm_index;
+    f.finger = static_cast<int>(finger_limits_.size());
+    f.axis = {sign, 0, 0};
+    f.shapes.push_back(box(0.01, 0.02, 0.05, {sign * 0.005, 0, 0}));
+    finger_limits_.push_back({f.name + "_joint", 0, 0.04, 0.1, kDefaultAcceleration, 40});
+  }
+  add("ezs_tcp", {0, 0, 0.08}, 0).parent = palm_index;  // the palm is what holds, as the demo arm's tool0
+  tip_ = static_cast<int>(links_.size()) - 1;
 }
 
 bool ArmModel::adjacent(int a, int b) const {

@@ -6,6 +6,10 @@ OdeCollisionChecker::OdeCollisionChecker(const planner::ArmModel& arm, const Sce
     : arm_(arm), scene_(scene), finger_(finger_opening) {
   ensure_ode();
   space_ = dSimpleSpaceCreate(nullptr);  // simple space: a deterministic pair order
+  // Links no joint moves relative to the world: the base and what is bolted to it.
+  for (const auto& l : arm.links())
+    fixed_to_world_.push_back(l.arm_joint < 0 && l.finger < 0 &&
+                              (l.parent < 0 || fixed_to_world_[static_cast<std::size_t>(l.parent)]));
   for (std::size_t l = 0; l < arm.links().size(); ++l)
     for (const auto& shape : arm.links()[l].shapes) {
       dGeomID g = make_geom(space_, shape, meshes_);
@@ -107,6 +111,14 @@ std::pair<const GeomOwner*, const GeomOwner*> OdeCollisionChecker::first_contact
               o->link == s->self->arm_.links()[static_cast<std::size_t>(s->self->arm_.tip_link())].parent);
     };
     if ((held_a && arm_b && gripper(ob)) || (held_b && arm_a && gripper(oa))) return;
+    // The arm's base against the static scene it is mounted on: no motion changes that contact (the UR5's base
+    // mesh sits on the table top).
+    auto mounted = [&](const GeomOwner* arm, const GeomOwner* other) {
+      return arm->kind == GeomOwner::Kind::arm && other->kind == GeomOwner::Kind::object && other->object >= 0 &&
+             s->self->scene_.objects[static_cast<std::size_t>(other->object)].mass <= 0 &&
+             s->self->fixed_to_world_[static_cast<std::size_t>(arm->link)];
+    };
+    if (mounted(oa, ob) || mounted(ob, oa)) return;
     dContactGeom contact;
     if (dCollide(a, b, 1, &contact, sizeof(dContactGeom)) > 0) s->found = {oa, ob};
   });

@@ -1,5 +1,7 @@
 #include "ezskiros/sim/sim_world.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 
 namespace ezs::sim {
@@ -67,8 +69,15 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
     if (link.mass <= 0 && link.shapes.empty()) continue;
     dBodyID b = dBodyCreate(world_);
     dMass m;
-    dMassSetParameters(&m, std::max(link.mass, 0.01), 0, 0, 0, link.inertia(0, 0), link.inertia(1, 1),
-                       link.inertia(2, 2), link.inertia(0, 1), link.inertia(0, 2), link.inertia(1, 2));
+    // A URDF may give a link with geometry no mass or a zero inertia (UR5's ee_link): ODE needs a positive
+    // definite one, so such a link gets that of a small solid.
+    const double mass = std::max(link.mass, 0.01);
+    const Eigen::Matrix3d inertia =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(link.inertia).eigenvalues().minCoeff() > 1e-9
+            ? link.inertia
+            : Eigen::Matrix3d(Eigen::Matrix3d::Identity() * mass * 1e-4);
+    dMassSetParameters(&m, mass, 0, 0, 0, inertia(0, 0), inertia(1, 1), inertia(2, 2), inertia(0, 1), inertia(0, 2),
+                       inertia(1, 2));
     dBodySetMass(b, &m);
     set_body_pose(b, frames[l]);
     link_body_[l] = b;
@@ -93,7 +102,10 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
   for (std::size_t l = 0; l < arm.links().size(); ++l) {
     const planner::Link& link = arm.links()[l];
     if (link_body_[l] == nullptr) continue;
-    dBodyID parent = link.parent >= 0 ? link_body_[static_cast<std::size_t>(link.parent)] : nullptr;
+    // The nearest ancestor that is a body: a frame without mass or shapes (a UR5's tool0) has none.
+    dBodyID parent = nullptr;
+    for (int p = link.parent; p >= 0 && parent == nullptr; p = arm.links()[static_cast<std::size_t>(p)].parent)
+      parent = link_body_[static_cast<std::size_t>(p)];
     const Eigen::Vector3d anchor = frames[l].translation();
     const Eigen::Vector3d axis = frames[l].linear() * link.axis;
     dJointID j;

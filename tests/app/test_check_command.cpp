@@ -34,7 +34,7 @@ TEST_CASE("exit 0 when clean") {
   CHECK(r.out == "0 error(s), 0 warning(s)\n");
 }
 
-TEST_CASE("exit 1 when problems are found; JSON is stable") {
+TEST_CASE("exit 1 when problems are found, JSON is stable") {
   ezs_test::TempDir dir("check_json");
   dir.write("t.xml", ezs_test::replaced(ezs_test::demo_task(), "type=\"place\"", "type=\"plcae\""));
   const Run r = check({"--scene", kScene, "--task", dir.file("t.xml"), "--format", "json"});
@@ -44,7 +44,7 @@ TEST_CASE("exit 1 when problems are found; JSON is stable") {
         "      \"code\": \"unknown-skill\",\n      \"file\": \"" +
             dir.file("t.xml") +
             "\",\n      \"line\": 5,\n"
-            "      \"message\": \"unknown skill 'plcae' (did you mean 'place'?)\"\n    }\n  ]\n}\n");
+            "      \"message\": \"unknown skill 'plcae' (did you mean 'place'?)\"\n    }\n  ],\n  \"notes\": []\n}\n");
 }
 
 TEST_CASE("exit 2 for unusable input: truncated, binary, unknown prefixes, missing files") {

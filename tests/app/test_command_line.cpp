@@ -29,7 +29,7 @@ TEST_CASE("no command, an unknown command: usage errors") {
   CHECK(unknown.err.ends_with("Run 'tool --help' for its options.\n"));
 }
 
-TEST_CASE("--help: the program's commands, or one command's options; exit 0") {
+TEST_CASE("--help: the program's commands, or one command's options, exit 0") {
   const auto top = run(kTool, {"--help"});
   CHECK(top.code == 0);
   CHECK(top.out.find("gen") != std::string::npos);

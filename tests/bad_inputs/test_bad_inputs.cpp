@@ -74,7 +74,7 @@ TEST_CASE("deeply nested XML: refused at a bounded depth, in ontologies and task
                        doctest::Contains("deep.xml:1: error: not well-formed XML: Excessive depth"), InputError);
 }
 
-TEST_CASE("huge literals load; 1 MB identifiers are refused") {
+TEST_CASE("huge literals load, 1 MB identifiers are refused") {
   const std::string big(1 << 20, 'x');
   const RdfGraph g = read_turtle_text("@prefix e: <http://e/#> .\ne:a e:comment \"" + big + "\" .\n", "big.ttl");
   REQUIRE(g.triples.size() == 1);

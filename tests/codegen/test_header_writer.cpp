@@ -72,7 +72,7 @@ TEST_CASE("the member surface has one member per property") {
                  "__builtin_LINE()) const {\n"));
 }
 
-TEST_CASE("same input, same bytes; the outer namespace wraps everything") {
+TEST_CASE("same input, same bytes, the outer namespace wraps everything") {
   const auto graphs = std::vector<RdfGraph>{read_rdf_xml(ezs_test::data("base.owl"))};
   CHECK(generate(graphs) == generate(graphs));
   HeaderOptions opt;

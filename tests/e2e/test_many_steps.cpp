@@ -111,3 +111,30 @@ TEST_CASE("the real SkiROS2 scene's nested frames resolve to the poses computed 
   CHECK(frames.base_frame(*world.find("http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice-2")).element ==
         "http://www.inf.ufrgs.br/phi-group/ontologies/cora.owl#Robot-1");
 }
+
+TEST_CASE("the demo on the real UR5 (../shared/robots): its collision meshes, the mounted parallel gripper") {
+  const std::string robots = std::string(EZS_SHARED_DIR) + "/../robots";
+  const std::string urdf = robots + "/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf";
+  if (!std::filesystem::exists(urdf)) {
+    MESSAGE("../shared/robots is absent: skipped");
+    return;
+  }
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    CAPTURE(seed);
+    library::RunOptions o =
+        task(std::string(EZS_DEMO_DIR) + "/workcell.turtle", std::string(EZS_DEMO_DIR) + "/pick_and_place.xml", seed);
+    o.robot.urdf = urdf;
+    o.robot.package_paths = {robots};
+    std::ostringstream out, err;
+    const auto r = library::run_session(o, out, err);
+    REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));
+    CHECK(miss(r, "Product-9", "TableSpot-7") < 0.02);
+    CHECK(err.str().find("mounted ezskiros's parallel gripper there") != std::string::npos);
+    const auto& arm = r.environment->arm();
+    CHECK(arm.links()[static_cast<std::size_t>(arm.tip_link())].name == "ezs_tcp");
+    int meshes = 0;
+    for (const auto& l : arm.links())
+      for (const auto& s : l.shapes) meshes += s.kind == planner::Shape::Kind::mesh;
+    CHECK(meshes == 7);
+  }
+}

@@ -113,7 +113,7 @@ TEST_CASE("an abstract relation asks the ontology about the elements' classes, n
   CHECK_FALSE(onto.relates_classes(gripper, kSkiros + "hasA", kSkiros + "TransformationPose"));
 }
 
-TEST_CASE("generate: wm_add_element creates the element in its container and binds it; the post-conditions hold") {
+TEST_CASE("generate: wm_add_element creates the element in its container and binds it, the post-conditions hold") {
   auto loaded = demo_world();
   ezs::runtime::WorldModel& world = *loaded.scene;
   const std::size_t before = world.of_class(kSkiros + "Product").size();

@@ -202,7 +202,7 @@ TEST_CASE("two skills with one name in a registry are an error, never a replacem
                        std::invalid_argument);
 }
 
-TEST_CASE("a primitive its parent stops ticking gets on_preempt, then on_end; the node fails as preempted") {
+TEST_CASE("a primitive its parent stops ticking gets on_preempt, then on_end, the node fails as preempted") {
   auto world = demo_world();
   ezs::runtime::SkillRegistry registry;
   registry.add_implementation<WaitImpl>();

@@ -27,7 +27,7 @@ TEST_CASE("sequence: reactive, every tick starts at the first child, so an earli
                      "check.start", "check.tick", "act.preempt"});
 }
 
-TEST_CASE("sequence: success when every child succeeds in one tick; a failure ends it at that child") {
+TEST_CASE("sequence: success when every child succeeds in one tick, a failure ends it at that child") {
   Fixture ok(node_kind::sequence);
   ok.add("a", 0, Status::success);
   ok.add("b", 0, Status::success);
@@ -59,7 +59,7 @@ TEST_CASE("sequence_star: the memory is reset when the node starts again") {
   CHECK(a.starts == 2);
 }
 
-TEST_CASE("selector: reactive; the first child that runs or succeeds ends the tick, later running ones are preempted") {
+TEST_CASE("selector: reactive, the first child that runs or succeeds ends the tick, later running ones are preempted") {
   Fixture f(node_kind::selector);
   bool first = false;
   auto& a = f.add("a", 0, Status::success, &first);
@@ -90,7 +90,7 @@ TEST_CASE("selector_star: with memory, children that failed are not ticked again
   CHECK(b.ticks == 3);
 }
 
-TEST_CASE("parallel_ff: ticks every child; the first failure preempts the running ones") {
+TEST_CASE("parallel_ff: ticks every child, the first failure preempts the running ones") {
   Fixture f(node_kind::parallel_ff);
   auto& a = f.add("a", 5, Status::success);
   auto& b = f.add("b", 1, Status::failure);
@@ -100,7 +100,7 @@ TEST_CASE("parallel_ff: ticks every child; the first failure preempts the runnin
   CHECK(b.preempts == 0);  // it had finished
 }
 
-TEST_CASE("parallel_ff: success when every child has succeeded; a child that succeeded is not started again") {
+TEST_CASE("parallel_ff: success when every child has succeeded, a child that succeeded is not started again") {
   Fixture f(node_kind::parallel_ff);
   auto& quick = f.add("quick", 0, Status::success);
   auto& slow = f.add("slow", 3, Status::success);
@@ -123,7 +123,7 @@ TEST_CASE("parallel_fs: the first child to finish ends the node with its status 
   CHECK(bad.root->tick() == Status::failure);
 }
 
-TEST_CASE("retry_on_fail n: n retries after the first attempt, each reported; then failure") {
+TEST_CASE("retry_on_fail n: n retries after the first attempt, each reported, then failure") {
   Fixture f(node_kind::retry_on_fail, 2);
   auto& a = f.add("a", 0, Status::failure);
   CHECK(f.run_to_end() == 3);
@@ -133,7 +133,7 @@ TEST_CASE("retry_on_fail n: n retries after the first attempt, each reported; th
   CHECK(f.run.first_failure == "p: failed after 2 retries");
 }
 
-TEST_CASE("retry_on_fail: a retry starts every child again; success ends it") {
+TEST_CASE("retry_on_fail: a retry starts every child again, success ends it") {
   Fixture f(node_kind::retry_on_fail, 3);
   bool second = false;
   auto& a = f.add("a", 0, Status::success);
@@ -152,14 +152,14 @@ TEST_CASE("retry_on_fail 0: one attempt") {
   CHECK(f.observer.messages.empty());
 }
 
-TEST_CASE("no_fail: a failure is success; running stays running") {
+TEST_CASE("no_fail: a failure is success, running stays running") {
   Fixture f(node_kind::no_fail);
   f.add("a", 1, Status::failure);
   CHECK(f.root->tick() == Status::running);
   CHECK(f.root->tick() == Status::success);
 }
 
-TEST_CASE("preempt: running children first, the last started first; finished and idle ones are left alone") {
+TEST_CASE("preempt: running children first, the last started first, finished and idle ones are left alone") {
   Fixture f(node_kind::parallel_ff);
   f.add("a", 9, Status::success);
   f.add("b", 0, Status::success);

@@ -13,7 +13,7 @@ namespace {
 const std::string kCupWeight = "skiros:Weight \"0.2\"^^xsd:float";
 }
 
-TEST_CASE("numbers: NaN, infinities and overflow are not finite; hex floats and 'inf' are no XSD numbers") {
+TEST_CASE("numbers: NaN, infinities and overflow are not finite, hex floats and 'inf' are no XSD numbers") {
   for (const char* value : {"NaN", "INF", "-INF", "1e309"}) {
     CAPTURE(value);
     const auto r =
@@ -92,7 +92,7 @@ TEST_CASE("the scene tree: one container per element, no element inside itself")
   CHECK(loop.only("containment-cycle").message.find(" is inside itself: ") != std::string::npos);
 }
 
-TEST_CASE("a scene without an arm cannot run a task; an empty processor does nothing") {
+TEST_CASE("a scene without an arm cannot run a task, an empty processor does nothing") {
   const auto arm =
       run_checks(replaced(demo_scene(), "rparts:ArmDevice-3 a rparts:ArmDevice,", "rparts:ArmDevice-3 a sumo:Device,"),
                  demo_task(), "arm");

@@ -45,7 +45,7 @@ TEST_CASE("a scene loads into typed elements with labels, data values and relati
   CHECK(w.curie(cup->id) == "skiros:Product-9");
 }
 
-TEST_CASE("queries by class include subclasses; by property include sub-properties") {
+TEST_CASE("queries by class include subclasses, by property include sub-properties") {
   Demo d;
   const WorldModel& w = *d.world;
   std::vector<std::string> locations;
@@ -82,7 +82,7 @@ TEST_CASE("add, update, relate, unrelate, remove keep the indexes right") {
   CHECK(w.values(*w.find(R + "GripperEffector-5"), S + "ContainerState")[0]->value.lexical == "Full");
 }
 
-TEST_CASE("saving a scene and loading it back gives the same world model; saving is atomic") {
+TEST_CASE("saving a scene and loading it back gives the same world model, saving is atomic") {
   Demo d;
   ezs_test::TempDir dir("scene_save");
   const std::string path = dir.file("saved.turtle");

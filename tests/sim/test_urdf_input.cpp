@@ -39,20 +39,21 @@ TEST_CASE("without --tip, the tip is the end of the longest serial chain: the de
   CHECK(arm.finger_limits().size() == 2);
 }
 
-TEST_CASE("the real UR5: meshes on the package path become collision geometry; two equally long chains") {
+TEST_CASE("the real UR5: meshes on the package path become collision geometry, two equally long chains") {
   if (!have_robots()) return;
   const ArmModel arm = ArmModel::from_urdf(kUr5, "", {kRobots});
   CHECK(arm.limits().size() == 6);
-  CHECK(arm.links()[static_cast<std::size_t>(arm.tip_link())].name == "ee_link");
+  // ee_link and tool0 end equally long chains: tool0, the flange frame a gripper mounts on (z out of the flange).
+  CHECK(arm.links()[static_cast<std::size_t>(arm.tip_link())].name == "tool0");
   REQUIRE(arm.warnings().size() == 1);
   CHECK(arm.warnings()[0] == kUr5 +
-                                 ": the longest serial chains end at ee_link, tool0; the tip is ee_link (--tip "
+                                 ": the longest serial chains end at tool0, ee_link; the tip is tool0 (--tip "
                                  "chooses another)");
   // Every link of the chain with a collision mesh has it as a triangle mesh (binary STL, read with Assimp).
   int meshes = 0;
   for (const auto& l : arm.links())
     for (const auto& shape : l.shapes) {
-      if (shape.kind != ezs::planner::Shape::Kind::mesh) continue;  // ee_link: a 1 cm box
+      if (shape.kind != ezs::planner::Shape::Kind::mesh) continue;  // ee_link, off the chain: a 1 cm box
       CAPTURE(l.name);
       CHECK(shape.mesh->triangles.size() % 3 == 0);
       CHECK(shape.mesh->triangles.size() > 3 * 400);
@@ -61,10 +62,10 @@ TEST_CASE("the real UR5: meshes on the package path become collision geometry; t
       ++meshes;
     }
   CHECK(meshes == 7);  // base, shoulder, upper arm, forearm, three wrist links
-  const ArmModel tool0 = ArmModel::from_urdf(kUr5, "tool0", {kRobots});
-  CHECK(tool0.links()[static_cast<std::size_t>(tool0.tip_link())].name == "tool0");
-  CHECK(tool0.warnings().empty());
-  CHECK(tool0.finger_limits().empty());  // no gripper
+  const ArmModel ee = ArmModel::from_urdf(kUr5, "ee_link", {kRobots});
+  CHECK(ee.links()[static_cast<std::size_t>(ee.tip_link())].name == "ee_link");
+  CHECK(ee.warnings().empty());
+  CHECK(ee.finger_limits().empty());  // no gripper of its own
 }
 
 TEST_CASE("the UR5's meshes are what the planner's checker collides: a box inside the upper arm, one beside it") {
@@ -95,7 +96,7 @@ TEST_CASE("the UR5's meshes are what the planner's checker collides: a box insid
   CHECK_FALSE(miss.in_collision(q));
 }
 
-TEST_CASE("a collision mesh not on the package path is an error with the URDF's line; ROS_PACKAGE_PATH is read") {
+TEST_CASE("a collision mesh not on the package path is an error with the URDF's line, ROS_PACKAGE_PATH is read") {
   if (!have_robots()) return;
   CHECK(load_error(kUr5, {}) ==
         kUr5 +
@@ -108,7 +109,7 @@ TEST_CASE("a collision mesh not on the package path is an error with the URDF's 
   CHECK(ezs::planner::ros_package_path().empty());
 }
 
-TEST_CASE("resources: package://, file:// and relative paths; no climbing out of a package") {
+TEST_CASE("resources: package://, file:// and relative paths, no climbing out of a package") {
   if (!have_robots()) return;
   const std::string stl = "example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl";
   CHECK(ezs::planner::resolve_resource("package://" + stl, "/", {"/nonexistent", kRobots}) == kRobots + "/" + stl);

@@ -66,7 +66,7 @@ TEST_CASE("fuzz regression: a shape without \"pose\" (a const json's operator[] 
         ":9: error: /scene/objects/0: missing \"shape\"");
 }
 
-TEST_CASE("property: random strings in every record field; plot writes only its PNGs and runs nothing") {
+TEST_CASE("property: random strings in every record field, plot writes only its PNGs and runs nothing") {
   if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) {
     MESSAGE("gnuplot is not installed: skipped");
     return;

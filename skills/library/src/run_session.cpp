@@ -127,10 +127,12 @@ planner::ArmModel load_robot(const RobotOptions& robot, std::ostream& err) {
   const std::string urdf = robot.urdf.empty() ? demo_arm_urdf() : robot.urdf;
   planner::ArmModel arm = planner::ArmModel::from_urdf(urdf, robot.tip, paths);
   for (const auto& w : arm.warnings()) err << "warning: " << w << "\n";
-  if (arm.finger_limits().empty())
-    throw std::runtime_error(urdf + ": the robot has no gripper: no prismatic finger joints hang off the chain to '" +
-                             arm.links()[static_cast<std::size_t>(arm.tip_link())].name +
-                             "' (the simulation grasps with the URDF's own fingers)");
+  if (arm.finger_limits().empty()) {
+    err << "note: " << urdf << ": no finger joints hang off the chain to '"
+        << arm.links()[static_cast<std::size_t>(arm.tip_link())].name
+        << "': mounted ezskiros's parallel gripper there (docs/sim-planner.md)\n";
+    arm.mount_parallel_gripper();
+  }
   return arm;
 }
 

@@ -76,6 +76,10 @@ class ArmModel {
   [[nodiscard]] const std::vector<JointLimits>& limits() const { return limits_; }
   [[nodiscard]] const std::vector<JointLimits>& finger_limits() const { return finger_limits_; }
   [[nodiscard]] int tip_link() const { return tip_; }
+  /// For an arm without finger joints: mounts the demo arm's parallel gripper at the tip, along the tip frame's z
+  /// axis (ROS-Industrial's tool0 convention: z out of the flange). A 10 x 4 x 4 cm palm; two 1 x 2 x 5 cm
+  /// fingers 6.5 cm out, each opening 0 to 4 cm; the tool centre point 8 cm out, which becomes the tip.
+  void mount_parallel_gripper();
   /// Where it was read from, and what reading it warned about ("ur5.urdf:74: ...").
   [[nodiscard]] const std::string& source() const { return source_; }
   [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }

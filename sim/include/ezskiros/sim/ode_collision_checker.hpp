@@ -38,6 +38,7 @@ class OdeCollisionChecker : public planner::CollisionChecker {
   dSpaceID space_ = nullptr;
   std::vector<std::pair<dGeomID, planner::Shape>> arm_geoms_;  // with the shape's link-relative origin
   std::vector<int> arm_geom_link_;
+  std::vector<bool> fixed_to_world_;  // by link: no joint moves it (the base)
   std::vector<dGeomID> object_geoms_;
   std::deque<GeomOwner> owners_;
   double finger_;
