@@ -6,7 +6,7 @@ target_compile_definitions(test_e2e PRIVATE EZS_APP="$<TARGET_FILE:ezskiros>" EZ
   EZS_SHARED_DIR="${EZS_SHARED_DIR}")
 add_dependencies(test_e2e ezskiros)
 ezskiros_warnings(test_e2e)
-doctest_discover_tests(test_e2e TEST_PREFIX "e2e.")
+doctest_discover_tests(test_e2e TEST_PREFIX "e2e." PROPERTIES SKIP_RETURN_CODE 77)
 
 # The command line itself: the demo runs and writes its record.
 add_test(NAME e2e.cli.demo COMMAND ezskiros demo --quiet --record ${CMAKE_CURRENT_BINARY_DIR}/demo_record.json)
