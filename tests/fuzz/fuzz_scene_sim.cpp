@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "ezskiros/library/run_session.hpp"
 #include "ezskiros/library/sim_environment.hpp"
 #include "fuzz_launch_support.hpp"
 
@@ -31,7 +32,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const ezs_fuzz::CheckedLaunch c = ezs_fuzz::check_texts(scene, kTask);
     if (c.report.has_errors()) return 0;
     const auto arms = c.world->of_class("http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice");
-    ezs::library::SimEnvironment env(*c.world, arms.front()->id, 1);
+    // The demo's own arm, read once: the input is the scene, not the robot.
+    static const ezs::planner::ArmModel arm = ezs::planner::ArmModel::from_urdf(ezs::library::demo_arm_urdf());
+    ezs::library::SimEnvironment env(*c.world, arms.front()->id, 1, arm);
     for (int i = 0; i < 20; ++i) env.advance();
   } catch (const ezs::ontology::InputError&) {
   }
