@@ -303,7 +303,7 @@ TEST_CASE("the configuration file: YAML with its lines, --config overrides it") 
   CHECK(refused("\"a b\": 1\n") ==
         "bad.yaml:1: error: configuration file has a key that is not a name (letters, digits, _ - . /)");
   CHECK(refused("a: 1\n---\nb: 2\n") ==
-        "bad.yaml:3: error: configuration file holds more than one YAML document; give one mapping");
+        "bad.yaml:2: error: configuration file holds more than one YAML document; give one mapping");
   CHECK(refused("a: {b: 1\n") == "bad.yaml:2: error: configuration file is not YAML: end of map flow not found");
   CHECK(refused(std::string("a: 1\0", 5)) ==
         "bad.yaml: error: configuration file holds a NUL byte; a configuration file is text");
@@ -324,4 +324,10 @@ TEST_CASE("the configuration file: YAML with its lines, --config overrides it") 
   o.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
   o.config_file = dir.file("nowhere.yaml");
   CHECK_THROWS_AS(ezs::runtime::load_launch(o, EZS_PROJECT_ONTOLOGY), ezs::ontology::InputError);
+}
+
+TEST_CASE("a configuration file that made yaml-cpp's LoadAll loop forever is read at once (found by fuzz_config)") {
+  ezs::LaunchConfig config;
+  ezs::runtime::read_config_text(",h", "fuzzed.yaml", config);
+  CHECK(config.entries().empty());
 }

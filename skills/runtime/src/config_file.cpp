@@ -29,16 +29,28 @@ class ConfigReader {
 
   void read(const std::string& text) {
     if (text.find('\0') != std::string::npos) fail(0, "holds a NUL byte; a configuration file is text");
-    std::vector<YAML::Node> docs;
+    // One document: a second "---" (or a "..." end marker) is refused here, before parsing. yaml-cpp 0.7's
+    // LoadAll never returns on some inputs (",h": found by the config fuzz target), its Load does.
+    int line = 1;
+    bool started = false;
+    for (std::size_t at = 0; at < text.size(); ++line) {
+      const std::size_t end = std::min(text.find('\n', at), text.size());
+      const std::string_view l(text.data() + at, end - at);
+      const bool marker = (l.rfind("---", 0) == 0 || l.rfind("...", 0) == 0) &&
+                          (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+      if (marker && (started || l[0] == '.')) fail(line, "holds more than one YAML document; give one mapping");
+      started |= marker || (!l.empty() && l.find_first_not_of(" \t\r") != std::string_view::npos && l[0] != '#');
+      at = end + 1;
+    }
+    YAML::Node doc;
     try {
-      docs = YAML::LoadAll(text);
+      doc = YAML::Load(text);
     } catch (const YAML::Exception& e) {  // ParserException, DeepRecursion: both carry the line
       fail(e.mark.line + 1, "is not YAML: " + e.msg);
     }
-    if (docs.size() > 1) fail(docs[1].Mark().line + 1, "holds more than one YAML document; give one mapping");
-    if (docs.empty() || docs[0].IsNull()) return;  // an empty file: no values
-    if (!docs[0].IsMap()) fail(docs[0].Mark().line + 1, "must be a mapping of keys to values (key: value)");
-    mapping(docs[0], "", 1);
+    if (!doc || doc.IsNull()) return;  // an empty file: no values
+    if (!doc.IsMap()) fail(doc.Mark().line + 1, "must be a mapping of keys to values (key: value)");
+    mapping(doc, "", 1);
   }
 
  private:
