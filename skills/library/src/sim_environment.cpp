@@ -205,13 +205,14 @@ void SimEnvironment::perceive(runtime::WorldModel& world, runtime::ExecutionObse
     if (!resting) continue;
     if (!frames) frames.emplace(world);
     if ((element_frame(world, *frames, o.id).translation() - now.translation()).norm() < kMoved) continue;
-    record_pose(world, observer, o.id, now);
+    record_pose(world, *frames, observer, o.id, now);
   }
 }
 
-void SimEnvironment::record_pose(runtime::WorldModel& world, runtime::ExecutionObserver& observer,
-                                 const std::string& object, const Eigen::Isometry3d& pose) {
-  const runtime::FrameIndex frames(world);
+void SimEnvironment::record_pose(runtime::WorldModel& world, const runtime::FrameIndex& frames,
+                                 runtime::ExecutionObserver& observer, const std::string& object,
+                                 const Eigen::Isometry3d& pose) {
+  // The index of perceive(): writing poses adds no frame names.
   const runtime::Element* e = world.find(object);
   const runtime::BaseFrame f = frames.base_frame(*e);
   const Eigen::Isometry3d base = f.kind == runtime::BaseFrame::Kind::element ? element_frame(world, frames, f.element)

@@ -76,8 +76,8 @@ class SimEnvironment : public runtime::Environment {
   void relocate(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object,
                 const char* why);
   /// Writes where an object lies into the world model, in its base frame, and reports it.
-  void record_pose(runtime::WorldModel& world, runtime::ExecutionObserver& observer, const std::string& object,
-                   const Eigen::Isometry3d& pose);
+  void record_pose(runtime::WorldModel& world, const runtime::FrameIndex& frames, runtime::ExecutionObserver& observer,
+                   const std::string& object, const Eigen::Isometry3d& pose);
   std::optional<std::string> last_held_;
   std::map<std::string, Eigen::Vector3d> last_position_;  // each loose object's position at the previous tick
 };
