@@ -150,7 +150,9 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
   std::vector<urdf::LinkConstSharedPtr> chain;
   for (urdf::LinkConstSharedPtr l = tip_link; l; l = l->getParent()) chain.insert(chain.begin(), l);
   std::map<std::string, int> index;
-  auto add_link = [&](const urdf::LinkConstSharedPtr& l) {
+  int revolute = 0;
+  // on_chain: a joint of the chain is planned; off it, a sliding joint is a finger and any other is held fixed.
+  auto add_link = [&](const urdf::LinkConstSharedPtr& l, bool on_chain) {
     Link link;
     link.name = l->name;
     for (const auto& c : l->collision_array)
@@ -173,39 +175,50 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
                       j->limits ? j->limits->velocity : 0,
                       kDefaultAcceleration,
                       j->limits ? j->limits->effort : 0};
-      if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS) {
+      const bool turns = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;
+      const bool slides = j->type == urdf::Joint::PRISMATIC;
+      if (on_chain && (turns || slides)) {
         link.arm_joint = static_cast<int>(arm.limits_.size());
+        link.prismatic = slides;
         if (j->type == urdf::Joint::CONTINUOUS) {
           lim.lower = -3.14159265358979;
           lim.upper = 3.14159265358979;
         }
+        revolute += turns;
         arm.limits_.push_back(lim);
-      } else if (j->type == urdf::Joint::PRISMATIC) {
+      } else if (slides) {
         link.finger = static_cast<int>(arm.finger_limits_.size());
         arm.finger_limits_.push_back(lim);
+      } else if (turns) {
+        arm.warnings_.push_back(path + ": joint '" + j->name + "' off the chain to '" + tip +
+                                "' turns; it is held fixed (ezskiros drives sliding fingers)");
       }
     }
     index[l->name] = static_cast<int>(arm.links_.size());
     arm.links_.push_back(link);
   };
-  for (const auto& l : chain) add_link(l);
+  for (const auto& l : chain) add_link(l, true);
   arm.tip_ = index.at(tip);
   // Side branches of the chain (gripper fingers), breadth first.
   for (std::size_t i = 0; i < chain.size(); ++i)
     for (const auto& child : chain[i]->child_links)
       if (!index.count(child->name)) {
-        add_link(child);
+        add_link(child, false);
         for (const auto& grandchild : child->child_links)
-          if (!index.count(grandchild->name)) add_link(grandchild);
+          if (!index.count(grandchild->name)) add_link(grandchild, false);
       }
-  if (arm.limits_.size() != 6)
-    throw std::runtime_error(path + ": the chain to '" + tip + "' has " + std::to_string(arm.limits_.size()) +
-                             " revolute joints; ezskiros plans for 6");
+  const int sliding = arm.dof() - revolute;
+  if (revolute != 6 && revolute != 7)
+    throw std::runtime_error(path + ": the chain to '" + tip + "' has " + std::to_string(revolute) +
+                             " revolute joints; ezskiros plans for 6 or 7");
+  if (sliding > 1)
+    throw std::runtime_error(path + ": the chain to '" + tip + "' has " + std::to_string(sliding) +
+                             " prismatic joints; ezskiros plans for at most one (a linear axis)");
   return arm;
 }
 
 bool ArmModel::within_limits(const Joints& q) const {
-  for (int i = 0; i < 6; ++i)
+  for (int i = 0; i < dof(); ++i)
     if (q[i] < limits_[static_cast<std::size_t>(i)].lower - 1e-9 ||
         q[i] > limits_[static_cast<std::size_t>(i)].upper + 1e-9)
       return false;
@@ -218,7 +231,9 @@ std::vector<Eigen::Isometry3d> ArmModel::link_frames(const Joints& q, double fin
     const Link& l = links_[i];
     if (l.parent < 0) continue;
     Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
-    if (l.arm_joint >= 0) motion.linear() = Eigen::AngleAxisd(q[l.arm_joint], l.axis).toRotationMatrix();
+    if (l.arm_joint >= 0 && l.prismatic) motion.translation() = l.axis * q[l.arm_joint];
+    if (l.arm_joint >= 0 && !l.prismatic)
+      motion.linear() = Eigen::AngleAxisd(q[l.arm_joint], l.axis).toRotationMatrix();
     if (l.finger >= 0) motion.translation() = l.axis * finger;
     frames[i] = frames[static_cast<std::size_t>(l.parent)] * l.origin * motion;
   }
@@ -229,16 +244,20 @@ Eigen::Isometry3d ArmModel::fk(const Joints& q) const {
   return link_frames(q)[static_cast<std::size_t>(tip_)];
 }
 
-Eigen::Matrix<double, 6, 6> ArmModel::jacobian(const Joints& q) const {
+Jacobian ArmModel::jacobian(const Joints& q) const {
   const auto frames = link_frames(q);
   const Eigen::Vector3d p_tip = frames[static_cast<std::size_t>(tip_)].translation();
-  Eigen::Matrix<double, 6, 6> jac = Eigen::Matrix<double, 6, 6>::Zero();
+  Jacobian jac = Jacobian::Zero(6, dof());
   for (std::size_t i = 0; i < links_.size(); ++i) {
     const Link& l = links_[i];
     if (l.arm_joint < 0) continue;
     // The joint axis in the base frame, through the joint origin (the child link frame's origin).
     const Eigen::Vector3d z = frames[i].linear() * l.axis;
     const Eigen::Vector3d p = frames[i].translation();
+    if (l.prismatic) {
+      jac.block<3, 1>(0, l.arm_joint) = z;  // a linear axis moves the tip along it and turns nothing
+      continue;
+    }
     jac.block<3, 1>(0, l.arm_joint) = z.cross(p_tip - p);
     jac.block<3, 1>(3, l.arm_joint) = z;
   }
@@ -295,34 +314,52 @@ bool ArmModel::adjacent(int a, int b) const {
   return false;
 }
 
+Joints ArmModel::null_space_step(const Jacobian& j, const Eigen::Matrix<double, 6, 6>& jjt, const Joints& q) const {
+  // The gradient step of sum ((q_i - mid_i) / range_i)^2, projected by (I - J+ J) so the tip does not move.
+  Joints toward_mid(dof());
+  for (int i = 0; i < dof(); ++i) {
+    const auto& lim = limits_[static_cast<std::size_t>(i)];
+    const double range = std::max(lim.upper - lim.lower, 1e-6);
+    toward_mid[i] = kNullSpaceGain * ((lim.lower + lim.upper) / 2 - q[i]) / range;
+  }
+  return toward_mid - j.transpose() * jjt.ldlt().solve(j * toward_mid);
+}
+
 std::optional<Joints> ArmModel::solve_from(const Eigen::Isometry3d& target, Joints q) const {
   double lambda = 0.05;
   double last_error = 1e300;
+  // A redundant arm goes on stepping once on target: the tip held, the null-space objective pursued.
+  std::optional<Joints> on_target;
+  int refined = 0;
   for (int iter = 0; iter < 400; ++iter) {
     const Eigen::Isometry3d now = fk(q);
     Eigen::Matrix<double, 6, 1> err;
     err.head<3>() = target.translation() - now.translation();
     const Eigen::AngleAxisd rot(target.linear() * now.linear().transpose());
     err.tail<3>() = rot.axis() * rot.angle();
-    if (err.head<3>().norm() < 1e-5 && err.tail<3>().norm() < 1e-4) return q;
+    if (err.head<3>().norm() < 1e-5 && err.tail<3>().norm() < 1e-4) {
+      on_target = q;
+      if (dof() <= 6 || ++refined > kNullSpaceSteps) return on_target;
+    }
     // Levenberg-Marquardt style damping: less near the solution (fast convergence), more when it got worse.
     const double e = err.norm();
     lambda = e < last_error ? std::max(1e-4, lambda * 0.5) : std::min(1.0, lambda * 4.0);
     last_error = e;
-    const Eigen::Matrix<double, 6, 6> j = jacobian(q);
-    // Damped least squares: dq = J^T (J J^T + lambda^2 I)^-1 e.
+    const Jacobian j = jacobian(q);
+    // Damped least squares: dq = J+ e, J+ = J^T (J J^T + lambda^2 I)^-1.
     const Eigen::Matrix<double, 6, 6> jjt =
         j * j.transpose() + lambda * lambda * Eigen::Matrix<double, 6, 6>::Identity();
     Joints dq = j.transpose() * jjt.ldlt().solve(err);
+    if (dof() > 6) dq += null_space_step(j, jjt, q);
     const double step = dq.cwiseAbs().maxCoeff();
     if (step > 0.3) dq *= 0.3 / step;
     q += dq;
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < dof(); ++i) {
       const auto& lim = limits_[static_cast<std::size_t>(i)];
       q[i] = std::clamp(q[i], lim.lower, lim.upper);
     }
   }
-  return std::nullopt;
+  return on_target;
 }
 
 IkResult ArmModel::ik(const Eigen::Isometry3d& target, const Joints& seed, std::mt19937_64& rng, int attempts) const {
@@ -341,7 +378,7 @@ IkResult ArmModel::ik(const Eigen::Isometry3d& target, const Joints& seed, std::
       r.q = sol;
       return r;
     }
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < dof(); ++i) {
       const auto& lim = limits_[static_cast<std::size_t>(i)];
       q[i] = std::uniform_real_distribution<double>(lim.lower, lim.upper)(rng);
     }

@@ -37,10 +37,10 @@ class SeededRRTConnect : public og::RRTConnect {
   }
 };
 
-Joints to_joints(const ob::State* s) {
+Joints to_joints(const ob::State* s, int n) {
   const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
-  Joints q;
-  for (int i = 0; i < 6; ++i) q[i] = v->values[i];
+  Joints q(n);
+  for (int i = 0; i < n; ++i) q[i] = v->values[i];
   return q;
 }
 
@@ -93,15 +93,17 @@ PlanResult MotionPlanner::plan(const Joints& start, const Joints& goal, const Pl
     return r.reason = "the goal configuration is in collision: " + checker_.describe(goal), done();
   if (motion_valid(start, goal, options.resolution)) {
     r.ok = true;
+    r.straight_line = true;
     r.path = {start, goal};
     r.trajectory = Trajectory(r.path, arm_.limits());
     return done();
   }
 
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-  auto space = std::make_shared<ob::RealVectorStateSpace>(6);
-  ob::RealVectorBounds bounds(6);
-  for (int i = 0; i < 6; ++i) {
+  const int n = arm_.dof();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
+  for (int i = 0; i < n; ++i) {
     bounds.setLow(i, arm_.limits()[static_cast<std::size_t>(i)].lower);
     bounds.setHigh(i, arm_.limits()[static_cast<std::size_t>(i)].upper);
   }
@@ -109,11 +111,11 @@ PlanResult MotionPlanner::plan(const Joints& start, const Joints& goal, const Pl
   const std::uint64_t seed = options.seed;
   space->setStateSamplerAllocator([seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
   og::SimpleSetup ss(space);
-  ss.setStateValidityChecker([this](const ob::State* s) { return !checker_.in_collision(to_joints(s)); });
+  ss.setStateValidityChecker([this, n](const ob::State* s) { return !checker_.in_collision(to_joints(s, n)); });
   // OMPL's resolution is a fraction of the space's extent: convert from radians.
   ss.getSpaceInformation()->setStateValidityCheckingResolution(options.resolution / space->getMaximumExtent());
   ob::ScopedState<> s(space), g(space);
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < n; ++i) {
     s[static_cast<unsigned>(i)] = start[i];
     g[static_cast<unsigned>(i)] = goal[i];
   }
@@ -133,7 +135,7 @@ PlanResult MotionPlanner::plan(const Joints& start, const Joints& goal, const Pl
     return done();
   }
   std::vector<Joints> path;
-  for (const ob::State* st : ss.getSolutionPath().getStates()) path.push_back(to_joints(st));
+  for (const ob::State* st : ss.getSolutionPath().getStates()) path.push_back(to_joints(st, n));
   r.path = shortcut(std::move(path), *this, options.resolution, seed);
   r.ok = true;
   r.trajectory = Trajectory(r.path, arm_.limits());
@@ -154,7 +156,7 @@ PlanResult MotionPlanner::plan_to_pose(const Joints& start, const Eigen::Isometr
     }
     if (!checker_.in_collision(*ik.q)) return plan(start, *ik.q, options);
     last = checker_.describe(*ik.q);
-    for (int i = 0; i < 6; ++i)
+    for (int i = 0; i < arm_.dof(); ++i)
       seed[i] = std::uniform_real_distribution<double>(arm_.limits()[static_cast<std::size_t>(i)].lower,
                                                        arm_.limits()[static_cast<std::size_t>(i)].upper)(rng);
   }

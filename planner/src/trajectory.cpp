@@ -12,7 +12,7 @@ Trajectory::Trajectory(const std::vector<Joints>& path, const std::vector<JointL
     // In the segment's normalised coordinate s in [0, 1], joint j moves d_j * s: its limits become
     // ds/dt <= v_j/|d_j| and d2s/dt2 <= a_j/|d_j|. The tightest of them bounds the common profile.
     double v = 1e300, a = 1e300;
-    for (int j = 0; j < 6; ++j) {
+    for (int j = 0; j < d.size(); ++j) {
       const double dist = std::abs(d[j]);
       if (dist < 1e-12) continue;
       v = std::min(v, limits[static_cast<std::size_t>(j)].velocity / dist);
@@ -39,9 +39,10 @@ Trajectory::Trajectory(const std::vector<Joints>& path, const std::vector<JointL
 }
 
 TrajectoryPoint Trajectory::at(double t) const {
-  if (path_.empty()) return {Joints::Zero(), Joints::Zero()};
-  if (starts_.empty() || t <= 0) return {path_.front(), Joints::Zero()};
-  if (t >= duration()) return {path_.back(), Joints::Zero()};
+  if (path_.empty()) return {};
+  const Joints rest = Joints::Zero(path_.front().size());
+  if (starts_.empty() || t <= 0) return {path_.front(), rest};
+  if (t >= duration()) return {path_.back(), rest};
   const auto it = std::upper_bound(starts_.begin(), starts_.end(), t);
   const std::size_t i = static_cast<std::size_t>(std::distance(starts_.begin(), it)) - 1;
   const double T = durations_[i], ta = accel_time_[i], p = peak_[i], u = t - starts_[i];

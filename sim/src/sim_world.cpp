@@ -97,8 +97,8 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
       dGeomSetData(g, &owners_.back());
     }
   }
-  arm_joints_.assign(6, nullptr);
-  joint_offset_.assign(6, 0.0);
+  arm_joints_.assign(static_cast<std::size_t>(arm.dof()), nullptr);
+  joint_offset_.assign(static_cast<std::size_t>(arm.dof()), 0.0);
   for (std::size_t l = 0; l < arm.links().size(); ++l) {
     const planner::Link& link = arm.links()[l];
     if (link_body_[l] == nullptr) continue;
@@ -115,7 +115,14 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
       dJointSetFixed(j);
       continue;
     }
-    if (link.arm_joint >= 0) {
+    if (link.arm_joint >= 0 && link.prismatic) {
+      j = dJointCreateSlider(world_, nullptr);  // a linear axis: ODE measures its travel from where it was made
+      dJointAttach(j, link_body_[l], parent);
+      dJointSetSliderAxis(j, axis.x(), axis.y(), axis.z());
+      arm_joints_[static_cast<std::size_t>(link.arm_joint)] = j;
+      joint_offset_[static_cast<std::size_t>(link.arm_joint)] = q0[link.arm_joint];
+      dJointSetSliderParam(j, dParamFMax, arm.limits()[static_cast<std::size_t>(link.arm_joint)].effort * 2.0);
+    } else if (link.arm_joint >= 0) {
       j = dJointCreateHinge(world_, nullptr);
       dJointAttach(j, link_body_[l], parent);
       dJointSetHingeAnchor(j, anchor.x(), anchor.y(), anchor.z());
@@ -187,9 +194,12 @@ double SimWorld::gripper_opening() const {
 }
 
 planner::Joints SimWorld::joints() const {
-  planner::Joints q;
-  for (int i = 0; i < 6; ++i)
-    q[i] = joint_offset_[static_cast<std::size_t>(i)] + dJointGetHingeAngle(arm_joints_[static_cast<std::size_t>(i)]);
+  planner::Joints q(arm_.dof());
+  for (int i = 0; i < arm_.dof(); ++i) {
+    dJointID j = arm_joints_[static_cast<std::size_t>(i)];
+    const double travel = dJointGetType(j) == dJointTypeSlider ? dJointGetSliderPosition(j) : dJointGetHingeAngle(j);
+    q[i] = joint_offset_[static_cast<std::size_t>(i)] + travel;
+  }
   return q;
 }
 
@@ -247,14 +257,17 @@ void SimWorld::knock_out(const Eigen::Vector3d& impulse) {
 
 void SimWorld::drive() {
   // Arm: the trajectory's velocity plus a correction of the position error, within 1.5x the joint limit.
-  const planner::TrajectoryPoint target = trajectory_.empty()
-                                              ? planner::TrajectoryPoint{hold_q_, planner::Joints::Zero()}
-                                              : trajectory_.at(time_ - trajectory_start_);
+  const planner::TrajectoryPoint target =
+      trajectory_.empty() ? planner::TrajectoryPoint{hold_q_, arm_.zero()} : trajectory_.at(time_ - trajectory_start_);
   const planner::Joints q = joints();
-  for (int i = 0; i < 6; ++i) {
+  for (int i = 0; i < arm_.dof(); ++i) {
     const double vmax = arm_.limits()[static_cast<std::size_t>(i)].velocity * 1.5;
     const double v = std::clamp(target.qd[i] + options_.position_gain * (target.q[i] - q[i]), -vmax, vmax);
-    dJointSetHingeParam(arm_joints_[static_cast<std::size_t>(i)], dParamVel, v);
+    dJointID j = arm_joints_[static_cast<std::size_t>(i)];
+    if (dJointGetType(j) == dJointTypeSlider)
+      dJointSetSliderParam(j, dParamVel, v);
+    else
+      dJointSetHingeParam(j, dParamVel, v);
   }
   // Fingers: each slider measures how far it has closed from open (0 open, -0.04 closed in its own axis).
   for (dJointID f : finger_joints_) {

@@ -2,6 +2,7 @@ add_executable(test_e2e test_demo.cpp test_signals.cpp test_many_steps.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(test_e2e PRIVATE ezskiros_library_sim ezs_doctest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_e2e PRIVATE EZS_APP="$<TARGET_FILE:ezskiros>" EZS_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}"
+  EZS_ARM7_URDF="${PROJECT_SOURCE_DIR}/tests/sim/data/ezs_arm7.urdf"
   EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl" EZS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   EZS_SHARED_DIR="${EZS_SHARED_DIR}")
 add_dependencies(test_e2e ezskiros)

@@ -131,8 +131,8 @@ TEST_CASE("the record describes the scene as simulated and the run: link poses p
   for (const auto& t : j["trajectories"]) {
     CHECK(t["node"].get<std::string>().find("/move_arm#") != std::string::npos);
     const auto& last_q = t["waypoints"].back();
-    planner::Joints goal;
-    for (int k = 0; k < 6; ++k) goal[k] = last_q[static_cast<std::size_t>(k)].get<double>();
+    planner::Joints goal(env.arm().dof());
+    for (int k = 0; k < env.arm().dof(); ++k) goal[k] = last_q[static_cast<std::size_t>(k)].get<double>();
     const Eigen::Vector3d end = env.arm().fk(goal).translation();
     const auto& drawn = t["tcp_path"].back();
     CHECK((Eigen::Vector3d(drawn[0], drawn[1], drawn[2]) - end).norm() < 1e-3);

@@ -138,3 +138,18 @@ TEST_CASE("the demo on the real UR5 (../shared/robots): its collision meshes, th
     CHECK(meshes == 7);
   }
 }
+
+TEST_CASE("the demo on a 7-joint arm: redundant inverse kinematics, seven joints planned and simulated") {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    CAPTURE(seed);
+    library::RunOptions o =
+        task(std::string(EZS_DEMO_DIR) + "/workcell.turtle", std::string(EZS_DEMO_DIR) + "/pick_and_place.xml", seed);
+    o.robot.urdf = EZS_ARM7_URDF;
+    std::ostringstream out, err;
+    const auto r = library::run_session(o, out, err);
+    REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));
+    CHECK(miss(r, "Product-9", "TableSpot-7") < 0.02);
+    CHECK(r.environment->arm().dof() == 7);
+    CHECK(r.environment->sim().joints().size() == 7);
+  }
+}

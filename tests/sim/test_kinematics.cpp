@@ -22,25 +22,25 @@ TEST_CASE("forward kinematics against hand-computed poses") {
   const ArmModel arm = ArmModel::from_urdf(EZS_ARM_URDF);
   // q = 0: shoulder (0, 0, 0.089159); the upper arm and forearm lie along +x (0.425 + 0.39225); the link offsets
   // 0.13585 - 0.1197 + 0.093 + 0.0823 along +y; wrist 3 hangs 0.09465 down; tool z points along +y, tcp 0.08 on.
-  const auto frames = arm.link_frames(Joints::Zero());
+  const auto frames = arm.link_frames(arm.zero());
   const auto tool0 =
       std::find_if(arm.links().begin(), arm.links().end(), [](const auto& l) { return l.name == "tool0"; });
   const Eigen::Vector3d p_tool0 = frames[static_cast<std::size_t>(tool0 - arm.links().begin())].translation();
   CHECK(p_tool0.x() == doctest::Approx(0.81725).epsilon(1e-9));
   CHECK(p_tool0.y() == doctest::Approx(0.19145).epsilon(1e-9));
   CHECK(p_tool0.z() == doctest::Approx(0.089159 - 0.09465).epsilon(1e-9));
-  const Eigen::Isometry3d tcp = arm.fk(Joints::Zero());
+  const Eigen::Isometry3d tcp = arm.fk(arm.zero());
   CHECK(tcp.translation().y() == doctest::Approx(0.19145 + 0.08).epsilon(1e-9));
   CHECK((tcp.linear() * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitY()).norm() < 1e-9);
   // The base joint at +90 degrees turns everything about z: (x, y) -> (-y, x).
-  Joints q = Joints::Zero();
+  Joints q = arm.zero();
   q[0] = M_PI / 2;
   const Eigen::Vector3d turned = arm.fk(q).translation();
   CHECK(turned.x() == doctest::Approx(-(0.19145 + 0.08)).epsilon(1e-9));
   CHECK(turned.y() == doctest::Approx(0.81725).epsilon(1e-9));
   // The shoulder lift at -90 degrees raises the straight arm: upper arm and forearm point up (+z) and the
   // wrist's 0.09465 drop turns into +x.
-  q = Joints::Zero();
+  q = arm.zero();
   q[1] = -M_PI / 2;
   const Eigen::Vector3d up = arm.fk(q).translation();
   CHECK(up.z() == doctest::Approx(0.089159 + 0.425 + 0.39225).epsilon(1e-9));
@@ -64,8 +64,8 @@ TEST_CASE("inverse kinematics round trips at 100 random reachable poses, within 
   std::mt19937_64 rng(42);
   int solved = 0;
   for (int n = 0; n < 100; ++n) {
-    Joints q;
-    for (int i = 0; i < 6; ++i)
+    Joints q(arm.dof());
+    for (int i = 0; i < arm.dof(); ++i)
       q[i] = std::uniform_real_distribution<double>(arm.limits()[static_cast<std::size_t>(i)].lower,
                                                     arm.limits()[static_cast<std::size_t>(i)].upper)(rng);
     const Eigen::Isometry3d target = arm.fk(q);

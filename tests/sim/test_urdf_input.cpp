@@ -71,7 +71,7 @@ TEST_CASE("the real UR5: meshes on the package path become collision geometry, t
 TEST_CASE("the UR5's meshes are what the planner's checker collides: a box inside the upper arm, one beside it") {
   if (!have_robots()) return;
   const ArmModel arm = ArmModel::from_urdf(kUr5, "tool0", {kRobots});
-  ezs::planner::Joints q;
+  ezs::planner::Joints q(6);
   q << 0, -1.57, 0, -1.57, 0, 0;  // the upper arm and the forearm straight up
   const std::vector<Eigen::Isometry3d> frames = arm.link_frames(q);
   std::size_t upper = 0;

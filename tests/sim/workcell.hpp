@@ -37,7 +37,7 @@ inline Eigen::Isometry3d down_at(double x, double y, double z) {
 
 /// A comfortable elbow-up configuration to start from.
 inline ezs::planner::Joints home() {
-  ezs::planner::Joints q;
+  ezs::planner::Joints q(6);
   q << 0.0, -1.2, 1.6, -1.97, -1.57, 0.0;
   return q;
 }

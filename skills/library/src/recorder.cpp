@@ -54,7 +54,7 @@ void Recorder::set_report(const runtime::Report& report) {
 }
 void Recorder::on_plan(double time, const planner::PlanResult& r) {
   Plan p{time, last_started_, r.planning_seconds * 1000, r.trajectory.duration(), {}, {}};
-  for (const auto& q : r.path) p.waypoints.push_back({q[0], q[1], q[2], q[3], q[4], q[5]});
+  for (const auto& q : r.path) p.waypoints.emplace_back(q.data(), q.data() + q.size());
   // The tcp every ~2 degrees of the largest joint step: what the planner's collision checks sweep, drawn.
   for (std::size_t i = 0; arm_ != nullptr && i < r.path.size(); ++i) {
     if (i == 0) {
@@ -71,7 +71,7 @@ void Recorder::sample(const sim::SimWorld& sim) {
   Sample s;
   s.t = sim.time();
   const auto q = sim.joints();
-  s.joints = {q[0], q[1], q[2], q[3], q[4], q[5]};
+  s.joints.assign(q.data(), q.data() + q.size());
   s.gripper = sim.gripper_opening();
   for (const auto& id : sim.object_ids()) s.objects.emplace_back(id, sim.object_pose(id));
   s.held = sim.held().value_or("");

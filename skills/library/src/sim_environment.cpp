@@ -106,9 +106,12 @@ sim::SceneSpec scene_from_world(const runtime::WorldModel& w) {
 SimEnvironment::SimEnvironment(const runtime::WorldModel& world, const std::string& arm_id, std::uint64_t seed,
                                planner::ArmModel arm)
     : arm_(std::move(arm)), scene_(scene_from_world(world)), seed_(seed) {
-  // The arm starts where the world model says it is (skiros:at a pose).
-  planner::Joints home;
-  home << 0.0, -1.2, 1.6, -1.97, -1.57, 0.0;
+  // The arm starts where the world model says it is (skiros:at a pose), solved for from a home configuration:
+  // for a 6-joint arm the demo arm's (elbow up, tool down), for another every joint in the middle of its range.
+  planner::Joints home = arm_.zero();
+  if (arm_.dof() == 6) home << 0.0, -1.2, 1.6, -1.97, -1.57, 0.0;
+  for (int i = 0; i < arm_.dof() && arm_.dof() != 6; ++i)
+    home[i] = (arm_.limits()[static_cast<std::size_t>(i)].lower + arm_.limits()[static_cast<std::size_t>(i)].upper) / 2;
   planner::Joints q0 = home;
   const auto at = world.objects(arm_id, S + "at");
   if (!at.empty()) {

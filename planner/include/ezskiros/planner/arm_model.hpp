@@ -39,6 +39,7 @@ struct Link {
   int parent = -1;  // index of the parent link (-1 for the base)
   /// The joint between parent and this link: which arm joint moves it (-1 fixed), or which gripper finger.
   int arm_joint = -1;
+  bool prismatic = false;  // the arm joint slides along axis (a linear axis) instead of turning about it
   int finger = -1;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // the joint origin in the parent link frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
@@ -52,7 +53,12 @@ struct JointLimits {
   double effort = 0;
 };
 
-using Joints = Eigen::Matrix<double, 6, 1>;
+/// Most joints an arm's chain may have: 6 or 7 revolute joints, and a prismatic one (a linear axis) along it.
+inline constexpr int kMaxJoints = 8;
+/// Joint values, one per joint of the chain from the base (its size is ArmModel::dof()), stored inline.
+using Joints = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxJoints, 1>;
+/// The tip's geometric Jacobian: rows 0-2 linear, 3-5 angular velocity; a column per joint.
+using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, kMaxJoints>;
 
 struct IkResult {
   std::optional<Joints> q;
@@ -67,8 +73,9 @@ class ArmModel {
   /// Reads the URDF `path`: the serial chain from its root to `tip` (empty: the tip of its longest serial chain,
   /// the most revolute joints, finger joints last), and the links hanging off that chain (the gripper's fingers).
   /// Mesh files resolve on `package_paths` (urdf_resources.hpp). Throws std::runtime_error naming the file (and
-  /// the line, for a collision mesh that is not found) when it is not a 6-joint serial arm; what is usable but
-  /// incomplete (a visual mesh not found, collision geometry only as meshes) is in warnings().
+  /// the line, for a collision mesh that is not found) when it is not a serial arm of 6 or 7 revolute joints
+  /// (a prismatic joint along the chain is planned as one more joint); what is usable but incomplete (a visual
+  /// mesh not found, a turning finger joint held fixed) is in warnings().
   static ArmModel from_urdf(const std::string& path, const std::string& tip = "",
                             const std::vector<std::string>& package_paths = {});
 
@@ -76,6 +83,10 @@ class ArmModel {
   [[nodiscard]] const std::vector<JointLimits>& limits() const { return limits_; }
   [[nodiscard]] const std::vector<JointLimits>& finger_limits() const { return finger_limits_; }
   [[nodiscard]] int tip_link() const { return tip_; }
+  /// How many joints the chain has (the size of every Joints of this arm).
+  [[nodiscard]] int dof() const { return static_cast<int>(limits_.size()); }
+  /// All joints at 0.
+  [[nodiscard]] Joints zero() const { return Joints::Zero(dof()); }
   /// For an arm without finger joints: mounts the demo arm's parallel gripper at the tip, along the tip frame's z
   /// axis (ROS-Industrial's tool0 convention: z out of the flange). A 10 x 4 x 4 cm palm; two 1 x 2 x 5 cm
   /// fingers 6.5 cm out, each opening 0 to 4 cm; the tool centre point 8 cm out, which becomes the tip.
@@ -89,10 +100,14 @@ class ArmModel {
   [[nodiscard]] std::vector<Eigen::Isometry3d> link_frames(const Joints& q, double finger = 0) const;
   /// The tip (tcp) pose.
   [[nodiscard]] Eigen::Isometry3d fk(const Joints& q) const;
-  /// 6x6 geometric Jacobian of the tip: rows 0-2 linear, 3-5 angular velocity, in the base frame.
-  [[nodiscard]] Eigen::Matrix<double, 6, 6> jacobian(const Joints& q) const;
+  /// The tip's geometric Jacobian (6 x dof), in the base frame.
+  [[nodiscard]] Jacobian jacobian(const Joints& q) const;
   /// Inverse kinematics (damped least squares from `seed`, then from random seeds until `attempts` are used),
-  /// joint limits respected. Position tolerance 1e-5 m, orientation 1e-4 rad.
+  /// joint limits respected. Position tolerance 1e-5 m, orientation 1e-4 rad. A redundant arm (7 joints) has
+  /// a joint motion left that does not move the tip; every step spends it on the null-space objective, and
+  /// once on target 30 more steps do (the tip held): every joint toward the middle of its range, making
+  /// sum ((q_i - mid_i) / range_i)^2 smaller, which keeps the solution away from the joint limits (where the
+  /// next motion would be cut short). The solution is the last configuration found on target.
   [[nodiscard]] IkResult ik(const Eigen::Isometry3d& target, const Joints& seed, std::mt19937_64& rng,
                             int attempts = 20) const;
   /// Adjacent links (parent and child, or both children of one link) do not collide with each other.
@@ -106,6 +121,11 @@ class ArmModel {
   std::string source_;
   std::vector<std::string> warnings_;
   std::optional<Joints> solve_from(const Eigen::Isometry3d& target, Joints q) const;
+  /// One step toward the null-space objective (see ik()), for a redundant arm.
+  static constexpr double kNullSpaceGain = 0.1;
+  static constexpr int kNullSpaceSteps = 30;  // steps on target spent on it
+  [[nodiscard]] Joints null_space_step(const Jacobian& j, const Eigen::Matrix<double, 6, 6>& jjt,
+                                       const Joints& q) const;
 };
 
 }  // namespace ezs::planner

@@ -25,7 +25,8 @@ struct PlanResult {
   bool ok = false;
   std::vector<Joints> path;  // start ... goal, simplified
   Trajectory trajectory;
-  std::string reason;  // why not ok: start or goal in collision (and what touches), out of limits, no path
+  std::string reason;          // why not ok: start or goal in collision (and what touches), out of limits, no path
+  bool straight_line = false;  // the straight joint-space segment was free: OMPL was not needed
   double planning_seconds = 0;
 };
 

@@ -74,7 +74,7 @@ class SimWorld {
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
   std::vector<dBodyID> link_body_;       // per link (nullptr: no body, e.g. the tcp frame)
-  std::vector<dJointID> arm_joints_;     // hinge per arm joint
+  std::vector<dJointID> arm_joints_;     // per arm joint: a hinge, or a slider for a linear axis
   std::vector<double> joint_offset_;     // q at creation (ODE measures from there)
   std::vector<dJointID> finger_joints_;  // slider per finger
   std::vector<dBodyID> object_body_;     // per scene object (nullptr: static)
