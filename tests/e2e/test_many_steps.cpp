@@ -9,30 +9,15 @@
 #include "../test_support.hpp"
 #include "ezskiros/library/run_session.hpp"
 #include "ezskiros/runtime/check_command.hpp"
+#include "sessions.hpp"
 
 using namespace ezs;
 
 namespace {
-const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
+using ezs_e2e::miss;
+using ezs_e2e::S;
+using ezs_e2e::task;
 const std::string kData = EZS_TEST_DATA;
-
-library::RunOptions task(const std::string& scene, const std::string& task_file, std::uint64_t seed) {
-  library::RunOptions o;
-  o.default_ontology = EZS_PROJECT_ONTOLOGY;
-  o.launch.scene = scene;
-  o.launch.task = task_file;
-  o.seed = seed;
-  o.quiet = true;
-  return o;
-}
-
-/// Where the simulation has `object`, against where `spot` is in the world model (a cup's centre is 5 cm above).
-double miss(const library::RunOutcome& r, const std::string& object, const std::string& spot) {
-  const runtime::WorldModel& world = *r.loaded->scene;
-  const Eigen::Vector3d target =
-      library::element_frame(world, runtime::FrameIndex(world), S + spot).translation() + Eigen::Vector3d(0, 0, 0.05);
-  return (r.environment->sim().object_pose(S + object).translation() - target).norm();
-}
 
 /// The world model agrees with the simulation about where `object` is, to 5 mm.
 void world_model_agrees(const library::RunOutcome& r, const std::string& object) {

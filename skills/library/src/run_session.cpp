@@ -49,7 +49,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   }
   std::optional<planner::ArmModel> arm;
   try {
-    arm = load_robot(options.robot, err);
+    arm = load_robot(l.scene ? with_scene_robot(options.robot, *l.scene, l.scene_file) : options.robot, err);
   } catch (const std::runtime_error& e) {
     err << "error: " << e.what() << "\n";
     return outcome;

@@ -9,18 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "ezskiros/library/robot_options.hpp"
 #include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 
 namespace ezs::library {
-
-/// The robot the simulation drives: a URDF (empty: the demo's own arm, demo_arm_urdf()), its tool centre point
-/// link (empty: the tip of its longest serial chain) and where its package:// meshes are (then ROS_PACKAGE_PATH).
-struct RobotOptions {
-  std::string urdf;
-  std::string tip;
-  std::vector<std::string> package_paths;
-};
 
 struct RunOptions {
   runtime::LaunchOptions launch;

@@ -1,0 +1,30 @@
+// Which robot the simulation drives: the command line's --robot/--tip/--package-path, else what the scene's robot
+// element names (docs/commands.md#the-robot), else the demo's own arm.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ezskiros/runtime/world_model.hpp"
+
+namespace ezs::library {
+
+/// The robot the simulation drives: a URDF (empty: the demo's own arm, demo_arm_urdf()), its tool centre point
+/// link (empty: the tip of its longest serial chain) and where its package:// meshes are (then ROS_PACKAGE_PATH).
+struct RobotOptions {
+  std::string urdf;
+  std::string tip;
+  std::vector<std::string> package_paths;
+};
+
+inline constexpr const char* kRobotDescription = "http://rvmi.aau.dk/ontologies/skiros.owl#RobotDescription";
+inline constexpr const char* kTipLink = "http://rvmi.aau.dk/ontologies/skiros.owl#TipLink";
+
+/// `given`, completed from the scene: where it names no URDF, the `skiros:RobotDescription` of the scene's arm
+/// device, or of the robot that arm is a part of (`cora:robotPart`), with its `skiros:TipLink`. The URDF's path
+/// is relative to the scene file's directory, or a file:// or package:// URI (on given.package_paths, then
+/// ROS_PACKAGE_PATH). Throws std::runtime_error naming the scene file and the value's line when that file is
+/// not there. The command line wins: a URDF given there takes nothing from the scene.
+RobotOptions with_scene_robot(RobotOptions given, const runtime::WorldModel& scene, const std::string& scene_file);
+
+}  // namespace ezs::library
