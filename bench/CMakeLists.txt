@@ -18,6 +18,8 @@ endif()
 if(EZS_BUILD_SIM)
   add_executable(bench_planning planning/bench_planning.cpp)
   target_link_libraries(bench_planning PRIVATE ezskiros_sim)
+  target_compile_definitions(bench_planning PRIVATE EZS_ARM7_URDF="${PROJECT_SOURCE_DIR}/tests/sim/data/ezs_arm7.urdf"
+    EZS_ROBOTS_DIR="${PROJECT_SOURCE_DIR}/../shared/robots")
   ezskiros_warnings(bench_planning)
   if(EZS_BUILD_TESTS)
     add_test(NAME bench.planning.smoke COMMAND bench_planning 3)

@@ -146,9 +146,10 @@ echo '```'
 echo
 echo "## Planning and simulation"
 echo
-echo '```text'
-"$BUILD/bench/bench_planning" 50
-echo '```'
+echo "The demo arm, the 7-joint test arm and the real UR5 (../shared/robots; its collision meshes as triangle meshes"
+echo "and as convex hulls, ezskiros's parallel gripper mounted) in the test workcell and in a shelf of four boards."
+echo
+sh bench/planning/planning_table.sh "$BUILD" 50 --print
 } >> "$OUT"
 # Plots of compile time against N and K x M (gnuplot, when installed).
 if command -v gnuplot > /dev/null; then

@@ -5,7 +5,7 @@ set -eu
 
 PACKAGES="build-essential cmake ninja-build pkg-config g++ clang clangd clang-format libclang-rt-14-dev
 libboost-dev libxml2-dev libserd-dev doctest-dev nlohmann-json3-dev libbenchmark-dev libcli11-dev
-libeigen3-dev libode-dev libompl-dev liburdfdom-dev libyaml-cpp-dev libassimp-dev
+libeigen3-dev libode-dev libompl-dev liburdfdom-dev libyaml-cpp-dev libassimp-dev libqhull-dev
 libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
 bc time gnuplot-nox
 chromium chromium-driver"

@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "ezskiros/planner/convex_hull.hpp"
 #include "ezskiros/planner/mesh_loader.hpp"
 #include "ezskiros/planner/urdf_resources.hpp"
 
@@ -299,6 +300,30 @@ void ArmModel::mount_parallel_gripper() {
   }
   add("ezs_tcp", {0, 0, 0.08}, 0).parent = palm_index;  // the palm is what holds, as the demo arm's tool0
   tip_ = static_cast<int>(links_.size()) - 1;
+}
+
+void ArmModel::use_convex_hulls() {
+  // Each hull about its own centre (ODE's convex geoms need their origin inside), the shape moved to match.
+  std::map<const TriangleMesh*, std::pair<std::shared_ptr<const TriangleMesh>, Eigen::Vector3d>> hulls;
+  for (Link& l : links_)
+    for (Shape& s : l.shapes) {
+      if (s.kind != Shape::Kind::mesh) continue;
+      auto& [hull, centre] = hulls[s.mesh.get()];
+      if (!hull) {
+        TriangleMesh h = convex_hull(*s.mesh);
+        centre = Eigen::Vector3d::Zero();
+        for (std::size_t i = 0; i < h.vertices.size(); i += 3)
+          centre += Eigen::Vector3d(h.vertices[i], h.vertices[i + 1], h.vertices[i + 2]);
+        centre /= static_cast<double>(h.vertices.size() / 3);
+        for (std::size_t i = 0; i < h.vertices.size(); ++i) h.vertices[i] -= centre[static_cast<int>(i % 3)];
+        h.min -= centre;
+        h.max -= centre;
+        hull = std::make_shared<const TriangleMesh>(std::move(h));
+      }
+      s.kind = Shape::Kind::convex;
+      s.mesh = hull;
+      s.origin = s.origin * Eigen::Translation3d(centre);
+    }
 }
 
 bool ArmModel::adjacent(int a, int b) const {

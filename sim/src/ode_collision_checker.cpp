@@ -59,6 +59,7 @@ void resize(dGeomID g, const planner::Shape& s, double shrink) {
       dGeomSphereSetRadius(g, s.size.x() - shrink);
       break;
     case planner::Shape::Kind::mesh:  // scene objects are primitive shapes; a mesh is checked as it is
+    case planner::Shape::Kind::convex:
       break;
   }
 }

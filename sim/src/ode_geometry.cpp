@@ -24,8 +24,29 @@ dTriMeshDataID MeshData::add(const planner::TriangleMesh& mesh) {
   return d;
 }
 
+dGeomID MeshData::add_convex(dSpaceID space, const planner::TriangleMesh& hull) {
+  static_assert(sizeof(dReal) == sizeof(double), "ODE in double precision reads the hull's vertices in place");
+  auto c = std::make_unique<Convex>();
+  const auto& v = hull.vertices;
+  for (std::size_t t = 0; t + 2 < hull.triangles.size(); t += 3) {
+    auto at = [&](std::size_t k) {
+      const std::size_t i = 3 * hull.triangles[t + k];
+      return Eigen::Vector3d(v[i], v[i + 1], v[i + 2]);
+    };
+    const Eigen::Vector3d n = (at(1) - at(0)).cross(at(2) - at(0)).normalized();
+    c->planes.insert(c->planes.end(), {n.x(), n.y(), n.z(), n.dot(at(0))});
+    c->polygons.insert(c->polygons.end(), {3u, hull.triangles[t], hull.triangles[t + 1], hull.triangles[t + 2]});
+  }
+  dGeomID g = dCreateConvex(space, c->planes.data(), static_cast<unsigned>(c->planes.size() / 4), v.data(),
+                            static_cast<unsigned>(v.size() / 3), c->polygons.data());
+  convex_.push_back(std::move(c));
+  return g;
+}
+
 dGeomID make_geom(dSpaceID space, const planner::Shape& shape, MeshData& meshes) {
   switch (shape.kind) {
+    case planner::Shape::Kind::convex:
+      return meshes.add_convex(space, *shape.mesh);
     case planner::Shape::Kind::mesh:
       return dCreateTriMesh(space, meshes.add(*shape.mesh), nullptr, nullptr, nullptr);
     case planner::Shape::Kind::box:

@@ -40,6 +40,7 @@ void set_mass(dBodyID b, const planner::Shape& shape, double mass) {
       dMassSetSphereTotal(&m, mass, shape.size.x());
       break;
     case planner::Shape::Kind::mesh:  // its bounding box: a link's own inertia comes from the URDF
+    case planner::Shape::Kind::convex:
       dMassSetBoxTotal(&m, mass, shape.size.x(), shape.size.y(), shape.size.z());
       break;
   }

@@ -122,6 +122,18 @@ TEST_CASE("the demo on the real UR5 (../shared/robots): its collision meshes, th
       for (const auto& s : l.shapes) meshes += s.kind == planner::Shape::Kind::mesh;
     CHECK(meshes == 7);
   }
+  // The same with the meshes as their convex hulls (--convex-hulls).
+  library::RunOptions o =
+      task(std::string(EZS_DEMO_DIR) + "/workcell.turtle", std::string(EZS_DEMO_DIR) + "/pick_and_place.xml", 1);
+  o.robot = {urdf, "", {robots}, true};
+  std::ostringstream out, err;
+  const auto r = library::run_session(o, out, err);
+  REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));
+  CHECK(miss(r, "Product-9", "TableSpot-7") < 0.02);
+  int hulls = 0;
+  for (const auto& l : r.environment->arm().links())
+    for (const auto& s : l.shapes) hulls += s.kind == planner::Shape::Kind::convex;
+  CHECK(hulls == 7);
 }
 
 TEST_CASE("the demo on a 7-joint arm: redundant inverse kinematics, seven joints planned and simulated") {

@@ -25,6 +25,8 @@ void add_run_options(CLI::App& sub, RunArgs& a) {
                  "where package:// files of the URDF are (repeatable; then ROS_PACKAGE_PATH)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sub.add_flag("--convex-hulls", a.options.robot.convex_hulls,
+               "collide the URDF's collision meshes as their convex hulls (default: as triangle meshes)");
 }
 
 }  // namespace

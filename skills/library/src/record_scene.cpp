@@ -35,7 +35,8 @@ nlohmann::ordered_json shape_json(const planner::Shape& shape) {
       j["type"] = "sphere";
       j["radius"] = shape.size.x();
       break;
-    case planner::Shape::Kind::mesh: {
+    case planner::Shape::Kind::mesh:
+    case planner::Shape::Kind::convex: {
       // The page draws a collision mesh as its bounding box (docs/record-format.md).
       j["type"] = "box";
       j["size"] = {shape.size.x(), shape.size.y(), shape.size.z()};

@@ -127,6 +127,7 @@ planner::ArmModel load_robot(const RobotOptions& robot, std::ostream& err) {
   const std::string urdf = robot.urdf.empty() ? demo_arm_urdf() : robot.urdf;
   planner::ArmModel arm = planner::ArmModel::from_urdf(urdf, robot.tip, paths);
   for (const auto& w : arm.warnings()) err << "warning: " << w << "\n";
+  if (robot.convex_hulls) arm.use_convex_hulls();
   if (arm.finger_limits().empty()) {
     err << "note: " << urdf << ": no finger joints hang off the chain to '"
         << arm.links()[static_cast<std::size_t>(arm.tip_link())].name

@@ -22,12 +22,13 @@ struct TriangleMesh {
 };
 
 struct Shape {
-  enum class Kind { box, cylinder, sphere, mesh };
+  /// mesh: collided as its triangles; convex: as the convex polyhedron `mesh` holds (a mesh's hull).
+  enum class Kind { box, cylinder, sphere, mesh, convex };
   Kind kind = Kind::box;
-  // box: x y z; cylinder: radius, length, -; sphere: radius; mesh: its bounding box's extents
+  // box: x y z; cylinder: radius, length, -; sphere: radius; mesh, convex: the bounding box's extents
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
-  std::shared_ptr<const TriangleMesh> mesh;                  // mesh: shared by every copy of the arm
+  std::shared_ptr<const TriangleMesh> mesh;                  // mesh, convex: shared by every copy of the arm
 };
 
 struct Link {
@@ -91,6 +92,9 @@ class ArmModel {
   /// axis (ROS-Industrial's tool0 convention: z out of the flange). A 10 x 4 x 4 cm palm; two 1 x 2 x 5 cm
   /// fingers 6.5 cm out, each opening 0 to 4 cm; the tool centre point 8 cm out, which becomes the tip.
   void mount_parallel_gripper();
+  /// Every collision mesh becomes its convex hull (each distinct mesh hulled once): fewer, larger contacts and
+  /// faster checks, at the price of filling concave parts (docs/sim-planner.md measures both).
+  void use_convex_hulls();
   /// Where it was read from, and what reading it warned about ("ur5.urdf:74: ...").
   [[nodiscard]] const std::string& source() const { return source_; }
   [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }

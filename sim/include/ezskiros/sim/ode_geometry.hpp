@@ -4,6 +4,7 @@
 
 #include <ode/ode.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,9 @@ struct GeomOwner {
   std::string name;  // link name or element id
 };
 
-/// The triangle data of the mesh geoms of one ODE space: it must outlive them, so the owner of the space
-/// destroys the space first and this after it (declare it before the space's handle).
+/// The triangle data of the mesh geoms, and the planes and polygons of the convex geoms, of one ODE space: it
+/// must outlive them, so the owner of the space destroys the space first and this after it (declare it before the
+/// space's handle).
 class MeshData {
  public:
   MeshData() = default;
@@ -28,9 +30,16 @@ class MeshData {
   MeshData& operator=(const MeshData&) = delete;
   ~MeshData();
   dTriMeshDataID add(const planner::TriangleMesh& mesh);
+  /// A convex geom of a hull (triangles wound counter-clockwise seen from outside, planner/convex_hull.hpp).
+  dGeomID add_convex(dSpaceID space, const planner::TriangleMesh& hull);
 
  private:
   std::vector<dTriMeshDataID> data_;
+  struct Convex {
+    std::vector<dReal> planes;       // a b c d per face: a x + b y + c z = d, (a, b, c) the outward unit normal
+    std::vector<unsigned> polygons;  // per face: its vertex count (3), then its vertex indices
+  };
+  std::vector<std::unique_ptr<Convex>> convex_;  // ODE keeps pointers into them
 };
 
 /// A geom for `shape` in `space` (placed later by the caller); a mesh's triangles are kept in `meshes`.

@@ -10,11 +10,13 @@
 namespace ezs::library {
 
 /// The robot the simulation drives: a URDF (empty: the demo's own arm, demo_arm_urdf()), its tool centre point
-/// link (empty: the tip of its longest serial chain) and where its package:// meshes are (then ROS_PACKAGE_PATH).
+/// link (empty: the tip of its longest serial chain) and where its package:// meshes are (then ROS_PACKAGE_PATH);
+/// its collision meshes as triangle meshes, or as their convex hulls (docs/sim-planner.md#the-arm).
 struct RobotOptions {
   std::string urdf;
   std::string tip;
   std::vector<std::string> package_paths;
+  bool convex_hulls = false;
 };
 
 inline constexpr const char* kRobotDescription = "http://rvmi.aau.dk/ontologies/skiros.owl#RobotDescription";
