@@ -25,6 +25,19 @@ if(EZS_BUILD_SIM)
     COMMAND ${EZS_NODE_FOR_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_grasp.mjs ${work}/demo-record.html ${work}/grasp.png)
   set_tests_properties(viewer.browser.cup_between_fingers PROPERTIES FIXTURES_REQUIRED viewer_page SKIP_RETURN_CODE 77
     LABELS browser TIMEOUT 120 PASS_REGULAR_EXPRESSION "the cup is between the fingers")
+  # The real UR5's collision meshes drawn (where ../shared/robots is).
+  get_filename_component(robots ${PROJECT_SOURCE_DIR}/../shared/robots ABSOLUTE)
+  set(ur5 ${robots}/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf)
+  if(EXISTS ${ur5})
+    add_test(NAME viewer.ur5_writes_page COMMAND ${CMAKE_COMMAND} -E chdir ${work} $<TARGET_FILE:ezskiros> demo --quiet
+      --robot ${ur5} --package-path ${robots} --record ur5-record.json)
+    set_tests_properties(viewer.ur5_writes_page PROPERTIES FIXTURES_SETUP viewer_ur5_page
+      PASS_REGULAR_EXPRESSION "record written to ur5-record.json\nviewer written to ur5-record.html")
+    add_test(NAME viewer.browser.ur5_meshes COMMAND ${EZS_NODE_FOR_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/viewer_meshes.mjs
+      ${work}/ur5-record.html ${work}/ur5-record.json ${work}/ur5.png)
+    set_tests_properties(viewer.browser.ur5_meshes PROPERTIES FIXTURES_REQUIRED viewer_ur5_page SKIP_RETURN_CODE 77
+      LABELS browser TIMEOUT 120 PASS_REGULAR_EXPRESSION "the UR5's meshes are drawn")
+  endif()
   # The plots of the same record.
   add_test(NAME viewer.plot_demo COMMAND $<TARGET_FILE:ezskiros> plot ${work}/demo-record.json)
   set_tests_properties(viewer.plot_demo PROPERTIES FIXTURES_REQUIRED viewer_page

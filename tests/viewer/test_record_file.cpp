@@ -57,8 +57,10 @@ TEST_CASE("bad records are refused with file, line and what is wrong") {
         ":22: error: /samples/1/links: sample has 0 link poses, the scene has 1 links");
   CHECK(refusal("pose.json", ezs_test::minimal_record("[[0,0,0]]")) ==
         ":22: error: /samples/1/links/0: a pose is [x, y, z, qx, qy, qz, qw] (7 numbers)");
-  CHECK(refusal("shape.json", ezs_test::minimal_record("[[0,0,0,0,0,0,1]]", "mesh")) ==
-        ":7: error: /scene/links/0/shapes/0/type: unknown shape type \"mesh\" (box, cylinder or sphere)");
+  CHECK(refusal("shape.json", ezs_test::minimal_record("[[0,0,0,0,0,0,1]]", "cone")) ==
+        ":7: error: /scene/links/0/shapes/0/type: unknown shape type \"cone\" (box, cylinder, sphere or mesh)");
+  CHECK(refusal("no_mesh.json", ezs_test::minimal_record("[[0,0,0,0,0,0,1]]", "mesh")) ==
+        ":7: error: /scene/links/0/shapes/0: missing \"mesh\"");
   std::string late = ezs_test::minimal_record();
   late.replace(late.find("{\"t\": 0.1,"), 10, "{\"t\": -1,");
   CHECK(refusal("order.json", late) == ":20: error: /samples/1/t: time -1 is before the previous entry's");
@@ -77,4 +79,32 @@ TEST_CASE("a record refused at launch has a report and no samples, and is readab
       "\"report\": {\"errors\": 1, \"warnings\": 0, \"problems\": []}, \"events\": [], \"messages\": [],\n"
       "\"trajectories\": [], \"world_changes\": [], \"samples\": []}"));
   CHECK(r.json["scene"].is_null());
+}
+
+namespace {
+/// The minimal record whose link is drawn as mesh `index` of the scene's `meshes` (a JSON array, on line 11).
+std::string with_mesh(const std::string& meshes, const std::string& index) {
+  std::string r = ezs_test::minimal_record();
+  r.replace(r.find("\"type\": \"box\""), 13, "\"type\": \"mesh\", \"mesh\": " + index);
+  r.replace(r.find("  \"joints\": ["), 13, "  \"meshes\": " + meshes + ", \"joints\": [");
+  return r;
+}
+}  // namespace
+
+TEST_CASE("a link drawn as a mesh: the record's meshes are checked before the page draws them") {
+  const std::string tetrahedron = "[{\"vertices\": [0,0,0, 1,0,0, 0,1,0, 0,0,1], \"triangles\": [0,2,1, 0,1,3, 0,3,2, 1,2,3]}]";
+  const auto r = read_record(ezs_test::write_file("mesh.json", with_mesh(tetrahedron, "0")));
+  CHECK(r.json["scene"]["meshes"][0]["triangles"].size() == 12);
+  CHECK(refusal("mesh_index.json", with_mesh(tetrahedron, "1")) ==
+        ":7: error: /scene/links/0/shapes/0/mesh: not the index of one of the scene's 1 meshes");
+  CHECK(refusal("mesh_negative.json", with_mesh(tetrahedron, "-1")) ==
+        ":7: error: /scene/links/0/shapes/0/mesh: not the index of one of the scene's 1 meshes");
+  CHECK(refusal("vertex_index.json", with_mesh("[{\"vertices\": [0,0,0, 1,0,0, 0,1,0], \"triangles\": [0,1,3]}]", "0")) ==
+        ":11: error: /scene/meshes/0/triangles/2: not the index of one of the 3 vertices");
+  CHECK(refusal("vertices.json", with_mesh("[{\"vertices\": [0,0,0, 1,0], \"triangles\": []}]", "0")) ==
+        ":11: error: /scene/meshes/0/vertices: x y z per vertex: 5 numbers");
+  CHECK(refusal("triangles.json", with_mesh("[{\"vertices\": [0,0,0], \"triangles\": [0,0]}]", "0")) ==
+        ":11: error: /scene/meshes/0/triangles: three vertex indices per triangle: 2 indices");
+  CHECK(refusal("vertex_type.json", with_mesh("[{\"vertices\": [0,0,\"x\"], \"triangles\": []}]", "0")) ==
+        ":11: error: /scene/meshes/0/vertices/2: expected a number, found \"x\"");
 }

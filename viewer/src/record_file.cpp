@@ -226,7 +226,22 @@ class Checker {
     if (!p.is_array() || p.size() != 7 || !std::all_of(p.begin(), p.end(), is_number))
       fail(at, "a pose is [x, y, z, qx, qy, qz, qw] (7 numbers)");
   }
-  void shape(const json::json_pointer& at) const {
+  // A mesh the shapes draw: a multiple of 3 numbers, and triangles of vertex indices that are there.
+  void mesh(const json::json_pointer& at) const {
+    need(at, json::value_t::object);
+    need(at / "vertices", json::value_t::array);
+    need(at / "triangles", json::value_t::array);
+    numbers(at / "vertices");
+    const std::size_t vertices = r_.json[at]["vertices"].size();
+    if (vertices % 3 != 0) fail(at / "vertices", "x y z per vertex: " + std::to_string(vertices) + " numbers");
+    const json& triangles = r_.json[at]["triangles"];
+    if (triangles.size() % 3 != 0)
+      fail(at / "triangles", "three vertex indices per triangle: " + std::to_string(triangles.size()) + " indices");
+    for (std::size_t k = 0; k < triangles.size(); ++k)
+      if (!triangles[k].is_number_unsigned() || triangles[k].get<std::uint64_t>() >= vertices / 3)
+        fail(at / "triangles" / k, "not the index of one of the " + std::to_string(vertices / 3) + " vertices");
+  }
+  void shape(const json::json_pointer& at, std::size_t meshes) const {
     need(at, json::value_t::object);
     need(at / "type", json::value_t::string);
     const std::string type = r_.json[at]["type"];
@@ -237,8 +252,13 @@ class Checker {
       need(at / "length", json::value_t::number_float);
     } else if (type == "sphere") {
       need(at / "radius", json::value_t::number_float);
+    } else if (type == "mesh") {
+      present(at / "mesh");
+      const json& m = r_.json[at]["mesh"];
+      if (!m.is_number_unsigned() || m.get<std::uint64_t>() >= meshes)
+        fail(at / "mesh", "not the index of one of the scene's " + std::to_string(meshes) + " meshes");
     } else {
-      fail(at / "type", "unknown shape type \"" + type + "\" (box, cylinder or sphere)");
+      fail(at / "type", "unknown shape type \"" + type + "\" (box, cylinder, sphere or mesh)");
     }
     pose(at / "pose");
   }
@@ -247,17 +267,24 @@ class Checker {
     need(at / "links", json::value_t::array);
     need(at / "objects", json::value_t::array);
     need(at / "joints", json::value_t::array);
+    // Records before meshes were drawn have none.
+    std::size_t meshes = 0;
+    if (r_.json[at].contains("meshes")) {
+      need(at / "meshes", json::value_t::array);
+      meshes = r_.json[at]["meshes"].size();
+      for (std::size_t i = 0; i < meshes; ++i) mesh(at / "meshes" / i);
+    }
     for (std::size_t i = 0; i < r_.json[at]["links"].size(); ++i) {
       const json::json_pointer l = at / "links" / i;
       need(l / "name", json::value_t::string);
       need(l / "shapes", json::value_t::array);
-      for (std::size_t k = 0; k < r_.json[l]["shapes"].size(); ++k) shape(l / "shapes" / k);
+      for (std::size_t k = 0; k < r_.json[l]["shapes"].size(); ++k) shape(l / "shapes" / k, meshes);
     }
     for (std::size_t i = 0; i < r_.json[at]["objects"].size(); ++i) {
       const json::json_pointer o = at / "objects" / i;
       need(o / "id", json::value_t::string);
       need(o / "label", json::value_t::string);
-      shape(o / "shape");
+      shape(o / "shape", meshes);
     }
     for (std::size_t i = 0; i < r_.json[at]["joints"].size(); ++i) {
       const json::json_pointer q = at / "joints" / i;

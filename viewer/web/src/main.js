@@ -141,6 +141,15 @@ function start() {
         fingers: workcell.fingers.map(describe),
       };
     },
+    /** The record's meshes as drawn: per shape, its link, mesh index, triangles, and its centre (world, page). */
+    meshes() {
+      if (!workcell) return [];
+      const canvasBox = $("view").getBoundingClientRect();
+      return workcell.drawnMeshes().map(({ link, mesh, triangles, centre }) => {
+        const s = workcell.project(centre);
+        return { link, mesh, triangles, world: [centre.x, centre.y, centre.z], page: [canvasBox.left + s.x, canvasBox.top + s.y], visible: s.visible };
+      });
+    },
   };
   document.body.dataset.ready = "true";
 }

@@ -1,5 +1,6 @@
 // The workcell in three.js, built from the record's scene: a group per arm link and per scene object, each
-// holding its primitive shapes at their origins; planned tcp paths as lines. World frame z up, metres.
+// holding its shapes (primitives, and the collision meshes the simulation collided) at their origins; planned tcp
+// paths as lines. World frame z up, metres.
 import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 
@@ -20,9 +21,20 @@ function applyPose(object3d, p) {
   object3d.quaternion.set(p[3], p[4], p[5], p[6]);
 }
 
-function shapeMesh(shape, color) {
+// A collision mesh (or its convex hull) of the record's scene.meshes, built once however many shapes draw it.
+function meshGeometry(mesh) {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute("position", new THREE.Float32BufferAttribute(mesh.vertices, 3));
+  geometry.setIndex(mesh.triangles);
+  geometry.computeVertexNormals();
+  return geometry;
+}
+
+function shapeMesh(shape, color, meshes) {
   let geometry;
-  if (shape.type === "box") {
+  if (shape.type === "mesh") {
+    geometry = meshes[shape.mesh];
+  } else if (shape.type === "box") {
     geometry = new THREE.BoxGeometry(shape.size[0], shape.size[1], shape.size[2]);
   } else if (shape.type === "cylinder") {
     // three.js cylinders run along y; URDF and ODE ones along z.
@@ -68,6 +80,7 @@ export class WorkcellScene {
     this.scene.add(grid);
 
     const scene = record.scene;
+    this.meshes = (scene.meshes || []).map(meshGeometry);  // records before meshes were drawn have none
     this.links = scene.links.map((link) => this.addBody(link.name, link.shapes, linkColor(link)));
     this.objects = new Map();
     for (const object of scene.objects) {
@@ -85,7 +98,8 @@ export class WorkcellScene {
     const group = new THREE.Group();
     group.name = name;
     for (const shape of shapes) {
-      const mesh = shapeMesh(shape, color);
+      const mesh = shapeMesh(shape, color, this.meshes);
+      if (shape.type === "mesh") mesh.userData.mesh = shape.mesh;  // for the tests: which record mesh it draws
       applyPose(mesh, shape.pose);
       group.add(mesh);
     }
@@ -163,6 +177,20 @@ export class WorkcellScene {
     const p = v.clone().project(this.camera);
     const canvas = this.renderer.domElement;
     return { x: ((p.x + 1) / 2) * canvas.clientWidth, y: ((1 - p.y) / 2) * canvas.clientHeight, visible: Math.abs(p.z) <= 1 };
+  }
+
+  /** Every shape drawn as one of the record's meshes: its link, its mesh, its triangles, its bounding box's centre. */
+  drawnMeshes() {
+    const drawn = [];
+    for (const group of this.links)
+      for (const child of group.children) {
+        if (child.userData.mesh === undefined) continue;
+        child.updateWorldMatrix(true, false);
+        child.geometry.computeBoundingBox();
+        const centre = child.geometry.boundingBox.getCenter(new THREE.Vector3()).applyMatrix4(child.matrixWorld);
+        drawn.push({ link: group.name, mesh: child.userData.mesh, triangles: child.geometry.index.count / 3, centre });
+      }
+    return drawn;
   }
 
   worldPosition(object3d) {
