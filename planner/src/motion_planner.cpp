@@ -147,19 +147,31 @@ PlanResult MotionPlanner::plan_to_pose(const Joints& start, const Eigen::Isometr
   std::mt19937_64 rng(options.seed);
   std::string last;
   Joints seed = start;
+  int planned = 0;
+  PlanResult failed;
   for (int tries = 0; tries < 8; ++tries) {
     const IkResult ik = arm_.ik(target, seed, rng, 20);
     if (!ik.q) {
+      if (planned > 0) break;
       PlanResult r;
       r.reason = "inverse kinematics: " + ik.reason;
       return r;
     }
-    if (!checker_.in_collision(*ik.q)) return plan(start, *ik.q, options);
-    last = checker_.describe(*ik.q);
+    if (!checker_.in_collision(*ik.q)) {
+      // A goal configuration the start cannot reach (another component of the free space): try another.
+      PlanResult r = plan(start, *ik.q, options);
+      if (r.ok) return r;
+      failed = std::move(r);
+      if (++planned == kGoalConfigurations) break;
+    } else {
+      last = checker_.describe(*ik.q);
+    }
     for (int i = 0; i < arm_.dof(); ++i)
       seed[i] = std::uniform_real_distribution<double>(arm_.limits()[static_cast<std::size_t>(i)].lower,
                                                        arm_.limits()[static_cast<std::size_t>(i)].upper)(rng);
   }
+  if (planned > 1) failed.reason += " (to each of " + std::to_string(planned) + " goal configurations)";
+  if (planned > 0) return failed;
   PlanResult r;
   r.reason = "every inverse-kinematics solution for the target is in collision (" + last + ")";
   return r;

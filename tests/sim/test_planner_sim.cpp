@@ -118,3 +118,32 @@ TEST_CASE("an unreachable goal and a goal in collision fail with a clear reason,
   CHECK(blocked.reason.rfind("the goal configuration is in collision: ", 0) == 0);
   CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(30));  // a bound, not a timing claim
 }
+
+namespace {
+/// Free space cut in two by a slab across the base joint (0.5 < q0 < 0.7 is in collision, whatever the others).
+struct SlabChecker : planner::CollisionChecker {
+  [[nodiscard]] bool in_collision(const Joints& q) const override { return q[0] > 0.5 && q[0] < 0.7; }
+  [[nodiscard]] std::string describe(const Joints& q) const override { return in_collision(q) ? "the slab" : ""; }
+};
+}  // namespace
+
+TEST_CASE("planning to a pose tries another goal configuration when the first lies beyond the start's reach") {
+  const planner::ArmModel arm = planner::ArmModel::from_urdf(EZS_ARM_URDF);
+  const SlabChecker slab;
+  const planner::MotionPlanner mp(arm, slab);
+  const Joints start = ezs_test::home();  // q0 = 0: this side of the slab
+  // A pose beside the base at an angle past the slab: its nearest solution turns the base to beyond 0.7, the
+  // other (the shoulder on the far side, the base turned back by about pi) is on the start's side.
+  Joints beyond = start;
+  beyond[0] = 1.2;
+  const Eigen::Isometry3d target = arm.fk(beyond);
+  planner::PlanOptions o;
+  o.max_iterations = 2000;
+  const auto direct = mp.plan(start, beyond, o);
+  REQUIRE_FALSE(direct.ok);
+  CHECK(direct.reason == "no collision-free path found within 2.000000 s / 2000 iterations (RRTConnect)");
+  const auto r = mp.plan_to_pose(start, target, o);
+  REQUIRE_MESSAGE(r.ok, r.reason);
+  CHECK(r.path.back()[0] < 0.5);
+  CHECK((arm.fk(r.path.back()).translation() - target.translation()).norm() < 1e-4);
+}

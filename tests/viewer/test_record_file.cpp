@@ -92,15 +92,17 @@ std::string with_mesh(const std::string& meshes, const std::string& index) {
 }  // namespace
 
 TEST_CASE("a link drawn as a mesh: the record's meshes are checked before the page draws them") {
-  const std::string tetrahedron = "[{\"vertices\": [0,0,0, 1,0,0, 0,1,0, 0,0,1], \"triangles\": [0,2,1, 0,1,3, 0,3,2, 1,2,3]}]";
+  const std::string tetrahedron =
+      "[{\"vertices\": [0,0,0, 1,0,0, 0,1,0, 0,0,1], \"triangles\": [0,2,1, 0,1,3, 0,3,2, 1,2,3]}]";
   const auto r = read_record(ezs_test::write_file("mesh.json", with_mesh(tetrahedron, "0")));
   CHECK(r.json["scene"]["meshes"][0]["triangles"].size() == 12);
   CHECK(refusal("mesh_index.json", with_mesh(tetrahedron, "1")) ==
         ":7: error: /scene/links/0/shapes/0/mesh: not the index of one of the scene's 1 meshes");
   CHECK(refusal("mesh_negative.json", with_mesh(tetrahedron, "-1")) ==
         ":7: error: /scene/links/0/shapes/0/mesh: not the index of one of the scene's 1 meshes");
-  CHECK(refusal("vertex_index.json", with_mesh("[{\"vertices\": [0,0,0, 1,0,0, 0,1,0], \"triangles\": [0,1,3]}]", "0")) ==
-        ":11: error: /scene/meshes/0/triangles/2: not the index of one of the 3 vertices");
+  CHECK(
+      refusal("vertex_index.json", with_mesh("[{\"vertices\": [0,0,0, 1,0,0, 0,1,0], \"triangles\": [0,1,3]}]", "0")) ==
+      ":11: error: /scene/meshes/0/triangles/2: not the index of one of the 3 vertices");
   CHECK(refusal("vertices.json", with_mesh("[{\"vertices\": [0,0,0, 1,0], \"triangles\": []}]", "0")) ==
         ":11: error: /scene/meshes/0/vertices: x y z per vertex: 5 numbers");
   CHECK(refusal("triangles.json", with_mesh("[{\"vertices\": [0,0,0], \"triangles\": [0,0]}]", "0")) ==

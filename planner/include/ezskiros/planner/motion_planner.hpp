@@ -36,11 +36,14 @@ class MotionPlanner {
 
   [[nodiscard]] PlanResult plan(const Joints& start, const Joints& goal, const PlanOptions& options) const;
   /// Plans to a tool centre point pose: inverse kinematics (seeded from `start`, then random seeds from
-  /// options.seed) to a collision-free configuration, then plan().
+  /// options.seed) to a collision-free configuration, then plan(); when no path reaches that configuration, up
+  /// to kGoalConfigurations different ones are tried (each with the whole budget), as one goal configuration
+  /// may lie where the start cannot go (the arm on the other side of itself).
   [[nodiscard]] PlanResult plan_to_pose(const Joints& start, const Eigen::Isometry3d& target,
                                         const PlanOptions& options) const;
   /// Every configuration along the straight joint-space segment, `resolution` apart, is collision-free.
   [[nodiscard]] bool motion_valid(const Joints& a, const Joints& b, double resolution) const;
+  static constexpr int kGoalConfigurations = 3;
 
  private:
   const ArmModel& arm_;
