@@ -17,6 +17,9 @@ TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale) {
   Assimp::Importer importer;
   // Points and lines are no collision geometry; node transforms are baked in, so the meshes are in the file's frame.
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  // A COLLADA file's <up_axis>Z_UP</up_axis> is ROS's convention (z up, as rviz and MoveIt read it); Assimp would
+  // turn the model to y up (a quarter turn about x) unless told not to.
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_SortByPType | aiProcess_PreTransformVertices);
   if (scene == nullptr) throw std::runtime_error(path + ": cannot read the mesh: " + importer.GetErrorString());

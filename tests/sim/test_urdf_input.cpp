@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "ezskiros/planner/arm_model.hpp"
@@ -119,4 +121,35 @@ TEST_CASE("resources: package://, file:// and relative paths, no climbing out of
       ezs::planner::resolve_resource("package://example-robot-data/../example-robot-data/LICENSE", "/", {kRobots})
           .has_value());
   CHECK_FALSE(ezs::planner::resolve_resource("package://missing/x.stl", "/", {kRobots}).has_value());
+}
+
+TEST_CASE("COLLADA collision meshes: the UR5 with its visual .dae meshes as collision geometry matches the STL one") {
+  if (!have_robots()) return;
+  std::ifstream in(kUr5);
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  // Every collision mesh reference becomes the link's visual COLLADA mesh.
+  for (std::size_t at; (at = urdf.find("/collision/")) != std::string::npos;) urdf.replace(at, 11, "/visual/");
+  for (std::size_t at; (at = urdf.find(".stl")) != std::string::npos;) urdf.replace(at, 4, ".dae");
+  const std::string path = (std::filesystem::temp_directory_path() / "ezs_ur5_dae.urdf").string();
+  std::ofstream(path) << urdf;
+  const ArmModel dae = ArmModel::from_urdf(path, "tool0", {kRobots});
+  const ArmModel stl = ArmModel::from_urdf(kUr5, "tool0", {kRobots});
+  std::filesystem::remove(path);
+  int meshes = 0;
+  for (std::size_t l = 0; l < stl.links().size(); ++l)
+    for (std::size_t s = 0; s < stl.links()[l].shapes.size(); ++s) {
+      const auto& a = stl.links()[l].shapes[s];
+      const auto& b = dae.links()[l].shapes[s];
+      if (a.kind != ezs::planner::Shape::Kind::mesh) continue;
+      CAPTURE(stl.links()[l].name);
+      REQUIRE(b.kind == ezs::planner::Shape::Kind::mesh);
+      // The same link, drawn finer: the boxes agree to 1 cm (COLLADA's <unit> applied), more triangles.
+      CHECK((a.mesh->min - b.mesh->min).norm() < 0.01);
+      CHECK((a.mesh->max - b.mesh->max).norm() < 0.01);
+      CHECK(b.mesh->triangles.size() > a.mesh->triangles.size());
+      ++meshes;
+    }
+  CHECK(meshes == 7);
 }
