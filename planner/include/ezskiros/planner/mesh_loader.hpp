@@ -17,8 +17,9 @@ inline constexpr std::size_t kMaxMeshTriangles = 200000;
 /// And at most this many bytes of file, checked before Assimp reads it all into memory.
 inline constexpr std::uintmax_t kMaxMeshBytes = 64u << 20;
 
-/// Every triangle of the file at `path`, scaled by `scale`. Throws std::runtime_error naming the file when
-/// it cannot be read, has no triangles, or is past kMaxMeshBytes or kMaxMeshTriangles.
+/// Every triangle of the file at `path`, scaled by `scale`: an STL, COLLADA (.dae, read z up as ROS does) or OBJ
+/// file, by its extension, read by that format's importer only. Throws std::runtime_error naming the file when it
+/// is of another format, cannot be read, has no triangles, or is past kMaxMeshBytes or kMaxMeshTriangles.
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale);
 
 }  // namespace ezs::planner

@@ -1,0 +1,67 @@
+// Mesh files as input: the three formats a URDF's collision meshes come in, each read by its own importer only,
+// and what is refused (other formats, a file whose content is not its extension's format), naming the file.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "ezskiros/planner/mesh_loader.hpp"
+
+namespace {
+const char* kTetrahedronStl =
+    "solid t\n"
+    "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 1 0 0\nendloop\nendfacet\n"
+    "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 0 1\nendloop\nendfacet\n"
+    "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
+    "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+    "endsolid t\n";
+const char* kTetrahedronObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+
+std::string written(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("ezs_mesh_" + name)).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    (void)ezs::planner::load_mesh(path, Eigen::Vector3d::Ones());
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("an ASCII STL and an OBJ tetrahedron: four triangles, scaled") {
+  for (const auto& [name, text] : {std::pair{"t.stl", kTetrahedronStl}, std::pair{"t.OBJ", kTetrahedronObj}}) {
+    CAPTURE(name);
+    const auto m = ezs::planner::load_mesh(written(name, text), Eigen::Vector3d(2, 1, 1));
+    CHECK(m.triangles.size() == 4 * 3);
+    CHECK(m.max == Eigen::Vector3d(2, 1, 1));
+    CHECK(m.min == Eigen::Vector3d(0, 0, 0));
+  }
+}
+
+TEST_CASE("other formats are refused before any importer reads them, naming the file") {
+  const std::string ply = written("t.ply", "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n");
+  CHECK(error_of(ply) == ply + ": a collision mesh is an STL, COLLADA (.dae) or OBJ file");
+  const std::string none = written("mesh", kTetrahedronStl);
+  CHECK(error_of(none) == none + ": a collision mesh is an STL, COLLADA (.dae) or OBJ file");
+}
+
+TEST_CASE("a file whose content is not its extension's format is refused: no other importer guesses at it") {
+  // OBJ text named .dae: the OBJ importer would read it; the COLLADA importer, the only one asked, does not.
+  const std::string dae = written("obj.dae", kTetrahedronObj);
+  const std::string error = error_of(dae);
+  CHECK(error.rfind(dae + ": cannot read the mesh: ", 0) == 0);
+}
+
+TEST_CASE("a vertex that is not a finite point is refused (ODE and Qhull would compute with it)") {
+  const std::string nan = written("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  CHECK(error_of(nan) == nan + ": vertex 1 of mesh 0 is not a finite point");
+  // Past a float's range (Assimp reads floats): infinite.
+  const std::string huge = written("huge.obj", "v 0 0 0\nv 0 1e39 0\nv 0 1 0\nf 1 2 3\n");
+  CHECK(error_of(huge) == huge + ": vertex 1 of mesh 0 is not a finite point");
+}
