@@ -409,42 +409,58 @@ class Writer {
     }
   }
 
+  /// Members per part of the relation surface. g++ parses a class's member templates in time quadratic in their
+  /// number (each is looked up among those before it): 5,000 members in one class took it 4 s, in parts of 100
+  /// half a second (docs/benchmarks.md). clang++ is linear either way.
+  static constexpr std::size_t kSurfacePart = 100;
+
   void surface() {
     // One member per property, inherited by every parameter whose class belongs to this set through
-    // ezs::subject<Class> (one instantiation per class, not per parameter). The requires-clause makes the
-    // compiler reject an illegal relation at the user's line and print the concept and both types.
-    out_ << "namespace " << set_ns_ << " {\n"
-         << "template <class ezs_Self>\nstruct relations {\n";
+    // ezs::subject<Class> (one instantiation per class, not per parameter), in parts of kSurfacePart members that
+    // `relations` inherits. The requires-clause makes the compiler reject an illegal relation at the user's line
+    // and print the concept and both types.
+    out_ << "namespace " << set_ns_ << " {\n";
     std::vector<std::pair<std::string, std::string>> members;  // member name, iri
     for (const auto& [iri, member] : names_.members) members.emplace_back(member, iri);
     std::sort(members.begin(), members.end());
-    for (const auto& [member, iri] : members) {
-      const PropertyInfo& p = model_.properties.at(iri);
-      const std::string q = qualified(iri);
-      out_ << "  /// "
-           << cpp_comment_text(model_.curie(iri) + ": " + describe(model_.effective_domain(iri), false) + " -> " +
-                               describe(model_.effective_range(iri), p.kind == PropertyKind::data))
-           << "\n";
-      if (p.kind == PropertyKind::object) {
-        out_ << "  template <class ezs_Object>\n"
-             << "    requires ::ezs::valid_relation<" << q << ", ezs_Self, ezs_Object>\n"
-             << "  constexpr auto " << member
-             << "(const ezs_Object& ezs_object, const char* ezs_file = __builtin_FILE(), "
-                "unsigned ezs_line = __builtin_LINE()) const {\n"
-             << "    return static_cast<const ezs_Self&>(*this).template ezs_relate<" << q
-             << ">(ezs_object, ezs_file, ezs_line);\n"
-             << "  }\n";
-      } else {
-        // A template (ezs_S = ezs_Self) so that the constraint is checked at the call, when Self is complete.
-        out_ << "  template <class ezs_S = ezs_Self>\n"
-             << "    requires ::ezs::valid_data_subject<" << q << ", ezs_S>\n"
-             << "  constexpr auto " << member
-             << "(const char* ezs_file = __builtin_FILE(), unsigned ezs_line = __builtin_LINE()) const {\n"
-             << "    return static_cast<const ezs_S&>(*this).template ezs_data<" << q << ">(ezs_file, ezs_line);\n"
-             << "  }\n";
-      }
+    const std::size_t parts = std::max<std::size_t>(1, (members.size() + kSurfacePart - 1) / kSurfacePart);
+    for (std::size_t part = 0; part < parts; ++part) {
+      out_ << "template <class ezs_Self>\nstruct relations_part" << part << " {\n";
+      const std::size_t end = std::min(members.size(), (part + 1) * kSurfacePart);
+      for (std::size_t i = part * kSurfacePart; i < end; ++i) surface_member(members[i].first, members[i].second);
+      out_ << "};\n";
     }
-    out_ << "};\n}  // namespace " << set_ns_ << "\n";
+    out_ << "template <class ezs_Self>\nstruct relations";
+    for (std::size_t part = 0; part < parts; ++part)
+      out_ << (part == 0 ? " : " : ", ") << "relations_part" << part << "<ezs_Self>";
+    out_ << " {};\n}  // namespace " << set_ns_ << "\n";
+  }
+
+  void surface_member(const std::string& member, const std::string& iri) {
+    const PropertyInfo& p = model_.properties.at(iri);
+    const std::string q = qualified(iri);
+    out_ << "  /// "
+         << cpp_comment_text(model_.curie(iri) + ": " + describe(model_.effective_domain(iri), false) + " -> " +
+                             describe(model_.effective_range(iri), p.kind == PropertyKind::data))
+         << "\n";
+    if (p.kind == PropertyKind::object) {
+      out_ << "  template <class ezs_Object>\n"
+           << "    requires ::ezs::valid_relation<" << q << ", ezs_Self, ezs_Object>\n"
+           << "  constexpr auto " << member
+           << "(const ezs_Object& ezs_object, const char* ezs_file = __builtin_FILE(), "
+              "unsigned ezs_line = __builtin_LINE()) const {\n"
+           << "    return static_cast<const ezs_Self&>(*this).template ezs_relate<" << q
+           << ">(ezs_object, ezs_file, ezs_line);\n"
+           << "  }\n";
+    } else {
+      // A template (ezs_S = ezs_Self) so that the constraint is checked at the call, when Self is complete.
+      out_ << "  template <class ezs_S = ezs_Self>\n"
+           << "    requires ::ezs::valid_data_subject<" << q << ", ezs_S>\n"
+           << "  constexpr auto " << member
+           << "(const char* ezs_file = __builtin_FILE(), unsigned ezs_line = __builtin_LINE()) const {\n"
+           << "    return static_cast<const ezs_S&>(*this).template ezs_data<" << q << ">(ezs_file, ezs_line);\n"
+           << "  }\n";
+    }
   }
 };
 
