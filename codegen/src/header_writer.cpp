@@ -215,36 +215,67 @@ class Writer {
     current_ns_.clear();
   }
 
+  /// The inheritance edges (class, parent) that must be virtual. A parent that one class reaches through two
+  /// of its children (cora:Robot is a sumo:Agent and a sumo:Device, both sumo:Objects) is one subobject only if
+  /// both of those edges are virtual; otherwise std::derived_from would see an ambiguous base and say false.
+  /// Every other edge is plain: virtual bases cost g++ seconds in a large header (docs/benchmarks.md).
+  static std::set<std::pair<std::string, std::string>> virtual_edges(
+      const std::map<std::string, std::set<std::string>>& parents) {
+    std::set<std::pair<std::string, std::string>> edges;
+    for (const auto& [cls, direct] : parents) {
+      // Every ancestor of cls with the parents through which cls reaches it.
+      std::map<std::string, std::set<std::string>> via;
+      std::set<std::string> seen{cls};
+      std::vector<std::string> todo{cls};
+      while (!todo.empty()) {
+        const std::string at = todo.back();
+        todo.pop_back();
+        const auto it = parents.find(at);
+        if (it == parents.end()) continue;
+        for (const auto& p : it->second) {
+          via[p].insert(at);
+          if (seen.insert(p).second) todo.push_back(p);
+        }
+      }
+      for (const auto& [ancestor, children] : via)
+        if (children.size() > 1)
+          for (const auto& child : children) edges.emplace(child, ancestor);
+    }
+    return edges;
+  }
+
   void classes() {
-    std::map<std::string, std::set<std::string>> group_parents;  // canonical -> parents of its whole group
+    std::map<std::string, std::set<std::string>> group_parents;  // canonical -> canonical parents of its group
     for (const auto& [member, c] : model_.classes) {
       const std::string& self = model_.canonical(member);
       for (const auto& p : c.parents)
-        if (model_.canonical(p) != self) group_parents[self].insert(qualified_class(p));
+        if (model_.canonical(p) != self) group_parents[self].insert(model_.canonical(p));
     }
+    const auto virtual_edge = virtual_edges(group_parents);
     for (const auto& iri : topological_classes()) {
       const CppName& n = names_.classes.at(iri);
       enter(n.ns);
-      const std::set<std::string>& parents = group_parents[iri];
+      std::map<std::string, std::string> parents;  // C++ name -> IRI, in the order they are written
+      for (const auto& p : group_parents[iri]) parents.emplace(qualified_class(p), p);
       const ClassInfo& info = model_.classes.at(iri);
       out_ << doc_line(info.comment, "");
       out_ << "struct " << n.name;
-      // Virtual bases: with multiple parents (cora:Robot is a sumo:Agent and a sumo:Device) a common ancestor
-      // must be one subobject, or std::derived_from would see an ambiguous base and say false.
       const char* sep = " : ";
-      for (const auto& p : parents) {
-        out_ << sep << "virtual " << p;
+      for (const auto& [name, p] : parents) {
+        out_ << sep << (virtual_edge.count({iri, p}) != 0 ? "virtual " : "") << name;
         sep = ", ";
       }
-      out_ << " {\n  static constexpr std::string_view iri = " << quoted(iri) << ";\n"
-           << "  static constexpr std::string_view curie = " << quoted(model_.curie(iri)) << ";\n"
+      // const char*, not std::string_view: a constant initialised without a constructor to evaluate (10,000
+      // string_views cost the compilers seconds); ezs::iri_v and ezs::curie_v are the string_views.
+      out_ << " {\n  static constexpr const char* iri = " << quoted(iri) << ";\n"
+           << "  static constexpr const char* curie = " << quoted(model_.curie(iri)) << ";\n"
            << "  using ezs_set = " << outer_ << "::" << set_ns_ << "::set;\n";
       if (!parents.empty()) {
         // The same parents as data, for subsumption over trace records (ezs::class_node_of).
         out_ << "  using ezs_parents = ::ezs::type_list<";
         const char* comma = "";
-        for (const auto& p : parents) {
-          out_ << comma << p;
+        for (const auto& [name, p] : parents) {
+          out_ << comma << name;
           comma = ", ";
         }
         out_ << ">;\n";
@@ -359,8 +390,8 @@ class Writer {
          << ".\n";
     out_ << "struct " << n.name << " : ::ezs::" << (data ? "data" : "object") << "_property<" << n.name << "> {\n"
          << "  using " << (data ? "data" : "object") << "_property::" << (data ? "data" : "object") << "_property;\n"
-         << "  static constexpr std::string_view iri = " << quoted(p.iri) << ";\n"
-         << "  static constexpr std::string_view curie = " << quoted(model_.curie(p.iri)) << ";\n"
+         << "  static constexpr const char* iri = " << quoted(p.iri) << ";\n"
+         << "  static constexpr const char* curie = " << quoted(model_.curie(p.iri)) << ";\n"
          << "  using domain = " << class_constraint(model_.effective_domain(p.iri)) << ";\n"
          << "  using range = " << (data ? datatype(p) : class_constraint(model_.effective_range(p.iri))) << ";\n"
          << "  using super = ::ezs::type_list<";

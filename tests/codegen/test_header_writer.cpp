@@ -21,15 +21,18 @@ bool contains(const std::string& text, const std::string& part) {
 }
 }  // namespace
 
-TEST_CASE("classes become structs with virtual inheritance, IRI and CURIE") {
+TEST_CASE("classes become structs with IRI and CURIE, virtual bases only where a diamond needs them") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
+  // MultiTool reaches Thing1 through Gadget and through Tool: those two edges are virtual (one Thing1), its own
+  // edges to Gadget and Tool are not (it is the only class below them).
   CHECK(contains(h,
-                 "struct MultiTool : virtual ::base::Gadget, virtual ::base::Tool {\n"
-                 "  static constexpr std::string_view iri = \"http://example.org/base.owl#MultiTool\";\n"
-                 "  static constexpr std::string_view curie = \"base:MultiTool\";\n"
+                 "struct MultiTool : ::base::Gadget, ::base::Tool {\n"
+                 "  static constexpr const char* iri = \"http://example.org/base.owl#MultiTool\";\n"
+                 "  static constexpr const char* curie = \"base:MultiTool\";\n"
                  "  using ezs_set = ::ezs_gen_ontology::set;\n"
                  "  using ezs_parents = ::ezs::type_list<::base::Gadget, ::base::Tool>;\n};\n"));
   CHECK(contains(h, "/// A small device.\nstruct Gadget : virtual ::base::Thing1 {"));
+  CHECK(contains(h, "struct Tool : virtual ::base::Thing1 {"));
   // Parents are defined before children.
   CHECK(h.find("struct Thing1 {") < h.find("struct Gadget :"));
   CHECK(h.find("struct Gadget :") < h.find("struct MultiTool :"));
@@ -55,7 +58,7 @@ TEST_CASE("properties carry domain, range, super, inverse and functional traits"
 TEST_CASE("an equivalent class is an alias of its group's representative") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
   CHECK(contains(h, "using Spot = ::base::Position;\n"));
-  CHECK(contains(h, "struct Position : virtual ::base::Place {"));
+  CHECK(contains(h, "struct Position : ::base::Place {"));
 }
 
 TEST_CASE("the member surface has one member per property") {

@@ -52,11 +52,9 @@ struct condition_blame {
 };
 template <class Property, class Subject, class Object>
 struct on_condition final : condition_blame {
-  constexpr void contradiction() const override {
-    contradicts(Property::curie.data(), Subject::curie.data(), Object::curie.data());
-  }
+  constexpr void contradiction() const override { contradicts(Property::curie, Subject::curie, Object::curie); }
   constexpr void functional_conflict() const override {
-    has_two_values(Property::curie.data(), Subject::curie.data(), Object::curie.data());
+    has_two_values(Property::curie, Subject::curie, Object::curie);
   }
   // The arguments are for clang, which prints their values; g++ prints the template arguments instead.
   static constexpr void contradicts(const char* /*property*/, const char* /*subject*/, const char* /*object*/) {

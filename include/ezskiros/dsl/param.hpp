@@ -116,12 +116,12 @@ struct data_ref {
 /// Parameters whose values are ontology terms rather than world-model elements (SkiROS2's WmSetRelation takes
 /// the relation to set as a parameter): `EZS_REQUIRED(ezs::property_term, Relation)`.
 struct property_term {
-  static constexpr std::string_view iri = "http://www.w3.org/2002/07/owl#ObjectProperty";
-  static constexpr std::string_view curie = "owl:ObjectProperty";
+  static constexpr const char* iri = "http://www.w3.org/2002/07/owl#ObjectProperty";
+  static constexpr const char* curie = "owl:ObjectProperty";
 };
 struct class_term {
-  static constexpr std::string_view iri = "http://www.w3.org/2002/07/owl#Class";
-  static constexpr std::string_view curie = "owl:Class";
+  static constexpr const char* iri = "http://www.w3.org/2002/07/owl#Class";
+  static constexpr const char* curie = "owl:Class";
 };
 
 template <class T>

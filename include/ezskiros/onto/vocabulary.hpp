@@ -16,8 +16,8 @@ namespace ezs {
 
 /// owl:Thing. A property whose domain or range is `thing` constrains nothing (no rdfs:domain/rdfs:range).
 struct thing {
-  static constexpr std::string_view iri = "http://www.w3.org/2002/07/owl#Thing";
-  static constexpr std::string_view curie = "owl:Thing";
+  static constexpr const char* iri = "http://www.w3.org/2002/07/owl#Thing";
+  static constexpr const char* curie = "owl:Thing";
 };
 
 /// Marks an absent trait (no inverse property).
@@ -36,11 +36,11 @@ struct intersection_of {};
 
 /// XSD datatypes, the ranges of data properties; `values` says which C++ literals a value may be.
 namespace xsd {
-#define EZS_XSD_TYPE(cpp, local, kind)                                                 \
-  struct cpp {                                                                         \
-    static constexpr std::string_view iri = "http://www.w3.org/2001/XMLSchema#" local; \
-    static constexpr std::string_view curie = "xsd:" local;                            \
-    static constexpr ::ezs::value_kind values = ::ezs::value_kind::kind;               \
+#define EZS_XSD_TYPE(cpp, local, kind)                                            \
+  struct cpp {                                                                    \
+    static constexpr const char* iri = "http://www.w3.org/2001/XMLSchema#" local; \
+    static constexpr const char* curie = "xsd:" local;                            \
+    static constexpr ::ezs::value_kind values = ::ezs::value_kind::kind;          \
   }
 EZS_XSD_TYPE(string, "string", string);
 EZS_XSD_TYPE(float_, "float", number);
@@ -55,8 +55,8 @@ EZS_XSD_TYPE(any_uri, "anyURI", string);
 #undef EZS_XSD_TYPE
 /// rdfs:Literal, or a data property without rdfs:range: any value.
 struct literal {
-  static constexpr std::string_view iri = "http://www.w3.org/2000/01/rdf-schema#Literal";
-  static constexpr std::string_view curie = "rdfs:Literal";
+  static constexpr const char* iri = "http://www.w3.org/2000/01/rdf-schema#Literal";
+  static constexpr const char* curie = "rdfs:Literal";
   static constexpr ::ezs::value_kind values = ::ezs::value_kind::any;
 };
 }  // namespace xsd
