@@ -35,9 +35,10 @@ std::string error_of(const std::string& path) {
 }  // namespace
 
 TEST_CASE("an ASCII STL and an OBJ tetrahedron: four triangles, scaled") {
-  for (const auto& [name, text] : {std::pair{"t.stl", kTetrahedronStl}, std::pair{"t.OBJ", kTetrahedronObj}}) {
+  for (const auto& file : {std::pair{"t.stl", kTetrahedronStl}, std::pair{"t.OBJ", kTetrahedronObj}}) {
+    const std::string name = file.first;  // clang++ 14 cannot capture a structured binding (CAPTURE)
     CAPTURE(name);
-    const auto m = ezs::planner::load_mesh(written(name, text), Eigen::Vector3d(2, 1, 1));
+    const auto m = ezs::planner::load_mesh(written(name, file.second), Eigen::Vector3d(2, 1, 1));
     CHECK(m.triangles.size() == 4 * 3);
     CHECK(m.max == Eigen::Vector3d(2, 1, 1));
     CHECK(m.min == Eigen::Vector3d(0, 0, 0));
