@@ -3,22 +3,14 @@
 // screenshot, and checks from the page's state and from the screenshot's pixels that the cup is between the
 // fingers. Exit 0 pass, 1 fail, 77 skipped (no Chromium here).
 //   node viewer_grasp.mjs PAGE.html SCREENSHOT.png
-import { existsSync, writeFileSync } from "node:fs";
+import { writeFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 
 import { decodePng } from "./png.mjs";
-import { Browser } from "./webdriver.mjs";
+import { headlessChromium } from "./webdriver.mjs";
 
 const [page, screenshotPath] = process.argv.slice(2);
-const chromium = process.env.EZS_CHROMIUM || "/usr/bin/chromium";
-const chromedriver = process.env.EZS_CHROMEDRIVER || "/usr/bin/chromedriver";
-if (!existsSync(chromium) || !existsSync(chromedriver)) {
-  // CI sets EZS_REQUIRE_BROWSER (scripts/test.sh): there a missing browser fails instead of skipping.
-  const required = process.env.EZS_REQUIRE_BROWSER === "1";
-  console.log(`${required ? "FAIL" : "skipped"}: ${chromium} or ${chromedriver} is not installed (Debian: chromium chromium-driver)`);
-  process.exit(required ? 1 : 77);
-}
 
 const failures = [];
 function check(ok, what) {
@@ -33,25 +25,7 @@ function kind([r, g, b]) {
   return "other";
 }
 
-const browser = await Browser.start({
-  chromedriver,
-  chromium,
-  args: [
-    "--headless=new",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--use-angle=swiftshader",
-    "--enable-unsafe-swiftshader",
-    "--window-size=1280,800",
-    "--force-device-scale-factor=1",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-default-apps",
-    "--disable-sync",
-    "--no-first-run",
-    "--host-resolver-rules=MAP * ~NOTFOUND",
-  ],
-});
+const browser = await headlessChromium();
 try {
   await browser.open(pathToFileURL(resolve(page)).href);
   const ready = await browser.waitFor("return document.body && document.body.dataset.ready");

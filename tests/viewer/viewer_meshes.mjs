@@ -3,21 +3,14 @@
 // triangles, and from the screenshot's pixels that each link mesh in view covers its own centre on screen.
 // Exit 0 pass, 1 fail, 77 skipped (no Chromium here).
 //   node viewer_meshes.mjs PAGE.html RECORD.json SCREENSHOT.png
-import { existsSync, readFileSync, writeFileSync } from "node:fs";
+import { readFileSync, writeFileSync } from "node:fs";
 import { resolve } from "node:path";
 import { pathToFileURL } from "node:url";
 
 import { decodePng } from "./png.mjs";
-import { Browser } from "./webdriver.mjs";
+import { headlessChromium } from "./webdriver.mjs";
 
 const [page, recordPath, screenshotPath] = process.argv.slice(2);
-const chromium = process.env.EZS_CHROMIUM || "/usr/bin/chromium";
-const chromedriver = process.env.EZS_CHROMEDRIVER || "/usr/bin/chromedriver";
-if (!existsSync(chromium) || !existsSync(chromedriver)) {
-  const required = process.env.EZS_REQUIRE_BROWSER === "1";
-  console.log(`${required ? "FAIL" : "skipped"}: ${chromium} or ${chromedriver} is not installed (Debian: chromium chromium-driver)`);
-  process.exit(required ? 1 : 77);
-}
 
 const failures = [];
 function check(ok, what) {
@@ -35,14 +28,7 @@ for (const link of record.scene.links)
   for (const shape of link.shapes)
     if (shape.type === "mesh") expected.push({ link: link.name, triangles: record.scene.meshes[shape.mesh].triangles.length / 3 });
 
-const browser = await Browser.start({
-  chromedriver,
-  chromium,
-  args: ["--headless=new", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-         "--window-size=1280,800", "--force-device-scale-factor=1", "--disable-background-networking",
-         "--disable-component-update", "--disable-default-apps", "--disable-sync", "--no-first-run",
-         "--host-resolver-rules=MAP * ~NOTFOUND"],
-});
+const browser = await headlessChromium();
 try {
   await browser.open(pathToFileURL(resolve(page)).href);
   const ready = await browser.waitFor("return document.body && document.body.dataset.ready");

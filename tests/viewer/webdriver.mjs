@@ -1,6 +1,7 @@
 // Just enough of the W3C WebDriver protocol to drive Debian's Chromium through chromedriver over HTTP with
 // Node's fetch: no npm package, no browser download.
 import { spawn } from "node:child_process";
+import { existsSync } from "node:fs";
 import { createServer } from "node:net";
 
 const ELEMENT = "element-6066-11e4-a52e-4f735466cecf";
@@ -124,4 +125,38 @@ export class Browser {
       this.driver.kill();
     }
   }
+}
+
+/**
+ * Debian's Chromium, headless, with no network: WebGL on SwiftShader, a 1280 x 800 window, every host name
+ * unresolvable. Where Chromium or chromedriver is not installed the calling test is skipped (exit 77), or fails
+ * where EZS_REQUIRE_BROWSER=1 (CI, scripts/test.sh).
+ */
+export async function headlessChromium() {
+  const chromium = process.env.EZS_CHROMIUM || "/usr/bin/chromium";
+  const chromedriver = process.env.EZS_CHROMEDRIVER || "/usr/bin/chromedriver";
+  if (!existsSync(chromium) || !existsSync(chromedriver)) {
+    const required = process.env.EZS_REQUIRE_BROWSER === "1";
+    console.log(`${required ? "FAIL" : "skipped"}: ${chromium} or ${chromedriver} is not installed (Debian: chromium chromium-driver)`);
+    process.exit(required ? 1 : 77);
+  }
+  return Browser.start({
+    chromedriver,
+    chromium,
+    args: [
+      "--headless=new",
+      "--no-sandbox",
+      "--disable-gpu",
+      "--use-angle=swiftshader",
+      "--enable-unsafe-swiftshader",
+      "--window-size=1280,800",
+      "--force-device-scale-factor=1",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-default-apps",
+      "--disable-sync",
+      "--no-first-run",
+      "--host-resolver-rules=MAP * ~NOTFOUND",
+    ],
+  });
 }
