@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ezskiros/library/run_session.hpp"
+#include "sessions.hpp"
 
 using namespace ezs;
 
@@ -19,13 +20,7 @@ const std::string kScene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
 const std::string kTask = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
 
 library::RunOptions demo(std::uint64_t seed) {
-  library::RunOptions o;
-  o.default_ontology = EZS_PROJECT_ONTOLOGY;
-  o.launch.scene = kScene;
-  o.launch.task = kTask;
-  o.seed = seed;
-  o.quiet = true;
-  return o;
+  return ezs_e2e::task(kScene, kTask, seed);
 }
 // The demo task with its Object renamed to one the scene lacks, written to dir/task.xml.
 std::string task_with_missing_object(const std::string& dir) {
