@@ -2,6 +2,7 @@ add_executable(test_sim test_convex_hull.cpp test_kinematics.cpp test_mesh_files
 target_link_libraries(test_sim PRIVATE ezskiros_sim ezs_doctest_main)
 get_filename_component(EZS_ROBOTS_DIR ${PROJECT_SOURCE_DIR}/../shared/robots ABSOLUTE)
 target_compile_definitions(test_sim PRIVATE EZS_ROBOTS_DIR="${EZS_ROBOTS_DIR}"
-                                           EZS_ARM7_URDF="${CMAKE_CURRENT_SOURCE_DIR}/data/ezs_arm7.urdf")
+                                           EZS_ARM7_URDF="${CMAKE_CURRENT_SOURCE_DIR}/data/ezs_arm7.urdf"
+                                           EZS_BAD_INPUTS="${PROJECT_SOURCE_DIR}/tests/bad_inputs")
 ezskiros_warnings(test_sim)
 doctest_discover_tests(test_sim TEST_PREFIX "sim.")

@@ -66,3 +66,22 @@ TEST_CASE("a vertex that is not a finite point is refused (ODE and Qhull would c
   const std::string huge = written("huge.obj", "v 0 0 0\nv 0 1e39 0\nv 0 1 0\nf 1 2 3\n");
   CHECK(error_of(huge) == huge + ": vertex 1 of mesh 0 is not a finite point");
 }
+
+TEST_CASE("a file that crashes Assimp is an error naming it, and the caller goes on (the reader runs in a child)") {
+  // Found by the mesh fuzz target: a COLLADA float_array without its count, and a triangle naming a fifth vertex
+  // of four. Assimp 5.2 dereferences null on it.
+  const std::string crash = EZS_BAD_INPUTS "/fuzz/mesh_collada_null_deref.dae";
+  const std::string error = error_of(crash);
+  CAPTURE(error);
+  CHECK(error.rfind(crash + ": the mesh reader (Assimp) crashed on this file (", 0) == 0);
+  CHECK(error.find("): it is no mesh ezskiros can read") != std::string::npos);
+  // This process is unharmed: the next file reads.
+  CHECK(ezs::planner::load_mesh(written("after.obj", kTetrahedronObj), Eigen::Vector3d::Ones()).triangles.size() == 12);
+}
+
+TEST_CASE("a triangle that names a vertex the mesh lacks is refused (ODE would read past the vertices)") {
+  const std::string bad = written("bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n");
+  const std::string error = error_of(bad);
+  // Assimp's OBJ importer refuses the face itself; a reader that passed it on is caught by the check.
+  CHECK(error.rfind(bad + ": ", 0) == 0);
+}

@@ -16,10 +16,14 @@ namespace ezs::planner {
 inline constexpr std::size_t kMaxMeshTriangles = 200000;
 /// And at most this many bytes of file, checked before Assimp reads it all into memory.
 inline constexpr std::uintmax_t kMaxMeshBytes = 64u << 20;
+/// And its reading takes at most this long (wall clock): 64 MiB of STL reads in about a second.
+inline constexpr unsigned kMeshReadSeconds = 30;
 
 /// Every triangle of the file at `path`, scaled by `scale`: an STL, COLLADA (.dae, read z up as ROS does) or OBJ
 /// file, by its extension, read by that format's importer only. Throws std::runtime_error naming the file when it
-/// is of another format, cannot be read, has no triangles, or is past kMaxMeshBytes or kMaxMeshTriangles.
+/// is of another format, cannot be read, has no triangles, is past kMaxMeshBytes or kMaxMeshTriangles, names a
+/// vertex it lacks or a vertex that is not a finite point. Assimp reads the file in a child process: where it
+/// crashes or takes over kMeshReadSeconds, that is the error too (the caller goes on).
 TriangleMesh load_mesh(const std::string& path, const Eigen::Vector3d& scale);
 
 }  // namespace ezs::planner
