@@ -57,9 +57,7 @@ TriangleMesh read_with_assimp(const std::string& path, const Eigen::Vector3d& sc
       if (!q.allFinite())  // ODE and Qhull would compute with it
         throw std::runtime_error(path + ": vertex " + std::to_string(v) + " of mesh " + std::to_string(i) +
                                  " is not a finite point");
-      m.vertices.insert(m.vertices.end(), {q.x(), q.y(), q.z()});
-      m.min = m.vertices.size() == 3 ? q : m.min.cwiseMin(q);
-      m.max = m.vertices.size() == 3 ? q : m.max.cwiseMax(q);
+      m.vertices.insert(m.vertices.end(), {q.x(), q.y(), q.z()});  // the bounding box: from_child, in the parent
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];

@@ -34,6 +34,12 @@ const runtime::DataValue* first_value(const runtime::WorldModel& w, const runtim
 }
 }  // namespace
 
+std::vector<std::string> package_search_path(const RobotOptions& robot) {
+  std::vector<std::string> paths = robot.package_paths;
+  for (auto& p : planner::ros_package_path()) paths.push_back(std::move(p));
+  return paths;
+}
+
 RobotOptions with_scene_robot(RobotOptions given, const runtime::WorldModel& scene, const std::string& scene_file) {
   if (!given.urdf.empty()) return given;
   const auto arms = scene.of_class(kArmDevice);
@@ -46,9 +52,8 @@ RobotOptions with_scene_robot(RobotOptions given, const runtime::WorldModel& sce
     const runtime::DataValue* urdf = first_value(scene, *e, kRobotDescription);
     if (urdf == nullptr) continue;
     const std::string dir = std::filesystem::path(scene_file).parent_path().string();
-    std::vector<std::string> paths = given.package_paths;
-    for (auto& p : planner::ros_package_path()) paths.push_back(std::move(p));
-    const auto found = planner::resolve_resource(urdf->value.lexical, dir.empty() ? "." : dir, paths);
+    const auto found =
+        planner::resolve_resource(urdf->value.lexical, dir.empty() ? "." : dir, package_search_path(given));
     if (!found || !std::filesystem::is_regular_file(*found))
       throw std::runtime_error(scene_file + ":" + std::to_string(urdf->line) + ": " + scene.curie(e->id) +
                                "'s skiros:RobotDescription " + shown(urdf->value.lexical) +

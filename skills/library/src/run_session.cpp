@@ -122,8 +122,7 @@ std::string demo_arm_urdf() {
 }
 
 planner::ArmModel load_robot(const RobotOptions& robot, std::ostream& err) {
-  std::vector<std::string> paths = robot.package_paths;
-  for (auto& p : planner::ros_package_path()) paths.push_back(std::move(p));
+  const std::vector<std::string> paths = package_search_path(robot);
   const std::string urdf = robot.urdf.empty() ? demo_arm_urdf() : robot.urdf;
   planner::ArmModel arm = planner::ArmModel::from_urdf(urdf, robot.tip, paths);
   for (const auto& w : arm.warnings()) err << "warning: " << w << "\n";

@@ -19,6 +19,9 @@ struct RobotOptions {
   bool convex_hulls = false;
 };
 
+/// Where package:// URIs are looked for: the given directories, then ROS_PACKAGE_PATH's.
+std::vector<std::string> package_search_path(const RobotOptions& robot);
+
 inline constexpr const char* kRobotDescription = "http://rvmi.aau.dk/ontologies/skiros.owl#RobotDescription";
 inline constexpr const char* kTipLink = "http://rvmi.aau.dk/ontologies/skiros.owl#TipLink";
 
