@@ -19,6 +19,7 @@ add_test(NAME package.find_package_consumer
 add_subdirectory(dsl)
 add_subdirectory(docs)
 add_subdirectory(runtime)
+add_subdirectory(port)
 add_subdirectory(app)
 if(EZS_BUILD_SIM)
   add_subdirectory(sim)

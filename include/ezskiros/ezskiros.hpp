@@ -6,6 +6,7 @@
 #include <ezskiros/dsl/condition.hpp>
 #include <ezskiros/dsl/conditions.hpp>
 #include <ezskiros/dsl/param.hpp>
+#include <ezskiros/dsl/param_options.hpp>
 #include <ezskiros/dsl/skill_base.hpp>
 #include <ezskiros/dsl/tree.hpp>
 #include <ezskiros/onto/vocabulary.hpp>

@@ -56,11 +56,13 @@ struct param_tag {
   using type = none;
 };
 template <class Child, int I>
+using line_tag_of = line_tag<skill_info_v<Child>.params[I].at.line, file_id(skill_info_v<Child>.params[I].at.file)>;
+template <class Child, int I>
 requires(I >= 0) && requires {
-  Child::ezs_param_tag(line_tag<skill_info_v<Child>.params[I].at.line>{});
+  ezs_param_tag(line_tag_of<Child, I>{}, static_cast<const Child*>(nullptr));
 }
 struct param_tag<Child, I> {
-  using type = decltype(Child::ezs_param_tag(line_tag<skill_info_v<Child>.params[I].at.line>{}));
+  using type = decltype(ezs_param_tag(line_tag_of<Child, I>{}, static_cast<const Child*>(nullptr)));
 };
 
 template <class Child, std::size_t... I>

@@ -67,7 +67,10 @@ class description_reporter {
     const param_record& r = param(c.subject);
     add("generate-not-optional", c.at,
         "skill '" + std::string(trace_.name) + "': post-condition " + detail::describe(trace_, c) + " generates " +
-            (r.kind == param_kind::required ? "required" : "inferred") + " parameter '" + std::string(r.name) +
+            (r.kind == param_kind::required ? "required"
+             : r.kind == param_kind::robot  ? "robot"
+                                            : "inferred") +
+            " parameter '" + std::string(r.name) +
             "', an element that exists before the skill starts; declare it EZS_OPTIONAL");
   }
 

@@ -4,6 +4,7 @@
 // ontology header's relation surface.
 #pragma once
 
+#include <cstdint>
 #include <string_view>
 #include <type_traits>
 
@@ -218,6 +219,33 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
   constexpr ~subject() = default;
 };
 
+/// What may be a parameter's default (`EZS_REQUIRED(ezs::xsd::float_, Duration, 0.0)`): a literal of its
+/// datatype, a property (`skiros::contain{}`) for an ezs::property_term, a class (`ezs::type<C>`) for an
+/// ezs::class_term. An element parameter has none: SkiROS2's `Element("sumo:Object")` is its class, not a value
+/// (docs/troubleshooting.md#default-value).
+template <class V, class Class>
+concept default_value_for = (xsd_datatype<Class> && value_of_datatype<V, Class>) ||
+                            (std::same_as<Class, property_term> && (ObjectProperty<V> || DataProperty<V>)) ||
+                            (std::same_as<Class, class_term> && requires { typename V::ezs_term; });
+
+namespace detail {
+/// Checked where the parameter is declared, by the static_assert EZS_PARAM_ writes: a constraint here would be
+/// reported by g++ only as "could not convert {...}", and at the skill's first use rather than at its line.
+template <class Class, class V>
+constexpr param_record with_default(param_record r, const V& v) {
+  r.has_default = true;
+  if constexpr (!default_value_for<V, Class>)
+    return r;
+  else if constexpr (xsd_datatype<Class>)
+    r.default_literal = to_literal(v);
+  else if constexpr (std::same_as<Class, property_term>)
+    r.default_term = &names_of<V>;
+  else
+    r.default_term = &names_of<typename V::ezs_term>;
+  return r;
+}
+}  // namespace detail
+
 /// A parameter of kind `Kind`, named by `Tag::name`, whose values are elements of ontology class `Class` (or
 /// literals of an XSD datatype, or ontology terms).
 template <class Tag, class Class, param_kind Kind>
@@ -228,9 +256,11 @@ class param final : public subject<Class> {
   using ezs_tag = Tag;
   static constexpr param_kind ezs_kind = Kind;
 
-  constexpr param(skill_base* owner, const char* file, unsigned line)
-      : subject<Class>(owner,
-                       param_record{Tag::name, Kind, param_type_of<Class>(), &class_node_of<Class>, {file, line}}) {}
+  constexpr param(skill_base* owner, const char* file, unsigned line) : subject<Class>(owner, record(file, line)) {}
+  /// With a default value (SkiROS2's `addParam("Duration", 0.0, ParamTypes.Required)`).
+  template <class V>
+  constexpr param(skill_base* owner, const char* file, unsigned line, const V& default_value)
+      : subject<Class>(owner, detail::with_default<Class>(record(file, line), default_value)) {}
 
   // Blame this parameter (docs/architecture.md#readable-diagnostics). g++ prints the Tag (`Pick::ezs_param_GraspPose`),
   // clang the object.
@@ -261,31 +291,64 @@ class param final : public subject<Class> {
   }
   EZS_TREE_DIAGNOSTICS(EZS_REPORT_OVERRIDE_)
 #undef EZS_REPORT_OVERRIDE_
+
+ private:
+  static constexpr param_record record(const char* file, unsigned line) {
+    param_record r{};
+    r.name = Tag::name;
+    r.kind = Kind;
+    r.type = param_type_of<Class>();
+    r.cls = &class_node_of<Class>;
+    r.at = {file, line};
+    return r;
+  }
 };
 
-/// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by the line it was declared on.
-template <unsigned Line>
+/// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by the file and line it was declared
+/// on (a skill that extends another may be written in another file).
+template <unsigned Line, std::uint32_t File>
 struct line_tag {};
+
+/// An identity of a source file name for line_tag (FNV-1a).
+constexpr std::uint32_t file_id(const char* file) {
+  std::uint32_t h = 2166136261u;
+  for (; *file != 0; ++file) h = (h ^ static_cast<unsigned char>(*file)) * 16777619u;
+  return h;
+}
 
 }  // namespace ezs
 
 /// Declares a parameter. The name is written once: it names the member, the tag type and the string.
 /// __FILE__/__LINE__, not __builtin_LINE(): in a default member initializer the latter is the constructor's line.
-/// ezs_param_tag(line_tag<__LINE__>) lets compile-time checks name a parameter they found in a trace (one
-/// parameter per line).
-#define EZS_PARAM_(kind, Type, Name)                                      \
-  struct ezs_param_##Name {                                               \
-    static constexpr ::std::string_view name = #Name;                     \
-    using type = Type;                                                    \
-  };                                                                      \
-  static auto ezs_param_tag(::ezs::line_tag<__LINE__>)->ezs_param_##Name; \
-  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {    \
-    this, __FILE__, __LINE__                                              \
+/// ezs_param_tag(line_tag<...>, skill*) lets compile-time checks name a parameter they found in a trace (one
+/// parameter per line). A hidden friend, found by argument-dependent lookup through a pointer to the skill, so that
+/// a skill extending another (deriving from it) still finds its base's parameters: a static member of the derived
+/// skill would hide the base's. What follows the name is the default value, if any.
+#define EZS_PARAM_(kind, Type, Name, ...)                                                                        \
+  struct ezs_param_##Name {                                                                                      \
+    static constexpr ::std::string_view name = #Name;                                                            \
+    using type = Type;                                                                                           \
+  };                                                                                                             \
+  friend auto ezs_param_tag(::ezs::line_tag<__LINE__, ::ezs::file_id(__FILE__)>, const void*)->ezs_param_##Name; \
+  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                                             \
+  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                                           \
+    this, __FILE__, __LINE__ __VA_OPT__(, __VA_ARGS__)                                                           \
   }
 
-/// A parameter the caller must bind.
-#define EZS_REQUIRED(Type, Name) EZS_PARAM_(required, Type, Name)
-/// A parameter the caller may bind.
-#define EZS_OPTIONAL(Type, Name) EZS_PARAM_(optional, Type, Name)
+#define EZS_CHECK_DEFAULT_(Type, ...)                                                                       \
+  static_assert(::ezs::default_value_for<::std::remove_cvref_t<decltype(__VA_ARGS__)>, Type>,               \
+                "ezskiros: a parameter's default must be a literal of its datatype, a property for an "     \
+                "ezs::property_term or ezs::type<C> for an ezs::class_term; an element parameter has none " \
+                "(see docs/troubleshooting.md#default-value)")
+
+/// A parameter the caller must bind: `EZS_REQUIRED(Type, Name)`, or with a default value that holds when the
+/// caller binds nothing, `EZS_REQUIRED(ezs::xsd::float_, Duration, 0.0)` (SkiROS2's addParam with a value).
+#define EZS_REQUIRED(Type, ...) EZS_PARAM_(required, Type, __VA_ARGS__)
+/// A parameter the caller may bind (a default value may follow the name, as for EZS_REQUIRED).
+#define EZS_OPTIONAL(Type, ...) EZS_PARAM_(optional, Type, __VA_ARGS__)
 /// A parameter the skill manager grounds from the pre-conditions (SkiROS2 auto-parametrisation).
 #define EZS_INFERRED(Type, Name) EZS_PARAM_(inferred, Type, Name)
+/// The robot the skill manager runs the skill on: SkiROS2 adds this parameter, `Robot` of ParamTypes.System, to
+/// every skill. The skill manager binds it (docs/skiros2-idioms.md#the-robot); no caller, remap or pre-condition
+/// needs to.
+#define EZS_ROBOT(Type, Name) EZS_PARAM_(robot, Type, Name)

@@ -15,7 +15,9 @@ struct condition_blame;  // diagnostics.hpp
 /// Which C++ literals a value of an XSD datatype may be written as.
 enum class value_kind : std::uint8_t { any, string, number, integer, boolean };
 
-enum class param_kind : std::uint8_t { required, optional, inferred };
+/// required, optional and inferred as in SkiROS2; robot: SkiROS2's ParamTypes.System parameter `Robot`, which the
+/// skill manager binds to the robot it runs (EZS_ROBOT).
+enum class param_kind : std::uint8_t { required, optional, inferred, robot };
 
 /// Where a parameter or condition was written (`__builtin_FILE()`/`__builtin_LINE()`: clang 14 with
 /// libstdc++ 12 has no std::source_location).
@@ -44,13 +46,35 @@ constexpr bool is_subclass(const class_node* sub, const class_node* super) {
 /// What a parameter's values are: elements of the world model, literals, or terms of the ontology.
 enum class param_type : std::uint8_t { element, literal, class_term, property_term };
 
+/// A literal a data condition compares with, typed by the C++ value the user wrote.
+struct literal_value {
+  value_kind kind = value_kind::any;
+  bool boolean = false;   // boolean
+  double number = 0;      // number, integer
+  std::string_view text;  // value_kind::string
+  friend constexpr bool operator==(const literal_value&, const literal_value&) = default;
+};
+
+struct entity_names;
+
 struct param_record {
   std::string_view name;
   param_kind kind = param_kind::required;
   param_type type = param_type::element;
   const class_node* cls = nullptr;  // element: its class; literal: its XSD datatype
   source_line at;
+  /// EZS_REQUIRED(Type, Name, value): SkiROS2's addParam default. The value the parameter has when nothing binds
+  /// it: a literal, or (term parameters) a class or property. A flag rather than a null test of default_term:
+  /// constant evaluation under ASan cannot compare inline variables' addresses (see same_entity).
+  bool has_default = false;
+  literal_value default_literal;
+  const entity_names* default_term = nullptr;
+  std::uint8_t options = 0;  // param_option bits (ezs::lock, ezs::consume, ezs::unspecify)
 };
+
+/// SkiROS2's ParamOptions, as bits of param_record::options: what the skill manager does with the parameter
+/// (docs/skiros2-idioms.md#paramoptions).
+enum param_option : std::uint8_t { option_lock = 1, option_consume = 2, option_unspecify = 4 };
 
 /// A description's "parameter `property` (an ezs::property_term) relates `subject` to `object`": the relation
 /// a skill such as wm_set_relation writes, checked against the property's domain and range where the values
@@ -91,15 +115,6 @@ enum class condition_kind : std::uint8_t {
 };
 enum class compare_op : std::uint8_t { eq, ne, lt, le, gt, ge };
 
-/// A literal a data condition compares with, typed by the C++ value the user wrote.
-struct literal_value {
-  value_kind kind = value_kind::any;
-  bool boolean = false;   // boolean
-  double number = 0;      // number, integer
-  std::string_view text;  // value_kind::string
-  friend constexpr bool operator==(const literal_value&, const literal_value&) = default;
-};
-
 struct condition_record {
   condition_kind kind = condition_kind::relation;
   bool positive = true;                    // false: negated with ~
@@ -112,6 +127,9 @@ struct condition_record {
   const entity_names* type = nullptr;      // on_type: the class the parameter must have
   literal_value value;                     // data
   source_line at;
+  /// Added by a parameter option (ezs::lock ...), not written as a condition: the warnings about written
+  /// conditions (a condition both pre and post) leave it alone.
+  bool from_option = false;
   /// Names the property and classes in a compile-time diagnostic about this condition (diagnostics.hpp).
   const diagnostic::condition_blame* blame = nullptr;
 };

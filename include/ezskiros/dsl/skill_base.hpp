@@ -66,6 +66,11 @@ class skill_base {
     term_relations_[term_relation_count_++] = r;
   }
 
+  /// Called by ezs::lock, ezs::consume and ezs::unspecify in description(): parameter `index` gets `option`.
+  constexpr void ezs_set_option(int index, std::uint8_t option) {
+    records_[index].options = static_cast<std::uint8_t>(records_[index].options | option);
+  }
+
   /// Called by each parameter's constructor, in declaration order: the index is the parameter's identity in
   /// condition records.
   constexpr int ezs_register(const param_base* p) {

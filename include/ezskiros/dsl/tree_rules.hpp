@@ -70,8 +70,10 @@ constexpr void for_each_skill_in(const tree_view& t, int node, F&& f) {
   for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) for_each_skill_in(t, c, f);
 }
 
-/// Some earlier sibling (in an enclosing sequence) grounds a parameter named `name`: it has it as an inferred
-/// parameter of its own, so the value is shared with the siblings that follow.
+/// Some earlier sibling (in an enclosing sequence) provides a parameter named `name`: it has it as an inferred
+/// parameter (it grounds it) or an optional one (an output: SkiROS2's getOutputParams), not bound by the
+/// parent, so the value is shared with the siblings that follow, as SkiROS2's blackboard shares it; unless it
+/// unspecifies it (ezs::unspecify).
 constexpr bool provided_by_earlier_sibling(const tree_view& t, const parent_nodes& parents, int node,
                                            std::string_view name) {
   for (int at = node, up = parents[node]; up >= 0; at = up, up = parents[up]) {
@@ -81,7 +83,10 @@ constexpr bool provided_by_earlier_sibling(const tree_view& t, const parent_node
       for_each_skill_in(t, c, [&](int s) {
         const skill_info& info = *t.nodes[s].skill;
         const int i = info.param_index(name);
-        found = found || (i >= 0 && info.params[i].kind == param_kind::inferred && !binding_for(t, t.nodes[s], name));
+        const bool provides =
+            i >= 0 && (info.params[i].options & option_unspecify) == 0 &&
+            (info.params[i].kind == param_kind::inferred || info.params[i].kind == param_kind::optional);
+        found = found || (provides && !binding_for(t, t.nodes[s], name));
       });
       if (found) return true;
     }
@@ -129,7 +134,8 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
   for (std::size_t p = 0; p < child.param_count; ++p) {
     const param_record& cp = child.params[p];
     const int bound = parent_of(parent, t, n, static_cast<int>(p));
-    if (bound == kUnbound && cp.kind == param_kind::required && !provided_by_earlier_sibling(t, parents, node, cp.name))
+    if (bound == kUnbound && cp.kind == param_kind::required && !cp.has_default &&
+        !provided_by_earlier_sibling(t, parents, node, cp.name))
       report.unprovided(node, static_cast<int>(p));
     if (bound >= 0 && cp.type == param_type::element && parent.params[bound].type == param_type::element &&
         !is_subclass(parent.params[bound].cls, cp.cls) && !is_subclass(cp.cls, parent.params[bound].cls))

@@ -36,7 +36,7 @@ void duplicates_and_pre_post(const skill_info& s, Report& report) {
     const condition_record& post = s.sets[2][i];
     rules::for_each_top_level(s.sets[0], s.set_sizes[0], [&](std::size_t j) {
       const condition_record& pre = s.sets[0][j];
-      if (same_condition(pre, post))
+      if (same_condition(pre, post) && !post.from_option)  // ezs::lock's "Idle" before and after is meant
         report.warning("pre-and-post", std::string(post.at.file), static_cast<int>(post.at.line),
                        head + text(s, post) + " is both a pre-condition (line " + std::to_string(pre.at.line) +
                            ") and a post-condition: a condition that holds throughout is a hold condition");
@@ -71,7 +71,8 @@ void unestablished_posts(const skill_info& s, const any_tree& tree, Report& repo
   const tree_view t = tree.view();
   rules::for_each_top_level(s.sets[2], s.set_sizes[2], [&](std::size_t i) {
     const condition_record& post = s.sets[2][i];
-    if (post.kind == condition_kind::any_of || post.subject < 0 || established(s, t, post)) return;
+    // What a parameter option adds is established by the skill manager or the option's own child skill.
+    if (post.kind == condition_kind::any_of || post.subject < 0 || post.from_option || established(s, t, post)) return;
     report.warning("post-not-established", std::string(post.at.file), static_cast<int>(post.at.line),
                    "compound skill '" + std::string(s.name) +
                        "': no child of its tree establishes its post-condition " + text(s, post) +

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <optional>
 
+#include "ezskiros/runtime/literals.hpp"
+
 namespace ezs::runtime {
 
 namespace {
@@ -138,9 +140,36 @@ class Grounder {
 
 }  // namespace
 
+namespace {
+/// The parameters nobody bound that have a value anyway: a default (EZS_REQUIRED(Type, Name, value)), or the
+/// robot (EZS_ROBOT), which is the one element of its class in the world model. Empty, or why not.
+std::string bind_defaults_and_robot(const skill_info& skill, const WorldModel& world, Binding& b) {
+  for (std::size_t p = 0; p < skill.param_count; ++p) {
+    const param_record& r = skill.params[p];
+    if (!b[p].empty()) continue;
+    if (r.has_default)
+      b[p] = r.default_term != nullptr ? std::string(r.default_term->iri) : literal_text(r.default_literal);
+    if (r.kind != param_kind::robot) continue;
+    const std::vector<const Element*> robots = world.of_class(std::string(r.cls->iri));
+    if (robots.size() == 1) {
+      b[p] = robots.front()->id;
+      continue;
+    }
+    std::string why = "robot parameter '" + std::string(r.name) + "': the world model has ";
+    if (robots.empty()) return why + "no " + std::string(r.cls->curie) + " for the skill manager to run";
+    why += std::to_string(robots.size()) + " elements of class " + std::string(r.cls->curie) + " (";
+    for (std::size_t i = 0; i < robots.size(); ++i) why += (i > 0 ? ", " : "") + world.curie(robots[i]->id);
+    return why + "), and the skill manager runs one robot";
+  }
+  return {};
+}
+}  // namespace
+
 GroundingResult ground(const skill_info& skill, const WorldModel& world, Binding bound, bool state_conditions) {
   GroundingResult r;
   bound.resize(skill.param_count);
+  r.message = bind_defaults_and_robot(skill, world, bound);
+  if (!r.message.empty()) return r;
   Grounder g(skill, world, state_conditions);
   // Conditions over the bound parameters alone must hold before anything is inferred.
   for (std::size_t i = 0; state_conditions && i < skill.set_sizes[0]; ++i) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <sstream>
 
 #include "ezskiros/ontology/rdf_graph.hpp"
 
@@ -52,6 +53,21 @@ std::string literal_problem(const std::string& lexical, const std::string& dt) {
   if (local == "boolean" && lexical != "true" && lexical != "false" && lexical != "1" && lexical != "0")
     return "is not a boolean";
   return {};
+}
+
+std::string literal_text(const literal_value& v) {
+  switch (v.kind) {
+    case value_kind::boolean:
+      return v.boolean ? "true" : "false";
+    case value_kind::number:
+    case value_kind::integer: {
+      std::ostringstream s;
+      s << v.number;
+      return s.str();
+    }
+    default:
+      return std::string(v.text);
+  }
 }
 
 }  // namespace ezs::runtime

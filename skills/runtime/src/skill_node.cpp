@@ -1,29 +1,18 @@
 #include "ezskiros/runtime/skill_node.hpp"
 
-#include <sstream>
-
 #include <ezskiros/dsl/condition_text.hpp>
+#include <ezskiros/dsl/param_options.hpp>
 
 #include "ezskiros/runtime/condition_eval.hpp"
+#include "ezskiros/runtime/literals.hpp"
 
 namespace ezs::runtime {
 
 namespace {
-std::string literal_text(const literal_value& v) {
-  switch (v.kind) {
-    case value_kind::boolean:
-      return v.boolean ? "true" : "false";
-    case value_kind::number:
-    case value_kind::integer: {
-      std::ostringstream s;
-      s << v.number;
-      return s.str();
-    }
-    default:
-      return std::string(v.text);
-  }
-}
 const char* const kSetNames[3] = {"pre-condition ", "hold-condition ", "post-condition "};
+// The values of skiros:StateProperty a lock writes (SkiROS2's Lock tests for "Idle").
+const char* const kBusy = "Busy";
+const char* const kIdle = "Idle";
 }  // namespace
 
 SkillNode::SkillNode(RunContext& run, std::string path, const skill_info& skill, WorldModel& world,
@@ -101,13 +90,16 @@ Status SkillNode::on_start() {
       return fail("required parameter '" + std::string(skill_.params[i].name) + "' has no value");
   if (const int i = first_false(0); i >= 0)
     return fail(kSetNames[0] + condition_text(skill_.sets[0][i], skill_.params, skill_.param_count) + " does not hold");
-  if (!implementation_) return children_.empty() ? fail("compound skill without a tree") : Status::running;
+  if (!implementation_ && children_.empty()) return fail("compound skill without a tree");
+  set_locks(kBusy);
+  if (!implementation_) return Status::running;
   primitive_ = implementation_();
   context_ = std::make_unique<PrimitiveContext>(
       PrimitiveContext{world_, environment_, run_.observer, skill_, binding_, path()});
   primitive_active_ = true;
   if (primitive_->on_start(*context_) == Status::failure) {
     end_primitive();
+    set_locks(kIdle);
     return fail(primitive_->failure);
   }
   return Status::running;
@@ -124,12 +116,15 @@ Status SkillNode::on_tick() {
   if (primitive_) {
     s = primitive_->execute(*context_);
     if (s != Status::running) end_primitive();
-    if (s == Status::failure) return fail(primitive_->failure);
   } else {
     s = children_.front()->tick();
-    if (s == Status::failure) return fail("child failed");
   }
   if (s == Status::running) return s;
+  set_locks(kIdle);
+  if (s == Status::failure) return fail(primitive_ ? primitive_->failure : std::string("child failed"));
+  // ParamOptions.Unspecify: the value is gone before the post-conditions (~is_specified) are checked.
+  for (std::size_t p = 0; p < skill_.param_count; ++p)
+    if ((skill_.params[p].options & option_unspecify) != 0) binding_[p].clear();
   if (const int i = first_false(2); i >= 0)
     return fail(kSetNames[2] + condition_text(skill_.sets[2][i], skill_.params, skill_.param_count) +
                 " does not hold after success");
@@ -145,6 +140,17 @@ void SkillNode::on_preempt(const std::string& why) {
   if (primitive_active_) {
     primitive_->on_preempt(*context_);
     end_primitive();
+  }
+  set_locks(kIdle);
+}
+
+void SkillNode::set_locks(const char* state) {
+  for (std::size_t p = 0; p < skill_.param_count; ++p) {
+    if ((skill_.params[p].options & option_lock) == 0 || binding_[p].empty()) continue;
+    const std::string property(detail::state_property.iri);
+    if (world_.set_value(binding_[p], property, Literal{state, "http://www.w3.org/2001/XMLSchema#string"}))
+      run_.observer.on_world_change(
+          environment_.time(), "= " + world_.curie(binding_[p]) + " " + world_.curie(property) + " \"" + state + "\"");
   }
 }
 

@@ -132,9 +132,10 @@ class TaskChecker {
     if (!usable) return;
     check_term_relations(s, binding, *in_.loaded, world(),
                          {"skill '" + std::string(s.name) + "': ", {}, file_, static_cast<int>(n.at.line)}, report_);
-    bool has_inferred = false;
-    for (std::size_t i = 0; i < s.param_count; ++i) has_inferred |= s.params[i].kind == param_kind::inferred;
-    if (!has_inferred) return;
+    bool grounded = false;  // by the skill manager: inferred parameters, and the robot
+    for (std::size_t i = 0; i < s.param_count; ++i)
+      grounded |= s.params[i].kind == param_kind::inferred || s.params[i].kind == param_kind::robot;
+    if (!grounded) return;
     const GroundingResult g = ground(s, world(), binding, /*state_conditions=*/false);
     if (!g.ok)
       report_.warning("no-grounding", file_, static_cast<int>(n.at.line),

@@ -62,6 +62,8 @@ class SkillNode final : public BehaviourNode {
 
   Binding from_parent() const;
   void end_primitive();
+  /// ParamOptions.Lock: writes skiros:StateProperty `state` on every locked parameter's element.
+  void set_locks(const char* state);
   /// The first condition of set `k` that does not hold, or -1.
   int first_false(int k) const;
 };

@@ -1,0 +1,68 @@
+// SkiROS2's ParamOptions (Lock, Consume, Unspecify), written in description() as statements about a parameter:
+// `ezs::lock(Camera);`. Each adds the conditions SkiROS2's addParam adds for it, and marks the parameter so that
+// the skill manager does what SkiROS2's does (docs/skiros2-idioms.md#paramoptions).
+#pragma once
+
+#include <ezskiros/dsl/param.hpp>
+
+namespace ezs {
+
+namespace detail {
+/// skiros:StateProperty, which SkiROS2's Lock names by its CURIE whatever the ontology (skiros.owl declares it).
+inline constexpr entity_names state_property{"skiros:StateProperty",
+                                             "http://rvmi.aau.dk/ontologies/skiros.owl#StateProperty"};
+
+constexpr condition option_condition(condition_kind kind, int subject, bool positive, source_line at) {
+  condition_record r{};
+  r.kind = kind;
+  r.subject = subject;
+  r.positive = positive;
+  r.at = at;
+  r.from_option = true;
+  return {r};
+}
+constexpr condition state_is(int subject, compare_op op, source_line at) {
+  condition c = option_condition(condition_kind::data, subject, true, at);
+  c.ezs_record.property = &state_property;
+  c.ezs_record.op = op;
+  c.ezs_record.value.kind = value_kind::string;
+  c.ezs_record.value.text = "Idle";
+  return c;
+}
+}  // namespace detail
+
+/// ParamOptions.Lock: the element is a device only one skill may use at a time. Pre- and post-condition
+/// `P.StateProperty() == "Idle"`, hold-condition `!= "Idle"`; the skill manager sets it "Busy" once the
+/// pre-conditions hold and "Idle" again when the skill ends (success, failure or preemption), so a second skill
+/// locking the same element cannot start meanwhile.
+template <class P>
+requires ontology_class<class_of_t<P>>
+constexpr void lock(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  skill_base& s = *p.ezs_owner;
+  s.pre += detail::state_is(p.ezs_index, compare_op::eq, {file, line});
+  s.hold += detail::state_is(p.ezs_index, compare_op::ne, {file, line});
+  s.post += detail::state_is(p.ezs_index, compare_op::eq, {file, line});
+  s.ezs_set_option(p.ezs_index, option_lock);
+}
+
+/// ParamOptions.Consume: the skill removes the element from the world model (post-condition
+/// `~ezs::generate(P)`: after success the parameter names no element).
+template <class P>
+requires ontology_class<class_of_t<P>>
+constexpr void consume(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  p.ezs_owner->post += detail::option_condition(condition_kind::generate, p.ezs_index, false, {file, line});
+  p.ezs_owner->ezs_set_option(p.ezs_index, option_consume);
+}
+
+/// ParamOptions.Unspecify: after success the parameter is unset (post-condition `~ezs::is_specified(P)`); the
+/// skill manager clears it, so later siblings do not receive its value.
+template <class P>
+requires requires(const P& p) {
+  p.ezs_owner;
+}
+constexpr void unspecify(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  p.ezs_owner->post += detail::option_condition(condition_kind::is_specified, p.ezs_index, false, {file, line});
+  p.ezs_owner->ezs_set_option(p.ezs_index, option_unspecify);
+}
+
+}  // namespace ezs
