@@ -324,15 +324,19 @@ constexpr std::uint32_t file_id(const char* file) {
 /// parameter per line). A hidden friend, found by argument-dependent lookup through a pointer to the skill, so that
 /// a skill extending another (deriving from it) still finds its base's parameters: a static member of the derived
 /// skill would hide the base's. What follows the name is the default value, if any.
-#define EZS_PARAM_(kind, Type, Name, ...)                                                                        \
-  struct ezs_param_##Name {                                                                                      \
-    static constexpr ::std::string_view name = #Name;                                                            \
-    using type = Type;                                                                                           \
-  };                                                                                                             \
-  friend auto ezs_param_tag(::ezs::line_tag<__LINE__, ::ezs::file_id(__FILE__)>, const void*)->ezs_param_##Name; \
-  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                                             \
-  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                                           \
-    this, __FILE__, __LINE__ __VA_OPT__(, __VA_ARGS__)                                                           \
+#define EZS_PARAM_(kind, Type, Name, ...)                                                                   \
+  struct ezs_param_##Name {                                                                                 \
+    static constexpr ::std::string_view name = #Name;                                                       \
+    using type = Type;                                                                                      \
+  };                                                                                                        \
+  [[maybe_unused]] friend constexpr auto ezs_param_tag(::ezs::line_tag<__LINE__, ::ezs::file_id(__FILE__)>, \
+                                                       const void*)                                         \
+      ->ezs_param_##Name {                                                                                  \
+    return {};                                                                                              \
+  }                                                                                                         \
+  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                                        \
+  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                                      \
+    this, __FILE__, __LINE__ __VA_OPT__(, __VA_ARGS__)                                                      \
   }
 
 #define EZS_CHECK_DEFAULT_(Type, ...)                                                                       \
