@@ -253,6 +253,40 @@ TEST_CASE("ezs::unspecify: the post-condition ~is_specified, no value for later 
   CHECK(result.status == Status::success);
 }
 
+namespace {
+// SkiROS2's modifyDescription: an extending skill changes the kind of a base parameter.
+struct DriveSomewhere : pe::Drive {
+  static constexpr std::string_view name = "drive_somewhere";
+  constexpr void description() {
+    Drive::description();
+    ezs::make_optional(TargetLocation);
+  }
+};
+struct PickWithAnyArm : pe::Pick {
+  static constexpr std::string_view name = "pick_with_any_arm";
+  constexpr void description() {
+    Pick::description();
+    ezs::make_inferred(Arm);  // then nothing links the arm and its gripper to the object
+  }
+};
+}  // namespace
+
+TEST_CASE("make_optional, make_inferred: the base's parameter gets the new kind, and the rules hold it to it") {
+  CHECK(param<pe::Drive>("TargetLocation").kind == ezs::param_kind::required);
+  CHECK(param<DriveSomewhere>("TargetLocation").kind == ezs::param_kind::optional);
+  CHECK(ezs::check_trace(ezs::skill_info_v<DriveSomewhere>).empty());
+  std::vector<std::string> problems;
+  for (const auto& p : ezs::check_trace(ezs::skill_info_v<PickWithAnyArm>))
+    problems.push_back(p.code + ": " + p.message.substr(0, p.message.find(" [")));
+  CHECK(problems == std::vector<std::string>{
+                        "unlinked-inferred: skill 'pick_with_any_arm': inferred parameter 'Arm' (rparts:ArmDevice) "
+                        "is not linked to a required or optional parameter by any pre-condition; it cannot be "
+                        "grounded",
+                        "unlinked-inferred: skill 'pick_with_any_arm': inferred parameter 'Gripper' "
+                        "(rparts:GripperEffector) is not linked to a required or optional parameter by any "
+                        "pre-condition; it cannot be grounded"});
+}
+
 TEST_CASE("the planning example runs: the robot bound, the camera locked while Locate runs, defaults applied") {
   const auto r = run(kScene, kTask);
   INFO(ezs::runtime::format_text(r->checked.report));

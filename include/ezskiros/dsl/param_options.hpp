@@ -1,6 +1,7 @@
-// SkiROS2's ParamOptions (Lock, Consume, Unspecify), written in description() as statements about a parameter:
-// `ezs::lock(Camera);`. Each adds the conditions SkiROS2's addParam adds for it, and marks the parameter so that
-// the skill manager does what SkiROS2's does (docs/skiros2-idioms.md#paramoptions).
+// What description() says about a parameter besides its conditions. SkiROS2's ParamOptions (Lock, Consume,
+// Unspecify): `ezs::lock(Camera);` adds the conditions SkiROS2's addParam adds for it, and marks the parameter so
+// that the skill manager does what SkiROS2's does (docs/skiros2-idioms.md#paramoptions). And what SkiROS2's
+// modifyDescription does to a base description's parameter: `ezs::make_inferred(Object);` in an extending skill.
 #pragma once
 
 #include <ezskiros/dsl/param.hpp>
@@ -63,6 +64,25 @@ requires requires(const P& p) {
 constexpr void unspecify(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
   p.ezs_owner->post += detail::option_condition(condition_kind::is_specified, p.ezs_index, false, {file, line});
   p.ezs_owner->ezs_set_option(p.ezs_index, option_unspecify);
+}
+
+/// In a skill that extends another (derives from it), after the base's description(): the base's parameter
+/// becomes required, optional or inferred (SkiROS2's modifyDescription changing a parameter's ParamTypes). The
+/// rules then hold the parameter to its new kind: an inferred one must be linked, a required one provided.
+template <class P>
+requires requires(const P& p) { p.ezs_owner; }
+constexpr void make_required(const P& p) {
+  p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::required);
+}
+template <class P>
+requires requires(const P& p) { p.ezs_owner; }
+constexpr void make_optional(const P& p) {
+  p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::optional);
+}
+template <class P>
+requires requires(const P& p) { p.ezs_owner; }
+constexpr void make_inferred(const P& p) {
+  p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::inferred);
 }
 
 }  // namespace ezs

@@ -71,6 +71,9 @@ class skill_base {
     records_[index].options = static_cast<std::uint8_t>(records_[index].options | option);
   }
 
+  /// Called by ezs::make_required, make_optional, make_inferred: an extending skill changes a base parameter's kind.
+  constexpr void ezs_set_kind(int index, param_kind kind) { records_[index].kind = kind; }
+
   /// Called by each parameter's constructor, in declaration order: the index is the parameter's identity in
   /// condition records.
   constexpr int ezs_register(const param_base* p) {
