@@ -26,7 +26,7 @@ count() {  # count REV CXX FILE [FLAGS]: instructions, summed over the driver an
   shift 3
   valgrind --tool=callgrind --callgrind-out-file=/dev/null --trace-children=yes "$cxx" -std=c++20 -fsyntax-only "$@" \
     -I"$work/$rev/include" -I"$work/$rev/skills/library/include" -I"$onto" "$file" 2>&1 |
-    awk '/Collected/ { s += $4 } END { print s }'
+    awk '/Collected/ { s += $4 } END { printf "%.0f\n", s }'
 }
 echo "old = $(git -C "$root" rev-parse --short "$OLD"), new = the working tree ($(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet || echo ', modified')); instructions, millions"
 printf "%-18s %-8s %-10s %-10s %-9s %-10s %-10s %-9s %-9s %-9s\n" case compiler old new change old_base new_base change old_ratio new_ratio

@@ -304,12 +304,14 @@ class param final : public subject<Class> {
   }
 };
 
-/// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by the file and line it was declared
-/// on (a skill that extends another may be written in another file).
+/// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by its line and a key of its file's
+/// name. The tags are hidden friends, functions of the skill's namespace, so two skills of one namespace declaring
+/// parameters on the same line of two files must differ in the key; a skill extending another may be written in
+/// another file.
 template <unsigned Line, std::uint32_t File>
 struct line_tag {};
 
-/// An identity of a source file name for line_tag (FNV-1a).
+/// The key of a source file's name for line_tag (FNV-1a).
 constexpr std::uint32_t file_id(const char* file) {
   std::uint32_t h = 2166136261u;
   for (; *file != 0; ++file) h = (h ^ static_cast<unsigned char>(*file)) * 16777619u;
@@ -321,9 +323,9 @@ constexpr std::uint32_t file_id(const char* file) {
 /// Declares a parameter. The name is written once: it names the member, the tag type and the string.
 /// __FILE__/__LINE__, not __builtin_LINE(): in a default member initializer the latter is the constructor's line.
 /// ezs_param_tag(line_tag<...>, skill*) lets compile-time checks name a parameter they found in a trace (one
-/// parameter per line). A hidden friend, found by argument-dependent lookup through a pointer to the skill, so that
-/// a skill extending another (deriving from it) still finds its base's parameters: a static member of the derived
-/// skill would hide the base's. What follows the name is the default value, if any.
+/// parameter per line). A hidden friend, found by argument-dependent lookup through the pointer to the skill, so
+/// that a skill extending another (deriving from it) still finds its base's parameters, which a static member of
+/// the derived skill would hide. What follows the name is the default value, if any.
 #define EZS_PARAM_(kind, Type, Name, ...)                                                                   \
   struct ezs_param_##Name {                                                                                 \
     static constexpr ::std::string_view name = #Name;                                                       \

@@ -70,17 +70,23 @@ constexpr void unspecify(const P& p, const char* file = __builtin_FILE(), unsign
 /// becomes required, optional or inferred (SkiROS2's modifyDescription changing a parameter's ParamTypes). The
 /// rules then hold the parameter to its new kind: an inferred one must be linked, a required one provided.
 template <class P>
-requires requires(const P& p) { p.ezs_owner; }
+requires requires(const P& p) {
+  p.ezs_owner;
+}
 constexpr void make_required(const P& p) {
   p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::required);
 }
 template <class P>
-requires requires(const P& p) { p.ezs_owner; }
+requires requires(const P& p) {
+  p.ezs_owner;
+}
 constexpr void make_optional(const P& p) {
   p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::optional);
 }
 template <class P>
-requires requires(const P& p) { p.ezs_owner; }
+requires requires(const P& p) {
+  p.ezs_owner;
+}
 constexpr void make_inferred(const P& p) {
   p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::inferred);
 }

@@ -61,15 +61,16 @@ struct param_record {
   std::string_view name;
   param_kind kind = param_kind::required;
   param_type type = param_type::element;
+  std::uint8_t options = 0;  // param_option bits (ezs::lock, ezs::consume, ezs::unspecify)
+  /// EZS_REQUIRED(Type, Name, value): SkiROS2's addParam default, the value the parameter has when nothing binds
+  /// it: default_literal, or (term parameters) the class or property default_term. A flag rather than a null
+  /// test of default_term: constant evaluation under ASan cannot compare inline variables' addresses (see
+  /// same_entity).
+  bool has_default = false;
   const class_node* cls = nullptr;  // element: its class; literal: its XSD datatype
   source_line at;
-  /// EZS_REQUIRED(Type, Name, value): SkiROS2's addParam default. The value the parameter has when nothing binds
-  /// it: a literal, or (term parameters) a class or property. A flag rather than a null test of default_term:
-  /// constant evaluation under ASan cannot compare inline variables' addresses (see same_entity).
-  bool has_default = false;
   literal_value default_literal;
   const entity_names* default_term = nullptr;
-  std::uint8_t options = 0;  // param_option bits (ezs::lock, ezs::consume, ezs::unspecify)
 };
 
 /// SkiROS2's ParamOptions, as bits of param_record::options: what the skill manager does with the parameter
@@ -121,15 +122,13 @@ struct condition_record {
   bool functional = false;                 // the property is owl:FunctionalProperty
   compare_op op = compare_op::eq;          // data
   std::uint8_t alternatives = 0;           // any_of: the records that follow and belong to it
+  bool from_option = false;                // added by ezs::lock & co.: the warnings on written ones skip it
   int subject = -1;                        // parameter index
   int object = -1;                         // parameter index (relation, abstract_relation)
   const entity_names* property = nullptr;  // relation, abstract_relation, data, has_property
   const entity_names* type = nullptr;      // on_type: the class the parameter must have
   literal_value value;                     // data
   source_line at;
-  /// Added by a parameter option (ezs::lock ...), not written as a condition: the warnings about written
-  /// conditions (a condition both pre and post) leave it alone.
-  bool from_option = false;
   /// Names the property and classes in a compile-time diagnostic about this condition (diagnostics.hpp).
   const diagnostic::condition_blame* blame = nullptr;
 };
