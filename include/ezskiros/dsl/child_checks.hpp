@@ -50,19 +50,22 @@ constexpr int closest_param(const skill_info& info, std::string_view name) {
   return best;
 }
 
-/// The tag type (`Place::ezs_param_PlacingLocation`) of parameter `I` of `Child`, found by its line.
+/// The tag type (`Place::ezs_param_PlacingLocation`) of parameter `I` of `Child`, found by its line among the
+/// hidden friends of `Child` and of the skills it extends (argument-dependent lookup through the pointer).
 template <class Child, int I>
 struct param_tag {
   using type = none;
 };
 template <class Child, int I>
-using line_tag_of = line_tag<skill_info_v<Child>.params[I].at.line, file_id(skill_info_v<Child>.params[I].at.file)>;
-template <class Child, int I>
 requires(I >= 0) && requires {
-  ezs_param_tag(line_tag_of<Child, I>{}, static_cast<const Child*>(nullptr));
+  ezs_param_tag(
+      line_tag<skill_info_v<Child>.params[I].at.line, __builtin_strlen(skill_info_v<Child>.params[I].at.file)>{},
+      static_cast<const Child*>(nullptr));
 }
 struct param_tag<Child, I> {
-  using type = decltype(ezs_param_tag(line_tag_of<Child, I>{}, static_cast<const Child*>(nullptr)));
+  using type = decltype(ezs_param_tag(
+      line_tag<skill_info_v<Child>.params[I].at.line, __builtin_strlen(skill_info_v<Child>.params[I].at.file)>{},
+      static_cast<const Child*>(nullptr)));
 };
 
 template <class Child, std::size_t... I>

@@ -294,29 +294,23 @@ class param final : public subject<Class> {
 
  private:
   static constexpr param_record record(const char* file, unsigned line) {
-    param_record r{};
-    r.name = Tag::name;
-    r.kind = Kind;
-    r.type = param_type_of<Class>();
-    r.cls = &class_node_of<Class>;
-    r.at = {file, line};
-    return r;
+    return {.name = Tag::name,
+            .kind = Kind,
+            .type = param_type_of<Class>(),
+            .options = 0,
+            .has_default = false,
+            .cls = &class_node_of<Class>,
+            .at = {file, line},
+            .default_literal = {},
+            .default_term = nullptr};
   }
 };
 
-/// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by its line and a key of its file's
-/// name. The tags are hidden friends, functions of the skill's namespace, so two skills of one namespace declaring
-/// parameters on the same line of two files must differ in the key; a skill extending another may be written in
-/// another file.
-template <unsigned Line, std::uint32_t File>
+/// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by the line it was declared on and
+/// the length of its file's name (free where it is declared, a builtin where it is looked up; hashing the name
+/// cost clang++ 12% of the skill library's compile time).
+template <unsigned Line, std::size_t FileLength>
 struct line_tag {};
-
-/// The key of a source file's name for line_tag (FNV-1a).
-constexpr std::uint32_t file_id(const char* file) {
-  std::uint32_t h = 2166136261u;
-  for (; *file != 0; ++file) h = (h ^ static_cast<unsigned char>(*file)) * 16777619u;
-  return h;
-}
 
 }  // namespace ezs
 
@@ -325,20 +319,23 @@ constexpr std::uint32_t file_id(const char* file) {
 /// ezs_param_tag(line_tag<...>, skill*) lets compile-time checks name a parameter they found in a trace (one
 /// parameter per line). A hidden friend, found by argument-dependent lookup through the pointer to the skill, so
 /// that a skill extending another (deriving from it) still finds its base's parameters, which a static member of
-/// the derived skill would hide. What follows the name is the default value, if any.
-#define EZS_PARAM_(kind, Type, Name, ...)                                                                   \
-  struct ezs_param_##Name {                                                                                 \
-    static constexpr ::std::string_view name = #Name;                                                       \
-    using type = Type;                                                                                      \
-  };                                                                                                        \
-  [[maybe_unused]] friend constexpr auto ezs_param_tag(::ezs::line_tag<__LINE__, ::ezs::file_id(__FILE__)>, \
-                                                       const void*)                                         \
-      ->ezs_param_##Name {                                                                                  \
-    return {};                                                                                              \
-  }                                                                                                         \
-  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                                        \
-  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                                      \
-    this, __FILE__, __LINE__ __VA_OPT__(, __VA_ARGS__)                                                      \
+/// the derived skill would hide. A template, so that the friends of two skills of one namespace, on the same line
+/// of two files, are two functions (their return types differ). Limitation: a skill extending another, with a
+/// parameter on the same line as one of the base's, in a file whose name has the same length, makes the lookup
+/// ambiguous (docs/skiros2-idioms.md#extending-a-description). What follows the name is the default value, if any.
+#define EZS_PARAM_(kind, Type, Name, ...)                                                           \
+  struct ezs_param_##Name {                                                                         \
+    static constexpr ::std::string_view name = #Name;                                               \
+    using type = Type;                                                                              \
+  };                                                                                                \
+  template <class = void>                                                                           \
+  friend constexpr auto ezs_param_tag(::ezs::line_tag<__LINE__, sizeof(__FILE__) - 1>, const void*) \
+      ->ezs_param_##Name {                                                                          \
+    return {};                                                                                      \
+  }                                                                                                 \
+  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                                \
+  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                              \
+    this, __FILE__, __LINE__ __VA_OPT__(, __VA_ARGS__)                                              \
   }
 
 #define EZS_CHECK_DEFAULT_(Type, ...)                                                                       \
