@@ -75,12 +75,9 @@ class WmMoveObjectImpl : public ezs::runtime::PrimitiveOf<sl::WmMoveObject> {
   }
 };
 
-template <class I>
-std::pair<std::string, ezs::runtime::PrimitiveFactory> implementation() {
-  return {std::string(I::skill_type::name), [] { return std::make_unique<I>(); }};
-}
 std::map<std::string, ezs::runtime::PrimitiveFactory> implementations() {
-  return {implementation<WaitImpl>(), implementation<WmSetRelationImpl>(), implementation<WmMoveObjectImpl>()};
+  return {ezs::runtime::implementation_of<WaitImpl>(), ezs::runtime::implementation_of<WmSetRelationImpl>(),
+          ezs::runtime::implementation_of<WmMoveObjectImpl>()};
 }
 
 ezs::runtime::SkillRegistry registry() {
@@ -247,7 +244,7 @@ TEST_CASE("ezs::unspecify: the post-condition ~is_specified, no value for later 
   ezs::runtime::WorldModel world(onto);
   ezs_test::FakeEnvironment env;
   WorldLog log;
-  ezs::runtime::Executor executor({implementation<PlanAndForgetImpl>()}, world, env, log);
+  ezs::runtime::Executor executor({ezs::runtime::implementation_of<PlanAndForgetImpl>()}, world, env, log);
   const auto result = executor.run(trees, 10);
   CHECK(result.failure.empty());
   CHECK(result.status == Status::success);

@@ -4,6 +4,7 @@
 // modifyDescription does to a base description's parameter: `ezs::make_inferred(Object);` in an extending skill.
 #pragma once
 
+#include <ezskiros/dsl/conditions.hpp>
 #include <ezskiros/dsl/param.hpp>
 
 namespace ezs {
@@ -13,23 +14,34 @@ namespace detail {
 inline constexpr entity_names state_property{"skiros:StateProperty",
                                              "http://rvmi.aau.dk/ontologies/skiros.owl#StateProperty"};
 
-constexpr condition option_condition(condition_kind kind, int subject, bool positive, source_line at) {
-  condition_record r{};
-  r.kind = kind;
-  r.subject = subject;
-  r.positive = positive;
-  r.at = at;
-  r.from_option = true;
-  return {r};
-}
-constexpr condition state_is(int subject, compare_op op, source_line at) {
-  condition c = option_condition(condition_kind::data, subject, true, at);
-  c.ezs_record.property = &state_property;
-  c.ezs_record.op = op;
-  c.ezs_record.value.kind = value_kind::string;
-  c.ezs_record.value.text = "Idle";
+/// The values of skiros:StateProperty a lock tests for and writes (SkiROS2's Lock tests for "Idle").
+inline constexpr const char* state_idle = "Idle";
+inline constexpr const char* state_busy = "Busy";
+
+/// A condition an option adds: marked, so that the warnings about written conditions leave it alone.
+constexpr condition from_option(condition c) {
+  c.ezs_record.from_option = true;
   return c;
 }
+/// `P.StateProperty() op "Idle"`, written without the generated property type (the DSL does not include it).
+constexpr condition state_is(int subject, compare_op op, source_line at) {
+  condition_record r{};
+  r.kind = condition_kind::data;
+  r.subject = subject;
+  r.property = &state_property;
+  r.op = op;
+  r.value.kind = value_kind::string;
+  r.value.text = state_idle;
+  r.at = at;
+  return from_option({r});
+}
+
+/// What the options take: a parameter of the skill whose description() is running.
+template <class P>
+concept skill_parameter = requires(const P& p) {
+  p.ezs_owner;
+  p.ezs_index;
+};
 }  // namespace detail
 
 /// ParamOptions.Lock: the element is a device only one skill may use at a time. Pre- and post-condition
@@ -51,42 +63,30 @@ constexpr void lock(const P& p, const char* file = __builtin_FILE(), unsigned li
 template <class P>
 requires ontology_class<class_of_t<P>>
 constexpr void consume(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
-  p.ezs_owner->post += detail::option_condition(condition_kind::generate, p.ezs_index, false, {file, line});
+  p.ezs_owner->post += detail::from_option(~generate(p, file, line));
   p.ezs_owner->ezs_set_option(p.ezs_index, option_consume);
 }
 
 /// ParamOptions.Unspecify: after success the parameter is unset (post-condition `~ezs::is_specified(P)`); the
 /// skill manager clears it, so later siblings do not receive its value.
-template <class P>
-requires requires(const P& p) {
-  p.ezs_owner;
-}
+template <detail::skill_parameter P>
 constexpr void unspecify(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
-  p.ezs_owner->post += detail::option_condition(condition_kind::is_specified, p.ezs_index, false, {file, line});
+  p.ezs_owner->post += detail::from_option(~is_specified(p, file, line));
   p.ezs_owner->ezs_set_option(p.ezs_index, option_unspecify);
 }
 
 /// In a skill that extends another (derives from it), after the base's description(): the base's parameter
 /// becomes required, optional or inferred (SkiROS2's modifyDescription changing a parameter's ParamTypes). The
 /// rules then hold the parameter to its new kind: an inferred one must be linked, a required one provided.
-template <class P>
-requires requires(const P& p) {
-  p.ezs_owner;
-}
+template <detail::skill_parameter P>
 constexpr void make_required(const P& p) {
   p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::required);
 }
-template <class P>
-requires requires(const P& p) {
-  p.ezs_owner;
-}
+template <detail::skill_parameter P>
 constexpr void make_optional(const P& p) {
   p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::optional);
 }
-template <class P>
-requires requires(const P& p) {
-  p.ezs_owner;
-}
+template <detail::skill_parameter P>
 constexpr void make_inferred(const P& p) {
   p.ezs_owner->ezs_set_kind(p.ezs_index, param_kind::inferred);
 }

@@ -94,16 +94,12 @@ class GripperCloseImpl : public PrimitiveOf<GripperClose> {
   }
 };
 
-template <class I>
-std::pair<std::string, runtime::PrimitiveFactory> implementation() {
-  return {std::string(I::skill_type::name), [] { return std::make_unique<I>(); }};
-}
-
 }  // namespace
 
 std::map<std::string, runtime::PrimitiveFactory> primitives() {
   std::map<std::string, runtime::PrimitiveFactory> all = world_model_primitives();
-  all.insert({implementation<MoveArmImpl>(), implementation<GripperOpenImpl>(), implementation<GripperCloseImpl>()});
+  all.insert({runtime::implementation_of<MoveArmImpl>(), runtime::implementation_of<GripperOpenImpl>(),
+              runtime::implementation_of<GripperCloseImpl>()});
   return all;
 }
 

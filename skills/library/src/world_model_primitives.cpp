@@ -60,16 +60,11 @@ class WmAddElementImpl : public PrimitiveOf<WmAddElement> {
   }
 };
 
-template <class I>
-std::pair<std::string, runtime::PrimitiveFactory> implementation() {
-  return {std::string(I::skill_type::name), [] { return std::make_unique<I>(); }};
-}
-
 }  // namespace
 
 std::map<std::string, runtime::PrimitiveFactory> world_model_primitives() {
-  return {implementation<WmMoveObjectImpl>(), implementation<WmSetRelationImpl>(),
-          implementation<WmSetPropertiesImpl>(), implementation<WmAddElementImpl>()};
+  return {runtime::implementation_of<WmMoveObjectImpl>(), runtime::implementation_of<WmSetRelationImpl>(),
+          runtime::implementation_of<WmSetPropertiesImpl>(), runtime::implementation_of<WmAddElementImpl>()};
 }
 
 }  // namespace ezs::library

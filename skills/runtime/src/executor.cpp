@@ -34,10 +34,13 @@ std::string PrimitiveContext::create(int index, const std::string& class_iri, co
   if (index >= 0 && static_cast<std::size_t>(index) < params.size()) params[static_cast<std::size_t>(index)] = id;
   return id;
 }
+void set_value_reported(WorldModel& world, ExecutionObserver& observer, double time, const std::string& id,
+                        const std::string& property, const Literal& value) {
+  if (world.set_value(id, property, value))
+    observer.on_world_change(time, "= " + world.curie(id) + " " + world.curie(property) + " \"" + value.lexical + "\"");
+}
 void PrimitiveContext::set_value(const std::string& id, const std::string& p, const Literal& v) const {
-  if (world.set_value(id, p, v))
-    observer.on_world_change(environment.time(),
-                             "= " + world.curie(id) + " " + world.curie(p) + " \"" + v.lexical + "\"");
+  set_value_reported(world, observer, environment.time(), id, p, v);
 }
 
 /// Builds the running tree from the launch's records, before the first tick.

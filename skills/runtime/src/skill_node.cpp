@@ -5,14 +5,12 @@
 
 #include "ezskiros/runtime/condition_eval.hpp"
 #include "ezskiros/runtime/literals.hpp"
+#include "ezskiros/runtime/primitive.hpp"
 
 namespace ezs::runtime {
 
 namespace {
 const char* const kSetNames[3] = {"pre-condition ", "hold-condition ", "post-condition "};
-// The values of skiros:StateProperty a lock writes (SkiROS2's Lock tests for "Idle").
-const char* const kBusy = "Busy";
-const char* const kIdle = "Idle";
 }  // namespace
 
 SkillNode::SkillNode(RunContext& run, std::string path, const skill_info& skill, WorldModel& world,
@@ -91,7 +89,7 @@ Status SkillNode::on_start() {
   if (const int i = first_false(0); i >= 0)
     return fail(kSetNames[0] + condition_text(skill_.sets[0][i], skill_.params, skill_.param_count) + " does not hold");
   if (!implementation_ && children_.empty()) return fail("compound skill without a tree");
-  set_locks(kBusy);
+  set_locks(detail::state_busy);
   if (!implementation_) return Status::running;
   primitive_ = implementation_();
   context_ = std::make_unique<PrimitiveContext>(
@@ -99,7 +97,7 @@ Status SkillNode::on_start() {
   primitive_active_ = true;
   if (primitive_->on_start(*context_) == Status::failure) {
     end_primitive();
-    set_locks(kIdle);
+    set_locks(detail::state_idle);
     return fail(primitive_->failure);
   }
   return Status::running;
@@ -120,7 +118,7 @@ Status SkillNode::on_tick() {
     s = children_.front()->tick();
   }
   if (s == Status::running) return s;
-  set_locks(kIdle);
+  set_locks(detail::state_idle);
   if (s == Status::failure) return fail(primitive_ ? primitive_->failure : std::string("child failed"));
   // ParamOptions.Unspecify: the value is gone before the post-conditions (~is_specified) are checked.
   for (std::size_t p = 0; p < skill_.param_count; ++p)
@@ -141,17 +139,15 @@ void SkillNode::on_preempt(const std::string& why) {
     primitive_->on_preempt(*context_);
     end_primitive();
   }
-  set_locks(kIdle);
+  set_locks(detail::state_idle);
 }
 
 void SkillNode::set_locks(const char* state) {
-  for (std::size_t p = 0; p < skill_.param_count; ++p) {
-    if ((skill_.params[p].options & option_lock) == 0 || binding_[p].empty()) continue;
-    const std::string property(detail::state_property.iri);
-    if (world_.set_value(binding_[p], property, Literal{state, "http://www.w3.org/2001/XMLSchema#string"}))
-      run_.observer.on_world_change(
-          environment_.time(), "= " + world_.curie(binding_[p]) + " " + world_.curie(property) + " \"" + state + "\"");
-  }
+  const std::string property(detail::state_property.iri);
+  for (std::size_t p = 0; p < skill_.param_count; ++p)
+    if ((skill_.params[p].options & option_lock) != 0 && !binding_[p].empty())
+      set_value_reported(world_, run_.observer, environment_.time(), binding_[p], property,
+                         {state, "http://www.w3.org/2001/XMLSchema#string"});
 }
 
 void SkillNode::end_primitive() {

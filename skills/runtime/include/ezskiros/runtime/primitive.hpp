@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <ezskiros/dsl/skill_info.hpp>
 
@@ -79,5 +80,16 @@ template <class T>
 concept primitive_implementation = std::derived_from<T, Primitive> && requires {
   typename T::skill_type;
 } && std::derived_from<T, PrimitiveOf<typename T::skill_type>>;
+
+/// The executor's entry for implementation I: its skill's name and a factory (Executor's primitives map).
+template <primitive_implementation I>
+std::pair<std::string, PrimitiveFactory> implementation_of() {
+  return {std::string(I::skill_type::name), [] { return std::make_unique<I>(); }};
+}
+
+/// Sets a functional data value in the world model and reports it to the observer ("= id property \"value\""),
+/// as every change the executor makes is reported: what a primitive's set_value and a lock do.
+void set_value_reported(WorldModel& world, ExecutionObserver& observer, double time, const std::string& id,
+                        const std::string& property, const Literal& value);
 
 }  // namespace ezs::runtime
