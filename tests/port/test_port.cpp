@@ -75,9 +75,34 @@ class WmMoveObjectImpl : public ezs::runtime::PrimitiveOf<sl::WmMoveObject> {
   }
 };
 
+// SkiROS2's addChild(child, latch=True): probe starts only if pick_fake's post-conditions still hold, read with
+// probe's own Object (a parameter of the same name) and pick_fake's Gripper (probe has none).
+struct Probe : ezs::Skill<Probe> {
+  static constexpr std::string_view name = "probe";
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+};
+class ProbeImpl : public ezs::runtime::PrimitiveOf<Probe> {
+ public:
+  Status execute(ezs::runtime::PrimitiveContext&) override { return Status::success; }
+};
+constexpr unsigned kLatchLine = __LINE__ + 9;  // the ezs::latch call
+struct PickAndProbe : ezs::Skill<PickAndProbe> {
+  static constexpr std::string_view name = "pick_and_probe";
+  EZS_REQUIRED(skiros::Product, Picked);
+  EZS_REQUIRED(skiros::Product, Probed);
+  EZS_REQUIRED(rparts::ArmDevice, Arm);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<pe::PickFake>(ezs::remap<"Object">(Picked)),
+                         ezs::latch(ezs::child<Probe>(ezs::remap<"Object">(Probed))));
+  }
+};
+EZS_SKILL_CHECK(PickAndProbe);
+
 std::map<std::string, ezs::runtime::PrimitiveFactory> implementations() {
   return {ezs::runtime::implementation_of<WaitImpl>(), ezs::runtime::implementation_of<WmSetRelationImpl>(),
-          ezs::runtime::implementation_of<WmMoveObjectImpl>()};
+          ezs::runtime::implementation_of<WmMoveObjectImpl>(), ezs::runtime::implementation_of<ProbeImpl>()};
 }
 
 ezs::runtime::SkillRegistry registry() {
@@ -89,6 +114,8 @@ ezs::runtime::SkillRegistry registry() {
   r.add<pe::DriveFake>();
   r.add<pe::PickFake>();
   r.add<pe::PlaceFake>();
+  r.add<Probe>(true);
+  r.add<PickAndProbe>();
   return r;
 }
 
@@ -363,4 +390,69 @@ TEST_CASE("the robot parameter needs one robot in the world model: none or two a
   CHECK(two->result.failure.find("robot parameter 'Robot': the world model has 2 elements of class sumo:Agent "
                                  "(cora:Robot-3, cora:Robot-8), and the skill manager runs one robot") !=
         std::string::npos);
+}
+
+TEST_CASE("ezs::latch: the previous sibling's post-conditions are checked before the child starts") {
+  const ezs::any_tree t = ezs::tree_of<PickAndProbe>();
+  REQUIRE(t.nodes.size() == 3);
+  CHECK_FALSE(t.nodes[1].latched);
+  CHECK(t.nodes[2].latched);
+  CHECK(t.nodes[2].at.line == kLatchLine);
+  std::string scene = kScene;  // the robot at the object's container, a second object elsewhere
+  scene.replace(scene.find("skiros:at skiros:Container-2"), 28, "skiros:at skiros:Container-1");
+  scene += "skiros:Product-8 a skiros:Product .\nskiros:Container-2 skiros:contain skiros:Product-8 .\n";
+  const std::string task = R"(<task name="t">
+  <skill type="pick_and_probe" Picked="skiros:Product-7" Probed="skiros:Product-7" Arm="rparts:ArmDevice-4"/>
+</task>
+)";
+  // Probe is given the object pick_fake put in the gripper: the latched conditions hold.
+  {
+    auto r = run(scene, task);
+    REQUIRE_FALSE(r->checked.report.has_errors());
+    CHECK(r->result.failure.empty());
+    CHECK(r->result.status == Status::success);
+  }
+  // Another object: the gripper does not hold it, so probe does not start. Its own Object reads the condition.
+  std::string other = task;
+  other.replace(other.find("Probed=\"skiros:Product-7\""), 25, "Probed=\"skiros:Product-8\"");
+  auto r = run(scene, other);
+  REQUIRE_FALSE(r->checked.report.has_errors());
+  CHECK(r->result.status == Status::failure);
+  const unsigned post_line = ezs::skill_info_v<pe::Pick>.sets[2][1].at.line;  // Gripper.contain(Object)
+  CHECK(r->result.failure ==
+        "t/pick_and_probe@2/sequence#0/probe#2: cannot start: latched post-condition "
+        "Gripper.skiros:contain(Object) (line " +
+            std::to_string(post_line) + ") of 'pick_fake' does not hold");
+}
+
+namespace {
+// A latch the compiler cannot see: the processor comes from configuration.
+constexpr unsigned kConfiguredLatchLine = __LINE__ + 7;
+struct ConfiguredLatch : ezs::Skill<ConfiguredLatch> {
+  static constexpr std::string_view name = "configured_latch";
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::LaunchConfig& c) const {
+    auto first = ezs::child<sl::Wait>(ezs::specify<"Duration">(1.0));
+    if (c.get("processor", "sequence") == "parallel_ff")
+      return ezs::parallel_ff(first, ezs::latch(ezs::child<sl::Wait>()));
+    return ezs::sequence(first, ezs::latch(ezs::child<sl::Wait>()));
+  }
+};
+}  // namespace
+
+TEST_CASE("latch: a latch outside a sequence in a tree built at launch is a launch error naming its line") {
+  ezs::runtime::SkillRegistry skills;
+  skills.add<sl::Wait>(true);
+  skills.add<ConfiguredLatch>();
+  ezs::runtime::Report fine;
+  CHECK(ezs::runtime::build_launch_trees(nullptr, skills, {}, fine).runnable);
+  CHECK(fine.problems.empty());
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(nullptr, skills, {{"processor", "parallel_ff"}}, report);
+  CHECK_FALSE(trees.runnable);
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].code == "latch");
+  CHECK(report.problems[0].line == static_cast<int>(kConfiguredLatchLine));
+  CHECK(report.problems[0].message ==
+        "compound skill 'configured_latch': ezs::latch(wait) needs a skill just before it in a sequence");
 }

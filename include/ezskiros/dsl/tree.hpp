@@ -48,6 +48,7 @@ struct binding_record {
 
 struct node_record {
   node_kind kind = node_kind::skill;
+  bool latched = false;               // ezs::latch: the previous sibling's post-conditions are pre-conditions too
   int retries = 0;                    // retry_on_fail
   const skill_info* skill = nullptr;  // skill
   int first_binding = 0;
@@ -217,6 +218,27 @@ constexpr tree<1, 6> child(const A1& a1, const A2& a2, const A3& a3, const A4& a
   return detail::make_child<Child>(a1, a2, a3, a4, a5, a6);
 }
 
+/// SkiROS2's `addChild(child, latch=True)`: the previous sibling's post-conditions become pre-conditions of this
+/// child, so it starts only if what the previous sibling established still holds. They are read with this
+/// child's parameters where it has one of the same name, else with the previous sibling's. Only for a skill
+/// that follows a skill in a sequence (checked where the sequence is built; docs/processors.md#latch).
+template <std::size_t B>
+constexpr tree<1, B> latch(tree<1, B> child, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  if (__builtin_is_constant_evaluated() && child.nodes[0].kind != node_kind::skill)
+    diagnostic::latch_needs_a_skill_after_a_skill_in_a_sequence__see_troubleshooting_md_latch();
+  child.nodes[0].latched = true;
+  if (child.nodes[0].at.line == 0) child.nodes[0].at = {file, line};  // a child without bindings has none
+  return child;
+}
+
+/// Where a latch may stand: on a skill node, in a sequence, after a skill node (SkiROS2 latches to the child
+/// before; in a selector that one failed, in a parallel it has just started).
+constexpr bool latch_fits(node_kind processor, const node_record* previous, const node_record& child) {
+  return !child.latched ||
+         (child.kind == node_kind::skill && previous != nullptr && previous->kind == node_kind::skill &&
+          (processor == node_kind::sequence || processor == node_kind::sequence_star));
+}
+
 namespace detail {
 template <std::size_t N, std::size_t B, std::size_t CN, std::size_t CB>
 constexpr void append(tree<N, B>& out, std::size_t& n, std::size_t& b, int& previous, const tree<CN, CB>& c) {
@@ -229,6 +251,10 @@ constexpr void append(tree<N, B>& out, std::size_t& n, std::size_t& b, int& prev
     out.nodes[n + i] = r;
   }
   for (std::size_t i = 0; i < CB; ++i) out.bindings[b + i] = c.bindings[i];
+  if (__builtin_is_constant_evaluated() &&
+      !latch_fits(out.nodes[0].kind, previous >= 0 ? &out.nodes[static_cast<std::size_t>(previous)] : nullptr,
+                  c.nodes[0]))
+    diagnostic::latch_needs_a_skill_after_a_skill_in_a_sequence__see_troubleshooting_md_latch();
   if (previous >= 0) out.nodes[static_cast<std::size_t>(previous)].next_sibling = offset;
   previous = offset;
   n += CN;

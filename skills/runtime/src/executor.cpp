@@ -60,8 +60,14 @@ class Executor::Builder {
     entries.push_back({path, parent_path, processor_name(r.kind), r.kind == node_kind::skill ? name : ""});
     if (r.kind != node_kind::skill) {
       auto node = make_processor(r.kind, r.retries, run_, path);
-      for (int c = r.first_child; c >= 0; c = t.nodes[static_cast<std::size_t>(c)].next_sibling)
-        node->add_child(build(t, c, scope, path, task_level, depth));
+      const SkillNode* previous = nullptr;  // the sibling a latched child reads (ezs::latch)
+      for (int c = r.first_child; c >= 0; c = t.nodes[static_cast<std::size_t>(c)].next_sibling) {
+        std::unique_ptr<BehaviourNode> child = build(t, c, scope, path, task_level, depth);
+        auto* skill = dynamic_cast<SkillNode*>(child.get());
+        if (skill != nullptr && t.nodes[static_cast<std::size_t>(c)].latched) skill->latch_to(previous);
+        previous = skill;
+        node->add_child(std::move(child));
+      }
       return node;
     }
     const any_tree* compound = trees_.tree_of(r.skill);

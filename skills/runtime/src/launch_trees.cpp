@@ -151,16 +151,33 @@ class CycleFinder {
   }
 };
 
-/// A tree built at launch can carry what the compiler would have refused: a retry count out of range.
-bool retry_counts_in_range(const skill_info& owner, const any_tree& t, Report& report) {
+/// A tree built at launch can carry what the compiler would have refused where the tree is built: a retry count
+/// out of range, a latch with no skill before it in a sequence.
+bool built_as_the_compiler_requires(const skill_info& owner, const any_tree& t, Report& report) {
   bool ok = true;
-  for (const auto& n : t.nodes)
+  const std::string skill = "compound skill '" + std::string(owner.name) + "': ";
+  for (const auto& n : t.nodes) {
     if (n.kind == node_kind::retry_on_fail && (n.retries < 0 || n.retries > max_retries)) {
       report.error("retry-count", n.at.file, static_cast<int>(n.at.line),
-                   "compound skill '" + std::string(owner.name) + "': retry_on_fail(" + std::to_string(n.retries) +
-                       ", ...) needs 0.." + std::to_string(max_retries) + " retries");
+                   skill + "retry_on_fail(" + std::to_string(n.retries) + ", ...) needs 0.." +
+                       std::to_string(max_retries) + " retries");
       ok = false;
     }
+    const node_record* previous = nullptr;
+    for (int c = n.kind == node_kind::skill ? -1 : n.first_child; c >= 0;
+         c = t.nodes[static_cast<std::size_t>(c)].next_sibling) {
+      const node_record& child = t.nodes[static_cast<std::size_t>(c)];
+      if (!latch_fits(n.kind, previous, child)) {
+        report.error("latch", child.at.file, static_cast<int>(child.at.line),
+                     skill + "ezs::latch(" +
+                         (child.kind == node_kind::skill ? std::string(child.skill->name)
+                                                         : "a " + std::string(processor_name(child.kind))) +
+                         ") needs a skill just before it in a sequence");
+        ok = false;
+      }
+      previous = &child;
+    }
+  }
   return ok;
 }
 
@@ -169,7 +186,7 @@ bool retry_counts_in_range(const skill_info& owner, const any_tree& t, Report& r
 LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, const LaunchConfig& config,
                                Report& report) {
   LaunchTrees out;
-  bool retries_ok = true;
+  bool structure_ok = true;
   for (const auto& name : skills.names()) {
     const RegisteredSkill& s = *skills.find(name);
     if (!s.compound) continue;
@@ -177,16 +194,16 @@ LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, co
     const LaunchConfig c = config.traced();
     try {
       const any_tree& t = out.compounds.emplace(s.info, s.tree(c)).first->second;
-      retries_ok = retry_counts_in_range(*s.info, t, report) && retries_ok;
+      structure_ok = built_as_the_compiler_requires(*s.info, t, report) && structure_ok;
     } catch (const std::exception& e) {  // a configured value expand() could not use (std::stoi, ...)
       const source_line at = c.uses().empty() ? source_line{} : c.uses().back().at;
       report.error("configured-tree", at.file, static_cast<int>(at.line),
                    "compound skill '" + std::string(s.info->name) + "': expand() threw \"" + e.what() +
                        "\" after reading the configuration here");
-      retries_ok = false;
+      structure_ok = false;
     }
   }
-  out.runnable = CycleFinder(out, report).run() && retries_ok;
+  out.runnable = CycleFinder(out, report).run() && structure_ok;
   if (task != nullptr) {
     out.task.emplace();
     out.task->name = task->name;

@@ -78,6 +78,23 @@ int SkillNode::first_false(int k) const {
   return -1;
 }
 
+std::string SkillNode::latch_failure() const {
+  const skill_info& other = latched_to_->skill_;
+  Binding b = latched_to_->binding_;
+  b.resize(other.param_count);
+  for (std::size_t p = 0; p < other.param_count; ++p)
+    if (const int own = skill_.param_index(other.params[p].name); own >= 0 && !binding_[own].empty())
+      b[p] = binding_[own];
+  const condition_record* set = other.sets[2];
+  for (std::size_t i = 0; i < other.set_sizes[2]; ++i) {
+    if (evaluate(world_, set, i, b) == Truth::no)
+      return "latched post-condition " + condition_text(set[i], other.params, other.param_count) + " (line " +
+             std::to_string(set[i].at.line) + ") of '" + std::string(other.name) + "' does not hold";
+    if (set[i].kind == condition_kind::any_of) i += set[i].alternatives;
+  }
+  return {};
+}
+
 Status SkillNode::on_start() {
   shared_.clear();
   const GroundingResult g = ground(skill_, world_, from_parent());
@@ -88,6 +105,8 @@ Status SkillNode::on_start() {
       return fail("required parameter '" + std::string(skill_.params[i].name) + "' has no value");
   if (const int i = first_false(0); i >= 0)
     return fail(kSetNames[0] + condition_text(skill_.sets[0][i], skill_.params, skill_.param_count) + " does not hold");
+  if (latched_to_ != nullptr)
+    if (const std::string why = latch_failure(); !why.empty()) return fail("cannot start: " + why);
   if (!implementation_ && children_.empty()) return fail("compound skill without a tree");
   set_locks(detail::state_busy);
   if (!implementation_) return Status::running;

@@ -2,8 +2,9 @@
 //   - start: its parameters come from its bindings (a remap reads the parent's parameter, a specify is the
 //     value written), else from the parent's parameter of the same name, else from what an earlier sibling
 //     grounded under that name; the inferred ones are grounded in the world model; a required parameter
-//     without a value or a pre-condition that does not hold fails it before anything moves. A primitive's
-//     on_start runs; a compound's tree starts on the same tick.
+//     without a value or a pre-condition that does not hold fails it before anything moves, and so does, for a
+//     latched node (ezs::latch), a post-condition of the sibling before it. A primitive's on_start runs; a
+//     compound's tree starts on the same tick.
 //   - every tick: a hold-condition that does not hold preempts what runs below it and fails the node; else
 //     the primitive's execute (or the compound's tree) is ticked once.
 //   - success: the post-conditions must hold, else failure; the parameters it grounded become available to
@@ -39,6 +40,9 @@ class SkillNode final : public BehaviourNode {
   /// The scope of the compound's own tree.
   [[nodiscard]] Scope scope() { return {skill_.params, skill_.param_count, &binding_, &shared_}; }
   [[nodiscard]] const skill_info& skill() const { return skill_; }
+  /// ezs::latch: `previous`'s post-conditions are pre-conditions of this node too, read with this node's
+  /// parameter of the same name where it has one, else with `previous`'s value.
+  void latch_to(const SkillNode* previous) { latched_to_ = previous; }
 
  protected:
   Status on_start() override;
@@ -59,6 +63,7 @@ class SkillNode final : public BehaviourNode {
   std::unique_ptr<Primitive> primitive_;
   std::unique_ptr<PrimitiveContext> context_;
   bool primitive_active_ = false;  // between on_start and on_end
+  const SkillNode* latched_to_ = nullptr;
 
   Binding from_parent() const;
   void end_primitive();
@@ -66,6 +71,8 @@ class SkillNode final : public BehaviourNode {
   void set_locks(const char* state);
   /// The first condition of set `k` that does not hold, or -1.
   int first_false(int k) const;
+  /// Why the latched sibling's post-conditions do not hold, or empty.
+  std::string latch_failure() const;
 };
 
 }  // namespace ezs::runtime
