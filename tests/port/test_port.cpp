@@ -456,3 +456,98 @@ TEST_CASE("latch: a latch outside a sequence in a tree built at launch is a laun
   CHECK(report.problems[0].message ==
         "compound skill 'configured_latch': ezs::latch(wait) needs a skill just before it in a sequence");
 }
+
+namespace {
+// SkiROS2's BbUnsetParam: what the generator produced is forgotten before the second note.
+std::vector<std::string> noted;
+struct Note : ezs::Skill<Note> {
+  static constexpr std::string_view name = "note";
+  EZS_OPTIONAL(ezs::xsd::string, Trajectory);
+  constexpr void description() {}
+};
+class NoteImpl : public ezs::runtime::PrimitiveOf<Note> {
+ public:
+  Status execute(ezs::runtime::PrimitiveContext& c) override {
+    noted.push_back(c[skill.Trajectory]);
+    return Status::success;
+  }
+};
+class GeneratorImpl : public ezs::runtime::PrimitiveOf<port::simple_params_example::TrajectoryGenerator> {
+ public:
+  Status execute(ezs::runtime::PrimitiveContext& c) override {
+    c.params[static_cast<std::size_t>(skill.Trajectory.ezs_index)] = "0.1 0.2 0.3";
+    return Status::success;
+  }
+};
+struct NoteTwice : ezs::Skill<NoteTwice> {
+  static constexpr std::string_view name = "note_twice";
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<port::simple_params_example::TrajectoryGenerator>(), ezs::child<Note>(),
+                         ezs::unset<"Trajectory">(), ezs::child<Note>());
+  }
+};
+EZS_SKILL_CHECK(NoteTwice);
+}  // namespace
+
+TEST_CASE("ezs::unset: the children after it do not get what earlier children produced under the key") {
+  using port::simple_params_example::AsyncTrajectoryCoordinator;
+  using port::simple_params_example::TrajectoryConsumer;
+  using port::simple_params_example::TrajectoryGenerator;
+  const ezs::skill_info& parent = ezs::skill_info_v<AsyncTrajectoryCoordinator>;
+  // The rules: after the unset, the consumer's Trajectory is not provided; before it, it is.
+  const auto forgotten =
+      ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::unset<"Trajectory">(), ezs::child<TrajectoryConsumer>());
+  const auto problems = ezs::check_tree(parent, ezs::view_of(forgotten));
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].code == "unprovided-parameter");
+  const auto kept =
+      ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::child<TrajectoryConsumer>(), ezs::unset<"Trajectory">());
+  CHECK(ezs::check_tree(parent, ezs::view_of(kept)).empty());
+  // A generator after the unset provides it again.
+  const auto again = ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::unset<"Trajectory">(),
+                                   ezs::child<TrajectoryGenerator>(), ezs::child<TrajectoryConsumer>());
+  CHECK(ezs::check_tree(parent, ezs::view_of(again)).empty());
+  // The executor: the first note gets the generator's value, the second nothing.
+  ezs::runtime::SkillRegistry skills;
+  skills.add<TrajectoryGenerator>(true);
+  skills.add<Note>(true);
+  skills.add<NoteTwice>();
+  const ezs::runtime::Task task =
+      ezs::runtime::read_task_text("<task name=\"t\">\n<skill type=\"note_twice\"/>\n</task>\n", "t.xml");
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(&task, skills, {}, report);
+  REQUIRE(report.problems.empty());
+  ezs::ontology::OntologyModel onto;
+  ezs::runtime::WorldModel world(onto);
+  ezs_test::FakeEnvironment env;
+  WorldLog log;
+  ezs::runtime::Executor executor(
+      {ezs::runtime::implementation_of<GeneratorImpl>(), ezs::runtime::implementation_of<NoteImpl>()}, world, env, log);
+  noted.clear();
+  const auto result = executor.run(trees, 10);
+  CHECK(result.failure.empty());
+  CHECK(noted == std::vector<std::string>{"0.1 0.2 0.3", ""});
+}
+
+TEST_CASE("unset-key: an unset of a key no earlier child has is reported with the closest one") {
+  using port::simple_params_example::AsyncTrajectoryCoordinator;
+  using port::simple_params_example::TrajectoryGenerator;
+  const unsigned line = __LINE__ + 1;
+  const auto t = ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::unset<"Trajectroy">());
+  const auto problems = ezs::check_tree(ezs::skill_info_v<AsyncTrajectoryCoordinator>, ezs::view_of(t));
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].code == "unset-key");
+  CHECK(problems[0].line == line);
+  CHECK(problems[0].message ==
+        "skill 'async_trajectory_coordinator': unset<\"Trajectroy\"> names no parameter of an earlier child (did you "
+        "mean 'Trajectory' of child 'async_trajectory_generator'?); nothing was set under that key "
+        "[docs/troubleshooting.md#unset-key]");
+  // A key only a later child has was never set when the unset runs.
+  const auto early = ezs::sequence(ezs::unset<"Trajectory">(), ezs::child<TrajectoryGenerator>());
+  const auto first = ezs::check_tree(ezs::skill_info_v<AsyncTrajectoryCoordinator>, ezs::view_of(early));
+  REQUIRE(first.size() == 1);
+  CHECK(first[0].message ==
+        "skill 'async_trajectory_coordinator': unset<\"Trajectory\"> names no parameter of an earlier child; "
+        "nothing was set under that key [docs/troubleshooting.md#unset-key]");
+}

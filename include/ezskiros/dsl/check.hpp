@@ -53,6 +53,9 @@ struct tree_compile_time_reporter {
 
   constexpr void blame(int node, int child_param, blame_kind kind) { tree.nodes[node].skill->blame(child_param, kind); }
   constexpr void unknown_child_param(int, int) {}  // rejected where it is written (child_checks.hpp)
+  constexpr void unset_key(int node, int, int) {
+    tree.nodes[node].skill->blame(static_cast<int>(tree.nodes[node].at.line), {});  // the unset's line
+  }
   // One member per row of EZS_TREE_DIAGNOSTICS: the rule's details (the launch message's) are not needed here.
 #define EZS_TREE_REPORT_(kind, member, function)     \
   template <class... Details>                        \

@@ -22,7 +22,8 @@ enum class node_kind : std::uint8_t {
   parallel_fs,    // ParallelFs: all at once, succeeds at the first success
   retry_on_fail,  // RetryOnFail(n): its child, retried up to n times
   no_fail,        // NoFail: its child, failure reported as success
-  skill           // a child skill
+  skill,          // a child skill
+  unset           // BbUnsetParam: forgets what earlier children produced under a key (its one binding names it)
 };
 
 enum class binding_kind : std::uint8_t {
@@ -216,6 +217,40 @@ requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_a
     term_relations_fit<Child, A1, A2, A3, A4, A5, A6>
 constexpr tree<1, 6> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5, const A6& a6) {
   return detail::make_child<Child>(a1, a2, a3, a4, a5, a6);
+}
+
+namespace detail {
+/// Raises unset-key: g++ prints `[with Key = ezs::fixed_string<7>{"Objetc"}]`, clang the call's arguments, the
+/// first of which is the unset's line ('blame_unset_key(21, 0)'; clang prints no string template argument).
+template <fixed_string Key>
+constexpr void blame_unset_key(int /*line*/, blame_kind /*kind*/) {
+  diagnostic::unset_names_a_key_no_earlier_child_has__see_troubleshooting_md_unset_key();
+}
+template <fixed_string Key>
+consteval skill_info make_unset_info() {
+  skill_info info;
+  info.name = "unset";
+  info.blame = &blame_unset_key<Key>;
+  return info;
+}
+/// What an unset node points at as its skill: the name "unset" and the blame that names its key.
+template <fixed_string Key>
+inline constexpr skill_info unset_info_v = make_unset_info<Key>();
+}  // namespace detail
+
+/// SkiROS2's `BbUnsetParam` with `remap={"Parameter": "StartLocation"}`: forgets what earlier children of this
+/// compound produced under `Key`, so the children after it do not take it (docs/processors.md#unset). `Key`
+/// must be a parameter name of an earlier child in the tree (rules::check_unset_key, unset-key).
+template <fixed_string Key>
+constexpr tree<1, 1> unset(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  tree<1, 1> t{};
+  t.nodes[0].kind = node_kind::unset;
+  t.nodes[0].skill = &detail::unset_info_v<Key>;
+  t.nodes[0].binding_count = 1;
+  t.nodes[0].at = {file, line};
+  t.bindings[0].child_param = Key.view();
+  t.bindings[0].at = {file, line};
+  return t;
 }
 
 /// SkiROS2's `addChild(child, latch=True)`: the previous sibling's post-conditions become pre-conditions of this

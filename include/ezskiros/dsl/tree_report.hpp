@@ -45,6 +45,16 @@ class tree_reporter {
             (closest >= 0 ? " (did you mean '" + std::string(n.skill->params[closest].name) + "'?)" : "") +
             "; its parameters: " + all);
   }
+  void unset_key(int node, int closest_node, int closest_param) {
+    const binding_record& b = tree_.bindings[tree_.nodes[node].first_binding];
+    const std::string did_you_mean = closest_node >= 0
+                                         ? " (did you mean '" + name(closest_node, closest_param) + "' of child '" +
+                                               std::string(tree_.nodes[closest_node].skill->name) + "'?)"
+                                         : "";
+    add("unset-key", b.at,
+        std::string(parent_kind_) + " '" + std::string(parent_name_) + "': unset<\"" + std::string(b.child_param) +
+            "\"> names no parameter of an earlier child" + did_you_mean + "; nothing was set under that key");
+  }
   void bound_twice(int node, int p) {
     add("bound-twice", at(node), where(node) + "parameter '" + name(node, p) + "' is remapped or specified twice");
   }

@@ -60,38 +60,80 @@ struct parent_nodes {
   }
 };
 
-/// Calls f(skill node index) for every skill node in the subtree rooted at `node`.
+/// Calls f(node index) for every skill and unset node in the subtree rooted at `node`, in order.
 template <class F>
-constexpr void for_each_skill_in(const tree_view& t, int node, F&& f) {
-  if (t.nodes[node].kind == node_kind::skill) {
+constexpr void for_each_leaf_in(const tree_view& t, int node, F&& f) {
+  if (t.nodes[node].kind == node_kind::skill || t.nodes[node].kind == node_kind::unset) {
     f(node);
     return;
   }
-  for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) for_each_skill_in(t, c, f);
+  for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) for_each_leaf_in(t, c, f);
 }
 
-/// Some earlier sibling (in an enclosing sequence) provides a parameter named `name`: it has it as an inferred
-/// parameter (it grounds it) or an optional one (an output: SkiROS2's getOutputParams), not bound by the
-/// parent, so the value is shared with the siblings that follow, as SkiROS2's blackboard shares it; unless it
-/// unspecifies it (ezs::unspecify).
+/// Whether the earlier siblings of `at` in its enclosing sequences, outermost first (the order they run in),
+/// leave a value under `name`: a skill has it as an inferred parameter (it grounds it) or an optional one (an
+/// output: SkiROS2's getOutputParams), not bound by the parent, and does not unspecify it (ezs::unspecify);
+/// an ezs::unset of `name` after it forgets it.
+constexpr void scan_earlier_siblings(const tree_view& t, const parent_nodes& parents, int at, std::string_view name,
+                                     bool& provided) {
+  const int up = parents[at];
+  if (up < 0) return;
+  scan_earlier_siblings(t, parents, up, name, provided);
+  if (!is_sequence(t.nodes[up].kind)) return;
+  for (int c = t.nodes[up].first_child; c >= 0 && c != at; c = t.nodes[c].next_sibling)
+    for_each_leaf_in(t, c, [&](int s) {
+      const node_record& n = t.nodes[s];
+      if (n.kind == node_kind::unset) {
+        if (t.bindings[n.first_binding].child_param == name) provided = false;
+        return;
+      }
+      const int i = n.skill->param_index(name);
+      if (i >= 0 && (n.skill->params[i].options & option_unspecify) == 0 &&
+          (n.skill->params[i].kind == param_kind::inferred || n.skill->params[i].kind == param_kind::optional) &&
+          !binding_for(t, n, name))
+        provided = true;
+    });
+}
+
+/// Some earlier sibling (in an enclosing sequence) provides a parameter named `name`, so the value is shared
+/// with the siblings that follow, as SkiROS2's blackboard shares it (scan_earlier_siblings says which).
 constexpr bool provided_by_earlier_sibling(const tree_view& t, const parent_nodes& parents, int node,
                                            std::string_view name) {
-  for (int at = node, up = parents[node]; up >= 0; at = up, up = parents[up]) {
-    if (!is_sequence(t.nodes[up].kind)) continue;
-    for (int c = t.nodes[up].first_child; c >= 0 && c != at; c = t.nodes[c].next_sibling) {
-      bool found = false;
-      for_each_skill_in(t, c, [&](int s) {
-        const skill_info& info = *t.nodes[s].skill;
-        const int i = info.param_index(name);
-        const bool provides =
-            i >= 0 && (info.params[i].options & option_unspecify) == 0 &&
-            (info.params[i].kind == param_kind::inferred || info.params[i].kind == param_kind::optional);
-        found = found || (provides && !binding_for(t, t.nodes[s], name));
-      });
-      if (found) return true;
+  bool provided = false;
+  scan_earlier_siblings(t, parents, node, name, provided);
+  return provided;
+}
+
+/// The skill node before `node` (in the tree's order) with the parameter name closest to `key`, and that
+/// parameter; {-1, -1} if no skill comes before it.
+struct key_match {
+  int node = -1;
+  int param = -1;
+  bool exact = false;
+};
+constexpr key_match key_before(const tree_view& t, int node, std::string_view key) {
+  key_match best;
+  std::size_t best_distance = ~std::size_t{0};
+  for (int i = 0; i < node; ++i) {
+    if (t.nodes[i].kind != node_kind::skill) continue;
+    const skill_info& s = *t.nodes[i].skill;
+    if (const int p = s.param_index(key); p >= 0) return {i, p, true};
+    if (const int p = detail::closest_param(s, key); p >= 0) {
+      const std::size_t d = detail::edit_distance(key, s.params[p].name);
+      if (d < best_distance) {
+        best_distance = d;
+        best = {i, p, false};
+      }
     }
   }
-  return false;
+  return best;
+}
+
+/// An unset's key is what some earlier child has as a parameter: anything else is a name that was never set.
+template <class Reporter>
+constexpr void check_unset_key(const tree_view& t, int node, Reporter& report) {
+  const key_match m = key_before(t, node, t.bindings[t.nodes[node].first_binding].child_param);
+  if (!m.exact) report.unset_key(node, m.node, m.param);
 }
 
 /// A child's statement in the parent's terms: subject and object as parent parameters (or unbound).
@@ -214,6 +256,7 @@ constexpr void tree(const description_view& parent, const tree_view& t, Reporter
   const parent_nodes parents(t);
   for (std::size_t i = 0; i < t.node_count; ++i) {
     if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, static_cast<int>(i), report);
+    if (t.nodes[i].kind == node_kind::unset) check_unset_key(t, static_cast<int>(i), report);
     if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(parent, t, static_cast<int>(i), report);
   }
 }

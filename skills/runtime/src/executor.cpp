@@ -2,6 +2,7 @@
 
 #include "ezskiros/runtime/processors.hpp"
 #include "ezskiros/runtime/skill_node.hpp"
+#include "ezskiros/runtime/unset_node.hpp"
 
 namespace ezs::runtime {
 
@@ -58,6 +59,9 @@ class Executor::Builder {
     const std::string path =
         parent_path + "/" + name + (task_level ? "@" + std::to_string(r.at.line) : "#" + std::to_string(index));
     entries.push_back({path, parent_path, processor_name(r.kind), r.kind == node_kind::skill ? name : ""});
+    if (r.kind == node_kind::unset)
+      return std::make_unique<UnsetNode>(
+          run_, path, std::string(t.bindings[static_cast<std::size_t>(r.first_binding)].child_param), scope.shared);
     if (r.kind != node_kind::skill) {
       auto node = make_processor(r.kind, r.retries, run_, path);
       const SkillNode* previous = nullptr;  // the sibling a latched child reads (ezs::latch)

@@ -148,6 +148,7 @@ int line_at(const std::string& text, std::size_t pos) {
 
 const char* processor_name(node_kind k) {
   // The names are the task-file spellings, so they come from the reader's own table.
+  if (k == node_kind::unset) return "unset";  // ezs::unset, in expand() only
   for (const auto& [name, kind] : processors())
     if (kind == k) return name.c_str();
   return "skill";

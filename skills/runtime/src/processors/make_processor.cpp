@@ -21,6 +21,7 @@ std::unique_ptr<BehaviourNode> make_processor(node_kind k, int retries, RunConte
     case node_kind::no_fail:
       return std::make_unique<NoFail>(run, std::move(path));
     case node_kind::skill:
+    case node_kind::unset:  // leaves: the executor builds them (skill_node.hpp, unset_node.hpp)
       break;
   }
   return nullptr;
