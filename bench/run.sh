@@ -1,6 +1,6 @@
 #!/bin/sh
 # The benchmark suite in one command: builds what it needs, measures side by side in one run, and writes
-# docs/benchmarks.md. Usage: bench/run.sh [BUILD_DIR]   (about 12 minutes on 2 cores)
+# docs/benchmarks.md. Usage: bench/run.sh [BUILD_DIR]   (about 30 minutes on 2 cores)
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
@@ -29,7 +29,7 @@ mkdir -p "$WORK/inc/ezskiros/onto"
 echo "# Benchmarks"
 echo
 echo "Produced by \`bench/run.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo),"
-echo "$(g++ --version | head -1), $(clang++ --version | head -1). Times are the best of $R runs (one run where a run takes over 20 s); ratios are measured"
+echo "$(g++ --version | head -1), $(clang++ --version | head -1). Times are the median of $R runs with their range [min-max] (one run where a run takes over 20 s); ratios are of the medians, measured"
 echo "side by side in this one run. Benchmarks are not part of the tests' pass/fail (a smoke test runs them)."
 echo
 echo "## Compile time of the checks, against the ontology size N (K = 20 skills x M = 10 conditions)"
@@ -66,13 +66,13 @@ for N in 100 1000 10000; do
     cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
     label=$N
     [ "$P" = worst ] && label="$N, worst case"
-    echo "| $label | ${g% *} | ${h% *} | ${gc% *} | ${gu% *} | $(ratio ${gc% *} ${gu% *}) | ${cc% *} | ${cu% *} | $(ratio ${cc% *} ${cu% *}) | $(( ${gc#* } / 1024 )) |" >> "$OUT"
+    echo "| $label | $(spread "$g") | $(spread "$h") | $(spread "$gc") | $(spread "$gu") | $(ratio "$(t "$gc")" "$(t "$gu")") | $(spread "$cc") | $(spread "$cu") | $(ratio "$(t "$cc")" "$(t "$cu")") | $(( $(mem "$gc") / 1024 )) |" >> "$OUT"
     if [ "$P" != worst ]; then
-      echo "$N ${gc% *}" >> "$WORK/n_fit"
-      echo "$N ${cc% *}" >> "$WORK/n_fit_clang"
-      echo "$N $(echo "${gc% *} - ${h% *}" | bc)" >> "$WORK/n_fit_skills"
-      echo "$N $(echo "${gc% *} - ${gu% *}" | bc)" >> "$WORK/n_cost_gcc"
-      echo "$N $(echo "${cc% *} - ${cu% *}" | bc)" >> "$WORK/n_cost_clang"
+      echo "$N $(t "$gc")" >> "$WORK/n_fit"
+      echo "$N $(t "$cc")" >> "$WORK/n_fit_clang"
+      echo "$N $(echo "$(t "$gc") - $(t "$h")" | bc)" >> "$WORK/n_fit_skills"
+      echo "$N $(echo "$(t "$gc") - $(t "$gu")" | bc)" >> "$WORK/n_cost_gcc"
+      echo "$N $(echo "$(t "$cc") - $(t "$cu")" | bc)" >> "$WORK/n_cost_clang"
     fi
   done
 done
@@ -102,11 +102,11 @@ for KM in "10 10" "100 10" "1000 10"; do
   gu=$(best g++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
   cc=$(best clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
   cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
-  echo "| $(( $1 * $2 )) | ${gc% *} | ${gu% *} | $(ratio ${gc% *} ${gu% *}) | ${cc% *} | ${cu% *} | $(ratio ${cc% *} ${cu% *}) |" >> "$OUT"
-  echo "$(( $1 * $2 )) ${gc% *}" >> "$WORK/km_fit"
-  echo "$(( $1 * $2 )) ${cc% *}" >> "$WORK/km_fit_clang"
-  echo "$(( $1 * $2 )) $(echo "${gc% *} - ${gu% *}" | bc)" >> "$WORK/km_cost_gcc"
-  echo "$(( $1 * $2 )) $(echo "${cc% *} - ${cu% *}" | bc)" >> "$WORK/km_cost_clang"
+  echo "| $(( $1 * $2 )) | $(spread "$gc") | $(spread "$gu") | $(ratio "$(t "$gc")" "$(t "$gu")") | $(spread "$cc") | $(spread "$cu") | $(ratio "$(t "$cc")" "$(t "$cu")") |" >> "$OUT"
+  echo "$(( $1 * $2 )) $(t "$gc")" >> "$WORK/km_fit"
+  echo "$(( $1 * $2 )) $(t "$cc")" >> "$WORK/km_fit_clang"
+  echo "$(( $1 * $2 )) $(echo "$(t "$gc") - $(t "$gu")" | bc)" >> "$WORK/km_cost_gcc"
+  echo "$(( $1 * $2 )) $(echo "$(t "$cc") - $(t "$cu")" | bc)" >> "$WORK/km_cost_clang"
 done
 {
 echo
@@ -126,6 +126,19 @@ echo "skills_20x10: 20 skills of 10 conditions over the project ontology; tree_5
 echo "children; skiros2_real_*: the six real SkiROS2 files (../shared/skiros2/owl) generated, the header alone, and"
 echo "pick and place written against them (bench/compile/skiros2_real_skills.cpp); skill_library: the project's nine"
 echo "skills, every description checked (bench/compile/skill_library.cpp)."
+echo
+echo "## Editor feedback and precompiled headers"
+echo
+echo "\`bench/compile/editor_and_pch.sh\`, against the synthetic ontologies of N = 1000 and 10000 classes. clangd: \`clangd"
+echo "--check\` on one file of 20 skills of 10 conditions; the preamble (the headers, built when the file is opened) and"
+echo "the AST (rebuilt on every edit, the preamble reused), from clangd's log, with the compile flags of each build"
+echo "below. PCH: a library of 10 files of 2 skills each built by CMake (2 jobs) with"
+echo "\`ezskiros_add_ontology(... PRECOMPILE_HEADER)\` and without: the first build (the header generated"
+echo "beforehand) and the rebuild after one file changes."
+echo
+echo '```text'
+bench/compile/editor_and_pch.sh "$BUILD" "$R" 1000 10000
+echo '```'
 echo
 echo "## Launch time, grounding, ontology loading (Google Benchmark, one core)"
 echo

@@ -1,10 +1,11 @@
-# ezskiros_add_ontology(<target> OWL <files...> [NAME <header-name>] [NAMESPACE <ns>] [SEARCH_PATH <dirs...>])
+# ezskiros_add_ontology(<target> OWL <files...> [NAME <header-name>] [NAMESPACE <ns>] [SEARCH_PATH <dirs...>]
+#                       [PRECOMPILE_HEADER])
 #
 # Generates <build>/<target>/include/ezskiros/onto/<header-name>.hpp from the OWL/Turtle files at build time
 # (regenerated whenever an input changes) and makes <target> an INTERFACE library that carries the include
 # directory and ezskiros::dsl. <header-name> defaults to <target>.
 function(ezskiros_add_ontology target)
-  cmake_parse_arguments(ARG "" "NAME;NAMESPACE" "OWL;SEARCH_PATH" ${ARGN})
+  cmake_parse_arguments(ARG "PRECOMPILE_HEADER" "NAME;NAMESPACE" "OWL;SEARCH_PATH" ${ARGN})
   if(NOT ARG_OWL)
     message(FATAL_ERROR "ezskiros_add_ontology(${target}): OWL <files...> is required")
   endif()
@@ -46,4 +47,10 @@ function(ezskiros_add_ontology target)
   target_include_directories(${target} INTERFACE ${out_dir})
   target_link_libraries(${target} INTERFACE ezskiros::dsl)
   set_target_properties(${target} PROPERTIES EZS_GENERATED_HEADER ${header})
+  # PRECOMPILE_HEADER: every target that links <target> compiles the generated header (and the DSL it includes)
+  # once, as a precompiled header, and includes it first in each of its C++ sources. A large ontology's header
+  # is then parsed once per target instead of once per source (measured in docs/benchmarks.md).
+  if(ARG_PRECOMPILE_HEADER)
+    target_precompile_headers(${target} INTERFACE $<$<COMPILE_LANGUAGE:CXX>:${header}>)
+  endif()
 endfunction()

@@ -2,7 +2,7 @@
 # The compile-time fixed points a DSL change must not slow down, for an earlier revision and for the working
 # tree, side by side in one run (each measurement alternates between the two): the skill library
 # (skill_library.cpp) and a compound skill of 50 children (make_tree.sh), g++ and clang++ -fsyntax-only,
-# checked and EZS_NO_CHECKS, best of R runs. The DSL headers and the library's come from each revision; the
+# checked and EZS_NO_CHECKS, the median of R runs. The DSL headers and the library's come from each revision; the
 # generated ontology header from BUILD_DIR.
 # Usage: compare_revisions.sh OLD_REV [BUILD_DIR] [R]
 set -eu
@@ -21,7 +21,7 @@ mkdir -p "$work/new/skills/library" && cp -r "$root/skills/library/include" "$wo
 "$here/make_tree.sh" 50 > "$work/tree.cpp"
 onto="-I$root/$BUILD/ontologies/ezskiros_onto/include"
 [ -d "$root/$BUILD/ontologies/ezskiros_onto/include" ] || onto="-I$BUILD/ontologies/ezskiros_onto/include"
-echo "old = $(git -C "$root" rev-parse --short "$OLD"), new = the working tree ($(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet || echo ', modified')); best of $R runs, seconds"
+echo "old = $(git -C "$root" rev-parse --short "$OLD"), new = the working tree ($(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet || echo ', modified')); the median of $R runs, seconds"
 printf "%-18s %-8s %-9s %-9s %-9s %-9s %-9s %-9s\n" case compiler old new old_base new_base old_ratio new_ratio
 for case in skill_library tree_50_children; do
   for cxx in g++ clang++; do
@@ -32,7 +32,7 @@ for case in skill_library tree_50_children; do
       [ "$case" = skill_library ] && file=$here/skill_library.cpp
       c=$(best $cxx -std=c++20 -fsyntax-only $inc "$file")
       b=$(best $cxx -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$file")
-      set -- "$@" "${c% *}" "${b% *}"
+      set -- "$@" "$(t "$c")" "$(t "$b")"
     done
     printf "%-18s %-8s %-9s %-9s %-9s %-9s %-9s %-9s\n" "$case" "$cxx" "$1" "$3" "$2" "$4" \
       "$(echo "scale=2; $1 / $2" | bc)" "$(echo "scale=2; $3 / $4" | bc)"

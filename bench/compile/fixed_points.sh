@@ -1,7 +1,7 @@
 #!/bin/sh
 # The compile-time fixed points that are not synthetic: the real SkiROS2 ontology set (generation, the header
 # alone, and two skills over it) and the project's skill library; g++ and clang++ -fsyntax-only, checked and
-# EZS_NO_CHECKS, best of R runs. Rows as dsl_overhead.sh prints them.
+# EZS_NO_CHECKS, the median of R runs with its range. Rows as dsl_overhead.sh prints them.
 # Usage: fixed_points.sh BUILD_DIR [R] [SKIROS2_OWL_DIR]
 set -eu
 BUILD=${1:-build}
@@ -18,8 +18,8 @@ row() {  # row CASE FILE INCLUDES...: checked against EZS_NO_CHECKS, both compil
   for cxx in g++ clang++; do
     c=$(best $cxx -std=c++20 -fsyntax-only "$@" "$file")
     b=$(best $cxx -std=c++20 -fsyntax-only -DEZS_NO_CHECKS "$@" "$file")
-    ct=${c% *}; bt=${b% *}; cm=${c#* }
-    printf "%-22s %-8s %-10s %-10s %-8s %-10s\n" "$name" "$cxx" "$ct" "$bt" "$(echo "scale=2; $ct / $bt" | bc)" "$((cm / 1024))"
+    ct=$(t "$c"); bt=$(t "$b"); cm=$(mem "$c")
+    printf "%-22s %-8s %-22s %-22s %-8s %-10s\n" "$name" "$cxx" "$(spread "$c")" "$(spread "$b")" "$(echo "scale=2; $ct / $bt" | bc)" "$((cm / 1024))"
   done
 }
 inc="-I$here/../../include"
@@ -28,7 +28,7 @@ if [ -f "$OWL/skiros.owl" ]; then
   set -- "$OWL/IEEE-1872-2015/cora.owl" "$OWL/IEEE-1872-2015/coraX.owl" "$OWL/IEEE-1872-2015/sumo.owl" \
          "$OWL/IEEE-1872-2015/RParts.owl" "$OWL/skiros.owl" "$OWL/skirosExtra.owl"
   gen=$(best "$BUILD/skills/app/ezskiros-gen" --owl "$@" --out "$work/inc/ezskiros/onto" --name skiros2_real --quiet)
-  printf "%-22s %-8s %-10s (ezskiros-gen, the six files, %s MB)\n" skiros2_real_gen - "${gen% *}" "$(( ${gen#* } / 1024 ))"
+  printf "%-22s %-8s %-10s (ezskiros-gen, the six files, %s MB)\n" skiros2_real_gen - "$(spread "$gen")" "$(( $(mem "$gen") / 1024 ))"
   printf '#include <ezskiros/ezskiros.hpp>\n#include <ezskiros/onto/skiros2_real.hpp>\n' > "$work/header.cpp"
   row skiros2_real_header "$work/header.cpp" $inc "-I$work/inc"
   row skiros2_real_skills "$here/skiros2_real_skills.cpp" $inc "-I$work/inc"

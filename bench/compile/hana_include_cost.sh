@@ -1,5 +1,5 @@
 #!/bin/sh
-# What including the Boost.Hana headers ezs::launch uses costs (g++ and clang++ -fsyntax-only, best of R runs),
+# What including the Boost.Hana headers ezs::launch uses costs (g++ and clang++ -fsyntax-only, the median of R runs),
 # against an empty file and against the skill library's whole check (bench/compile/skill_library.cpp): the
 # reason Hana stays out of the DSL headers every skill includes. Usage: hana_include_cost.sh [BUILD_DIR] [R]
 set -eu
@@ -17,5 +17,5 @@ for cxx in g++ clang++; do
   e=$(best $cxx -std=c++20 -fsyntax-only "$work/empty.cpp")
   h=$(best $cxx -std=c++20 -fsyntax-only "$work/hana.cpp")
   l=$(best $cxx -std=c++20 -fsyntax-only $inc "$here/skill_library.cpp")
-  printf "%-10s %-12s %-12s %-14s\n" "$cxx" "${e% *}" "${h% *}" "${l% *}"
+  printf "%-10s %-12s %-12s %-14s\n" "$cxx" "$(t "$e")" "$(t "$h")" "$(t "$l")"
 done

@@ -37,7 +37,7 @@ measure() {  # measure LABEL NAME FILES...
   gxx=$(best g++ -std=c++20 -fsyntax-only -Iinclude "-I$work/$name" "$work/$name.cpp")
   clx=$(best clang++ -std=c++20 -fsyntax-only -Iinclude "-I$work/$name" "$work/$name.cpp")
   rows="$rows
-| $label | $# | $entities | $((bytes / 1024)) KB | ${gen% *} s | ${gxx% *} s | ${clx% *} s |"
+| $label | $# | $entities | $((bytes / 1024)) KB | $(t "$gen") s | $(t "$gxx") s | $(t "$clx") s |"
 }
 # shellcheck disable=SC2086
 measure "SkiROS2 (skiros.owl, skirosExtra.owl, IEEE 1872)" skiros2 $SIX

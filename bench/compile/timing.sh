@@ -1,6 +1,8 @@
-# Sourced by the benchmark scripts: best wall time (s) and peak memory (KB) of R runs of a command, in
-# scratch directory $work. One run when a run takes over 20 s (the spread is then far below the differences
-# measured); a failing command stops the run: a compile that fails is never timed.
+# Sourced by the benchmark scripts: R runs of a command in scratch directory $work, printed as
+# "MEDIAN_S PEAK_KB MIN_S MAX_S RUNS" (wall times; the peak memory of all runs). One run when a run takes over 20 s
+# (the spread is then far below the differences measured); a failing command stops the run: a compile that
+# fails is never timed. t, mem and spread read the fields: `$(t "$x")` is the median, `$(spread "$x")` the
+# median with its range, as the tables print it.
 best() {
   : > "$work/times"
   for _ in $(seq "$R"); do
@@ -12,5 +14,9 @@ best() {
     tail -1 "$work/time" >> "$work/times"
     if [ "$(cut -d' ' -f1 < "$work/time" | cut -d. -f1)" -ge 20 ]; then break; fi
   done
-  sort -n "$work/times" | head -1
+  sort -n "$work/times" | awk '{ t[NR] = $1; if ($2 > m) m = $2 }
+    END { printf "%s %s %s %s %d\n", t[int((NR + 1) / 2)], m, t[1], t[NR], NR }'
 }
+t() { echo "$1" | cut -d' ' -f1; }
+mem() { echo "$1" | cut -d' ' -f2; }
+spread() { echo "$1" | awk '{ if ($5 == 1) printf "%s (1 run)", $1; else printf "%s [%s-%s]", $1, $3, $4 }'; }

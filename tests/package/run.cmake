@@ -15,10 +15,12 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE r
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the consumer failed:\n${out}${err}")
 endif()
-execute_process(COMMAND ${WORK}/build/consumer RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the consumer returned ${rc}")
-endif()
+foreach(exe consumer consumer_pch)
+  execute_process(COMMAND ${WORK}/build/${exe} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${exe} returned ${rc}")
+  endif()
+endforeach()
 
 # An installed `ezskiros demo` runs outside the source tree: the workcell, the task and the arm from the prefix.
 if(EXISTS ${prefix}/bin/ezskiros AND EXISTS ${prefix}/share/ezskiros/demo/workcell.turtle)
