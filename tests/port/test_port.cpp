@@ -185,6 +185,21 @@ std::unique_ptr<Run> run(const std::string& scene, const std::string& task) {
   return r;
 }
 
+/// Runs a task in an empty world model: for skills whose effects are on their parameters, not the world.
+ezs::runtime::ExecutionResult run_without_world(const ezs::runtime::SkillRegistry& skills, const std::string& task_xml,
+                                                std::map<std::string, ezs::runtime::PrimitiveFactory> impls) {
+  const ezs::runtime::Task task = ezs::runtime::read_task_text(task_xml, "t.xml");
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(&task, skills, {}, report);
+  REQUIRE(report.problems.empty());
+  ezs::ontology::OntologyModel onto;
+  ezs::runtime::WorldModel world(onto);
+  ezs_test::FakeEnvironment env;
+  WorldLog log;
+  ezs::runtime::Executor executor(std::move(impls), world, env, log);
+  return executor.run(trees, 10);
+}
+
 }  // namespace
 
 TEST_CASE("a default is recorded as upstream's addParam value gives it: a literal or a term") {
@@ -262,17 +277,9 @@ TEST_CASE("ezs::unspecify: the post-condition ~is_specified, no value for later 
   // The primitive sets the parameter; the post-condition holds only because the skill manager cleared it.
   ezs::runtime::SkillRegistry skills;
   skills.add<PlanAndForget>(true);
-  const ezs::runtime::Task task = ezs::runtime::read_task_text(
-      "<task name=\"t\">\n<sequence>\n<skill type=\"plan_and_forget\"/>\n</sequence>\n</task>\n", "t.xml");
-  ezs::runtime::Report report;
-  const auto trees = ezs::runtime::build_launch_trees(&task, skills, {}, report);
-  REQUIRE(report.problems.empty());
-  ezs::ontology::OntologyModel onto;
-  ezs::runtime::WorldModel world(onto);
-  ezs_test::FakeEnvironment env;
-  WorldLog log;
-  ezs::runtime::Executor executor({ezs::runtime::implementation_of<PlanAndForgetImpl>()}, world, env, log);
-  const auto result = executor.run(trees, 10);
+  const auto result = run_without_world(
+      skills, "<task name=\"t\">\n<sequence>\n<skill type=\"plan_and_forget\"/>\n</sequence>\n</task>\n",
+      {ezs::runtime::implementation_of<PlanAndForgetImpl>()});
   CHECK(result.failure.empty());
   CHECK(result.status == Status::success);
 }
@@ -513,19 +520,10 @@ TEST_CASE("ezs::unset: the children after it do not get what earlier children pr
   skills.add<TrajectoryGenerator>(true);
   skills.add<Note>(true);
   skills.add<NoteTwice>();
-  const ezs::runtime::Task task =
-      ezs::runtime::read_task_text("<task name=\"t\">\n<skill type=\"note_twice\"/>\n</task>\n", "t.xml");
-  ezs::runtime::Report report;
-  const auto trees = ezs::runtime::build_launch_trees(&task, skills, {}, report);
-  REQUIRE(report.problems.empty());
-  ezs::ontology::OntologyModel onto;
-  ezs::runtime::WorldModel world(onto);
-  ezs_test::FakeEnvironment env;
-  WorldLog log;
-  ezs::runtime::Executor executor(
-      {ezs::runtime::implementation_of<GeneratorImpl>(), ezs::runtime::implementation_of<NoteImpl>()}, world, env, log);
   noted.clear();
-  const auto result = executor.run(trees, 10);
+  const auto result = run_without_world(
+      skills, "<task name=\"t\">\n<skill type=\"note_twice\"/>\n</task>\n",
+      {ezs::runtime::implementation_of<GeneratorImpl>(), ezs::runtime::implementation_of<NoteImpl>()});
   CHECK(result.failure.empty());
   CHECK(noted == std::vector<std::string>{"0.1 0.2 0.3", ""});
 }
