@@ -1,6 +1,6 @@
 #!/bin/sh
 # The benchmark suite in one command: builds what it needs, measures side by side in one run, and writes
-# docs/benchmarks.md. Usage: bench/run.sh [BUILD_DIR]   (about 30 minutes on 2 cores)
+# docs/benchmarks.md. Usage: bench/run.sh [BUILD_DIR]   (about 45 minutes on 2 cores)
 set -eu
 cd "$(dirname "$0")/.."
 BUILD=${1:-build-bench}
