@@ -117,13 +117,12 @@ constexpr key_match key_before(const tree_view& t, int node, std::string_view ke
   for (int i = 0; i < node; ++i) {
     if (t.nodes[i].kind != node_kind::skill) continue;
     const skill_info& s = *t.nodes[i].skill;
-    if (const int p = s.param_index(key); p >= 0) return {i, p, true};
-    if (const int p = detail::closest_param(s, key); p >= 0) {
-      const std::size_t d = detail::edit_distance(key, s.params[p].name);
-      if (d < best_distance) {
-        best_distance = d;
-        best = {i, p, false};
-      }
+    const int p = detail::closest_param(s, key);  // the exact name first
+    if (p < 0) continue;
+    if (s.params[p].name == key) return {i, p, true};
+    if (const std::size_t d = detail::edit_distance(key, s.params[p].name); d < best_distance) {
+      best_distance = d;
+      best = {i, p, false};
     }
   }
   return best;

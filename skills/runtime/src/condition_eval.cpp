@@ -32,6 +32,14 @@ bool apply(compare_op op, const T& a, const T& b) {
 }
 }  // namespace
 
+int first_false(const WorldModel& world, const condition_record* set, std::size_t size, const Binding& binding) {
+  for (std::size_t i = 0; i < size; ++i) {
+    if (evaluate(world, set, i, binding) == Truth::no) return static_cast<int>(i);
+    if (set[i].kind == condition_kind::any_of) i += set[i].alternatives;
+  }
+  return -1;
+}
+
 bool compare_literal(const Literal& have, compare_op op, const literal_value& want) {
   switch (want.kind) {
     case value_kind::number:

@@ -172,14 +172,11 @@ GroundingResult ground(const skill_info& skill, const WorldModel& world, Binding
   if (!r.message.empty()) return r;
   Grounder g(skill, world, state_conditions);
   // Conditions over the bound parameters alone must hold before anything is inferred.
-  for (std::size_t i = 0; state_conditions && i < skill.set_sizes[0]; ++i) {
-    if (evaluate(world, skill.sets[0], i, bound) == Truth::no) {
-      r.failed_condition = static_cast<int>(i);
-      r.message = "pre-condition " + condition_text(skill.sets[0][i], skill.params, skill.param_count) + " (line " +
-                  std::to_string(skill.sets[0][i].at.line) + ") does not hold";
-      return r;
-    }
-    if (skill.sets[0][i].kind == condition_kind::any_of) i += skill.sets[0][i].alternatives;
+  if (const int i = state_conditions ? first_false(world, skill.sets[0], skill.set_sizes[0], bound) : -1; i >= 0) {
+    r.failed_condition = i;
+    r.message = "pre-condition " + condition_text(skill.sets[0][i], skill.params, skill.param_count) + " (line " +
+                std::to_string(skill.sets[0][i].at.line) + ") does not hold";
+    return r;
   }
   r.ok = g.search(bound);
   if (r.ok) {

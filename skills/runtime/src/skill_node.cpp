@@ -70,12 +70,7 @@ Binding SkillNode::from_parent() const {
 }
 
 int SkillNode::first_false(int k) const {
-  const condition_record* set = skill_.sets[k];
-  for (std::size_t i = 0; i < skill_.set_sizes[k]; ++i) {
-    if (evaluate(world_, set, i, binding_) == Truth::no) return static_cast<int>(i);
-    if (set[i].kind == condition_kind::any_of) i += set[i].alternatives;
-  }
-  return -1;
+  return runtime::first_false(world_, skill_.sets[k], skill_.set_sizes[k], binding_);
 }
 
 std::string SkillNode::latch_failure() const {
@@ -85,14 +80,11 @@ std::string SkillNode::latch_failure() const {
   for (std::size_t p = 0; p < other.param_count; ++p)
     if (const int own = skill_.param_index(other.params[p].name); own >= 0 && !binding_[own].empty())
       b[p] = binding_[own];
-  const condition_record* set = other.sets[2];
-  for (std::size_t i = 0; i < other.set_sizes[2]; ++i) {
-    if (evaluate(world_, set, i, b) == Truth::no)
-      return "latched post-condition " + condition_text(set[i], other.params, other.param_count) + " (line " +
-             std::to_string(set[i].at.line) + ") of '" + std::string(other.name) + "' does not hold";
-    if (set[i].kind == condition_kind::any_of) i += set[i].alternatives;
-  }
-  return {};
+  const int i = runtime::first_false(world_, other.sets[2], other.set_sizes[2], b);
+  if (i < 0) return {};
+  const condition_record& c = other.sets[2][i];
+  return "latched post-condition " + condition_text(c, other.params, other.param_count) + " (line " +
+         std::to_string(c.at.line) + ") of '" + std::string(other.name) + "' does not hold";
 }
 
 Status SkillNode::on_start() {

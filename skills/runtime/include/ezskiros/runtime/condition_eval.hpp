@@ -20,6 +20,10 @@ enum class Truth { yes, no, unknown };  // unknown: a parameter it needs is unbo
 /// Evaluates `set[i]` (an any_of evaluates its alternatives, which follow it).
 Truth evaluate(const WorldModel& world, const condition_record* set, std::size_t i, const Binding& binding);
 
+/// The index of the first of the `size` conditions of `set` that does not hold (an any_of and its alternatives
+/// count as one), or -1.
+int first_false(const WorldModel& world, const condition_record* set, std::size_t size, const Binding& binding);
+
 /// Parses a literal for comparison: a number, a boolean or a string, as the condition's value says.
 bool compare_literal(const Literal& have, compare_op op, const literal_value& want);
 
