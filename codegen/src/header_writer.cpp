@@ -81,9 +81,14 @@ class Writer {
     open_outer();
     set_struct();
     forward_declarations();
+    // The section lines are for readers of a large header, and where bench/compile/header_sections.sh cuts it
+    // to measure what each section costs the compilers.
+    out_ << "// ---- classes ----\n";
     classes();
     aliases();
+    out_ << "// ---- properties ----\n";
     properties();
+    out_ << "// ---- relation surface ----\n";
     surface();
     close_outer();
     value_restrictions();
@@ -268,10 +273,16 @@ class Writer {
       // const char*, not std::string_view: a constant initialised without a constructor to evaluate (10,000
       // string_views cost the compilers seconds); ezs::iri_v and ezs::curie_v are the string_views.
       out_ << " {\n  static constexpr const char* iri = " << quoted(iri) << ";\n"
-           << "  static constexpr const char* curie = " << quoted(model_.curie(iri)) << ";\n"
-           << "  using ezs_set = " << outer_ << "::" << set_ns_ << "::set;\n";
-      if (!parents.empty()) {
+           << "  static constexpr const char* curie = " << quoted(model_.curie(iri)) << ";\n";
+      // A class with one generated parent inherits the set from it (every class of a header is of its set):
+      // a declaration fewer per class, which a 10,000-class header pays for. Two parents would make the name
+      // ambiguous, so a class with several declares it again, as does a root.
+      const bool one_parent = parents.size() == 1 && parents.begin()->first != "::ezs::thing";
+      if (!one_parent) out_ << "  using ezs_set = " << outer_ << "::" << set_ns_ << "::set;\n";
+      if (parents.size() == 1) {
         // The same parents as data, for subsumption over trace records (ezs::class_node_of).
+        out_ << "  using ezs_parents = " << parents.begin()->first << ";\n";
+      } else if (!parents.empty()) {
         out_ << "  using ezs_parents = ::ezs::type_list<";
         const char* comma = "";
         for (const auto& [name, p] : parents) {
@@ -388,20 +399,39 @@ class Writer {
                              describe(model_.effective_domain(p.iri), false) + ", range " +
                              describe(model_.effective_range(p.iri), data))
          << ".\n";
-    out_ << "struct " << n.name << " : ::ezs::" << (data ? "data" : "object") << "_property<" << n.name << "> {\n"
-         << "  using " << (data ? "data" : "object") << "_property::" << (data ? "data" : "object") << "_property;\n"
-         << "  static constexpr const char* iri = " << quoted(p.iri) << ";\n"
+    out_ << "struct " << n.name << " : ::ezs::" << (data ? "data" : "object") << "_property {\n";
+    if (!data) free_call_constructor(n.name);
+    out_ << "  static constexpr const char* iri = " << quoted(p.iri) << ";\n"
          << "  static constexpr const char* curie = " << quoted(model_.curie(p.iri)) << ";\n"
          << "  using domain = " << class_constraint(model_.effective_domain(p.iri)) << ";\n"
-         << "  using range = " << (data ? datatype(p) : class_constraint(model_.effective_range(p.iri))) << ";\n"
-         << "  using super = ::ezs::type_list<";
-    const char* sep = "";
-    for (const auto& s : p.supers) {
-      out_ << sep << qualified(s);
-      sep = ", ";
+         << "  using range = " << (data ? datatype(p) : class_constraint(model_.effective_range(p.iri))) << ";\n";
+    // super, inverse and functional are written only where they differ from the base's defaults.
+    if (!p.supers.empty()) {
+      out_ << "  using super = ::ezs::type_list<";
+      const char* sep = "";
+      for (const auto& s : p.supers) {
+        out_ << sep << qualified(s);
+        sep = ", ";
+      }
+      out_ << ">;\n";
     }
-    out_ << ">;\n  using inverse = " << (p.inverse.empty() ? "::ezs::none" : qualified(*p.inverse.begin())) << ";\n"
-         << "  static constexpr bool functional = " << (p.functional ? "true" : "false") << ";\n};\n";
+    if (!p.inverse.empty()) out_ << "  using inverse = " << qualified(*p.inverse.begin()) << ";\n";
+    if (p.functional) out_ << "  static constexpr bool functional = true;\n";
+    out_ << "};\n";
+  }
+
+  /// `skiros::hasA(Object, GraspPose)`, the free-call spelling of `Object.hasA(GraspPose)`: a constructor of the
+  /// property's own struct, so that a failed check reads "no matching function for call to 'skiros::hasA::hasA'"
+  /// with the concept and both classes. Every name is qualified or reserved (ezs_): a property may be called
+  /// `object_property` or `condition`.
+  void free_call_constructor(const std::string& name) {
+    out_ << "  constexpr " << name << "() = default;\n"
+         << "  template <class ezs_Subject, class ezs_Object>\n"
+         << "    requires ::ezs::valid_relation<" << name << ", ezs_Subject, ezs_Object>\n"
+         << "  constexpr " << name << "(const ezs_Subject& ezs_subject, const ezs_Object& ezs_object, "
+         << "const char* ezs_file = __builtin_FILE(), unsigned ezs_line = __builtin_LINE())\n"
+         << "      : ::ezs::object_property{ezs_subject.template ezs_relate<" << name
+         << ">(ezs_object, ezs_file, ezs_line)} {}\n";
   }
 
   /// owl:allValuesFrom restrictions: one specialization of ezs::value_restriction per class that has one

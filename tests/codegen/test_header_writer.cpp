@@ -31,7 +31,17 @@ TEST_CASE("classes become structs with IRI and CURIE, virtual bases only where a
                  "  static constexpr const char* curie = \"base:MultiTool\";\n"
                  "  using ezs_set = ::ezs_gen_ontology::set;\n"
                  "  using ezs_parents = ::ezs::type_list<::base::Gadget, ::base::Tool>;\n};\n"));
-  CHECK(contains(h, "/// A small device.\nstruct Gadget : virtual ::base::Thing1 {"));
+  // One parent: the set is inherited, the parent named without a type_list. A root declares the set.
+  CHECK(contains(h,
+                 "/// A small device.\nstruct Gadget : virtual ::base::Thing1 {\n"
+                 "  static constexpr const char* iri = \"http://example.org/base.owl#Gadget\";\n"
+                 "  static constexpr const char* curie = \"base:Gadget\";\n"
+                 "  using ezs_parents = ::base::Thing1;\n};\n"));
+  CHECK(contains(h,
+                 "struct Thing1 {\n"
+                 "  static constexpr const char* iri = \"http://example.org/base.owl#Thing1\";\n"
+                 "  static constexpr const char* curie = \"base:Thing1\";\n"
+                 "  using ezs_set = ::ezs_gen_ontology::set;\n};\n"));
   CHECK(contains(h, "struct Tool : virtual ::base::Thing1 {"));
   // Parents are defined before children.
   CHECK(h.find("struct Thing1 {") < h.find("struct Gadget :"));
@@ -40,19 +50,26 @@ TEST_CASE("classes become structs with IRI and CURIE, virtual bases only where a
 
 TEST_CASE("properties carry domain, range, super, inverse and functional traits") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
-  CHECK(contains(h, "struct holds : ::ezs::object_property<holds> {"));
+  // The traits' defaults (no super-property, no inverse, not functional) are the base's, written only where they
+  // differ; an object property declares the free-call constructor.
+  CHECK(contains(h,
+                 "struct holds : ::ezs::object_property {\n"
+                 "  constexpr holds() = default;\n"
+                 "  template <class ezs_Subject, class ezs_Object>\n"
+                 "    requires ::ezs::valid_relation<holds, ezs_Subject, ezs_Object>\n"
+                 "  constexpr holds(const ezs_Subject& ezs_subject, const ezs_Object& ezs_object, const char* "
+                 "ezs_file = __builtin_FILE(), unsigned ezs_line = __builtin_LINE())\n"
+                 "      : ::ezs::object_property{ezs_subject.template ezs_relate<holds>(ezs_object, ezs_file, "
+                 "ezs_line)} {}\n"));
   CHECK(contains(h,
                  "  using domain = ::ezs::union_of<::base::Gadget, ::base::Place>;\n"
                  "  using range = ::base::Tool;\n"
-                 "  using super = ::ezs::type_list<>;\n"
-                 "  using inverse = ::base::heldBy;\n"
-                 "  static constexpr bool functional = false;\n"));
+                 "  using inverse = ::base::heldBy;\n};\n"));
   CHECK(contains(h,
-                 "  using super = ::ezs::type_list<::base::holds>;\n  using inverse = ::ezs::none;\n"
-                 "  static constexpr bool functional = true;\n"));
-  CHECK(contains(h, "struct weight : ::ezs::data_property<weight> {"));
+                 "  using super = ::ezs::type_list<::base::holds>;\n  static constexpr bool functional = true;\n};\n"));
+  CHECK(contains(h, "struct weight : ::ezs::data_property {\n  static constexpr const char* iri"));
   CHECK(contains(h, "  using range = ::ezs::xsd::float_;\n"));
-  CHECK(contains(h, "struct label2 : ::ezs::data_property<label2> {"));
+  CHECK(contains(h, "struct label2 : ::ezs::data_property {"));
 }
 
 TEST_CASE("an equivalent class is an alias of its group's representative") {

@@ -63,9 +63,7 @@ struct literal {
 
 enum class property_kind : std::uint8_t { object, data };
 
-template <class Self>
 struct object_property;
-template <class Self>
 struct data_property;
 
 // ---- traits --------------------------------------------------------------------------------------------
@@ -74,11 +72,11 @@ using domain_t = typename P::domain;
 template <class P>
 using range_t = typename P::range;
 template <class P>
-using super_t = typename P::super;  // a type_list of the direct super-properties
+using super_t = typename P::super;  // a type_list of the direct super-properties (empty: the base's)
 template <class P>
-using inverse_t = typename P::inverse;  // ezs::none when there is none
+using inverse_t = typename P::inverse;  // ezs::none when there is none (the base's)
 template <class P>
-inline constexpr bool functional_v = P::functional;
+inline constexpr bool functional_v = P::functional;  // false unless the property says (the base's)
 /// What the values of property P must be for a subject of class C, beyond P's range: the owl:allValuesFrom
 /// restrictions C inherits (`skiros:Manipulatable`: `skiros:hasA` only `skiros:TransformationPose`). The
 /// generated header specializes it for each class and property a restriction applies to.
@@ -94,9 +92,9 @@ template <class T>
 inline constexpr std::string_view curie_v = T::curie;
 
 template <class P>
-concept ObjectProperty = std::derived_from<P, object_property<P>>;
+concept ObjectProperty = std::derived_from<P, object_property>;
 template <class P>
-concept DataProperty = std::derived_from<P, data_property<P>>;
+concept DataProperty = std::derived_from<P, data_property>;
 
 /// A class generated from an ontology (it belongs to a generated set).
 template <class C>
@@ -124,8 +122,19 @@ template <class C, class Required>
 concept subclass_of = detail::class_is_subsumed_by<C, Required>::value;
 
 /// class_node_of<C>: the class as data (records point at it). Lazy: only classes a skill uses, and their
-/// ancestors, are instantiated; a generated class lists its direct parents as `using ezs_parents = type_list<...>`.
+/// ancestors, are instantiated. A generated class names its direct parents: `using ezs_parents = Parent;` for
+/// one (no type_list specialization per class, which 10,000 classes pay for),
+/// `using ezs_parents = type_list<A, B>;` for several. Every class with parents declares its own, so a class never
+/// sees an ancestor's.
 namespace detail {
+template <class Parents>
+struct as_parent_list {
+  using type = type_list<Parents>;
+};
+template <class... Ps>
+struct as_parent_list<type_list<Ps...>> {
+  using type = type_list<Ps...>;
+};
 template <class C>
 struct parent_list {
   using type = type_list<>;
@@ -135,7 +144,7 @@ requires requires {
   typename C::ezs_parents;
 }
 struct parent_list<C> {
-  using type = typename C::ezs_parents;
+  using type = typename as_parent_list<typename C::ezs_parents>::type;
 };
 template <class L>
 struct parent_nodes;
@@ -202,25 +211,24 @@ concept valid_relation = subject_in_domain<Property, Subject> && object_in_range
 template <class Property, class Subject>
 concept valid_data_subject = subject_in_domain<Property, Subject>;
 
-/// Base of every generated object property (`skiros::hasA`); the derived struct carries the traits.
-/// Constructing one from two parameters, `skiros::hasA(Object, GraspPose)`, is the free-call spelling of
-/// `Object.hasA(GraspPose)`: the same condition, the same checks.
-template <class Self>
+/// Base of every generated object property (`skiros::hasA`). Not a template: one class for all of them, where a
+/// base per property (`object_property<Self>`) was 5,000 instantiations in a 10,000-class header, most of g++'s
+/// time for it (docs/benchmarks.md#the-generated-header-by-section). It holds the traits' defaults, which a property
+/// restates only where it differs. The generated struct declares the constructor of the free-call spelling,
+/// `skiros::hasA(Object, GraspPose)`: the same condition as `Object.hasA(GraspPose)`, the same checks.
 struct object_property : condition {
   static constexpr property_kind kind = property_kind::object;
-
-  constexpr object_property() = default;
-  template <class Subject, class Object>
-  requires valid_relation<Self, Subject, Object>
-  constexpr object_property(const Subject& subject, const Object& object, const char* file = __builtin_FILE(),
-                            unsigned line = __builtin_LINE())
-      : condition{subject.template ezs_relate<Self>(object, file, line)} {}
+  using super = type_list<>;
+  using inverse = none;
+  static constexpr bool functional = false;
 };
 
-/// Base of every generated data property (`skiros::ContainerState`).
-template <class Self>
+/// Base of every generated data property (`skiros::ContainerState`), with the same defaults.
 struct data_property {
   static constexpr property_kind kind = property_kind::data;
+  using super = type_list<>;
+  using inverse = none;
+  static constexpr bool functional = false;
 };
 
 }  // namespace ezs
