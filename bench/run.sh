@@ -84,6 +84,18 @@ echo "minus header alone) **$(slope < "$WORK/n_fit_skills")**. The cost of the c
 echo "same file with the checks compiled out), grows with N with exponent g++ **$(cost_slope < "$WORK/n_cost_gcc")**, clang++"
 echo "**$(cost_slope < "$WORK/n_cost_clang")**; the ratio column is checked over unchecked."
 echo
+echo "## The generated header by section"
+echo
+echo "What each section of the header costs, the synthetic ontology of N = 10000 classes and 5000 properties cut at"
+echo "its section lines (\`bench/compile/header_sections.sh\`). The properties are structs on one non-template base"
+echo "(a base template per property was most of g++'s time for the header); each object property still declares a"
+echo "constructor template, for the free call \`skiros::hasA(Object, GraspPose)\`: the row without them is the same"
+echo "header with those constructors cut out (it cannot write the free call), to show what they cost."
+echo
+echo '```text'
+bench/compile/header_sections.sh "$BUILD" "$R" 10000
+echo '```'
+echo
 echo "## Compile time against the description size K x M (N = 1000)"
 echo
 echo "| K x M | g++ checked (s) | g++ unchecked (s) | ratio | clang++ checked (s) | clang++ unchecked (s) | ratio |"

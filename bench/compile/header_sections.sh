@@ -22,11 +22,17 @@ header=$work/full/synthetic.hpp
 cut_before() {
   if [ -z "$1" ]; then cat "$header"; else awk -v m="$1" '$0 == m { exit } { print }' "$header"; fi
 }
-printf "%-34s %-8s %-22s %-8s\n" "N = $N: up to" compiler "median [min-max] (s)" "+ (s)"
+# The same prefix without the object properties' free-call constructors (from the defaulted constructor to the
+# end of the constructor template), to show what they cost.
+no_free_calls() {
+  awk '/^  constexpr [A-Za-z0-9_]+\(\) = default;$/ { skip = 1 } !skip { print } skip && /^      : ::ezs::object_property\{/ { skip = 0 }'
+}
+printf "%-50s %-8s %-22s %-8s\n" "N = $N: up to" compiler "median [min-max] (s)" "+ (s)"
 for cxx in g++ clang++; do
   prev=
-  for section in "the DSL alone:" "the classes:// ---- properties ----" "the properties:// ---- relation surface ----" \
-      "the relation surface (whole header):"; do
+  for section in "the DSL alone:" "the classes:// ---- properties ----" \
+      "the properties without free-call constructors:// ---- relation surface ----" \
+      "the properties:// ---- relation surface ----" "the relation surface (whole header):"; do
     name=${section%%:*}
     marker=${section#*:}
     # A header from before the section lines: only the whole of it is measured.
@@ -34,13 +40,17 @@ for cxx in g++ clang++; do
     if [ "$name" = "the DSL alone" ]; then
       echo '#include <ezskiros/ezskiros.hpp>' > "$work/tu.cpp"
     else
-      cut_before "$marker" > "$work/inc/ezskiros/onto/synthetic.hpp"
+      case $name in
+        *without*) cut_before "$marker" | no_free_calls ;;
+        *) cut_before "$marker" ;;
+      esac > "$work/inc/ezskiros/onto/synthetic.hpp"
       printf '#include <ezskiros/ezskiros.hpp>\n#include <ezskiros/onto/synthetic.hpp>\n' > "$work/tu.cpp"
     fi
     r=$(best "$cxx" -std=c++20 -fsyntax-only "-I$SOURCE/include" "-I$work/inc" "$work/tu.cpp")
     add=-
     [ -n "$prev" ] && add=$(echo "$(t "$r") $prev" | awk '{ printf "%.2f", $1 - $2 }')
-    printf "%-34s %-8s %-22s %-8s\n" "$name" "$cxx" "$(spread "$r")" "$add"
-    prev=$(t "$r")
+    printf "%-50s %-8s %-22s %-8s\n" "$name" "$cxx" "$(spread "$r")" "$add"
+    # Each row adds to the one before, except the variant without constructors: the next row adds to the classes.
+    case $name in *without*) ;; *) prev=$(t "$r") ;; esac
   done
 done

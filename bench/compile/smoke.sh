@@ -1,6 +1,6 @@
 #!/bin/sh
 # The compile-time benchmarks at toy sizes, one run each, so they cannot silently break (ctest bench.compile.smoke):
-# the synthetic ontology and skills, the overhead script, the fixed points, editor feedback and PCH. Usage: smoke.sh BUILD_DIR
+# the synthetic ontology and skills, the overhead script, the fixed points, editor feedback and PCH, the header by section. Usage: smoke.sh BUILD_DIR
 set -eu
 BUILD=$1
 here=$(cd "$(dirname "$0")" && pwd)
@@ -15,3 +15,4 @@ echo "synthetic N=100 K=3 M=4: compiles"
 "$here/dsl_overhead.sh" "$BUILD" 2 10 1 3
 "$here/fixed_points.sh" "$BUILD" 1
 "$here/editor_and_pch.sh" "$BUILD" 1 100
+"$here/header_sections.sh" "$BUILD" 1 100
