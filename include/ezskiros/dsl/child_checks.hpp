@@ -217,7 +217,7 @@ template <class... Args>
 constexpr int argument_for(std::string_view name) {
   constexpr std::string_view names[] = {std::string_view(), Args::child_param...};
   for (std::size_t i = 1; i < sizeof...(Args) + 1; ++i)
-    if (names[i] == name) return static_cast<int>(i) - 1;
+    if (same_text(names[i], name)) return static_cast<int>(i) - 1;
   return -1;
 }
 template <int I, class T, class... Ts>

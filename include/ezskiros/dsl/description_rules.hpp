@@ -39,12 +39,15 @@ constexpr normalized normalize(const condition_record& c) {
   }
 }
 
-constexpr bool same_statement(const condition_record& a, const condition_record& b) {
-  if (a.kind != b.kind || a.subject != b.subject) return false;
+/// Whether two conditions say the same thing (polarity aside) about the subjects and objects given: a child's
+/// condition read in its parent's terms (tree_rules.hpp) without copying the record.
+constexpr bool same_statement_as(const condition_record& a, int a_subject, int a_object, const condition_record& b,
+                                 int b_subject, int b_object) {
+  if (a.kind != b.kind || a_subject != b_subject) return false;
   switch (a.kind) {
     case condition_kind::relation:
     case condition_kind::abstract_relation:
-      return same_entity(a.property, b.property) && a.object == b.object;
+      return a_object == b_object && same_entity(a.property, b.property);
     case condition_kind::data:
       return same_entity(a.property, b.property) && normalize(a).op == normalize(b).op && a.value == b.value;
     case condition_kind::has_property:
@@ -58,6 +61,10 @@ constexpr bool same_statement(const condition_record& a, const condition_record&
       return false;
   }
   return false;
+}
+
+constexpr bool same_statement(const condition_record& a, const condition_record& b) {
+  return same_statement_as(a, a.subject, a.object, b, b.subject, b.object);
 }
 
 constexpr bool polarity(const condition_record& c) {
@@ -78,7 +85,7 @@ template <class Reporter>
 constexpr void duplicate_names(const description_view& d, Reporter& report) {
   for (std::size_t i = 0; i < d.param_count; ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (d.params[i].name == d.params[j].name) {
+      if (same_text(d.params[i].name, d.params[j].name)) {
         report.duplicate_name(static_cast<int>(i), static_cast<int>(j));
         break;
       }

@@ -35,9 +35,22 @@ struct class_node {
   std::size_t parent_count = 0;
 };
 
+/// Equal names or IRIs. In constant evaluation std::string_view's == is libstdc++'s char_traits loop, which
+/// clang interprets call by call: that was most of clang's time for a compound skill's tree checks, which
+/// compare IRIs and parameter names pairwise (bench/compile/instruction_counts.sh). clang evaluates
+/// __builtin_memcmp itself. g++ runs the loop quickly, and cannot fold __builtin_memcmp over the characters of
+/// a template argument (a remap's fixed_string), so it keeps ==.
+constexpr bool same_text(std::string_view a, std::string_view b) {
+#if defined(__clang__)
+  return a.size() == b.size() && (a.empty() || __builtin_memcmp(a.data(), b.data(), a.size()) == 0);
+#else
+  return a == b;
+#endif
+}
+
 /// Reflexive, transitive subsumption over class nodes (both non-null), by IRI (see same_entity).
 constexpr bool is_subclass(const class_node* sub, const class_node* super) {
-  if (sub->iri == super->iri) return true;
+  if (same_text(sub->iri, super->iri)) return true;
   for (std::size_t i = 0; i < sub->parent_count; ++i)
     if (is_subclass(sub->parents[i], super)) return true;
   return false;
@@ -99,7 +112,7 @@ inline constexpr entity_names names_of{T::curie, T::iri};
 /// The same class or property (both non-null). By IRI, not by address: under -fsanitize=address g++ does not
 /// fold comparisons of inline variables' addresses (not even with null) in constant expressions.
 constexpr bool same_entity(const entity_names* a, const entity_names* b) {
-  return a->iri == b->iri;
+  return same_text(a->iri, b->iri);
 }
 
 /// SkiROS2's condition kinds: ConditionRelation, ConditionProperty, ConditionHasProperty, ConditionIsSpecified,

@@ -18,14 +18,14 @@ inline constexpr int kUnbound = -1;
 constexpr const binding_record* binding_for(const tree_view& t, const node_record& n, std::string_view child_param) {
   for (int i = 0; i < n.binding_count; ++i) {
     const binding_record& b = t.bindings[n.first_binding + i];
-    if (b.child_param == child_param) return &b;
+    if (same_text(b.child_param, child_param)) return &b;
   }
   return nullptr;
 }
 
 constexpr int parent_param_named(const description_view& parent, std::string_view name) {
   for (std::size_t i = 0; i < parent.param_count; ++i)
-    if (parent.params[i].name == name) return static_cast<int>(i);
+    if (same_text(parent.params[i].name, name)) return static_cast<int>(i);
   return kUnbound;
 }
 
@@ -84,7 +84,7 @@ constexpr void scan_earlier_siblings(const tree_view& t, const parent_nodes& par
     for_each_leaf_in(t, c, [&](int s) {
       const node_record& n = t.nodes[s];
       if (n.kind == node_kind::unset) {
-        if (t.bindings[n.first_binding].child_param == name) provided = false;
+        if (same_text(t.bindings[n.first_binding].child_param, name)) provided = false;
         return;
       }
       const int i = n.skill->param_index(name);
@@ -119,7 +119,7 @@ constexpr key_match key_before(const tree_view& t, int node, std::string_view ke
     const skill_info& s = *t.nodes[i].skill;
     const int p = detail::closest_param(s, key);  // the exact name first
     if (p < 0) continue;
-    if (s.params[p].name == key) return {i, p, true};
+    if (same_text(s.params[p].name, key)) return {i, p, true};
     if (const std::size_t d = detail::edit_distance(key, s.params[p].name); d < best_distance) {
       best_distance = d;
       best = {i, p, false};
@@ -144,9 +144,42 @@ constexpr condition_record in_parent_terms(const description_view& parent, const
   return out;
 }
 
+/// Every skill node's parameters in the parent's terms (parent_of), computed once per tree: the sibling rule
+/// asks for them pairwise, and parent_of compares names, which constant evaluation pays for each time. The
+/// table is sized to the tree (transient allocation, freed before the evaluation ends).
+class parent_terms {
+ public:
+  constexpr parent_terms(const description_view& parent, const tree_view& t) : first_(new int[t.node_count + 1]) {
+    int total = 0;
+    for (std::size_t i = 0; i < t.node_count; ++i) {
+      first_[i] = total;
+      // By kind, not by a null test of `skill`: g++ under ASan cannot fold that (see same_entity).
+      if (t.nodes[i].kind == node_kind::skill) total += static_cast<int>(t.nodes[i].skill->param_count);
+    }
+    first_[t.node_count] = total;
+    terms_ = new int[total > 0 ? total : 1];
+    for (std::size_t i = 0; i < t.node_count; ++i)
+      for (int p = 0; p < first_[i + 1] - first_[i]; ++p) terms_[first_[i] + p] = parent_of(parent, t, t.nodes[i], p);
+  }
+  parent_terms(const parent_terms&) = delete;
+  parent_terms& operator=(const parent_terms&) = delete;
+  constexpr ~parent_terms() {
+    delete[] first_;
+    delete[] terms_;
+  }
+  /// parent_of for parameter `param` of skill node `node`; a condition's absent subject or object (< 0) stays.
+  [[nodiscard]] constexpr int operator()(int node, int param) const {
+    return param >= 0 ? terms_[first_[node] + param] : param;
+  }
+
+ private:
+  int* first_;
+  int* terms_ = nullptr;
+};
+
 template <class Reporter>
 constexpr void check_child_bindings(const description_view& parent, const tree_view& t, const parent_nodes& parents,
-                                    int node, Reporter& report) {
+                                    const parent_terms& terms, int node, Reporter& report) {
   const node_record& n = t.nodes[node];
   const skill_info& child = *n.skill;
   for (int i = 0; i < n.binding_count; ++i) {
@@ -158,7 +191,7 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
     }
     // The same child parameter bound twice.
     for (int j = 0; j < i; ++j)
-      if (t.bindings[n.first_binding + j].child_param == b.child_param) report.bound_twice(node, target);
+      if (same_text(t.bindings[n.first_binding + j].child_param, b.child_param)) report.bound_twice(node, target);
     if (b.kind != binding_kind::remap && b.kind != binding_kind::specify_param) continue;
     // Two of the child's parameters would bind this parent parameter: another binding to it, or the child's own
     // parameter of the parent parameter's name left to name matching (remaps of one child apply together).
@@ -168,13 +201,13 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
     for (int j = 0; j < i; ++j) {
       const binding_record& other = t.bindings[n.first_binding + j];
       if ((other.kind == binding_kind::remap || other.kind == binding_kind::specify_param) &&
-          other.parent_param == b.parent_param && other.child_param != b.child_param)
+          other.parent_param == b.parent_param && !same_text(other.child_param, b.child_param))
         report.remap_clash(node, target);
     }
   }
   for (std::size_t p = 0; p < child.param_count; ++p) {
     const param_record& cp = child.params[p];
-    const int bound = parent_of(parent, t, n, static_cast<int>(p));
+    const int bound = terms(node, static_cast<int>(p));
     if (bound == kUnbound && cp.kind == param_kind::required && !cp.has_default &&
         !provided_by_earlier_sibling(t, parents, node, cp.name))
       report.unprovided(node, static_cast<int>(p));
@@ -194,7 +227,7 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
   if (a_parent != b_parent) return false;
   if (a_parent >= 0 || a_child_param < 0 || b_child_param < 0) return true;
   const std::string_view an = a.skill->params[a_child_param].name, bn = b.skill->params[b_child_param].name;
-  if (a_parent == kUnbound) return an == bn;
+  if (a_parent == kUnbound) return same_text(an, bn);
   const binding_record* ab = binding_for(t, a, an);
   const binding_record* bb = binding_for(t, b, bn);
   if (ab == nullptr || bb == nullptr || ab->kind != bb->kind) return false;
@@ -211,16 +244,18 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
 }
 
 /// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
-/// the same elements, guarantees false in its post-conditions.
+/// the same elements, guarantees false in its post-conditions. Conditions are compared in the parent's terms
+/// (parent_terms), subjects first: most pairs differ there.
 template <class Reporter>
-constexpr void check_sibling_contradictions(const description_view& parent, const tree_view& t, int seq,
-                                            Reporter& report) {
+constexpr void check_sibling_contradictions(const tree_view& t, const parent_terms& terms, int seq, Reporter& report) {
   for (int later = t.nodes[seq].first_child; later >= 0; later = t.nodes[later].next_sibling) {
     if (t.nodes[later].kind != node_kind::skill) continue;
     const node_record& ln = t.nodes[later];
     for (std::size_t k = 0; k < ln.skill->set_sizes[0]; ++k) {
-      const condition_record pre = in_parent_terms(parent, t, ln, ln.skill->sets[0][k]);
-      if (pre.kind == condition_kind::any_of || pre.subject < 0) continue;
+      const condition_record& pre = ln.skill->sets[0][k];
+      const int pre_subject = terms(later, pre.subject);
+      if (pre.kind == condition_kind::any_of || pre_subject < 0) continue;
+      const int pre_object = terms(later, pre.object);
       int verdict_node = -1;
       std::size_t verdict_post = 0;
       for (int earlier = t.nodes[seq].first_child; earlier >= 0 && earlier != later;
@@ -228,23 +263,20 @@ constexpr void check_sibling_contradictions(const description_view& parent, cons
         if (t.nodes[earlier].kind != node_kind::skill) continue;
         const node_record& en = t.nodes[earlier];
         for (std::size_t q = 0; q < en.skill->set_sizes[2]; ++q) {
-          const condition_record& post_child = en.skill->sets[2][q];
-          const condition_record post = in_parent_terms(parent, t, en, post_child);
-          const condition_record& pre_child = ln.skill->sets[0][k];
-          const bool same_object =
-              pre.kind != condition_kind::relation ||
-              same_element(t, ln, pre_child.object, pre.object, en, post_child.object, post.object);
-          if (post.subject >= 0 && same_statement(pre, post) && same_object) {
+          const condition_record& post = en.skill->sets[2][q];
+          if (terms(earlier, post.subject) != pre_subject) continue;
+          const int post_object = terms(earlier, post.object);
+          if (same_statement_as(pre, pre_subject, pre_object, post, pre_subject, post_object) &&
+              (pre.kind != condition_kind::relation ||
+               same_element(t, ln, pre.object, pre_object, en, post.object, post_object))) {
             verdict_node = earlier;
             verdict_post = q;
           }
         }
       }
       if (verdict_node < 0) continue;
-      const node_record& en = t.nodes[verdict_node];
-      const condition_record post = in_parent_terms(parent, t, en, en.skill->sets[2][verdict_post]);
-      if (polarity(post) != polarity(pre))
-        report.sibling_contradiction(later, ln.skill->sets[0][k].subject, verdict_node, static_cast<int>(k),
+      if (polarity(t.nodes[verdict_node].skill->sets[2][verdict_post]) != polarity(pre))
+        report.sibling_contradiction(later, pre.subject, verdict_node, static_cast<int>(k),
                                      static_cast<int>(verdict_post));
     }
   }
@@ -253,10 +285,12 @@ constexpr void check_sibling_contradictions(const description_view& parent, cons
 template <class Reporter>
 constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
   const parent_nodes parents(t);
+  const parent_terms terms(parent, t);
   for (std::size_t i = 0; i < t.node_count; ++i) {
-    if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, static_cast<int>(i), report);
-    if (t.nodes[i].kind == node_kind::unset) check_unset_key(t, static_cast<int>(i), report);
-    if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(parent, t, static_cast<int>(i), report);
+    const int n = static_cast<int>(i);
+    if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, terms, n, report);
+    if (t.nodes[i].kind == node_kind::unset) check_unset_key(t, n, report);
+    if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(t, terms, n, report);
   }
 }
 
