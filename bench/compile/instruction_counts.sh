@@ -4,11 +4,16 @@
 # -fsyntax-only of the skill library (skill_library.cpp) and of a compound skill of 50 children (make_tree.sh),
 # checked and EZS_NO_CHECKS, for an earlier revision and the working tree. The counts are deterministic, so a
 # difference of 1% is a difference. The DSL headers and the library's come from each revision; the generated
-# ontology header from BUILD_DIR. Slow (about a minute per compilation): for comparing revisions, not for CI.
-# Usage: instruction_counts.sh OLD_REV [BUILD_DIR]   (needs valgrind: apt-get install valgrind)
+# ontology header from BUILD_DIR, or for OLD_REV from OLD_BUILD_DIR, a build of OLD_REV, when the generated header
+# changed between the two (a worktree: git worktree add /tmp/old OLD_REV, then cmake and
+# `cmake --build /tmp/old/build --target ezskiros_onto_generate`). A compilation that fails stops the run: its
+# count would measure how far the compiler got. Slow (about a minute per compilation): for comparing
+# revisions, not for CI.
+# Usage: instruction_counts.sh OLD_REV [BUILD_DIR [OLD_BUILD_DIR]]   (needs valgrind: apt-get install valgrind)
 set -eu
 OLD=$1
 BUILD=${2:-build}
+OLD_BUILD=${3:-$BUILD}
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 command -v valgrind > /dev/null || { echo "instruction_counts.sh: needs valgrind (apt-get install valgrind)" >&2; exit 2; }
@@ -19,13 +24,24 @@ git -C "$root" archive "$OLD" include skills/library/include | tar -x -C "$work/
 cp -r "$root/include" "$work/new/include"
 mkdir -p "$work/new/skills/library" && cp -r "$root/skills/library/include" "$work/new/skills/library/include"
 "$here/make_tree.sh" 50 > "$work/tree.cpp"
-onto="$root/$BUILD/ontologies/ezskiros_onto/include"
-[ -d "$onto" ] || onto="$BUILD/ontologies/ezskiros_onto/include"
+ontology_include() {  # the generated ontology header's directory in build directory $1
+  if [ -d "$root/$1/ontologies/ezskiros_onto/include" ]; then echo "$root/$1/ontologies/ezskiros_onto/include"
+  else echo "$1/ontologies/ezskiros_onto/include"; fi
+}
+onto_new=$(ontology_include "$BUILD")
+onto_old=$(ontology_include "$OLD_BUILD")
 count() {  # count REV CXX FILE [FLAGS]: instructions, summed over the driver and the compiler proper
   rev=$1 cxx=$2 file=$3
   shift 3
-  valgrind --tool=callgrind --callgrind-out-file=/dev/null --trace-children=yes "$cxx" -std=c++20 -fsyntax-only "$@" \
-    -I"$work/$rev/include" -I"$work/$rev/skills/library/include" -I"$onto" "$file" 2>&1 |
+  onto=$onto_new
+  [ "$rev" = old ] && onto=$onto_old
+  set -- -std=c++20 -fsyntax-only "$@" -I"$work/$rev/include" -I"$work/$rev/skills/library/include" -I"$onto" "$file"
+  if ! "$cxx" "$@" > /dev/null 2> "$work/err"; then
+    echo "instruction_counts.sh: $rev does not compile with $cxx, nothing measured (a changed generated header? see OLD_BUILD_DIR):" >&2
+    head -5 "$work/err" >&2
+    exit 1
+  fi
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null --trace-children=yes "$cxx" "$@" 2>&1 |
     awk '/Collected/ { s += $4 } END { printf "%.0f\n", s }'
 }
 echo "old = $(git -C "$root" rev-parse --short "$OLD"), new = the working tree ($(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet || echo ', modified')); instructions, millions"
