@@ -24,6 +24,19 @@ namespace {
 const char* const kOnceSentinel =
     "ezs_namespace_is_generated_by_one_header_only__see_ontology_codegen_md_overlapping_ontologies";
 
+/// `Template<A, B, ...>` over the names, in their order: type_list, union_of and intersection_of are all written so.
+template <class Names>
+std::string template_of(const std::string& name, const Names& args) {
+  std::string out = name + "<";
+  const char* sep = "";
+  for (const auto& a : args) {
+    out += sep;
+    out += a;
+    sep = ", ";
+  }
+  return out + ">";
+}
+
 std::string quoted(const std::string& s) {
   return cpp_string_literal(s);
 }
@@ -283,13 +296,9 @@ class Writer {
         // The same parents as data, for subsumption over trace records (ezs::class_node_of).
         out_ << "  using ezs_parents = " << parents.begin()->first << ";\n";
       } else if (!parents.empty()) {
-        out_ << "  using ezs_parents = ::ezs::type_list<";
-        const char* comma = "";
-        for (const auto& [name, p] : parents) {
-          out_ << comma << name;
-          comma = ", ";
-        }
-        out_ << ">;\n";
+        std::vector<std::string> names;
+        for (const auto& [name, p] : parents) names.push_back(name);
+        out_ << "  using ezs_parents = " << template_of("::ezs::type_list", names) << ";\n";
       }
       out_ << "};\n";
     }
@@ -320,24 +329,12 @@ class Writer {
       if (members.size() == 1) {
         axioms.push_back(*members.begin());
       } else {
-        std::string u = "::ezs::union_of<";
-        const char* sep = "";
-        for (const auto& m : members) {
-          u += sep + m;
-          sep = ", ";
-        }
-        axioms.push_back(u + ">");
+        axioms.push_back(template_of("::ezs::union_of", members));
       }
     }
     std::sort(axioms.begin(), axioms.end());
     if (axioms.size() == 1) return axioms.front();
-    std::string out = "::ezs::intersection_of<";
-    const char* sep = "";
-    for (const auto& a : axioms) {
-      out += sep + a;
-      sep = ", ";
-    }
-    return out + ">";
+    return template_of("::ezs::intersection_of", axioms);
   }
 
   std::string datatype(const PropertyInfo& p) const {
@@ -407,13 +404,9 @@ class Writer {
          << "  using range = " << (data ? datatype(p) : class_constraint(model_.effective_range(p.iri))) << ";\n";
     // super, inverse and functional are written only where they differ from the base's defaults.
     if (!p.supers.empty()) {
-      out_ << "  using super = ::ezs::type_list<";
-      const char* sep = "";
-      for (const auto& s : p.supers) {
-        out_ << sep << qualified(s);
-        sep = ", ";
-      }
-      out_ << ">;\n";
+      std::vector<std::string> supers;
+      for (const auto& s : p.supers) supers.push_back(qualified(s));
+      out_ << "  using super = " << template_of("::ezs::type_list", supers) << ";\n";
     }
     if (!p.inverse.empty()) out_ << "  using inverse = " << qualified(*p.inverse.begin()) << ";\n";
     if (p.functional) out_ << "  static constexpr bool functional = true;\n";
