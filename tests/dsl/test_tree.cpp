@@ -163,6 +163,36 @@ TEST_CASE("a tree that depends on launch configuration is checked at launch, wit
   CHECK(sloppy_problems[1].code == "unprovided-parameter");
 }
 
+// The parent's parameter is a typo away from the child's: not checked (EZS_SKILL_CHECK would stop the build), so
+// its record shows what the compile-time check finds, and check_tree what the launch says.
+struct ReachTypo : ezs::Skill<ReachTypo> {
+  static constexpr std::string_view name = "reach_typo";
+  EZS_REQUIRED(rparts::ArmDevice, Arm);
+  EZS_REQUIRED(skiros::Location, Targets);
+  constexpr void description() {}
+  constexpr auto expand() const { return ezs::sequence(ezs::child<MoveArm>()); }
+  static constexpr unsigned child_line = __LINE__ - 1;
+};
+
+TEST_CASE("an unprovided child parameter: the record keeps the finding, and both stages name the close parent name") {
+  constexpr const ezs::tree_problem& found = ezs::skill_info_v<ReachTypo>.tree;
+  static_assert(found.rule == ezs::tree_rule::unprovided);
+  CHECK(found.child == &ezs::skill_info_v<MoveArm>);
+  CHECK(found.child->params[found.param].name == "Target");
+  CHECK(found.line == ReachTypo::child_line);
+  CHECK(ezs::skill_info_v<ReachTypo>.params[found.parent_param].name == "Targets");
+  // Clean skills keep no finding.
+  static_assert(ezs::skill_info_v<Fetch>.tree.rule == ezs::tree_rule::none);
+
+  const auto problems = ezs::check_tree(ezs::trace_of<ReachTypo>(), ezs::tree_of<ReachTypo>().view());
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].line == ReachTypo::child_line);
+  CHECK(problems[0].message ==
+        "skill 'reach_typo': child 'move_arm' required parameter 'Target' is not provided: the skill has no parameter "
+        "of that name (did you mean 'Targets'?), and no remap, specify or earlier sibling provides it "
+        "[docs/troubleshooting.md#unprovided-parameter]");
+}
+
 TEST_CASE("launch-time trees may name parameters that do not exist: did-you-mean and the list") {
   // As a task file would: a binding record built at run time.
   ezs::any_tree t = ezs::tree_of<Fetch>();

@@ -50,6 +50,21 @@ constexpr int closest_param(const skill_info& info, std::string_view name) {
   return best;
 }
 
+/// The parameter of `d` whose name is a typo away from `name` (an edit distance of at most a third of its
+/// length, and at least 1), or -1: the "did you mean" of a required child parameter that nothing provides.
+constexpr int similar_param(const description_view& d, std::string_view name) {
+  int best = -1;
+  std::size_t best_distance = (name.size() / 3 > 1 ? name.size() / 3 : 1) + 1;
+  for (std::size_t i = 0; i < d.param_count; ++i) {
+    const std::size_t distance = edit_distance(name, d.params[i].name);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
 /// The tag type (`Place::ezs_param_PlacingLocation`) of parameter `I` of `Child`, found by its line among the
 /// hidden friends of `Child` and of the skills it extends (argument-dependent lookup through the pointer).
 template <class Child, int I>

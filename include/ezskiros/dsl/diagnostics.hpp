@@ -8,31 +8,15 @@
 // reports through messages instead.
 #pragma once
 
-// clang-format off
-/// The compile-time tree diagnostics, one row each: the kind a tree rule reports (tree_rules.hpp), the member of
-/// the blamed child parameter the compiler prints (clang: `&child.Gripper->report_bound_twice()`), and the
-/// function whose name is the message. The rows generate `blame_kind`, the parameter's virtual members and
-/// their overrides, the compile-time reporter and its dispatch. Adding a tree diagnostic: a row here, the rule
-/// that reports it, its launch-time message (tree_report.hpp), a compile-fail test, a troubleshooting section.
-#define EZS_TREE_DIAGNOSTICS(X)                                                                                    \
-  X(bound_twice, report_bound_twice,                                                                               \
-    child_parameter_bound_twice__see_troubleshooting_md_bound_twice)                                               \
-  X(remap_clash, report_remap_onto_existing_name,                                                                  \
-    remap_makes_two_child_parameters_share_one_parent_parameter__see_troubleshooting_md_remap_clash)               \
-  X(unprovided, report_required_not_provided,                                                                      \
-    required_child_parameter_is_not_provided__see_troubleshooting_md_unprovided_parameter)                         \
-  X(incompatible, report_incompatible_with_parent,                                                                 \
-    parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes)              \
-  X(sibling_contradiction, report_pre_contradicts_earlier_post,                                                    \
-    pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction)
-// clang-format on
-
 namespace ezs::diagnostic {
 
-#define EZS_DIAGNOSTIC_FUNCTION_(kind, member, function) \
-  inline void function() {}
-EZS_TREE_DIAGNOSTICS(EZS_DIAGNOSTIC_FUNCTION_)
-#undef EZS_DIAGNOSTIC_FUNCTION_
+// The tree rules' (tree_diagnostics.hpp calls them).
+inline void child_parameter_bound_twice__see_troubleshooting_md_bound_twice() {}
+inline void remap_makes_two_child_parameters_share_one_parent_parameter__see_troubleshooting_md_remap_clash() {}
+inline void required_child_parameter_is_not_provided__see_troubleshooting_md_unprovided_parameter() {}
+inline void parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes() {}
+inline void
+pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction() {}
 
 inline void inferred_parameter_is_not_linked_to_a_required_or_optional_one__see_troubleshooting_md_unlinked_inferred() {
 }

@@ -285,12 +285,6 @@ class param final : public subject<Class> {
   constexpr void report_generated_not_optional() const override {
     diagnostic::generated_parameter_must_be_optional__see_troubleshooting_md_generate_not_optional();
   }
-#define EZS_REPORT_OVERRIDE_(kind, member, function) \
-  constexpr void member() const override {           \
-    diagnostic::function();                          \
-  }
-  EZS_TREE_DIAGNOSTICS(EZS_REPORT_OVERRIDE_)
-#undef EZS_REPORT_OVERRIDE_
 
  private:
   static constexpr param_record record(const char* file, unsigned line) {

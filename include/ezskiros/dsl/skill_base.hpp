@@ -30,9 +30,6 @@ class param_base {
   constexpr virtual void report_functional_conflict(const condition_record& c) const = 0;
   constexpr virtual void report_duplicate_name() const = 0;
   constexpr virtual void report_generated_not_optional() const = 0;
-#define EZS_REPORT_MEMBER_(kind, member, function) constexpr virtual void member() const = 0;
-  EZS_TREE_DIAGNOSTICS(EZS_REPORT_MEMBER_)
-#undef EZS_REPORT_MEMBER_
 
  protected:
   constexpr ~param_base() = default;

@@ -11,10 +11,32 @@
 
 namespace ezs {
 
-/// Which compile-time diagnostic to raise against a child's parameter (tree rules).
-#define EZS_BLAME_KIND_(kind, member, function) kind,
-enum class blame_kind : std::uint8_t { EZS_TREE_DIAGNOSTICS(EZS_BLAME_KIND_) };
-#undef EZS_BLAME_KIND_
+struct skill_info;
+
+/// The tree rules' findings (tree_rules.hpp), as the compile-time check names them.
+enum class tree_rule : std::uint8_t {
+  none,
+  bound_twice,            // bound-twice
+  remap_clash,            // remap-clash
+  unprovided,             // unprovided-parameter
+  incompatible,           // incompatible-classes
+  sibling_contradiction,  // sibling-contradiction
+  unset_key               // unset-key
+};
+
+/// The first tree-rule finding in a compound skill's `expand() const`, kept in its skill_info: EZS_SKILL_CHECK
+/// passes it as a template argument to the diagnostic (tree_diagnostics.hpp), so g++ prints the names and the
+/// line it leads to as template arguments and clang the same as call arguments. A structural type for that:
+/// pointers to skill records of static storage and indices, no strings.
+struct tree_problem {
+  tree_rule rule = tree_rule::none;
+  const skill_info* child = nullptr;  // the child's record; an unset's record, which keeps its key (unset_info_v)
+  int param = -1;                     // the child's parameter
+  unsigned line = 0;                  // where the child<> (the remap or specify, the unset) is written
+  int parent_param = -1;  // remap_clash, incompatible: the parent's parameter; unprovided: the closest name, or -1
+  const skill_info* other = nullptr;  // sibling_contradiction: the earlier sibling; unset_key: the closest child
+  int other_param = -1;               // unset_key: that child's parameter closest to the key, or -1
+};
 
 /// A read-only run of records (std::span without its header's compile cost).
 template <class T>
@@ -35,9 +57,8 @@ struct skill_info {
   condition_record sets[3][condition_set::capacity]{};
   std::size_t term_relation_count = 0;
   term_relation_record term_relations[skill_base::max_term_relations]{};
-  /// Raises the diagnostic `kind` against parameter `param` of this skill type (compile time only: it calls
-  /// a non-constexpr function through the parameter, which names it).
-  void (*blame)(int param, blame_kind kind) = nullptr;
+  /// What the tree rules found in `expand() const`, for a static compound skill whose checks are on.
+  tree_problem tree{};
 
   /// The parameter called `n`, or -1.
   [[nodiscard]] constexpr int param_index(std::string_view n) const {
@@ -57,23 +78,15 @@ struct skill_info {
 };
 
 namespace detail {
+/// Runs the tree rules on S's `expand() const` (check.hpp defines it, after the rules): the first finding, or
+/// none for a skill without a static tree.
 template <class S>
-constexpr void blame_child_param(int param, blame_kind kind) {
-  S child;  // named `child`: clang prints '&child.Gripper->report_...()'
-  if (param < 0 || static_cast<std::size_t>(param) >= child.param_count()) return;  // a skill may have none
-  const param_base& p = child.param(static_cast<std::size_t>(param));
-  switch (kind) {
-#define EZS_BLAME_CASE_(kind, member, function) \
-  case blame_kind::kind:                        \
-    p.member();                                 \
-    break;
-    EZS_TREE_DIAGNOSTICS(EZS_BLAME_CASE_)
-#undef EZS_BLAME_CASE_
-  }
-}
+constexpr tree_problem first_tree_problem(const S& skill, const skill_info& info);
 
+/// constexpr, not consteval: as the initializer of skill_info_v, a consteval call costs clang 14 more (80 million
+/// instructions of the skill library's 1.8 billion, bench/compile/instruction_counts.sh).
 template <class S>
-consteval skill_info make_skill_info() {
+constexpr skill_info make_skill_info() {
   S skill;
   skill.description();
   skill_info info;
@@ -87,7 +100,9 @@ consteval skill_info make_skill_info() {
   }
   info.term_relation_count = skill.term_relation_count();
   for (std::size_t i = 0; i < skill.term_relation_count(); ++i) info.term_relations[i] = skill.term_relations()[i];
-  info.blame = &blame_child_param<S>;
+#ifndef EZS_NO_CHECKS
+  info.tree = first_tree_problem(skill, info);
+#endif
   return info;
 }
 }  // namespace detail

@@ -164,76 +164,77 @@ constexpr specify_arg<Name, detail::specify_value_t<V>> specify(const V& v, cons
 // ---- nodes ---------------------------------------------------------------------------------------------
 namespace detail {
 template <class Child, class... Args>
-constexpr tree<1, sizeof...(Args)> make_child(const Args&... args) {
+constexpr tree<1, sizeof...(Args)> make_child(source_line at, const Args&... args) {
   tree<1, sizeof...(Args)> t{};
   t.nodes[0].kind = node_kind::skill;
   t.nodes[0].skill = &skill_info_v<Child>;
   t.nodes[0].binding_count = static_cast<int>(sizeof...(Args));
+  t.nodes[0].at = at;
   std::size_t i = 0;
   ((t.bindings[i++] = args.record), ...);
-  if constexpr (sizeof...(Args) > 0) t.nodes[0].at = t.bindings[0].at;
   return t;
 }
 }  // namespace detail
 
 /// A child skill with its remaps and specifies. Each argument is checked against the child's parameters
 /// where it is written (child_checks.hpp): an unknown name, an incompatible class, a wrong value. One
-/// overload per arity rather than a pack: a constraint on a pack is a fold, which g++ does not explain.
+/// overload per arity rather than a pack: a constraint on a pack is a fold, which g++ does not explain. The
+/// defaulted file and line are the call's: the tree rules' diagnostics name that line.
 template <skill_description Child>
-constexpr tree<1, 0> child() {
-  return detail::make_child<Child>();
+constexpr tree<1, 0> child(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  return detail::make_child<Child>({file, line});
 }
 template <skill_description Child, class A1>
 requires child_argument_of<A1, Child> && term_relations_fit<Child, A1>
-constexpr tree<1, 1> child(const A1& a1) {
-  return detail::make_child<Child>(a1);
+constexpr tree<1, 1> child(const A1& a1, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  return detail::make_child<Child>({file, line}, a1);
 }
 template <skill_description Child, class A1, class A2>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && term_relations_fit<Child, A1, A2>
-constexpr tree<1, 2> child(const A1& a1, const A2& a2) {
-  return detail::make_child<Child>(a1, a2);
+constexpr tree<1, 2> child(const A1& a1, const A2& a2, const char* file = __builtin_FILE(),
+                           unsigned line = __builtin_LINE()) {
+  return detail::make_child<Child>({file, line}, a1, a2);
 }
 template <skill_description Child, class A1, class A2, class A3>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
     term_relations_fit<Child, A1, A2, A3>
-constexpr tree<1, 3> child(const A1& a1, const A2& a2, const A3& a3) {
-  return detail::make_child<Child>(a1, a2, a3);
+constexpr tree<1, 3> child(const A1& a1, const A2& a2, const A3& a3, const char* file = __builtin_FILE(),
+                           unsigned line = __builtin_LINE()) {
+  return detail::make_child<Child>({file, line}, a1, a2, a3);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
     child_argument_of<A4, Child> && term_relations_fit<Child, A1, A2, A3, A4>
-constexpr tree<1, 4> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4) {
-  return detail::make_child<Child>(a1, a2, a3, a4);
+constexpr tree<1, 4> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const char* file = __builtin_FILE(),
+                           unsigned line = __builtin_LINE()) {
+  return detail::make_child<Child>({file, line}, a1, a2, a3, a4);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4, class A5>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
     child_argument_of<A4, Child> && child_argument_of<A5, Child> && term_relations_fit<Child, A1, A2, A3, A4, A5>
-constexpr tree<1, 5> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5) {
-  return detail::make_child<Child>(a1, a2, a3, a4, a5);
+constexpr tree<1, 5> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5,
+                           const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  return detail::make_child<Child>({file, line}, a1, a2, a3, a4, a5);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4, class A5, class A6>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
     child_argument_of<A4, Child> && child_argument_of<A5, Child> && child_argument_of<A6, Child> &&
     term_relations_fit<Child, A1, A2, A3, A4, A5, A6>
-constexpr tree<1, 6> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5, const A6& a6) {
-  return detail::make_child<Child>(a1, a2, a3, a4, a5, a6);
+constexpr tree<1, 6> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5, const A6& a6,
+                           const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+  return detail::make_child<Child>({file, line}, a1, a2, a3, a4, a5, a6);
 }
 
 namespace detail {
-/// Raises unset-key: g++ prints `[with Key = ezs::fixed_string<7>{"Objetc"}]`, clang the call's arguments, the
-/// first of which is the unset's line ('blame_unset_key(21, 0)'; clang prints no string template argument).
-template <fixed_string Key>
-constexpr void blame_unset_key(int /*line*/, blame_kind /*kind*/) {
-  diagnostic::unset_names_a_key_no_earlier_child_has__see_troubleshooting_md_unset_key();
-}
+/// What an unset node points at as its skill: the name "unset", no parameters, and its key kept in the first
+/// parameter record (beyond param_count, so no rule sees it) for the unset-key diagnostic to name.
 template <fixed_string Key>
 consteval skill_info make_unset_info() {
   skill_info info;
   info.name = "unset";
-  info.blame = &blame_unset_key<Key>;
+  info.params[0].name = Key.view();
   return info;
 }
-/// What an unset node points at as its skill: the name "unset" and the blame that names its key.
 template <fixed_string Key>
 inline constexpr skill_info unset_info_v = make_unset_info<Key>();
 }  // namespace detail

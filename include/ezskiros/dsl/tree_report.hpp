@@ -64,9 +64,12 @@ class tree_reporter {
             "' and a remapped parameter would both bind the same parent parameter (remaps apply together)");
   }
   void unprovided(int node, int p) {
+    const int close = detail::similar_param(parent_, tree_.nodes[node].skill->params[p].name);
     add("unprovided-parameter", at(node),
         where(node) + "required parameter '" + name(node, p) + "' is not provided: the " + std::string(parent_kind_) +
-            " has no parameter of that name, and no remap, specify or earlier sibling provides it");
+            " has no parameter of that name" +
+            (close >= 0 ? " (did you mean '" + std::string(parent_.params[close].name) + "'?)" : "") +
+            ", and no remap, specify or earlier sibling provides it");
   }
   void incompatible(int node, int p, int parent_param) {
     const node_record& n = tree_.nodes[node];

@@ -2,8 +2,8 @@
 // clang-format off
 // ezs::unset of a key no earlier child has (a typo of Object): nothing was ever set under it.
 // EXPECT-ALL: unset_names_a_key_no_earlier_child_has__see_troubleshooting_md_unset_key
-// EXPECT-GCC: Key = ezs::fixed_string<7>{"Objetc"}
-// EXPECT-CLANG: in call to 'blame_unset_key\(21, 0\)'
+// EXPECT-GCC: ezs::diagnostic::unset_key\(.*\[with .*Parent = ezs::fixed_string<16>{"move_and_forget"}; .*Key = ezs::fixed_string<7>{"Objetc"}; unsigned int Line = 21; .*DidYouMean = ezs::fixed_string<7>{"Object"}; .*OfChild = ezs::fixed_string<15>{"wm_move_object"}\]
+// EXPECT-CLANG: in call to 'unset_key\(&"move_and_forget"\[0\], .*, 21, &"Object"\[0\], &"wm_move_object"\[0\]\)'
 // EXPECT-CLANG: EZS_SKILL_CHECK\(MoveAndForget\)
 // EXPECT-CLANGD: static_assert expression is not an integral constant expression
 #include "wm_skills.hpp"

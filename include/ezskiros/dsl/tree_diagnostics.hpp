@@ -1,0 +1,106 @@
+// The compile-time diagnostics of the tree rules. A compound skill's record keeps the first finding
+// (skill_info::tree, found where the record is built); EZS_SKILL_CHECK passes it here as a template argument.
+// Each diagnostic is a constexpr function that calls the non-constexpr one whose name is the message
+// (diagnostics.hpp). It takes the names twice: as template arguments, which g++ prints
+// (`[with Parent = ezs::fixed_string<5>{"tidy"}; Child = ...; Line = 17; ...]`), and as call arguments, which
+// clang prints (`in call to 'unprovided(&"tidy"[0], &"wm_move_object"[0], &"Object"[0], 17, &"Item"[0])'`).
+// The line is the `child<>` call's (an unset's, for unset-key).
+#pragma once
+
+#include <string_view>
+
+#include <ezskiros/dsl/diagnostics.hpp>
+#include <ezskiros/dsl/fixed_string.hpp>
+#include <ezskiros/dsl/skill_info.hpp>
+
+namespace ezs::diagnostic {
+
+template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line>
+constexpr void bound_twice(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/,
+                           unsigned /*line*/) {
+  child_parameter_bound_twice__see_troubleshooting_md_bound_twice();
+}
+template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line, fixed_string ParentParameter>
+constexpr void remap_clash(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/, unsigned /*line*/,
+                           const char* /*parent_parameter*/) {
+  remap_makes_two_child_parameters_share_one_parent_parameter__see_troubleshooting_md_remap_clash();
+}
+template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line, fixed_string DidYouMean>
+constexpr void unprovided(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/, unsigned /*line*/,
+                          const char* /*did_you_mean*/) {
+  required_child_parameter_is_not_provided__see_troubleshooting_md_unprovided_parameter();
+}
+template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line, fixed_string ChildClass,
+          fixed_string ParentParameter, fixed_string ParentClass>
+constexpr void incompatible(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/, unsigned /*line*/,
+                            const char* /*child_class*/, const char* /*parent_parameter*/,
+                            const char* /*parent_class*/) {
+  parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes();
+}
+template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line, fixed_string EarlierSibling>
+constexpr void sibling_contradiction(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/,
+                                     unsigned /*line*/, const char* /*earlier_sibling*/) {
+  pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction();
+}
+template <fixed_string Parent, fixed_string Key, unsigned Line, fixed_string DidYouMean, fixed_string OfChild>
+constexpr void unset_key(const char* /*parent*/, const char* /*key*/, unsigned /*line*/, const char* /*did_you_mean*/,
+                         const char* /*of_child*/) {
+  unset_names_a_key_no_earlier_child_has__see_troubleshooting_md_unset_key();
+}
+
+}  // namespace ezs::diagnostic
+
+namespace ezs::detail {
+
+/// The names a tree problem leads to, as constants (static members: template arguments may name them).
+template <class S, tree_problem P>
+struct tree_problem_names {
+  static constexpr std::string_view parent = S::name;
+  static constexpr std::string_view child = P.child->name;
+  static constexpr std::string_view param =
+      P.rule == tree_rule::unset_key ? P.child->params[0].name : P.child->params[P.param].name;
+  static constexpr std::string_view child_class =
+      P.param >= 0 && P.child->params[P.param].cls ? P.child->params[P.param].cls->curie : std::string_view{""};
+  static constexpr std::string_view parent_param =
+      P.parent_param >= 0 ? skill_info_v<S>.params[P.parent_param].name : std::string_view{""};
+  static constexpr std::string_view parent_class = P.parent_param >= 0 && skill_info_v<S>.params[P.parent_param].cls
+                                                       ? skill_info_v<S>.params[P.parent_param].cls->curie
+                                                       : std::string_view{""};
+  static constexpr std::string_view other = P.other ? P.other->name : std::string_view{""};
+  static constexpr std::string_view other_param =
+      P.other && P.other_param >= 0 ? P.other->params[P.other_param].name : std::string_view{""};
+};
+
+/// `text_v<V>`: the text of the constant V as a template argument.
+template <const std::string_view& V>
+inline constexpr fixed_string<V.size() + 1> text_v{V};
+
+/// Raises the diagnostic of tree problem P of compound skill S.
+template <class S, tree_problem P>
+constexpr void report_tree_problem() {
+  using N = tree_problem_names<S, P>;
+  constexpr auto& parent = text_v<N::parent>;
+  constexpr auto& child = text_v<N::child>;
+  constexpr auto& param = text_v<N::param>;
+  if constexpr (P.rule == tree_rule::bound_twice)
+    diagnostic::bound_twice<parent, child, param, P.line>(N::parent.data(), N::child.data(), N::param.data(), P.line);
+  else if constexpr (P.rule == tree_rule::remap_clash)
+    diagnostic::remap_clash<parent, child, param, P.line, text_v<N::parent_param>>(
+        N::parent.data(), N::child.data(), N::param.data(), P.line, N::parent_param.data());
+  else if constexpr (P.rule == tree_rule::unprovided)
+    diagnostic::unprovided<parent, child, param, P.line, text_v<N::parent_param>>(
+        N::parent.data(), N::child.data(), N::param.data(), P.line, N::parent_param.data());
+  else if constexpr (P.rule == tree_rule::incompatible)
+    diagnostic::incompatible<parent, child, param, P.line, text_v<N::child_class>, text_v<N::parent_param>,
+                             text_v<N::parent_class>>(N::parent.data(), N::child.data(), N::param.data(), P.line,
+                                                      N::child_class.data(), N::parent_param.data(),
+                                                      N::parent_class.data());
+  else if constexpr (P.rule == tree_rule::sibling_contradiction)
+    diagnostic::sibling_contradiction<parent, child, param, P.line, text_v<N::other>>(
+        N::parent.data(), N::child.data(), N::param.data(), P.line, N::other.data());
+  else if constexpr (P.rule == tree_rule::unset_key)
+    diagnostic::unset_key<parent, param, P.line, text_v<N::other_param>, text_v<N::other>>(
+        N::parent.data(), N::param.data(), P.line, N::other_param.data(), N::other.data());
+}
+
+}  // namespace ezs::detail
