@@ -115,12 +115,20 @@ struct tree_problem_recorder {
     first(tree_rule::unset_key, node, -1, -1, closest_node >= 0 ? tree.nodes[closest_node].skill : nullptr,
           closest_param);
   }
+  constexpr void retry_count(int node) {
+    first(tree_rule::retry_count, node, -1);
+    found.retries = tree.nodes[node].retries;
+  }
+  constexpr void latch(int node) { first(tree_rule::latch, node, -1); }
 
  private:
   constexpr void first(tree_rule r, int node, int p, int parent_param = -1, const skill_info* other = nullptr,
                        int other_param = -1) {
     if (found.rule != tree_rule::none) return;
-    found = {r, tree.nodes[node].skill, p, tree.nodes[node].at.line, parent_param, other, other_param};
+    const node_record& n = tree.nodes[node];
+    // By kind, not by a null test of `skill`: g++ under ASan cannot fold that (see same_entity).
+    const bool has_record = n.kind == node_kind::skill || n.kind == node_kind::unset;
+    found = {r, has_record ? n.skill : nullptr, p, n.at.line, parent_param, other, other_param};
   }
 };
 
@@ -131,6 +139,7 @@ constexpr tree_problem first_tree_problem(const S& skill, const skill_info& info
     const tree_view tv = view_of(t);
     const description_view parent = info.view();
     tree_problem_recorder found{parent, tv};
+    rules::check_structure(tv, found);
     rules::tree(parent, tv, found);
     return found.found;
   } else {

@@ -21,7 +21,9 @@ enum class tree_rule : std::uint8_t {
   unprovided,             // unprovided-parameter
   incompatible,           // incompatible-classes
   sibling_contradiction,  // sibling-contradiction
-  unset_key               // unset-key
+  unset_key,              // unset-key
+  retry_count,            // retry-count
+  latch                   // latch
 };
 
 /// The first tree-rule finding in a compound skill's `expand() const`, kept in its skill_info: EZS_SKILL_CHECK
@@ -30,12 +32,13 @@ enum class tree_rule : std::uint8_t {
 /// pointers to skill records of static storage and indices, no strings.
 struct tree_problem {
   tree_rule rule = tree_rule::none;
-  const skill_info* child = nullptr;  // the child's record; an unset's record, which keeps its key (unset_info_v)
+  const skill_info* child = nullptr;  // the child's record (an unset's keeps its key); retry_count: none
   int param = -1;                     // the child's parameter
-  unsigned line = 0;                  // where the child<> (the remap or specify, the unset) is written
+  unsigned line = 0;                  // where the child<> (the unset, the retry_on_fail) is written
   int parent_param = -1;  // remap_clash, incompatible: the parent's parameter; unprovided: the closest name, or -1
   const skill_info* other = nullptr;  // sibling_contradiction: the earlier sibling; unset_key: the closest child
   int other_param = -1;               // unset_key: that child's parameter closest to the key, or -1
+  int retries = 0;                    // retry_count: the count written
 };
 
 /// A read-only run of records (std::span without its header's compile cost).

@@ -257,11 +257,9 @@ constexpr tree<1, 1> unset(const char* file = __builtin_FILE(), unsigned line = 
 /// SkiROS2's `addChild(child, latch=True)`: the previous sibling's post-conditions become pre-conditions of this
 /// child, so it starts only if what the previous sibling established still holds. They are read with this
 /// child's parameters where it has one of the same name, else with the previous sibling's. Only for a skill
-/// that follows a skill in a sequence (checked where the sequence is built; docs/processors.md#latch).
+/// that follows a skill in a sequence (rules::check_structure; docs/processors.md#latch).
 template <std::size_t B>
 constexpr tree<1, B> latch(tree<1, B> child, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
-  if (__builtin_is_constant_evaluated() && child.nodes[0].kind != node_kind::skill)
-    diagnostic::latch_needs_a_skill_after_a_skill_in_a_sequence__see_troubleshooting_md_latch();
   child.nodes[0].latched = true;
   if (child.nodes[0].at.line == 0) child.nodes[0].at = {file, line};  // a child without bindings has none
   return child;
@@ -287,10 +285,6 @@ constexpr void append(tree<N, B>& out, std::size_t& n, std::size_t& b, int& prev
     out.nodes[n + i] = r;
   }
   for (std::size_t i = 0; i < CB; ++i) out.bindings[b + i] = c.bindings[i];
-  if (__builtin_is_constant_evaluated() &&
-      !latch_fits(out.nodes[0].kind, previous >= 0 ? &out.nodes[static_cast<std::size_t>(previous)] : nullptr,
-                  c.nodes[0]))
-    diagnostic::latch_needs_a_skill_after_a_skill_in_a_sequence__see_troubleshooting_md_latch();
   if (previous >= 0) out.nodes[static_cast<std::size_t>(previous)].next_sibling = offset;
   previous = offset;
   n += CN;
@@ -333,9 +327,7 @@ inline constexpr int max_retries = 1000;
 template <tree_node Child>
 constexpr auto retry_on_fail(int n, const Child& c, const char* file = __builtin_FILE(),
                              unsigned line = __builtin_LINE()) {
-  // Out of range at compile time: an error at this call; in a tree built at launch: a launch error (retry-count).
-  if (__builtin_is_constant_evaluated() && (n < 0 || n > max_retries))
-    diagnostic::retry_count_is_outside_0_to_1000__see_troubleshooting_md_retry_count();
+  // Out of range: reported with the tree rules (rules::check_structure), naming this line.
   return detail::processor<node_kind::retry_on_fail>(n, {file, line}, c);
 }
 /// Its child; a failure is reported as success.

@@ -4,7 +4,7 @@
 // (diagnostics.hpp). It takes the names twice: as template arguments, which g++ prints
 // (`[with Parent = ezs::fixed_string<5>{"tidy"}; Child = ...; Line = 17; ...]`), and as call arguments, which
 // clang prints (`in call to 'unprovided(&"tidy"[0], &"wm_move_object"[0], &"Object"[0], 17, &"Item"[0])'`).
-// The line is the `child<>` call's (an unset's, for unset-key).
+// The line is the `child<>` call's (an unset's, a retry_on_fail's).
 #pragma once
 
 #include <string_view>
@@ -48,6 +48,15 @@ constexpr void unset_key(const char* /*parent*/, const char* /*key*/, unsigned /
   unset_names_a_key_no_earlier_child_has__see_troubleshooting_md_unset_key();
 }
 
+template <fixed_string Parent, unsigned Line, int Retries>
+constexpr void retry_count(const char* /*parent*/, unsigned /*line*/, int /*retries*/) {
+  retry_count_is_outside_0_to_1000__see_troubleshooting_md_retry_count();
+}
+template <fixed_string Parent, fixed_string Child, unsigned Line>
+constexpr void latch(const char* /*parent*/, const char* /*child*/, unsigned /*line*/) {
+  latch_needs_a_skill_after_a_skill_in_a_sequence__see_troubleshooting_md_latch();
+}
+
 }  // namespace ezs::diagnostic
 
 namespace ezs::detail {
@@ -56,9 +65,10 @@ namespace ezs::detail {
 template <class S, tree_problem P>
 struct tree_problem_names {
   static constexpr std::string_view parent = S::name;
-  static constexpr std::string_view child = P.child->name;
-  static constexpr std::string_view param =
-      P.rule == tree_rule::unset_key ? P.child->params[0].name : P.child->params[P.param].name;
+  static constexpr std::string_view child = P.child ? P.child->name : std::string_view{""};
+  static constexpr std::string_view param = P.rule == tree_rule::unset_key ? P.child->params[0].name
+                                            : P.param >= 0                 ? P.child->params[P.param].name
+                                                                           : std::string_view{""};
   static constexpr std::string_view child_class =
       P.param >= 0 && P.child->params[P.param].cls ? P.child->params[P.param].cls->curie : std::string_view{""};
   static constexpr std::string_view parent_param =
@@ -101,6 +111,10 @@ constexpr void report_tree_problem() {
   else if constexpr (P.rule == tree_rule::unset_key)
     diagnostic::unset_key<parent, param, P.line, text_v<N::other_param>, text_v<N::other>>(
         N::parent.data(), N::param.data(), P.line, N::other_param.data(), N::other.data());
+  else if constexpr (P.rule == tree_rule::retry_count)
+    diagnostic::retry_count<parent, P.line, P.retries>(N::parent.data(), P.line, P.retries);
+  else if constexpr (P.rule == tree_rule::latch)
+    diagnostic::latch<parent, child, P.line>(N::parent.data(), N::child.data(), P.line);
 }
 
 }  // namespace ezs::detail

@@ -282,6 +282,24 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
   }
 }
 
+/// What a tree's builders cannot refuse as they build it, since a constant evaluation that fails there would
+/// fail inside the skill's record (skill_info_v): a retry count outside 0..max_retries, and a latch that does not
+/// stand on a skill just after a skill in a sequence (latch_fits). The compile-time check reports them with the
+/// other tree rules; build_launch_trees does for trees built at launch.
+template <class Reporter>
+constexpr void check_structure(const tree_view& t, Reporter& report) {
+  for (std::size_t i = 0; i < t.node_count; ++i) {
+    const node_record& n = t.nodes[i];
+    if (n.kind == node_kind::retry_on_fail && (n.retries < 0 || n.retries > max_retries))
+      report.retry_count(static_cast<int>(i));
+    const node_record* previous = nullptr;
+    for (int c = n.first_child; c >= 0; c = t.nodes[c].next_sibling) {
+      if (!latch_fits(n.kind, previous, t.nodes[c])) report.latch(c);
+      previous = &t.nodes[c];
+    }
+  }
+}
+
 template <class Reporter>
 constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
   const parent_nodes parents(t);

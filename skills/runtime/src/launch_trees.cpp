@@ -151,34 +151,41 @@ class CycleFinder {
   }
 };
 
-/// A tree built at launch can carry what the compiler would have refused where the tree is built: a retry count
-/// out of range, a latch with no skill before it in a sequence.
-bool built_as_the_compiler_requires(const skill_info& owner, const any_tree& t, Report& report) {
-  bool ok = true;
-  const std::string skill = "compound skill '" + std::string(owner.name) + "': ";
-  for (const auto& n : t.nodes) {
-    if (n.kind == node_kind::retry_on_fail && (n.retries < 0 || n.retries > max_retries)) {
-      report.error("retry-count", n.at.file, static_cast<int>(n.at.line),
-                   skill + "retry_on_fail(" + std::to_string(n.retries) + ", ...) needs 0.." +
-                       std::to_string(max_retries) + " retries");
-      ok = false;
-    }
-    const node_record* previous = nullptr;
-    for (int c = n.kind == node_kind::skill ? -1 : n.first_child; c >= 0;
-         c = t.nodes[static_cast<std::size_t>(c)].next_sibling) {
-      const node_record& child = t.nodes[static_cast<std::size_t>(c)];
-      if (!latch_fits(n.kind, previous, child)) {
-        report.error("latch", child.at.file, static_cast<int>(child.at.line),
-                     skill + "ezs::latch(" +
-                         (child.kind == node_kind::skill ? std::string(child.skill->name)
-                                                         : "a " + std::string(processor_name(child.kind))) +
-                         ") needs a skill just before it in a sequence");
-        ok = false;
-      }
-      previous = &child;
-    }
+/// A tree built at launch can carry what the compile-time check refuses in `expand() const`: a retry count out
+/// of range, a latch with no skill before it in a sequence (the same rule, rules::check_structure).
+class structure_reporter {
+ public:
+  structure_reporter(const skill_info& owner, const any_tree& t, Report& report)
+      : skill_("compound skill '" + std::string(owner.name) + "': "), tree_(t), report_(report) {}
+  void retry_count(int node) {
+    const node_record& n = tree_.nodes[static_cast<std::size_t>(node)];
+    report_.error("retry-count", n.at.file, static_cast<int>(n.at.line),
+                  skill_ + "retry_on_fail(" + std::to_string(n.retries) + ", ...) needs 0.." +
+                      std::to_string(max_retries) + " retries");
+    ok_ = false;
   }
-  return ok;
+  void latch(int node) {
+    const node_record& child = tree_.nodes[static_cast<std::size_t>(node)];
+    report_.error("latch", child.at.file, static_cast<int>(child.at.line),
+                  skill_ + "ezs::latch(" +
+                      (child.kind == node_kind::skill ? std::string(child.skill->name)
+                                                      : "a " + std::string(processor_name(child.kind))) +
+                      ") needs a skill just before it in a sequence");
+    ok_ = false;
+  }
+  [[nodiscard]] bool ok() const { return ok_; }
+
+ private:
+  std::string skill_;
+  const any_tree& tree_;
+  Report& report_;
+  bool ok_ = true;
+};
+
+bool built_as_the_compiler_requires(const skill_info& owner, const any_tree& t, Report& report) {
+  structure_reporter found(owner, t, report);
+  rules::check_structure(t.view(), found);
+  return found.ok();
 }
 
 }  // namespace

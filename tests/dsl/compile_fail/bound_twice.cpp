@@ -3,8 +3,8 @@
 // The same child parameter remapped twice: which one holds?
 // EXPECT-ALL: child_parameter_bound_twice__see_troubleshooting_md_bound_twice
 // EXPECT-GCC: in 'constexpr' expansion of 'ezs::check_description<PickFake>\(\)'
-// EXPECT-GCC: ezs::diagnostic::bound_twice\(.*\[with .*Parent = ezs::fixed_string<10>{"pick_fake"}; .*Child = ezs::fixed_string<15>{"wm_move_object"}; .*Parameter = ezs::fixed_string<14>{"StartLocation"}; unsigned int Line = 20\]
-// EXPECT-CLANG: in call to 'bound_twice\(&"pick_fake"\[0\], &"wm_move_object"\[0\], &"StartLocation"\[0\], 20\)'
+// EXPECT-GCC: ezs::diagnostic::bound_twice\(.*\[with .*Parent = ezs::fixed_string<10>{"pick_fake"}; .*Child = ezs::fixed_string<15>{"wm_move_object"}; .*Parameter = ezs::fixed_string<14>{"StartLocation"}; unsigned int Line = 22\]
+// EXPECT-CLANG: in call to 'bound_twice\(&"pick_fake"\[0\], &"wm_move_object"\[0\], &"StartLocation"\[0\], 22\)'
 // EXPECT-CLANG: EZS_SKILL_CHECK\(PickFake\)
 // EXPECT-CLANGD: static_assert expression is not an integral constant expression
 #include "wm_skills.hpp"

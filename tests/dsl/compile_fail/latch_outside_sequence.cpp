@@ -2,8 +2,8 @@
 // clang-format off
 // ezs::latch in a parallel: the sibling before it has only just started, so its post-conditions cannot hold yet.
 // EXPECT-ALL: latch_needs_a_skill_after_a_skill_in_a_sequence__see_troubleshooting_md_latch
-// EXPECT-GCC: latch_outside_sequence.cpp:20:[0-9]+:   in .constexpr. expansion of .ezs::parallel_ff<
-// EXPECT-CLANG: in call to 'parallel_ff\(
+// EXPECT-GCC: ezs::diagnostic::latch\(.*\[with .*Parent = ezs::fixed_string<10>{"hand_over"}; .*Child = ezs::fixed_string<8>{"release"}; unsigned int Line = 20\]
+// EXPECT-CLANG: in call to 'latch\(&"hand_over"\[0\], &"release"\[0\], 20\)'
 // EXPECT-CLANG: EZS_SKILL_CHECK\(HandOver\)
 // EXPECT-CLANGD: static_assert expression is not an integral constant expression
 #include "wm_skills.hpp"

@@ -1,9 +1,9 @@
 // The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
 // clang-format off
-// retry_on_fail with a negative count (SkiROS2's -1, forever): refused where it is written.
+// retry_on_fail with a negative count (SkiROS2's -1, forever): refused where the tree is checked, naming its line.
 // EXPECT-ALL: retry_count_is_outside_0_to_1000__see_troubleshooting_md_retry_count
-// EXPECT-GCC: retry_count_out_of_range.cpp:20:[0-9]+:   in .constexpr. expansion of .ezs::retry_on_fail<
-// EXPECT-CLANG: in call to 'retry_on_fail\(-1,
+// EXPECT-GCC: ezs::diagnostic::retry_count\(.*\[with .*Parent = ezs::fixed_string<8>{"persist"}; unsigned int Line = 20; int Retries = -1\]
+// EXPECT-CLANG: in call to 'retry_count\(&"persist"\[0\], 20, -1\)'
 // EXPECT-CLANG: EZS_SKILL_CHECK\(Persist\)
 // EXPECT-CLANGD: static_assert expression is not an integral constant expression
 #include "wm_skills.hpp"
