@@ -108,8 +108,9 @@ struct tree_problem_recorder {
   constexpr void incompatible(int node, int p, int parent_param) {
     first(tree_rule::incompatible, node, p, parent_param);
   }
-  constexpr void sibling_contradiction(int node, int p, int earlier, int /*pre*/, int /*post*/) {
+  constexpr void sibling_contradiction(int node, int p, int earlier, int pre, int /*post*/) {
     first(tree_rule::sibling_contradiction, node, p, -1, tree.nodes[earlier].skill);
+    found.condition = pre;
   }
   constexpr void unset_key(int node, int closest_node, int closest_param) {
     first(tree_rule::unset_key, node, -1, -1, closest_node >= 0 ? tree.nodes[closest_node].skill : nullptr,

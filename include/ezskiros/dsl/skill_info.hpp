@@ -38,6 +38,7 @@ struct tree_problem {
   int parent_param = -1;  // remap_clash, incompatible: the parent's parameter; unprovided: the closest name, or -1
   const skill_info* other = nullptr;  // sibling_contradiction: the earlier sibling; unset_key: the closest child
   int other_param = -1;               // unset_key: that child's parameter closest to the key, or -1
+  int condition = -1;                 // sibling_contradiction: the child's pre-condition
   int retries = 0;                    // retry_count: the count written
 };
 

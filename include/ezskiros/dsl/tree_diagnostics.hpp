@@ -37,9 +37,11 @@ constexpr void incompatible(const char* /*parent*/, const char* /*child*/, const
                             const char* /*parent_class*/) {
   parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes();
 }
-template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line, fixed_string EarlierSibling>
+template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line, fixed_string Property,
+          fixed_string Object, fixed_string EarlierSibling>
 constexpr void sibling_contradiction(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/,
-                                     unsigned /*line*/, const char* /*earlier_sibling*/) {
+                                     unsigned /*line*/, const char* /*property*/, const char* /*object*/,
+                                     const char* /*earlier_sibling*/) {
   pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction();
 }
 template <fixed_string Parent, fixed_string Key, unsigned Line, fixed_string DidYouMean, fixed_string OfChild>
@@ -65,20 +67,35 @@ namespace ezs::detail {
 template <class S, tree_problem P>
 struct tree_problem_names {
   static constexpr std::string_view parent = S::name;
-  static constexpr std::string_view child = P.child ? P.child->name : std::string_view{""};
+  // Which pointers are set is told by the rule and the indices, never by a null test: g++ under ASan cannot fold
+  // the address of an inline variable compared with null (see same_entity).
+  static constexpr std::string_view child = P.rule != tree_rule::retry_count ? P.child->name : std::string_view{""};
   static constexpr std::string_view param = P.rule == tree_rule::unset_key ? P.child->params[0].name
                                             : P.param >= 0                 ? P.child->params[P.param].name
                                                                            : std::string_view{""};
   static constexpr std::string_view child_class =
-      P.param >= 0 && P.child->params[P.param].cls ? P.child->params[P.param].cls->curie : std::string_view{""};
+      P.rule == tree_rule::incompatible ? P.child->params[P.param].cls->curie : std::string_view{""};
   static constexpr std::string_view parent_param =
       P.parent_param >= 0 ? skill_info_v<S>.params[P.parent_param].name : std::string_view{""};
-  static constexpr std::string_view parent_class = P.parent_param >= 0 && skill_info_v<S>.params[P.parent_param].cls
-                                                       ? skill_info_v<S>.params[P.parent_param].cls->curie
-                                                       : std::string_view{""};
-  static constexpr std::string_view other = P.other ? P.other->name : std::string_view{""};
+  static constexpr std::string_view parent_class =
+      P.rule == tree_rule::incompatible ? skill_info_v<S>.params[P.parent_param].cls->curie : std::string_view{""};
+  static constexpr std::string_view other =
+      P.rule == tree_rule::sibling_contradiction || (P.rule == tree_rule::unset_key && P.other_param >= 0)
+          ? P.other->name
+          : std::string_view{""};
+  /// sibling_contradiction: the pre-condition's property and object parameter, where it has them.
+  static constexpr bool has_property = P.condition >= 0 &&
+                                       P.child->sets[0][P.condition].kind != condition_kind::on_type &&
+                                       P.child->sets[0][P.condition].kind != condition_kind::is_specified &&
+                                       P.child->sets[0][P.condition].kind != condition_kind::generate &&
+                                       P.child->sets[0][P.condition].kind != condition_kind::any_of;
+  static constexpr std::string_view property =
+      has_property ? P.child->sets[0][P.condition].property->curie : std::string_view{""};
+  static constexpr std::string_view object = P.condition >= 0 && P.child->sets[0][P.condition].object >= 0
+                                                 ? P.child->params[P.child->sets[0][P.condition].object].name
+                                                 : std::string_view{""};
   static constexpr std::string_view other_param =
-      P.other && P.other_param >= 0 ? P.other->params[P.other_param].name : std::string_view{""};
+      P.other_param >= 0 ? P.other->params[P.other_param].name : std::string_view{""};
 };
 
 /// `text_v<V>`: the text of the constant V as a template argument.
@@ -106,8 +123,9 @@ constexpr void report_tree_problem() {
                                                       N::child_class.data(), N::parent_param.data(),
                                                       N::parent_class.data());
   else if constexpr (P.rule == tree_rule::sibling_contradiction)
-    diagnostic::sibling_contradiction<parent, child, param, P.line, text_v<N::other>>(
-        N::parent.data(), N::child.data(), N::param.data(), P.line, N::other.data());
+    diagnostic::sibling_contradiction<parent, child, param, P.line, text_v<N::property>, text_v<N::object>,
+                                      text_v<N::other>>(N::parent.data(), N::child.data(), N::param.data(), P.line,
+                                                        N::property.data(), N::object.data(), N::other.data());
   else if constexpr (P.rule == tree_rule::unset_key)
     diagnostic::unset_key<parent, param, P.line, text_v<N::other_param>, text_v<N::other>>(
         N::parent.data(), N::param.data(), P.line, N::other_param.data(), N::other.data());

@@ -3,8 +3,8 @@
 // In a sequence, Lift needs the gripper to hold the object, which Release, just before it, guarantees false.
 // EXPECT-ALL: pre_condition_contradicts_an_earlier_siblings_post_condition__see_troubleshooting_md_sibling_contradiction
 // EXPECT-GCC: in 'constexpr' expansion of 'ezs::check_description<Juggle>\(\)'
-// EXPECT-GCC: ezs::diagnostic::sibling_contradiction\(.*\[with .*Parent = ezs::fixed_string<7>{"juggle"}; .*Child = ezs::fixed_string<5>{"lift"}; .*Parameter = ezs::fixed_string<8>{"Gripper"}; unsigned int Line = 20; .*EarlierSibling = ezs::fixed_string<8>{"release"}\]
-// EXPECT-CLANG: in call to 'sibling_contradiction\(&"juggle"\[0\], &"lift"\[0\], &"Gripper"\[0\], 20, &"release"\[0\]\)'
+// EXPECT-GCC: ezs::diagnostic::sibling_contradiction\(.*\[with .*Parent = ezs::fixed_string<7>{"juggle"}; .*Child = ezs::fixed_string<5>{"lift"}; .*Parameter = ezs::fixed_string<8>{"Gripper"}; unsigned int Line = 20; .*Property = ezs::fixed_string<15>{"skiros:contain"}; .*Object = ezs::fixed_string<7>{"Object"}; .*EarlierSibling = ezs::fixed_string<8>{"release"}\]
+// EXPECT-CLANG: in call to 'sibling_contradiction\(&"juggle"\[0\], &"lift"\[0\], &"Gripper"\[0\], 20, &"skiros:contain"\[0\], &"Object"\[0\], &"release"\[0\]\)'
 // EXPECT-CLANGD: static_assert expression is not an integral constant expression
 #include "wm_skills.hpp"
 
