@@ -193,6 +193,29 @@ TEST_CASE("an unprovided child parameter: the record keeps the finding, and both
         "[docs/troubleshooting.md#unprovided-parameter]");
 }
 
+// Two findings: MoveArm's Arm and Target are not provided (node 1), and the inner sequence grasps twice (node 2).
+struct GraspTwiceUnarmed : ezs::Skill<GraspTwiceUnarmed> {
+  static constexpr std::string_view name = "grasp_twice_unarmed";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<MoveArm>(), ezs::sequence(ezs::child<Grasp>(), ezs::child<Grasp>()));
+  }
+};
+
+TEST_CASE("the record keeps the first tree finding whole: a later one changes none of its fields") {
+  constexpr const ezs::tree_problem& found = ezs::skill_info_v<GraspTwiceUnarmed>.tree;
+  CHECK(found.rule == ezs::tree_rule::unprovided);
+  CHECK(found.child == &ezs::skill_info_v<MoveArm>);
+  CHECK(found.child->params[found.param].name == "Arm");
+  CHECK(found.condition == -1);  // the contradiction found later did not write its pre-condition here
+  CHECK(found.other == nullptr);
+  const auto problems = ezs::check_tree(ezs::trace_of<GraspTwiceUnarmed>(), ezs::tree_of<GraspTwiceUnarmed>().view());
+  REQUIRE(problems.size() == 3);
+  CHECK(problems[2].code == "sibling-contradiction");
+}
+
 TEST_CASE("launch-time trees may name parameters that do not exist: did-you-mean and the list") {
   // As a task file would: a binding record built at run time.
   ezs::any_tree t = ezs::tree_of<Fetch>();

@@ -109,27 +109,27 @@ struct tree_problem_recorder {
     first(tree_rule::incompatible, node, p, parent_param);
   }
   constexpr void sibling_contradiction(int node, int p, int earlier, int pre, int /*post*/) {
-    first(tree_rule::sibling_contradiction, node, p, -1, tree.nodes[earlier].skill);
-    found.condition = pre;
+    if (first(tree_rule::sibling_contradiction, node, p, -1, tree.nodes[earlier].skill)) found.condition = pre;
   }
   constexpr void unset_key(int node, int closest_node, int closest_param) {
     first(tree_rule::unset_key, node, -1, -1, closest_node >= 0 ? tree.nodes[closest_node].skill : nullptr,
           closest_param);
   }
   constexpr void retry_count(int node) {
-    first(tree_rule::retry_count, node, -1);
-    found.retries = tree.nodes[node].retries;
+    if (first(tree_rule::retry_count, node, -1)) found.retries = tree.nodes[node].retries;
   }
   constexpr void latch(int node) { first(tree_rule::latch, node, -1); }
 
  private:
-  constexpr void first(tree_rule r, int node, int p, int parent_param = -1, const skill_info* other = nullptr,
+  /// Keeps the finding if it is the first; true if it was.
+  constexpr bool first(tree_rule r, int node, int p, int parent_param = -1, const skill_info* other = nullptr,
                        int other_param = -1) {
-    if (found.rule != tree_rule::none) return;
+    if (found.rule != tree_rule::none) return false;
     const node_record& n = tree.nodes[node];
     // By kind, not by a null test of `skill`: g++ under ASan cannot fold that (see same_entity).
     const bool has_record = n.kind == node_kind::skill || n.kind == node_kind::unset;
     found = {r, has_record ? n.skill : nullptr, p, n.at.line, parent_param, other, other_param};
+    return true;
   }
 };
 
