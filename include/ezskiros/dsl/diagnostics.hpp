@@ -4,6 +4,9 @@
 // and the skill; those about one condition name its property and classes too (condition_blame, below). Each
 // name ends with its section of docs/troubleshooting.md.
 //
+// The tree rules' diagnostics are called from tree_diagnostics.hpp, which names the parent, the child, the
+// parameter and the child<> line instead of a parameter object.
+//
 // They do nothing at run time, where nothing calls them: the launch checker applies the same rules and
 // reports through messages instead.
 #pragma once
