@@ -34,14 +34,12 @@ constexpr std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
-/// The index of the parameter of `info` whose name is closest to `name` (-1 if it has none); the exact match
-/// is found first, so the edit distances are only computed for a name that is wrong.
-constexpr int closest_param(const skill_info& info, std::string_view name) {
-  if (const int exact = info.param_index(name); exact >= 0) return exact;
+/// The index of the parameter among `params[0..count)` whose name is closest to `name` (-1 if there is none).
+constexpr int closest_among(const param_record* params, std::size_t count, std::string_view name) {
   int best = -1;
   std::size_t best_distance = ~std::size_t{0};
-  for (std::size_t i = 0; i < info.param_count; ++i) {
-    const std::size_t d = edit_distance(name, info.params[i].name);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t d = edit_distance(name, params[i].name);
     if (d < best_distance) {
       best_distance = d;
       best = static_cast<int>(i);
@@ -50,19 +48,19 @@ constexpr int closest_param(const skill_info& info, std::string_view name) {
   return best;
 }
 
+/// The index of the parameter of `info` whose name is closest to `name` (-1 if it has none); the exact match
+/// is found first, so the edit distances are only computed for a name that is wrong.
+constexpr int closest_param(const skill_info& info, std::string_view name) {
+  if (const int exact = info.param_index(name); exact >= 0) return exact;
+  return closest_among(info.params, info.param_count, name);
+}
+
 /// The parameter of `d` whose name is a typo away from `name` (an edit distance of at most a third of its
 /// length, and at least 1), or -1: the "did you mean" of a required child parameter that nothing provides.
 constexpr int similar_param(const description_view& d, std::string_view name) {
-  int best = -1;
-  std::size_t best_distance = (name.size() / 3 > 1 ? name.size() / 3 : 1) + 1;
-  for (std::size_t i = 0; i < d.param_count; ++i) {
-    const std::size_t distance = edit_distance(name, d.params[i].name);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = static_cast<int>(i);
-    }
-  }
-  return best;
+  const int best = closest_among(d.params, d.param_count, name);
+  const std::size_t limit = name.size() / 3 > 1 ? name.size() / 3 : 1;
+  return best >= 0 && edit_distance(name, d.params[best].name) <= limit ? best : -1;
 }
 
 /// The tag type (`Place::ezs_param_PlacingLocation`) of parameter `I` of `Child`, found by its line among the
