@@ -21,6 +21,7 @@ add_library(ezskiros_runtime STATIC
   src/term_relation_checks.cpp
   src/config_checks.cpp
   src/config_traces.cpp
+  src/start_tree_checks.cpp
   src/config_file.cpp
   src/check_command.cpp
   src/launch_trees.cpp

@@ -1,6 +1,6 @@
 # Ports of public SkiROS2 skill descriptions (tests/port/*.hpp name their upstream files), compiled against the
 # project ontology, and the planning example run on a small scene.
-add_executable(test_port test_port.cpp)
+add_executable(test_port test_port.cpp test_turtlesim_port.cpp)
 target_include_directories(test_port PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_port PRIVATE ezskiros_runtime ezskiros_library ezs_doctest_main)
 target_compile_definitions(test_port PRIVATE EZS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}" EZS_SHARED_DIR="${EZS_SHARED_DIR}"

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <ezskiros/dsl/launch_config.hpp>
@@ -26,14 +27,36 @@ struct any_tree {
   template <std::size_t N, std::size_t B>
   any_tree(const tree<N, B>& t)  // NOLINT(google-explicit-constructor): any tree converts
       : nodes(t.nodes, t.nodes + N), bindings(t.bindings, t.bindings + B) {
-    for (auto& n : nodes) n.at.file = keep_file(n.at.file);
-    for (auto& b : bindings) {
-      b.child_param = keep(b.child_param);
-      b.element = keep(b.element);
-      b.config_key = keep(b.config_key);
-      b.value.text = keep(b.value.text);
-      b.at.file = keep_file(b.at.file);
+    keep_strings(0, 0);
+  }
+  /// A processor of `kind` over `children`, which may be any number (a tree built at start: one child per
+  /// value). `at` is where it is written, for a retry count's diagnostic.
+  any_tree(node_kind kind, std::vector<any_tree> children, int retries = 0, source_line at = {}) {
+    node_record root{};
+    root.kind = kind;
+    root.retries = retries;
+    root.at = at;
+    nodes.push_back(root);
+    int previous = -1;
+    for (const any_tree& c : children) {
+      if (c.nodes.empty()) continue;
+      const int offset = static_cast<int>(nodes.size());
+      const int binding_offset = static_cast<int>(bindings.size());
+      for (node_record r : c.nodes) {
+        r.first_binding += binding_offset;
+        if (r.first_child >= 0) r.first_child += offset;
+        if (r.next_sibling >= 0) r.next_sibling += offset;
+        nodes.push_back(r);
+      }
+      bindings.insert(bindings.end(), c.bindings.begin(), c.bindings.end());
+      if (previous >= 0)
+        nodes[static_cast<std::size_t>(previous)].next_sibling = offset;
+      else
+        nodes[0].first_child = offset;
+      previous = offset;
     }
+    // The children's strings live in their own stores: this tree keeps copies.
+    keep_strings(0, 0);
   }
   [[nodiscard]] tree_view view() const { return {nodes.data(), nodes.size(), bindings.data(), bindings.size()}; }
 
@@ -46,6 +69,32 @@ struct any_tree {
 
  private:
   std::shared_ptr<std::deque<std::string>> strings_ = std::make_shared<std::deque<std::string>>();
+
+  void keep_strings(std::size_t first_node, std::size_t first_binding) {
+    for (std::size_t i = first_node; i < nodes.size(); ++i) nodes[i].at.file = keep_file(nodes[i].at.file);
+    for (std::size_t i = first_binding; i < bindings.size(); ++i) {
+      binding_record& b = bindings[i];
+      b.child_param = keep(b.child_param);
+      b.element = keep(b.element);
+      b.config_key = keep(b.config_key);
+      b.value.text = keep(b.value.text);
+      b.at.file = keep_file(b.at.file);
+    }
+  }
 };
+
+// Processors over children known only at run time, for trees built at start (start_values.hpp):
+// `ezs::parallel_ff(children)` with `std::vector<ezs::any_tree> children`.
+#define EZS_ANY_PROCESSOR_(fn, kind)                       \
+  inline any_tree fn(std::vector<any_tree> children) {     \
+    return any_tree(node_kind::kind, std::move(children)); \
+  }
+EZS_ANY_PROCESSOR_(sequence, sequence)
+EZS_ANY_PROCESSOR_(sequence_star, sequence_star)
+EZS_ANY_PROCESSOR_(selector, selector)
+EZS_ANY_PROCESSOR_(selector_star, selector_star)
+EZS_ANY_PROCESSOR_(parallel_ff, parallel_ff)
+EZS_ANY_PROCESSOR_(parallel_fs, parallel_fs)
+#undef EZS_ANY_PROCESSOR_
 
 }  // namespace ezs

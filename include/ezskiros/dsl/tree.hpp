@@ -339,6 +339,7 @@ constexpr auto no_fail(const Child& c) {
 // ---- trees that depend on launch configuration -----------------------------------------------------------
 // Declared here, defined in launch_tree.hpp (std::string and std::vector stay out of the DSL's include cost).
 class LaunchConfig;
+class StartValues;
 struct any_tree;
 
 /// A compound skill whose tree is known at compile time.
@@ -350,6 +351,11 @@ concept static_compound = requires(const S& s) {
 template <class S>
 concept configured_compound = requires(const S& s, const LaunchConfig& c) {
   s.expand(c);
+};
+/// A compound skill whose tree is built when it starts, from its parameters' values (start_values.hpp).
+template <class S>
+concept start_compound = requires(const S& s, const StartValues& v) {
+  s.expand(v);
 };
 
 }  // namespace ezs

@@ -86,7 +86,7 @@ class ConfigChecker {
   void reach(const any_tree& t) {
     for (const auto& n : t.nodes)
       if (n.kind == node_kind::skill && n.skill != nullptr && reached_.insert(n.skill).second)
-        if (const any_tree* sub = trees_.tree_of(n.skill)) reach(*sub);
+        for (const any_tree* sub : trees_.trees_of(n.skill)) reach(*sub);
   }
 
   bool can_check_values() const { return in_.scene != nullptr && in_.loaded != nullptr; }

@@ -1,5 +1,7 @@
 #include "ezskiros/runtime/executor.hpp"
 
+#include <exception>
+
 #include "ezskiros/runtime/processors.hpp"
 #include "ezskiros/runtime/skill_node.hpp"
 #include "ezskiros/runtime/unset_node.hpp"
@@ -75,8 +77,9 @@ class Executor::Builder {
       return node;
     }
     const any_tree* compound = trees_.tree_of(r.skill);
+    const StartCompound* at_start = trees_.start_of(r.skill);
     PrimitiveFactory implementation;
-    if (compound == nullptr) {
+    if (compound == nullptr && at_start == nullptr) {
       auto it = e_.primitives_.find(name);
       if (it != e_.primitives_.end())
         implementation = it->second;
@@ -85,6 +88,12 @@ class Executor::Builder {
     }
     auto node = std::make_unique<SkillNode>(run_, path, *r.skill, e_.world_, e_.env_, scope,
                                             t.bindings.data() + r.first_binding, r.binding_count, implementation);
+    if (at_start != nullptr) {
+      node->build_on_start([this, &skill = *r.skill, at_start, path, depth](const Binding& values, Scope inner) {
+        return build_at_start(skill, *at_start, values, inner, path, depth);
+      });
+      return node;
+    }
     if (compound != nullptr) {
       if (depth >= kMaxCompoundDepth) {
         if (problem.empty()) problem = path + ": compound skills nested more than 64 deep";
@@ -93,6 +102,49 @@ class Executor::Builder {
       node->add_child(build(*compound, 0, node->scope(), path, false, depth + 1));
     }
     return node;
+  }
+
+  /// A compound's tree built when it starts: built from its values, checked with the rules the launch checks
+  /// ran on its traces, then made into running nodes, which the observer receives.
+  BuiltAtStart build_at_start(const skill_info& skill, const StartCompound& at_start, const Binding& values,
+                              Scope scope, const std::string& path, int depth) {
+    BuiltAtStart out;
+    if (depth >= kMaxCompoundDepth) {
+      out.problem = "compound skills nested more than 64 deep";
+      return out;
+    }
+    try {
+      out.records = std::make_unique<any_tree>(at_start.build(StartValues(skill, values)));
+    } catch (const std::exception& e) {
+      out.problem =
+          std::string("expand(const StartValues&) threw: ") + e.what() + " [docs/troubleshooting.md#start-tree]";
+      return out;
+    }
+    if (out.records->nodes.empty()) {
+      out.problem = "expand(const StartValues&) built no tree [docs/troubleshooting.md#start-tree]";
+      return out;
+    }
+    const Report found = check_built_tree(skill, *out.records);
+    if (!found.problems.empty()) {
+      const Problem& p = found.problems.front();
+      const std::string where = p.file.empty() ? std::string() : " at " + p.file + ":" + std::to_string(p.line);
+      out.problem = "its tree, built at start, has a problem" + where + ": " + p.message;
+      return out;
+    }
+    const std::size_t first = entries.size();
+    const std::string outer_problem = std::move(problem);
+    problem.clear();
+    out.root = build(*out.records, 0, scope, path, false, depth + 1);
+    if (!problem.empty()) {
+      out.problem = std::move(problem);
+      out.root.reset();
+    } else {
+      run_.observer.on_subtree(
+          std::vector<TreeEntry>(entries.begin() + static_cast<std::ptrdiff_t>(first), entries.end()));
+    }
+    entries.resize(first);
+    problem = outer_problem;
+    return out;
   }
 
  private:

@@ -34,6 +34,7 @@ CheckedLaunch check_launch_trees(const LaunchInputs& in) {
     check_description_warnings(*in.skills, out.trees, report);
   }
   check_configured_trees(in, out.trees, report);
+  check_start_trees(out.trees, report);
   if (in.task != nullptr) check_task(in, out.trees, report);
   check_implementations(in, out.trees, report);
   return out;

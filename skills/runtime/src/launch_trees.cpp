@@ -3,9 +3,15 @@
 // executor all read one form.
 #include "ezskiros/runtime/launch_trees.hpp"
 
+#include <algorithm>
 #include <exception>
+#include <functional>
+#include <set>
+#include <utility>
 
+#include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
+#include "ezskiros/runtime/literals.hpp"
 
 namespace ezs::runtime {
 
@@ -113,6 +119,7 @@ class CycleFinder {
   CycleFinder(const LaunchTrees& trees, Report& report) : trees_(trees), report_(report) {}
   bool run() {
     for (const auto& [skill, tree] : trees_.compounds) visit(skill);
+    for (const auto& [skill, start] : trees_.built_at_start) visit(skill);
     return ok_;
   }
 
@@ -121,33 +128,40 @@ class CycleFinder {
   Report& report_;
   std::map<const skill_info*, int> state_;  // 1: on the current path, 2: done
   std::vector<const skill_info*> path_;
+  std::set<std::pair<std::string, unsigned>> reported_;
   bool ok_ = true;
 
   void visit(const skill_info* s) {
-    const any_tree* t = trees_.tree_of(s);
-    if (t == nullptr || state_[s] == 2) return;
+    const std::vector<const any_tree*> trees = trees_.trees_of(s);
+    if (trees.empty() || state_[s] == 2) return;
     state_[s] = 1;
     path_.push_back(s);
-    for (const auto& n : t->nodes) {
-      if (n.kind != node_kind::skill || n.skill == nullptr) continue;
-      if (state_[n.skill] == 1) {
-        std::string chain;
-        bool on = false;
-        for (const skill_info* p : path_) {
-          on = on || p == n.skill;
-          if (on) chain += "'" + std::string(p->name) + "' -> ";
-        }
-        report_.error("compound-cycle", n.at.file, static_cast<int>(n.at.line),
-                      "compound skill '" + std::string(s->name) + "' has '" + std::string(n.skill->name) +
-                          "' as a descendant of itself (" + chain + "'" + std::string(n.skill->name) +
-                          "'): its tree would never end");
-        ok_ = false;
-      } else {
-        visit(n.skill);
-      }
-    }
+    for (const any_tree* t : trees) visit_children(s, *t);
     path_.pop_back();
     state_[s] = 2;
+  }
+
+  void visit_children(const skill_info* s, const any_tree& t) {
+    for (const auto& n : t.nodes) {
+      if (n.kind != node_kind::skill || n.skill == nullptr) continue;
+      if (state_[n.skill] != 1) {
+        visit(n.skill);
+        continue;
+      }
+      // Traces of one tree built at start share their children's lines: one report per line.
+      if (!reported_.emplace(n.at.file != nullptr ? n.at.file : "", n.at.line).second) continue;
+      std::string chain;
+      bool on = false;
+      for (const skill_info* p : path_) {
+        on = on || p == n.skill;
+        if (on) chain += "'" + std::string(p->name) + "' -> ";
+      }
+      report_.error("compound-cycle", n.at.file, static_cast<int>(n.at.line),
+                    "compound skill '" + std::string(s->name) + "' has '" + std::string(n.skill->name) +
+                        "' as a descendant of itself (" + chain + "'" + std::string(n.skill->name) +
+                        "'): its tree would never end");
+      ok_ = false;
+    }
   }
 };
 
@@ -188,7 +202,59 @@ bool built_as_the_compiler_requires(const skill_info& owner, const any_tree& t, 
   return found.ok();
 }
 
+/// Traces a tree built at start once per combination of the flags it reads (StartValues::flag), with
+/// stand-in values; a flag found in one branch is traced only there.
+StartCompound trace_at_launch(const RegisteredSkill& s, std::size_t bound) {
+  StartCompound out;
+  out.build = s.start_tree;
+  const std::vector<std::string> values = stand_in_values(*s.info);
+  std::function<void(const std::map<std::string, bool>&)> explore = [&](const std::map<std::string, bool>& fixed) {
+    if (out.traces.size() >= bound) {
+      out.cut = true;
+      return;
+    }
+    const StartValues v(*s.info, values, /*traced=*/true, fixed);
+    StartTrace t{fixed, {}, {}};
+    try {
+      t.tree = s.start_tree(v);
+    } catch (const std::exception& e) {
+      t.failure = e.what();
+    }
+    const auto open = std::find_if(v.flags_read().begin(), v.flags_read().end(),
+                                   [&](const std::string& f) { return fixed.count(f) == 0; });
+    if (open == v.flags_read().end() || !t.failure.empty()) {
+      out.traces.push_back(std::move(t));
+      return;
+    }
+    const std::string flag = *open;
+    for (const bool value : {true, false}) {
+      std::map<std::string, bool> next = fixed;
+      next.emplace(flag, value);
+      explore(next);
+    }
+  };
+  explore({});
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> stand_in_values(const skill_info& skill) {
+  std::vector<std::string> out(skill.param_count);
+  for (std::size_t p = 0; p < skill.param_count; ++p) {
+    const param_record& r = skill.params[p];
+    if (r.has_default)
+      out[p] = r.default_term != nullptr ? std::string(r.default_term->iri) : literal_text(r.default_literal);
+  }
+  return out;
+}
+
+Report check_built_tree(const skill_info& owner, const any_tree& tree) {
+  Report out;
+  built_as_the_compiler_requires(owner, tree, out);
+  for (const auto& p : check_tree(owner, tree.view())) out.error(p.code, p.file, static_cast<int>(p.line), p.message);
+  return out;
+}
 
 LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, const LaunchConfig& config,
                                Report& report) {
@@ -197,6 +263,10 @@ LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, co
   for (const auto& name : skills.names()) {
     const RegisteredSkill& s = *skills.find(name);
     if (!s.compound) continue;
+    if (s.built_at_start) {  // its traces are checked by check_start_trees, the real tree when it starts
+      out.built_at_start[s.info] = trace_at_launch(s, ontology::limits::configuration_traces);
+      continue;
+    }
     // A fresh log of reads: the configuration checks trace the skill themselves (config_traces.hpp).
     const LaunchConfig c = config.traced();
     try {

@@ -25,7 +25,9 @@ SkillNode::SkillNode(RunContext& run, std::string path, const skill_info& skill,
       binding_count_(binding_count),
       implementation_(std::move(implementation)) {}
 
-SkillNode::~SkillNode() = default;
+SkillNode::~SkillNode() {
+  children_.clear();  // before start_records_, which a tree built at start points into
+}
 
 Binding SkillNode::from_parent() const {
   Binding b(skill_.param_count);
@@ -99,6 +101,13 @@ Status SkillNode::on_start() {
     return fail(kSetNames[0] + condition_text(skill_.sets[0][i], skill_.params, skill_.param_count) + " does not hold");
   if (latched_to_ != nullptr)
     if (const std::string why = latch_failure(); !why.empty()) return fail("cannot start: " + why);
+  if (start_builder_) {
+    children_.clear();  // the tree of its last run, finished
+    BuiltAtStart built = start_builder_(binding_, scope());
+    if (!built.root) return fail("cannot start: " + built.problem);
+    start_records_ = std::move(built.records);
+    add_child(std::move(built.root));
+  }
   if (!implementation_ && children_.empty()) return fail("compound skill without a tree");
   set_locks(detail::state_busy);
   if (!implementation_) return Status::running;

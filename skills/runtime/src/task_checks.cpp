@@ -158,8 +158,9 @@ void check_implementations(const LaunchInputs& in, const LaunchTrees& trees, Rep
                                                                              const std::string& where) {
     for (const auto& n : t.nodes) {
       if (n.kind != node_kind::skill || n.skill == nullptr || !seen.insert(n.skill).second) continue;
-      if (const any_tree* sub = trees.tree_of(n.skill)) {
-        visit(*sub, "compound skill '" + std::string(n.skill->name) + "' has the child");
+      if (const std::vector<const any_tree*> subs = trees.trees_of(n.skill); !subs.empty()) {
+        for (const any_tree* sub : subs)
+          visit(*sub, "compound skill '" + std::string(n.skill->name) + "' has the child");
         continue;
       }
       const RegisteredSkill* s = in.skills->find(n.skill->name);

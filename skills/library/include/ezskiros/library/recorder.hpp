@@ -21,6 +21,7 @@ class Recorder : public runtime::ExecutionObserver {
   Recorder(std::ostream* progress, bool quiet) : progress_(progress), quiet_(quiet) {}
 
   void on_tree(const std::vector<runtime::TreeEntry>& nodes) override;
+  void on_subtree(const std::vector<runtime::TreeEntry>& nodes) override;
   void on_state(double time, const std::string& path, runtime::Status s, const std::string& detail) override;
   void on_world_change(double time, const std::string& what) override;
   void on_message(double time, const std::string& path, const std::string& text) override;

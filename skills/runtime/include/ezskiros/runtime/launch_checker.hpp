@@ -54,6 +54,8 @@ void check_scene_values(const WorldModel& scene, const std::string& file, Report
 void check_runnable(const WorldModel& scene, const std::string& file, Report& report);
 void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report);
 void check_configured_trees(const LaunchInputs& in, const LaunchTrees& trees, Report& report);
+/// The launch traces of trees built at start (start_tree_checks.cpp).
+void check_start_trees(const LaunchTrees& trees, Report& report);
 /// Every primitive the task can reach has an implementation in this program (SkillRegistry's `implemented`).
 void check_implementations(const LaunchInputs& in, const LaunchTrees& trees, Report& report);
 

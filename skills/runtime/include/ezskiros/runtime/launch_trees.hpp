@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <ezskiros/dsl/launch_tree.hpp>
+#include <ezskiros/dsl/start_values.hpp>
 
 #include "ezskiros/runtime/report.hpp"
 #include "ezskiros/runtime/skill_registry.hpp"
@@ -26,16 +27,47 @@ struct TaskTree {
   any_tree records;
 };
 
+/// One launch trace of a tree built at start (start_values.hpp): the flags it fixed, and the tree, or why
+/// expand() threw.
+struct StartTrace {
+  std::map<std::string, bool> flags;
+  any_tree tree;
+  std::string failure;
+};
+
+/// A compound skill whose tree is built when it starts: how to build it, and its launch traces (what the
+/// launch checks read; the executor builds the real tree at start and checks it with the same rules).
+struct StartCompound {
+  any_tree (*build)(const StartValues&) = nullptr;
+  std::vector<StartTrace> traces;
+  bool cut = false;  // more flag combinations than ontology::limits::configuration_traces
+};
+
 struct LaunchTrees {
   std::optional<TaskTree> task;
-  /// Every registered compound skill's tree, by skill.
+  /// Every registered compound skill's tree, by skill, except those built at start.
   std::map<const skill_info*, any_tree> compounds;
+  /// The compound skills whose trees are built at start, by skill.
+  std::map<const skill_info*, StartCompound> built_at_start;
   /// Whether the trees can run: no unknown skill, no cycle (the problems are in the report).
   bool runnable = true;
 
   [[nodiscard]] const any_tree* tree_of(const skill_info* compound) const {
     auto it = compounds.find(compound);
     return it == compounds.end() ? nullptr : &it->second;
+  }
+  [[nodiscard]] const StartCompound* start_of(const skill_info* compound) const {
+    auto it = built_at_start.find(compound);
+    return it == built_at_start.end() ? nullptr : &it->second;
+  }
+  /// Every tree a compound skill may run, as known at launch: its tree, or each trace of a tree built at
+  /// start. Empty for a primitive.
+  [[nodiscard]] std::vector<const any_tree*> trees_of(const skill_info* compound) const {
+    if (const any_tree* t = tree_of(compound)) return {t};
+    std::vector<const any_tree*> out;
+    if (const StartCompound* s = start_of(compound))
+      for (const StartTrace& t : s->traces) out.push_back(&t.tree);
+    return out;
   }
 };
 
@@ -44,5 +76,12 @@ struct LaunchTrees {
 /// rules on the trees' contents are the launch checks' (task_checks.cpp).
 LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, const LaunchConfig& config,
                                Report& report);
+
+/// The problems of a compound skill's tree built after the compiler ran (at launch or at start): the tree
+/// rules and the structure the compiler requires of `expand() const` (retry counts, latches).
+Report check_built_tree(const skill_info& owner, const any_tree& tree);
+
+/// The values a tree built at start is traced with at launch: each parameter's default, else empty.
+std::vector<std::string> stand_in_values(const skill_info& skill);
 
 }  // namespace ezs::runtime

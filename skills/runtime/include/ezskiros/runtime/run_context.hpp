@@ -26,6 +26,9 @@ class ExecutionObserver {
   virtual ~ExecutionObserver() = default;
   /// The whole tree, once, before the first tick.
   virtual void on_tree(const std::vector<TreeEntry>& /*nodes*/) {}
+  /// The nodes of a tree built when its compound starts (start_values.hpp), each time it is built: below an
+  /// entry of on_tree, with the same paths each time.
+  virtual void on_subtree(const std::vector<TreeEntry>& /*nodes*/) {}
   /// A node changed state: `path` is "demo/pick@4/move_arm#2", `detail` says why (a failure's reason).
   virtual void on_state(double /*time*/, const std::string& /*path*/, Status /*s*/, const std::string& /*detail*/) {}
   virtual void on_world_change(double /*time*/, const std::string& /*what*/) {}

@@ -4,7 +4,8 @@
 //     grounded under that name; the inferred ones are grounded in the world model; a required parameter
 //     without a value or a pre-condition that does not hold fails it before anything moves, and so does, for a
 //     latched node (ezs::latch), a post-condition of the sibling before it. A primitive's on_start runs; a
-//     compound's tree starts on the same tick.
+//     compound's tree starts on the same tick. A compound whose tree is built at start builds it now, from
+//     these values, and checks it with the tree rules: a problem fails the node before any child starts.
 //   - every tick: a hold-condition that does not hold preempts what runs below it and fails the node; else
 //     the primitive's execute (or the compound's tree) is ticked once.
 //   - success: the post-conditions must hold, else failure; the parameters it grounded become available to
@@ -12,11 +13,12 @@
 //   - preempt: the compound's tree is preempted, or the primitive gets on_preempt, then on_end.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 
-#include <ezskiros/dsl/tree.hpp>
+#include <ezskiros/dsl/launch_tree.hpp>
 
 #include "ezskiros/runtime/behaviour_node.hpp"
 #include "ezskiros/runtime/primitive.hpp"
@@ -31,6 +33,18 @@ struct Scope {
   std::map<std::string, std::string>* shared = nullptr;  // what earlier children grounded, by name (compounds)
 };
 
+class SkillNode;
+
+/// A compound's tree built when it starts (start_values.hpp): its records, the running tree over them, or why
+/// it cannot run.
+struct BuiltAtStart {
+  std::unique_ptr<any_tree> records;
+  std::unique_ptr<BehaviourNode> root;
+  std::string problem;
+};
+/// Builds a compound's tree from its values when it starts, in the scope of its own tree.
+using StartBuilder = std::function<BuiltAtStart(const Binding& values, Scope scope)>;
+
 class SkillNode final : public BehaviourNode {
  public:
   SkillNode(RunContext& run, std::string path, const skill_info& skill, WorldModel& world, Environment& environment,
@@ -43,6 +57,9 @@ class SkillNode final : public BehaviourNode {
   /// ezs::latch: `previous`'s post-conditions are pre-conditions of this node too, read with this node's
   /// parameter of the same name where it has one, else with `previous`'s value.
   void latch_to(const SkillNode* previous) { latched_to_ = previous; }
+  /// A compound whose tree is built when it starts: `build` makes it, each time the node starts, from the
+  /// values the node has then (after grounding and its pre-conditions).
+  void build_on_start(StartBuilder build) { start_builder_ = std::move(build); }
 
  protected:
   Status on_start() override;
@@ -64,6 +81,8 @@ class SkillNode final : public BehaviourNode {
   std::unique_ptr<PrimitiveContext> context_;
   bool primitive_active_ = false;  // between on_start and on_end
   const SkillNode* latched_to_ = nullptr;
+  StartBuilder start_builder_;
+  std::unique_ptr<any_tree> start_records_;  // what the running tree built at start points into
 
   Binding from_parent() const;
   void end_primitive();

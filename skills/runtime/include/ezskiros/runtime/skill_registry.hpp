@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include <ezskiros/dsl/start_values.hpp>
 #include <ezskiros/dsl/tree_report.hpp>
 #include <ezskiros/ezskiros.hpp>
 
@@ -17,9 +18,11 @@ namespace ezs::runtime {
 
 struct RegisteredSkill {
   const skill_info* info = nullptr;
-  any_tree (*tree)(const LaunchConfig&) = nullptr;  // empty for primitives
+  any_tree (*tree)(const LaunchConfig&) = nullptr;       // empty for primitives and trees built at start
+  any_tree (*start_tree)(const StartValues&) = nullptr;  // trees built at start: from the parameters' values
   bool compound = false;
-  bool configured = false;  // its tree depends on launch configuration
+  bool configured = false;      // its tree depends on launch configuration
+  bool built_at_start = false;  // its tree is built when it starts (start_values.hpp)
   /// Primitives: whether the program that runs the skills implements it, and, where this registry carries it,
   /// the implementation (a user's PrimitiveOf<S>; the library's come from library::primitives()).
   bool implemented = false;
@@ -35,8 +38,10 @@ class SkillRegistry {
     RegisteredSkill r;
     r.info = &skill_info_v<S>;
     r.tree = &tree_of<S>;
-    r.compound = static_compound<S> || configured_compound<S>;
+    r.start_tree = &start_tree_of<S>;
+    r.compound = static_compound<S> || configured_compound<S> || start_compound<S>;
     r.configured = configured_compound<S>;
+    r.built_at_start = start_compound<S>;
     r.implemented = implemented;
     if (!skills_.emplace(std::string(S::name), r).second)
       throw std::invalid_argument("two skills are named '" + std::string(S::name) +
