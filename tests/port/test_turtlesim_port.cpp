@@ -7,17 +7,24 @@
 
 #include "../runtime/stub_nodes.hpp"
 #include "../test_support.hpp"
+#include "examples_avoid_the_turtles.hpp"
 #include "examples_turtlesim_skills.hpp"
+#include "ezskiros/library/compiled_ontology.hpp"
+#include "ezskiros/ontology/limits.hpp"
+#include "ezskiros/runtime/check_command.hpp"
 #include "ezskiros/runtime/executor.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 
 namespace ts = port::turtlesim_example;
+namespace at = port::avoid_the_turtles;
 using ezs::runtime::Status;
 
 static_assert(ezs::check_descriptions<ts::KeepAlive, ts::Connect, ts::Detect, ts::SyncWM, ts::UpdateDetector,
                                       ts::Monitor, ts::Command, ts::Spawn, ts::LinearController, ts::AngularController,
                                       ts::ConnectAll, ts::AutoConnect, ts::SyncAll, ts::MonitorTurtles, ts::Synchronize,
                                       ts::SpawnRandom, ts::Move, ts::Patrol, ts::Follow, ts::Orbit>());
+static_assert(
+    ezs::check_descriptions<at::Setup, at::BackAndForth, at::Run, at::PoseController, at::SuperTCoordinator>());
 static_assert(ezs::start_compound<ts::ConnectAll> && ezs::start_compound<ts::Patrol> &&
               ezs::static_compound<ts::Orbit> && !ezs::start_compound<ts::Orbit>);
 
@@ -170,6 +177,11 @@ TEST_CASE("the whole turtlesim port passes the launch checks: each tree built at
   skills.add<ts::Patrol>();
   skills.add<ts::Follow>();
   skills.add<ts::Orbit>();
+  skills.add<at::Setup>();
+  skills.add<at::BackAndForth>();
+  skills.add<at::Run>();
+  skills.add<at::PoseController>(true);
+  skills.add<at::SuperTCoordinator>();
   ezs::runtime::Report report;
   const auto trees = ezs::runtime::build_launch_trees(nullptr, skills, {}, report);
   ezs::runtime::check_start_trees(trees, report);
@@ -178,6 +190,7 @@ TEST_CASE("the whole turtlesim port passes the launch checks: each tree built at
   CHECK(trees.runnable);
   const std::string built = "its tree is built when it starts; ";
   CHECK(report.notes == std::vector<std::string>{
+                            "compound skill 'back_and_forth': " + built + "1 trace(s) checked at launch",
                             "compound skill 'connect_all': " + built + "1 trace(s) checked at launch",
                             "compound skill 'follow': " + built + "1 trace(s) checked at launch",
                             "compound skill 'monitor_turtles': " + built + "1 trace(s) checked at launch",
@@ -190,6 +203,56 @@ TEST_CASE("the whole turtlesim port passes the launch checks: each tree built at
   REQUIRE(patrol->traces.size() == 2);
   CHECK(patrol->traces[0].flags == std::map<std::string, bool>{{"Once", true}});
   CHECK(patrol->traces[1].tree.nodes.size() == patrol->traces[0].tree.nodes.size() + 2);
+}
+
+TEST_CASE("avoid the turtles: the task names the turtles, and the launch check holds them against the scene") {
+  ezs_test::TempDir dir("turtles");
+  dir.write("scene.turtle", R"(@prefix skiros: <http://rvmi.aau.dk/ontologies/skiros.owl#> .
+@prefix turtlebot: <http://rvmi.aau.dk/ontologies/turtlebot.owl#> .
+@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .
+skiros:Scene-0 a skiros:Scene ; skiros:contain turtlebot:Nina, turtlebot:Pinta, skiros:Location-1 .
+turtlebot:Nina a turtlebot:Turtle ; turtlebot:TurtleName "Nina"^^xsd:string .
+turtlebot:Pinta a turtlebot:Turtle ; turtlebot:TurtleName "Pinta"^^xsd:string .
+skiros:Location-1 a skiros:Location .
+)");
+  dir.write("task.xml", R"(<task name="patrols">
+  <skill type="avoid_the_turtles_run" Nina="turtlebot:Nina" Pinta="turtlebot:Pinta" SantaMaria="skiros:Location-1"/>
+</task>
+)");
+  ezs::runtime::LaunchOptions o;
+  o.scene = dir.file("scene.turtle");
+  o.task = dir.file("task.xml");
+  const ezs::runtime::LoadedLaunch loaded = ezs::runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  ezs::runtime::SkillRegistry skills;
+  skills.add<at::Run>();
+  skills.add<at::BackAndForth>();
+  skills.add<ts::Move>();
+  skills.add<ts::Synchronize>();
+  skills.add<ts::MonitorTurtles>();
+  skills.add<port::std_lib::Wait>(true);
+  skills.add<ts::Detect>(true);
+  skills.add<ts::SyncWM>(true);
+  skills.add<ts::UpdateDetector>(true);
+  skills.add<ts::Monitor>(true);
+  skills.add<ts::Command>(true);
+  ezs::runtime::LaunchInputs in;
+  in.skills = &skills;
+  in.compiled = ezs::library::compiled_ontology();
+  in.loaded = loaded.ontology.get();
+  in.scene = loaded.scene.get();
+  in.scene_file = o.scene;
+  in.task = &*loaded.task;
+  const ezs::runtime::Report report = ezs::runtime::check_launch(in);
+  INFO(ezs::runtime::format_text(report));
+  std::vector<std::string> errors;
+  for (const auto& p : report.problems)
+    if (p.severity == ezs::runtime::Severity::error)
+      errors.push_back(p.code + " " + std::to_string(p.line) + " " + p.message);
+  // The simulated workcell needs an arm; turtlesim has none. The rest is the task's mistake.
+  CHECK(errors == std::vector<std::string>{
+                      "no-arm 0 the scene has no rparts:ArmDevice: there is no arm to run the task with",
+                      "element-class 2 skill 'avoid_the_turtles_run' parameter 'SantaMaria' is skiros:Location-1, a "
+                      "skiros:Location; it needs a turtlebot:Turtle"});
 }
 
 TEST_CASE("a tree built at start: one child per value, built from the values it has when it starts") {
@@ -243,6 +306,17 @@ TEST_CASE("a value a tree built at start cannot use fails the skill with expand(
   CHECK(r->result.failure ==
         "t/inspect@1: cannot start: expand(const StartValues&) threw: parameter 'Retries' is \"two\", not a finite "
         "number [docs/troubleshooting.md#start-tree]");
+}
+
+TEST_CASE("a tree built at start has at most limits::start_tree_nodes nodes: a longer list fails the skill") {
+  std::string names;
+  for (std::size_t i = 0; i < ezs::ontology::limits::start_tree_nodes; ++i) names += "t" + std::to_string(i) + " ";
+  const auto r = run(turtles(), R"(<task name="t"><skill type="connect_all" Names=")" + names + R"("/></task>)");
+  CHECK(r->result.status == Status::failure);
+  CHECK(log().calls.empty());
+  CHECK(r->result.failure ==
+        "t/connect_all@1: cannot start: its tree, built at start, has 100001 nodes, more than 100000 "
+        "(docs/hardening.md, \"Limits\") [docs/troubleshooting.md#start-tree]");
 }
 
 TEST_CASE("StartValues: each splits at spaces and commas, number and flag read text") {

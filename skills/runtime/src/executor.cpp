@@ -2,6 +2,7 @@
 
 #include <exception>
 
+#include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/runtime/processors.hpp"
 #include "ezskiros/runtime/skill_node.hpp"
 #include "ezskiros/runtime/unset_node.hpp"
@@ -118,6 +119,13 @@ class Executor::Builder {
     } catch (const std::exception& e) {
       out.problem =
           std::string("expand(const StartValues&) threw: ") + e.what() + " [docs/troubleshooting.md#start-tree]";
+      return out;
+    }
+    if (out.records->nodes.size() > ontology::limits::start_tree_nodes) {
+      out.problem = "its tree, built at start, has " + std::to_string(out.records->nodes.size()) +
+                    " nodes, more than " + std::to_string(ontology::limits::start_tree_nodes) +
+                    " (docs/hardening.md, \"Limits\") [docs/troubleshooting.md#start-tree]";
+      out.records.reset();
       return out;
     }
     if (out.records->nodes.empty()) {

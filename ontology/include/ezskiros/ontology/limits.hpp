@@ -26,6 +26,8 @@ inline constexpr int json_nesting = 64;
 inline constexpr std::size_t config_bytes = std::size_t{1} << 20;
 /// The traces of one configured compound skill: one per combination of its choices' alternatives.
 inline constexpr std::size_t configuration_traces = 64;
+/// Nodes of one tree built at start (a value with many names makes as many children).
+inline constexpr std::size_t start_tree_nodes = 100000;
 /// Elements in one scene.
 inline constexpr std::size_t scene_elements = 200000;
 /// Classes plus properties in one generated header.
