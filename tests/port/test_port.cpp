@@ -1,5 +1,6 @@
 // The ported SkiROS2 descriptions (skiros2_std_lib's utility primitives, skiros2_examples' planning,
-// follow-pose and simple-params examples) compile against the project ontology with every check on, their
+// follow-pose and simple-params examples; the turtlesim examples are test_turtlesim_port.cpp's) compile against
+// the project ontology with every check on, their
 // records say what upstream's addParam calls say, and the planning example runs: the robot bound by the skill
 // manager, the camera locked while Locate runs, defaults filling what the tree leaves out.
 #include <doctest/doctest.h>

@@ -52,6 +52,25 @@ struct Inspect : ezs::Skill<Inspect> {
 };
 constexpr unsigned kRetryLine = __LINE__ - 3;  // the retry_on_fail call
 
+// follow as upstream arranges it (turtlesim_skills.py): Command beside the controllers, in a ParallelFf, its
+// velocities passed through the blackboard while all of them run. The port puts Command after them.
+struct FollowUpstream : ezs::Skill<FollowUpstream> {
+  static constexpr std::string_view name = "follow";
+  EZS_REQUIRED(turtlebot::Turtle, Turtle);
+  EZS_REQUIRED(turtlebot::Turtle, Target);
+  EZS_OPTIONAL(ezs::xsd::float_, Gain);
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::StartValues& v) const {
+    using namespace ezs;
+    const double gain = v.number(Gain);
+    return parallel_ff(child<ts::Synchronize>(),
+                       parallel_ff(child<ts::LinearController>(specify<"Gain">(0.5 * gain)),
+                                   child<ts::AngularController>(specify<"Gain">(gain))),
+                       child<ts::Command>());
+  }
+};
+constexpr unsigned kUpstreamCommandLine = __LINE__ - 3;  // the child<ts::Command>() call
+
 struct Log {
   std::vector<std::string> calls;
 };
@@ -253,6 +272,24 @@ skiros:Location-1 a skiros:Location .
                       "no-arm 0 the scene has no rparts:ArmDevice: there is no arm to run the task with",
                       "element-class 2 skill 'avoid_the_turtles_run' parameter 'SantaMaria' is skiros:Location-1, a "
                       "skiros:Location; it needs a turtlebot:Turtle"});
+}
+
+TEST_CASE("follow as upstream arranges it is rejected at launch: Command's velocities have no source") {
+  ezs::runtime::SkillRegistry skills;
+  skills.add<FollowUpstream>();
+  skills.add<ts::Synchronize>();
+  skills.add<ts::MonitorTurtles>();
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(nullptr, skills, {}, report);
+  ezs::runtime::check_start_trees(trees, report);
+  const std::string tail =
+      "' is not provided: the skill has no parameter of that name, and no remap, specify or earlier sibling "
+      "provides it [docs/troubleshooting.md#unprovided-parameter]";
+  const std::string line = std::to_string(kUpstreamCommandLine);
+  CHECK(messages(report) ==
+        std::vector<std::string>{
+            "unprovided-parameter " + line + " skill 'follow': child 'command' required parameter 'Linear" + tail,
+            "unprovided-parameter " + line + " skill 'follow': child 'command' required parameter 'Angular" + tail});
 }
 
 TEST_CASE("a tree built at start: one child per value, built from the values it has when it starts") {
