@@ -345,14 +345,44 @@ TEST_CASE("a value a tree built at start cannot use fails the skill with expand(
         "number [docs/troubleshooting.md#start-tree]");
 }
 
-TEST_CASE("a tree built at start has at most limits::start_tree_nodes nodes: a longer list fails the skill") {
+TEST_CASE("a list longer than limits::start_tree_nodes fails the skill before its tree is built") {
+  // A task file of 16 MiB could hold millions of names: each() refuses them as it splits, before a child exists.
   std::string names;
-  for (std::size_t i = 0; i < ezs::ontology::limits::start_tree_nodes; ++i) names += "t" + std::to_string(i) + " ";
+  for (std::size_t i = 0; i <= ezs::ontology::limits::start_tree_nodes; ++i) names += "t" + std::to_string(i) + " ";
   const auto r = run(turtles(), R"(<task name="t"><skill type="connect_all" Names=")" + names + R"("/></task>)");
   CHECK(r->result.status == Status::failure);
   CHECK(log().calls.empty());
   CHECK(r->result.failure ==
-        "t/connect_all@1: cannot start: its tree, built at start, has 100001 nodes, more than 100000 "
+        "t/connect_all@1: cannot start: expand(const StartValues&) threw: parameter 'Names' has more than 100000 "
+        "values (docs/hardening.md, \"Limits\") [docs/troubleshooting.md#start-tree]");
+}
+
+// A tree of more nodes than values: each value makes two children.
+struct ConnectTwice : ezs::Skill<ConnectTwice> {
+  static constexpr std::string_view name = "connect_twice";
+  EZS_REQUIRED(ezs::xsd::string, Names);
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::StartValues& v) const {
+    std::vector<ezs::any_tree> connect;
+    for (const std::string& turtle : v.each(Names)) {
+      connect.emplace_back(ezs::child<ts::Connect>(ezs::specify<"Name">(turtle)));
+      connect.emplace_back(ezs::child<ts::Connect>(ezs::specify<"Name">(turtle)));
+    }
+    return ezs::parallel_ff(std::move(connect));
+  }
+};
+
+TEST_CASE("a tree built at start has at most limits::start_tree_nodes nodes") {
+  ezs::runtime::SkillRegistry skills;
+  skills.add<ts::Connect>(true);
+  skills.add<ConnectTwice>();
+  std::string names;
+  for (std::size_t i = 0; i < ezs::ontology::limits::start_tree_nodes / 2; ++i) names += "t" + std::to_string(i) + " ";
+  const auto r = run(skills, R"(<task name="t"><skill type="connect_twice" Names=")" + names + R"("/></task>)");
+  CHECK(r->result.status == Status::failure);
+  CHECK(log().calls.empty());
+  CHECK(r->result.failure ==
+        "t/connect_twice@1: cannot start: its tree, built at start, has 100001 nodes, more than 100000 "
         "(docs/hardening.md, \"Limits\") [docs/troubleshooting.md#start-tree]");
 }
 

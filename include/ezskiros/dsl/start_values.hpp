@@ -29,9 +29,11 @@ class StartValues {
  public:
   /// `values[i]` is the value of `skill`'s parameter i (empty: not given). `traced`: a launch trace, in which
   /// the flags in `fixed` read as given and any other flag as its default (or false), and is logged.
+  /// `max_each`: the most values `each` returns; more throw std::length_error (a value from a task file or a
+  /// sibling's output must not make a tree of millions of children; the launcher passes its limit).
   StartValues(const skill_info& skill, std::vector<std::string> values, bool traced = false,
-              std::map<std::string, bool> fixed = {})
-      : skill_(&skill), values_(std::move(values)), traced_(traced), fixed_(std::move(fixed)) {
+              std::map<std::string, bool> fixed = {}, std::size_t max_each = 100000)
+      : skill_(&skill), values_(std::move(values)), traced_(traced), fixed_(std::move(fixed)), max_each_(max_each) {
     values_.resize(skill.param_count);
   }
 
@@ -51,13 +53,13 @@ class StartValues {
     std::string part;
     for (char ch : text) {
       if (ch == ' ' || ch == ',' || ch == '\t' || ch == '\n') {
-        if (!part.empty()) out.push_back(std::move(part));
+        if (!part.empty()) add(out, std::move(part), p);
         part.clear();
       } else {
         part += ch;
       }
     }
-    if (!part.empty()) out.push_back(std::move(part));
+    if (!part.empty()) add(out, std::move(part), p);
     if (out.empty() && traced_) out.push_back("<" + std::string(name(p)) + ">");
     return out;
   }
@@ -101,7 +103,16 @@ class StartValues {
   std::vector<std::string> values_;
   bool traced_;
   std::map<std::string, bool> fixed_;
+  std::size_t max_each_;
   std::shared_ptr<std::vector<std::string>> flags_read_ = std::make_shared<std::vector<std::string>>();
+
+  template <class P>
+  void add(std::vector<std::string>& out, std::string value, const P& p) const {
+    if (out.size() >= max_each_)
+      throw std::length_error("parameter '" + std::string(name(p)) + "' has more than " + std::to_string(max_each_) +
+                              " values (docs/hardening.md, \"Limits\")");
+    out.push_back(std::move(value));
+  }
 
   template <class P>
   std::string_view name(const P& p) const {

@@ -115,7 +115,8 @@ class Executor::Builder {
       return out;
     }
     try {
-      out.records = std::make_unique<any_tree>(at_start.build(StartValues(skill, values)));
+      out.records = std::make_unique<any_tree>(
+          at_start.build(StartValues(skill, values, false, {}, ontology::limits::start_tree_nodes)));
     } catch (const std::exception& e) {
       out.problem =
           std::string("expand(const StartValues&) threw: ") + e.what() + " [docs/troubleshooting.md#start-tree]";
