@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cmath>
+#include <deque>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -63,6 +64,16 @@ class StartValues {
     if (out.empty() && traced_) out.push_back("<" + std::string(name(p)) + ">");
     return out;
   }
+  /// The elements a multi-valued parameter names (SkiROS2's `params["Objects"].values` of an Element
+  /// parameter), as values of class C for specify<>: checked at compile time against the child parameter's
+  /// class, and each, when the skill starts, against the world model (it exists and is a C there).
+  template <class C, class P>
+  requires(param_type_of<C>() == param_type::element) && requires(const P& q) { q.ezs_index; }
+  [[nodiscard]] std::vector<configured<C>> elements(const P& p) const {
+    std::vector<configured<C>> out;
+    for (std::string& id : each(p)) out.push_back({{}, kept_->emplace_back(std::move(id))});
+    return out;
+  }
   /// The value of `p` as a number. Not a number: throws std::invalid_argument naming the parameter (the
   /// skill fails to start, with that message). A launch trace reads 1 where no value is given.
   template <class P>
@@ -104,6 +115,7 @@ class StartValues {
   bool traced_;
   std::map<std::string, bool> fixed_;
   std::size_t max_each_;
+  std::shared_ptr<std::deque<std::string>> kept_ = std::make_shared<std::deque<std::string>>();  // elements' ids
   std::shared_ptr<std::vector<std::string>> flags_read_ = std::make_shared<std::vector<std::string>>();
 
   template <class P>

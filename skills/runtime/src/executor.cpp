@@ -133,7 +133,8 @@ class Executor::Builder {
       out.problem = "expand(const StartValues&) built no tree [docs/troubleshooting.md#start-tree]";
       return out;
     }
-    const Report found = check_built_tree(skill, *out.records);
+    Report found = check_built_tree(skill, *out.records);
+    if (found.problems.empty()) found = check_start_elements(skill, *out.records, e_.world_);
     if (!found.problems.empty()) {
       const Problem& p = found.problems.front();
       const std::string where = p.file.empty() ? std::string() : " at " + p.file + ":" + std::to_string(p.line);

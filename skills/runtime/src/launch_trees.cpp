@@ -249,6 +249,32 @@ std::vector<std::string> stand_in_values(const skill_info& skill) {
   return out;
 }
 
+Report check_start_elements(const skill_info& owner, const any_tree& tree, const WorldModel& world) {
+  Report out;
+  for (const node_record& n : tree.nodes) {
+    if (n.kind != node_kind::skill || n.skill == nullptr) continue;
+    for (int i = 0; i < n.binding_count; ++i) {
+      const binding_record& b = tree.bindings[static_cast<std::size_t>(n.first_binding + i)];
+      const int p = n.skill->param_index(b.child_param);
+      if (b.kind != binding_kind::specify_element || p < 0) continue;
+      const param_record& param = n.skill->params[p];
+      const std::string value(b.element), iri = world.expand(value);
+      const Element* e = iri.empty() ? nullptr : world.find(iri);
+      const std::string what = "compound skill '" + std::string(owner.name) + "': child '" +
+                               std::string(n.skill->name) + "' parameter '" + std::string(param.name) + "' is " + value;
+      const std::string file = b.at.file != nullptr ? b.at.file : "";
+      if (e == nullptr)
+        out.error("missing-element", file, static_cast<int>(b.at.line),
+                  what + ", which is not in the world model [docs/troubleshooting.md#missing-element]");
+      else if (param.cls != nullptr && !world.is_a(*e, std::string(param.cls->iri)))
+        out.error("element-class", file, static_cast<int>(b.at.line),
+                  what + ", a " + world.curie(e->type) + "; it needs a " + std::string(param.cls->curie) +
+                      " [docs/troubleshooting.md#element-class]");
+    }
+  }
+  return out;
+}
+
 Report check_built_tree(const skill_info& owner, const any_tree& tree) {
   Report out;
   built_as_the_compiler_requires(owner, tree, out);

@@ -15,6 +15,7 @@
 #include "ezskiros/runtime/report.hpp"
 #include "ezskiros/runtime/skill_registry.hpp"
 #include "ezskiros/runtime/task.hpp"
+#include "ezskiros/runtime/world_model.hpp"
 
 namespace ezs::runtime {
 
@@ -80,6 +81,10 @@ LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, co
 /// The problems of a compound skill's tree built after the compiler ran (at launch or at start): the tree
 /// rules and the structure the compiler requires of `expand() const` (retry counts, latches).
 Report check_built_tree(const skill_info& owner, const any_tree& tree);
+
+/// The elements a tree built at start specifies (StartValues::elements), against the world model when it
+/// starts: each exists and is of the class its child parameter needs (missing-element, element-class).
+Report check_start_elements(const skill_info& owner, const any_tree& tree, const WorldModel& world);
 
 /// The values a tree built at start is traced with at launch: each parameter's default, else empty.
 std::vector<std::string> stand_in_values(const skill_info& skill);
