@@ -6,6 +6,7 @@
 #include <ezskiros/ezskiros.hpp>
 #include <ezskiros/onto/skiros.hpp>
 
+#include "ezskiros/library/compiled_ontology.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 #include "ezskiros/runtime/executor.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
@@ -47,6 +48,8 @@ struct Result {
   ezs::runtime::ExecutionResult run;
 };
 
+/// Checks (the whole launch check, on the demo workcell) and runs inspect_all on `objects`, even where the
+/// launch check found errors: to see what the skill does when it starts.
 Result run(const std::string& objects) {
   ezs::runtime::LaunchOptions o;
   o.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
@@ -57,8 +60,16 @@ Result run(const std::string& objects) {
   const ezs::runtime::Task task = ezs::runtime::read_task_text(
       "<task name=\"t\"><skill type=\"inspect_all\" Objects=\"" + objects + "\"/></task>", "t.xml");
   Result r;
-  const auto trees = ezs::runtime::build_launch_trees(&task, skills, {}, r.report);
-  ezs::runtime::check_start_trees(trees, r.report);
+  ezs::runtime::LaunchInputs in;
+  in.skills = &skills;
+  in.loaded = world.ontology.get();
+  in.scene = world.scene.get();
+  in.scene_file = o.scene;
+  in.task = &task;
+  in.compiled = ezs::library::compiled_ontology();
+  const ezs::runtime::CheckedLaunch checked = ezs::runtime::check_launch_trees(in);
+  r.report = checked.report;
+  const ezs::runtime::LaunchTrees& trees = checked.trees;
   ezs_test::FakeEnvironment env;
   ezs::runtime::ExecutionObserver observer;
   ezs::runtime::Executor executor({ezs::runtime::implementation_of<InspectImpl>()}, *world.scene, env, observer);
@@ -80,6 +91,13 @@ TEST_CASE("elements named by a parameter: one child each, given the element") {
 TEST_CASE("an element of the wrong class, or one not in the world model, fails the skill before any child starts") {
   const std::string at = std::string(__FILE__) + ":" + std::to_string(kSpecifyLine);
   Result r = run("skiros:Product-9 skiros:TableSpot-6");
+  // At launch: the task's value, split as the tree will read it, held against the scene.
+  REQUIRE(r.report.problems.size() == 1);
+  CHECK(r.report.problems[0].code == "element-class");
+  CHECK(r.report.problems[0].message ==
+        "skill 'inspect_all' parameter 'Objects' names skiros:TableSpot-6, a skiros:TableSpot; its tree, built at "
+        "start, needs a skiros:Product");
+  // At start, had it run anyway: the same, before any child starts.
   CHECK(r.run.status == ezs::runtime::Status::failure);
   CHECK(inspected.empty());
   CHECK(r.run.failure == "t/inspect_all@1: cannot start: its tree, built at start, has a problem at " + at +
@@ -87,6 +105,9 @@ TEST_CASE("an element of the wrong class, or one not in the world model, fails t
                              "skiros:TableSpot-6, a skiros:TableSpot; it needs a skiros:Product "
                              "[docs/troubleshooting.md#element-class]");
   r = run("skiros:Product-99");
+  REQUIRE(r.report.problems.size() == 1);
+  CHECK(r.report.problems[0].message ==
+        "skill 'inspect_all' parameter 'Objects' names skiros:Product-99, which is not in the scene");
   CHECK(inspected.empty());
   CHECK(r.run.failure == "t/inspect_all@1: cannot start: its tree, built at start, has a problem at " + at +
                              ": compound skill 'inspect_all': child 'inspect' parameter 'Object' is "

@@ -49,19 +49,28 @@ class StartValues {
   template <class P>
   requires requires(const P& q) { q.ezs_index; }
   [[nodiscard]] std::vector<std::string> each(const P& p) const {
+    std::vector<std::string> out = split((*this)[p], max_each_);
+    if (out.size() > max_each_)
+      throw std::length_error("parameter '" + std::string(name(p)) + "' has more than " + std::to_string(max_each_) +
+                              " values (docs/hardening.md, \"Limits\")");
+    if (out.empty() && traced_) out.push_back("<" + std::string(name(p)) + ">");
+    return out;
+  }
+  /// `text` split at spaces and commas, empty parts dropped: what `each` reads. It stops after `most` + 1
+  /// parts, so that a caller can tell there were more than `most`.
+  [[nodiscard]] static std::vector<std::string> split(std::string_view text, std::size_t most = 100000) {
     std::vector<std::string> out;
-    const std::string& text = (*this)[p];
     std::string part;
     for (char ch : text) {
       if (ch == ' ' || ch == ',' || ch == '\t' || ch == '\n') {
-        if (!part.empty()) add(out, std::move(part), p);
+        if (!part.empty()) out.push_back(std::move(part));
         part.clear();
+        if (out.size() > most) return out;
       } else {
         part += ch;
       }
     }
-    if (!part.empty()) add(out, std::move(part), p);
-    if (out.empty() && traced_) out.push_back("<" + std::string(name(p)) + ">");
+    if (!part.empty()) out.push_back(std::move(part));
     return out;
   }
   /// The elements a multi-valued parameter names (SkiROS2's `params["Objects"].values` of an Element
@@ -70,6 +79,7 @@ class StartValues {
   template <class C, class P>
   requires(param_type_of<C>() == param_type::element) && requires(const P& q) { q.ezs_index; }
   [[nodiscard]] std::vector<configured<C>> elements(const P& p) const {
+    if (traced_) element_reads_->push_back({p.ezs_index, &class_node_of<C>});
     std::vector<configured<C>> out;
     for (std::string& id : each(p)) out.push_back({{}, kept_->emplace_back(std::move(id))});
     return out;
@@ -107,6 +117,13 @@ class StartValues {
 
   /// The flags read so far, in order (launch traces).
   [[nodiscard]] const std::vector<std::string>& flags_read() const { return *flags_read_; }
+  /// A parameter read as a list of elements, and the class each must have.
+  struct element_read {
+    int param = -1;
+    const class_node* cls = nullptr;
+  };
+  /// The parameters read with `elements` (launch traces): the launch check holds a task's values of them.
+  [[nodiscard]] const std::vector<element_read>& element_reads() const { return *element_reads_; }
   [[nodiscard]] bool traced() const { return traced_; }
 
  private:
@@ -118,13 +135,7 @@ class StartValues {
   std::shared_ptr<std::deque<std::string>> kept_ = std::make_shared<std::deque<std::string>>();  // elements' ids
   std::shared_ptr<std::vector<std::string>> flags_read_ = std::make_shared<std::vector<std::string>>();
 
-  template <class P>
-  void add(std::vector<std::string>& out, std::string value, const P& p) const {
-    if (out.size() >= max_each_)
-      throw std::length_error("parameter '" + std::string(name(p)) + "' has more than " + std::to_string(max_each_) +
-                              " values (docs/hardening.md, \"Limits\")");
-    out.push_back(std::move(value));
-  }
+  std::shared_ptr<std::vector<element_read>> element_reads_ = std::make_shared<std::vector<element_read>>();
 
   template <class P>
   std::string_view name(const P& p) const {

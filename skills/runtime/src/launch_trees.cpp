@@ -214,12 +214,13 @@ StartCompound trace_at_launch(const RegisteredSkill& s, std::size_t bound) {
       return;
     }
     const StartValues v(*s.info, values, /*traced=*/true, fixed);
-    StartTrace t{fixed, {}, {}};
+    StartTrace t{fixed, {}, {}, {}};
     try {
       t.tree = s.start_tree(v);
     } catch (const std::exception& e) {
       t.failure = e.what();
     }
+    t.element_reads = v.element_reads();
     const auto open = std::find_if(v.flags_read().begin(), v.flags_read().end(),
                                    [&](const std::string& f) { return fixed.count(f) == 0; });
     if (open == v.flags_read().end() || !t.failure.empty()) {

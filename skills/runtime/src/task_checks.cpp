@@ -5,6 +5,7 @@
 #include <functional>
 #include <set>
 
+#include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/runtime/class_lattice.hpp"
 #include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
@@ -17,8 +18,14 @@ namespace {
 
 class TaskChecker {
  public:
-  TaskChecker(const LaunchInputs& in, const TaskTree& tree, Report& report)
-      : in_(in), task_(*in.task), tree_(tree), report_(report), lattice_(*in.loaded), file_(task_.file) {}
+  TaskChecker(const LaunchInputs& in, const LaunchTrees& trees, Report& report)
+      : in_(in),
+        task_(*in.task),
+        trees_(trees),
+        tree_(*trees.task),
+        report_(report),
+        lattice_(*in.loaded),
+        file_(task_.file) {}
 
   void run() {
     params();
@@ -34,6 +41,7 @@ class TaskChecker {
  private:
   const LaunchInputs& in_;
   const Task& task_;
+  const LaunchTrees& trees_;
   const TaskTree& tree_;
   Report& report_;
   ClassLattice lattice_;
@@ -67,6 +75,34 @@ class TaskChecker {
             "task parameter '" + p.name + "' is " + p.value + ", a " + world().curie(e->type) + ", not a " + p.type);
       param_records_.push_back(r);
       param_values_.push_back(e != nullptr ? iri : std::string());
+    }
+  }
+
+  /// A value that a tree built at start reads as a list of elements (StartValues::elements): each element is in
+  /// the scene and of the class the read declares, as far as the scene at launch can tell (the skill checks
+  /// them again against the world model when it starts).
+  void listed_elements(const skill_info& s, int p, const TaskArg& a) {
+    const StartCompound* start = trees_.start_of(&s);
+    if (start == nullptr) return;
+    std::set<const class_node*> classes;
+    for (const StartTrace& t : start->traces)
+      for (const auto& r : t.element_reads)
+        if (r.param == p) classes.insert(r.cls);
+    if (classes.empty()) return;
+    const std::string what = "skill '" + std::string(s.name) + "' parameter '" + a.name + "' names ";
+    for (const std::string& id : StartValues::split(a.value, ontology::limits::start_tree_nodes)) {
+      const std::string iri = world().expand(id);
+      const Element* e = iri.empty() ? nullptr : world().find(iri);
+      if (e == nullptr) {
+        report_.error("missing-element", file_, a.line,
+                      what + id + ", which is not in the scene" + (iri.empty() ? " (unknown prefix)" : ""));
+        continue;
+      }
+      for (const class_node* c : classes)
+        if (!world().is_a(*e, std::string(c->iri)))
+          report_.error("element-class", file_, a.line,
+                        what + id + ", a " + world().curie(e->type) + "; its tree, built at start, needs a " +
+                            std::string(c->curie));
     }
   }
 
@@ -114,6 +150,7 @@ class TaskChecker {
             report_.error("literal-datatype", file_, a.line,
                           what + " is \"" + a.value + "\", which " + why + " (" + std::string(param.cls->curie) + ")");
           binding[static_cast<std::size_t>(p)] = a.value;
+          listed_elements(s, p, a);
           break;
         case param_type::class_term:
         case param_type::property_term: {
@@ -147,7 +184,7 @@ class TaskChecker {
 
 void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {
   if (in.task == nullptr || !trees.task || in.scene == nullptr || in.loaded == nullptr) return;
-  TaskChecker(in, *trees.task, report).run();
+  TaskChecker(in, trees, report).run();
 }
 
 void check_implementations(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {

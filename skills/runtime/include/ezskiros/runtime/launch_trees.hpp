@@ -34,6 +34,7 @@ struct StartTrace {
   std::map<std::string, bool> flags;
   any_tree tree;
   std::string failure;
+  std::vector<StartValues::element_read> element_reads;  // the parameters it read as lists of elements
 };
 
 /// A compound skill whose tree is built when it starts: how to build it, and its launch traces (what the
