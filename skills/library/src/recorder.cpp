@@ -29,12 +29,13 @@ std::string stamp(double t) {
 
 void Recorder::on_tree(const std::vector<runtime::TreeEntry>& nodes) {
   tree_ = nodes;
+  tree_paths_.clear();
+  for (const auto& n : nodes) tree_paths_.insert(n.path);
 }
 void Recorder::on_subtree(const std::vector<runtime::TreeEntry>& nodes) {
   // Built again each time its compound starts, with the same paths: the record lists each node once.
   for (const auto& n : nodes)
-    if (std::none_of(tree_.begin(), tree_.end(), [&](const runtime::TreeEntry& e) { return e.path == n.path; }))
-      tree_.push_back(n);
+    if (tree_paths_.insert(n.path).second) tree_.push_back(n);
 }
 void Recorder::on_state(double time, const std::string& path, runtime::Status s, const std::string& detail) {
   events_.push_back({time, path, runtime::to_string(s), detail});

@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -63,6 +64,7 @@ class Recorder : public runtime::ExecutionObserver {
   std::ostream* progress_;
   bool quiet_;
   std::vector<runtime::TreeEntry> tree_;
+  std::unordered_set<std::string> tree_paths_;  // tree_'s paths: a tree built at start is added once
   std::vector<Event> events_;
   std::vector<Change> changes_;
   std::vector<Plan> plans_;
