@@ -386,6 +386,34 @@ TEST_CASE("a tree built at start has at most limits::start_tree_nodes nodes") {
         "(docs/hardening.md, \"Limits\") [docs/troubleshooting.md#start-tree]");
 }
 
+// Throws what is not a std::exception once its flag is false: the launch trace and the start both report it.
+struct Odd : ezs::Skill<Odd> {
+  static constexpr std::string_view name = "odd";
+  EZS_REQUIRED(ezs::xsd::boolean, Even, true);
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::StartValues& v) const {
+    if (!v.flag(Even)) throw 7;
+    return ezs::sequence(ezs::child<ts::Connect>());
+  }
+};
+
+TEST_CASE("an expand() that throws what is not a std::exception fails the trace and the skill, and nothing escapes") {
+  ezs::runtime::SkillRegistry skills;
+  skills.add<ts::Connect>(true);
+  skills.add<Odd>();
+  const auto r = run(skills, R"(<task name="t"><skill type="odd" Even="false"/></task>)");
+  REQUIRE(r->report.problems.size() == 1);
+  CHECK(r->report.problems[0].code == "start-tree");
+  CHECK(r->report.problems[0].message ==
+        "compound skill 'odd': expand(const StartValues&) threw when traced at launch with stand-in values: "
+        "something that is not a std::exception (traced at launch with Even=false) "
+        "[docs/troubleshooting.md#start-tree]");
+  CHECK(r->result.status == Status::failure);
+  CHECK(r->result.failure ==
+        "t/odd@1: cannot start: expand(const StartValues&) threw something that is not a "
+        "std::exception [docs/troubleshooting.md#start-tree]");
+}
+
 TEST_CASE("StartValues: each splits at spaces and commas, number and flag read text") {
   const ezs::skill_info& s = ezs::skill_info_v<ts::SpawnRandom>;
   const ts::SpawnRandom skill;

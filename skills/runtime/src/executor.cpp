@@ -121,6 +121,11 @@ class Executor::Builder {
       out.problem =
           std::string("expand(const StartValues&) threw: ") + e.what() + " [docs/troubleshooting.md#start-tree]";
       return out;
+    } catch (...) {  // mid-task: nothing may escape the tick, which would leave the robot as it is
+      out.problem =
+          "expand(const StartValues&) threw something that is not a std::exception "
+          "[docs/troubleshooting.md#start-tree]";
+      return out;
     }
     if (out.records->nodes.size() > ontology::limits::start_tree_nodes) {
       out.problem = "its tree, built at start, has " + std::to_string(out.records->nodes.size()) +

@@ -219,6 +219,8 @@ StartCompound trace_at_launch(const RegisteredSkill& s, std::size_t bound) {
       t.tree = s.start_tree(v);
     } catch (const std::exception& e) {
       t.failure = e.what();
+    } catch (...) {
+      t.failure = "something that is not a std::exception";
     }
     t.element_reads = v.element_reads();
     const auto open = std::find_if(v.flags_read().begin(), v.flags_read().end(),
