@@ -4,9 +4,12 @@
 #include <doctest/doctest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
 #include "../test_support.hpp"
+
 #include "ezskiros/library/run_session.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 #include "sessions.hpp"
@@ -53,6 +56,52 @@ TEST_CASE("two objects one after the other: the cup to spot_b, then the mug onto
     world_model_agrees(r, "Product-9");
     world_model_agrees(r, "Product-16");
   }
+}
+
+TEST_CASE("one skill whose tree is built at start: a pick_and_place per object, the same as two_cups") {
+  ezs_test::TempDir dir("each_cup");
+  library::RunOptions o = task(kData + "/relay.turtle", kData + "/each_cup.xml", 1);
+  o.record = dir.file("record.json");
+  std::ostringstream out, err;
+  const auto r = library::run_session(o, out, err);
+  REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));
+  CHECK(miss(r, "Product-9", "TableSpot-7") < 0.02);
+  CHECK(miss(r, "Product-16", "TableSpot-6") < 0.02);
+  CHECK(r.loaded->scene->holds(S + "TableSpot-6", S + "contain", S + "Product-16"));
+  CHECK(r.loaded->scene->holds(S + "TableSpot-7", S + "contain", S + "Product-9"));
+  // The tree was built when the skill started, from its values: one child per object, in order, both in the
+  // record's tree and run to success.
+  std::ifstream in(o.record);
+  const nlohmann::json record = nlohmann::json::parse(in);
+  const std::string each = "each_cup/pick_and_place_each@3/sequence_star#0/";
+  std::vector<std::string> children, succeeded;
+  for (const auto& n : record.at("tree"))
+    if (n.at("parent") == each.substr(0, each.size() - 1)) children.push_back(n.at("node"));
+  for (const auto& e : record.at("events"))
+    if (e.at("state") == "success" && e.at("node").get<std::string>().rfind(each, 0) == 0 &&
+        e.at("node").get<std::string>().find('/', each.size()) == std::string::npos)
+      succeeded.push_back(e.at("node"));
+  const std::vector<std::string> expected = {each + "pick_and_place#1", each + "pick_and_place#2"};
+  CHECK(children == expected);
+  CHECK(succeeded == expected);
+}
+
+TEST_CASE("pick_and_place_each: the launch check holds the task's objects and targets against the scene") {
+  ezs_test::TempDir dir("each_wrong");
+  const std::string file = dir.file("each.xml");
+  std::ofstream(file) << "<task name=\"each\">\n<skill type=\"pick_and_place_each\" Objects=\"skiros:Product-9 "
+                         "skiros:TableSpot-7\" Targets=\"skiros:TableSpot-7 skiros:Product-16\" "
+                         "Gripper=\"rparts:GripperEffector-5\"/>\n</task>\n";
+  std::ostringstream out, err;
+  const auto r = library::run_session(task(kData + "/relay.turtle", file, 1), out, err);
+  CHECK(r.exit_code == 1);
+  const std::string report = out.str() + err.str();
+  CHECK(report.find("each.xml:2: error: skill 'pick_and_place_each' parameter 'Objects' names skiros:TableSpot-7, a "
+                    "skiros:TableSpot; its tree, built at start, needs a skiros:Product [element-class]") !=
+        std::string::npos);
+  CHECK(report.find("each.xml:2: error: skill 'pick_and_place_each' parameter 'Targets' names skiros:Product-16, a "
+                    "skiros:Product; its tree, built at start, needs a skiros:Location [element-class]") !=
+        std::string::npos);
 }
 
 TEST_CASE("the demo workcell: pick, place, pick, place (the grasp poses follow the cup)") {

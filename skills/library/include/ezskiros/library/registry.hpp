@@ -1,6 +1,7 @@
 // The skill library as the `ezskiros` command knows it.
 #pragma once
 
+#include <ezskiros/library/pick_and_place_each.hpp>
 #include <ezskiros/library/pick_place.hpp>
 #include <ezskiros/library/stow.hpp>
 
@@ -15,7 +16,7 @@ struct skill_list {};
 using primitive_skills =
     skill_list<MoveArm, GripperOpen, GripperClose, WmSetRelation, WmSetProperties, WmMoveObject, WmAddElement>;
 /// The library's compound skills.
-using compound_skills = skill_list<Pick, Place, PickAndPlace, Stow>;
+using compound_skills = skill_list<Pick, Place, PickAndPlace, PickAndPlaceEach, Stow>;
 
 namespace detail {
 template <class... P, class... C>
