@@ -207,15 +207,9 @@ TEST_CASE("the whole turtlesim port passes the launch checks: each tree built at
   INFO(ezs::runtime::format_text(report));
   CHECK(report.problems.empty());
   CHECK(trees.runnable);
-  const std::string built = "its tree is built when it starts; ";
-  CHECK(report.notes == std::vector<std::string>{
-                            "compound skill 'back_and_forth': " + built + "1 trace(s) checked at launch",
-                            "compound skill 'connect_all': " + built + "1 trace(s) checked at launch",
-                            "compound skill 'follow': " + built + "1 trace(s) checked at launch",
-                            "compound skill 'monitor_turtles': " + built + "1 trace(s) checked at launch",
-                            "compound skill 'move': " + built + "1 trace(s) checked at launch",
-                            "compound skill 'patrol': " + built + "2 trace(s) checked at launch, one per value of Once",
-                            "compound skill 'spawn_random': " + built + "1 trace(s) checked at launch"});
+  // A note for each skill with flags to branch on: patrol's Once.
+  CHECK(report.notes == std::vector<std::string>{"compound skill 'patrol': its tree is built when it starts; 2 "
+                                                 "trace(s) checked at launch, one per value of Once"});
   // Each trace is a whole tree: patrol's repeating one has the KeepAlive beside the path.
   const ezs::runtime::StartCompound* patrol = trees.start_of(&ezs::skill_info_v<ts::Patrol>);
   REQUIRE(patrol != nullptr);

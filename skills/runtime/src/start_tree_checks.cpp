@@ -26,7 +26,25 @@ source_line declared_at(const skill_info& s) {
 
 }  // namespace
 
+namespace {
+/// The skills the task can run (all of them without a task): only they get a note.
+std::set<const skill_info*> reached_by_task(const LaunchTrees& trees) {
+  std::set<const skill_info*> out;
+  std::vector<const any_tree*> todo;
+  if (trees.task) todo.push_back(&trees.task->records);
+  while (!todo.empty()) {
+    const any_tree* t = todo.back();
+    todo.pop_back();
+    for (const node_record& n : t->nodes)
+      if (n.kind == node_kind::skill && n.skill != nullptr && out.insert(n.skill).second)
+        for (const any_tree* sub : trees.trees_of(n.skill)) todo.push_back(sub);
+  }
+  return out;
+}
+}  // namespace
+
 void check_start_trees(const LaunchTrees& trees, Report& report) {
+  const std::set<const skill_info*> reached = reached_by_task(trees);
   // By name, not by the map's order (record addresses): the report is the same in every build.
   std::vector<std::pair<const skill_info*, const StartCompound*>> by_name;
   for (const auto& [info, start] : trees.built_at_start) by_name.emplace_back(info, &start);
@@ -56,10 +74,13 @@ void check_start_trees(const LaunchTrees& trees, Report& report) {
         report.problems.push_back(std::move(p));
       }
     }
-    std::string keys;
-    for (const auto& k : flags) keys += (keys.empty() ? "" : ", ") + k;
-    report.notes.push_back(who + ": its tree is built when it starts; " + std::to_string(start.traces.size()) +
-                           " trace(s) checked at launch" + (keys.empty() ? "" : ", one per value of " + keys));
+    // As for configured skills: a note where there was something to branch on, for a skill this launch can run.
+    if (!flags.empty() && (!trees.task || reached.count(info) != 0)) {
+      std::string keys;
+      for (const auto& k : flags) keys += (keys.empty() ? "" : ", ") + k;
+      report.notes.push_back(who + ": its tree is built when it starts; " + std::to_string(start.traces.size()) +
+                             " trace(s) checked at launch, one per value of " + keys);
+    }
     if (start.cut) {
       const source_line at = declared_at(*info);
       report.warning("trace-bound", at.file != nullptr ? at.file : "", static_cast<int>(at.line),
