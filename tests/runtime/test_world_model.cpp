@@ -139,8 +139,9 @@ TEST_CASE("a writer killed mid-save leaves the previous scene intact") {
   const std::string path = dir.file("scene.turtle");
   save_scene(*d.world, path);
   const std::string before = ezs_test::slurp(path);
-  // A much larger world, so that saving takes a while; the child saves it and is killed while it does.
-  for (int i = 0; i < 200000; ++i) {
+  // A much larger world, so that saving takes a while; the child saves it and is killed while it does. Below
+  // the scene limit, so that a save that finished before the kill reads back (a slow, loaded machine).
+  for (int i = 0; i < 190000; ++i) {
     Element e;
     e.type = S + "Product";
     e.label = "filler";
