@@ -408,6 +408,25 @@ TEST_CASE("an expand() that throws what is not a std::exception fails the trace 
         "std::exception [docs/troubleshooting.md#start-tree]");
 }
 
+// A tree built at start that holds its own skill: the launch trace shows the cycle.
+struct Again : ezs::Skill<Again> {
+  static constexpr std::string_view name = "again";
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::StartValues&) const { return ezs::sequence(ezs::child<Again>()); }
+};
+constexpr unsigned kAgainLine = __LINE__ - 2;
+
+TEST_CASE("a tree built at start that holds its own skill is a compound cycle at launch") {
+  ezs::runtime::SkillRegistry skills;
+  skills.add<Again>();
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(nullptr, skills, {}, report);
+  CHECK_FALSE(trees.runnable);
+  CHECK(messages(report) == std::vector<std::string>{"compound-cycle " + std::to_string(kAgainLine) +
+                                                     " compound skill 'again' has 'again' as a descendant of itself "
+                                                     "('again' -> 'again'): its tree would never end"});
+}
+
 TEST_CASE("StartValues: each splits at spaces and commas, number and flag read text") {
   const ezs::skill_info& s = ezs::skill_info_v<ts::SpawnRandom>;
   const ts::SpawnRandom skill;
