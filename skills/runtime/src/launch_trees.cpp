@@ -213,7 +213,7 @@ StartCompound trace_at_launch(const RegisteredSkill& s, std::size_t bound) {
       out.cut = true;
       return;
     }
-    const StartValues v(*s.info, values, /*traced=*/true, fixed);
+    const StartValues v(*s.info, values, /*traced=*/true, fixed, ontology::limits::start_tree_nodes);
     StartTrace t{fixed, {}, {}, {}};
     try {
       t.tree = s.start_tree(v);
