@@ -66,7 +66,7 @@ class ConfigChecker {
       : in_(in), trees_(trees), report_(report) {}
 
   void run() {
-    if (trees_.task) reach(trees_.task->records);
+    reached_ = trees_.reached_from_task();
     for (const auto& name : in_.skills->names()) {
       const RegisteredSkill& s = *in_.skills->find(name);
       if (s.configured) skill(s);
@@ -82,12 +82,6 @@ class ConfigChecker {
   std::set<const skill_info*> reached_;            // the skills the task can run: only they need their keys given
   const std::vector<config_use>* uses_ = nullptr;  // the current skill's reads
   std::set<std::tuple<std::string, std::string, int, std::string>> reported_;
-
-  void reach(const any_tree& t) {
-    for (const auto& n : t.nodes)
-      if (n.kind == node_kind::skill && n.skill != nullptr && reached_.insert(n.skill).second)
-        for (const any_tree* sub : trees_.trees_of(n.skill)) reach(*sub);
-  }
 
   bool can_check_values() const { return in_.scene != nullptr && in_.loaded != nullptr; }
 

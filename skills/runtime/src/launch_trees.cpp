@@ -242,6 +242,20 @@ StartCompound trace_at_launch(const RegisteredSkill& s, std::size_t bound) {
 
 }  // namespace
 
+std::set<const skill_info*> LaunchTrees::reached_from_task() const {
+  std::set<const skill_info*> out;
+  std::vector<const any_tree*> todo;
+  if (task) todo.push_back(&task->records);
+  while (!todo.empty()) {
+    const any_tree* t = todo.back();
+    todo.pop_back();
+    for (const node_record& n : t->nodes)
+      if (n.kind == node_kind::skill && n.skill != nullptr && out.insert(n.skill).second)
+        for (const any_tree* sub : trees_of(n.skill)) todo.push_back(sub);
+  }
+  return out;
+}
+
 std::vector<std::string> stand_in_values(const skill_info& skill) {
   std::vector<std::string> out(skill.param_count);
   for (std::size_t p = 0; p < skill.param_count; ++p) {

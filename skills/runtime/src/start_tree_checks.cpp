@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
@@ -19,32 +20,17 @@ std::string describe_flags(const std::map<std::string, bool>& flags) {
   return out;
 }
 
-/// Where a trace stopped: the skill's first line (expand() threw before it built anything to point at).
-source_line declared_at(const skill_info& s) {
-  return s.param_count > 0 ? s.params[0].at : source_line{};
+/// Where a finding about the whole trace is reported: the skill's first parameter (expand() threw before it
+/// built anything to point at), as the file and line a Problem takes.
+std::pair<std::string, int> declared_at(const skill_info& s) {
+  const source_line at = s.param_count > 0 ? s.params[0].at : source_line{};
+  return {at.file != nullptr ? at.file : "", static_cast<int>(at.line)};
 }
 
-}  // namespace
-
-namespace {
-/// The skills the task can run (all of them without a task): only they get a note.
-std::set<const skill_info*> reached_by_task(const LaunchTrees& trees) {
-  std::set<const skill_info*> out;
-  std::vector<const any_tree*> todo;
-  if (trees.task) todo.push_back(&trees.task->records);
-  while (!todo.empty()) {
-    const any_tree* t = todo.back();
-    todo.pop_back();
-    for (const node_record& n : t->nodes)
-      if (n.kind == node_kind::skill && n.skill != nullptr && out.insert(n.skill).second)
-        for (const any_tree* sub : trees.trees_of(n.skill)) todo.push_back(sub);
-  }
-  return out;
-}
 }  // namespace
 
 void check_start_trees(const LaunchTrees& trees, Report& report) {
-  const std::set<const skill_info*> reached = reached_by_task(trees);
+  const std::set<const skill_info*> reached = trees.reached_from_task();
   // By name, not by the map's order (record addresses): the report is the same in every build.
   std::vector<std::pair<const skill_info*, const StartCompound*>> by_name;
   for (const auto& [info, start] : trees.built_at_start) by_name.emplace_back(info, &start);
@@ -60,8 +46,8 @@ void check_start_trees(const LaunchTrees& trees, Report& report) {
       const std::string with = t.flags.empty() ? "" : " (traced at launch with " + describe_flags(t.flags) + ")";
       Report found;
       if (!t.failure.empty()) {
-        const source_line at = declared_at(*info);
-        found.error("start-tree", at.file != nullptr ? at.file : "", static_cast<int>(at.line),
+        const auto [file, line] = declared_at(*info);
+        found.error("start-tree", file, line,
                     who + ": expand(const StartValues&) threw when traced at launch with stand-in values: " +
                         t.failure + " [docs/troubleshooting.md#start-tree]");
       } else {
@@ -82,8 +68,8 @@ void check_start_trees(const LaunchTrees& trees, Report& report) {
                              " trace(s) checked at launch, one per value of " + keys);
     }
     if (start.cut) {
-      const source_line at = declared_at(*info);
-      report.warning("trace-bound", at.file != nullptr ? at.file : "", static_cast<int>(at.line),
+      const auto [file, line] = declared_at(*info);
+      report.warning("trace-bound", file, line,
                      who + ": its flags have more than " + std::to_string(ontology::limits::configuration_traces) +
                          " combinations; the first " + std::to_string(start.traces.size()) +
                          " were traced and checked (docs/hardening.md, \"Limits\")");

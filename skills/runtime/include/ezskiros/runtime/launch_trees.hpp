@@ -6,6 +6,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,8 @@ struct LaunchTrees {
     auto it = built_at_start.find(compound);
     return it == built_at_start.end() ? nullptr : &it->second;
   }
+  /// The skills the task can run: its own, and those of every tree they reach (empty without a task).
+  [[nodiscard]] std::set<const skill_info*> reached_from_task() const;
   /// Every tree a compound skill may run, as known at launch: its tree, or each trace of a tree built at
   /// start. Empty for a primitive.
   [[nodiscard]] std::vector<const any_tree*> trees_of(const skill_info* compound) const {
