@@ -4,7 +4,10 @@
 // calls a non-constexpr function: the compilation fails naming the skill, the parameter and the rule.
 #pragma once
 
+#include <type_traits>
+
 #include <ezskiros/dsl/description_rules.hpp>
+#include <ezskiros/dsl/param_tag.hpp>
 #include <ezskiros/dsl/skill_base.hpp>
 #include <ezskiros/dsl/tree_diagnostics.hpp>
 #include <ezskiros/dsl/tree_rules.hpp>
@@ -58,37 +61,81 @@ struct description_finding {
   }
 };
 
-/// Blames a description finding on the parameter it is about, through a live skill object: the parameter's
-/// report_* member calls a non-constexpr function, which stops the compilation naming it.
+/// The whole-description rules' first finding on a skill record.
+constexpr description_finding first_description_finding(const skill_info& info) {
+  description_finding found;
+  rules::all(info.view(), found);
+  return found;
+}
+
 template <class S>
-constexpr void blame_description(const description_finding& f) {
+inline constexpr description_finding description_finding_v = first_description_finding(skill_info_v<S>);
+
+/// A parameter's name as a complete object, which a template argument may name (clang 14 refuses a subobject).
+template <class S, int P>
+struct param_name {
+  static constexpr std::string_view value = skill_info_v<S>.params[P].name;
+};
+
+/// Blames a finding on a parameter when its declared type cannot be found (param_tag.hpp: two parameters of one
+/// skill and the skill it extends declared on the same line of files whose names have the same length): the
+/// diagnostic names the rule and the parameter (g++: the template argument; clang: the member, in the call).
+template <const fixed_string Name>
+struct untagged_param {
+  static constexpr void report_unlinked_inferred_parameter() {
+    diagnostic::
+        inferred_parameter_is_not_linked_to_a_required_or_optional_one__see_troubleshooting_md_unlinked_inferred();
+  }
+  static constexpr void report_contradiction(const condition_record&) {
+    diagnostic::condition_is_both_asserted_and_negated__see_troubleshooting_md_contradiction();
+  }
+  static constexpr void report_functional_conflict(const condition_record&) {
+    diagnostic::functional_property_has_two_values_for_one_subject__see_troubleshooting_md_functional_conflict();
+  }
+  static constexpr void report_duplicate_name() {
+    diagnostic::parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter();
+  }
+  static constexpr void report_generated_not_optional() {
+    diagnostic::generated_parameter_must_be_optional__see_troubleshooting_md_generate_not_optional();
+  }
+};
+
+/// Calls the report_* member of `param` for finding F (`condition`: the condition it is about, if any). The
+/// parameter's name is an argument for clang, which prints it ('report(..., &"Where"[0])').
+template <description_finding F, class Param>
+constexpr void report(const Param& param, const condition_record* condition, const char* /*parameter*/) {
+  using rule = description_finding::rule;
+  if constexpr (F.found == rule::duplicate_name)
+    param.report_duplicate_name();
+  else if constexpr (F.found == rule::unlinked_inferred)
+    param.report_unlinked_inferred_parameter();
+  else if constexpr (F.found == rule::contradiction)
+    param.report_contradiction(*condition);
+  else if constexpr (F.found == rule::functional_conflict)
+    param.report_functional_conflict(*condition);
+  else if constexpr (F.found == rule::generated_not_optional)
+    param.report_generated_not_optional();
+}
+
+/// Blames description finding F of S on the parameter it is about, through a live skill object: the report_*
+/// member of the parameter's declared type calls a non-constexpr function, which stops the compilation naming
+/// the parameter. Instantiated only for a skill with a finding.
+template <class S, description_finding F>
+constexpr void blame_description() {
+  constexpr bool about_condition = F.condition >= 0;
+  constexpr int p = about_condition ? skill_info_v<S>.sets[static_cast<int>(F.set)][F.condition].subject : F.param;
+  using tag = typename param_tag<S, p>::type;
+  using name = param_name<S, p>;
   S skill;  // named `skill`: clang prints the blamed parameter as '&skill.GraspPose'
   skill.description();
-  using rule = description_finding::rule;
   const condition_set* sets[3] = {&skill.pre, &skill.hold, &skill.post};
-  const auto param = [&](int p) -> const param_base& { return skill.param(static_cast<std::size_t>(p)); };
-  const auto condition = [&]() -> const condition_record& {
-    return (*sets[static_cast<int>(f.set)])[static_cast<std::size_t>(f.condition)];
-  };
-  switch (f.found) {
-    case rule::none:
-      break;
-    case rule::duplicate_name:
-      param(f.param).report_duplicate_name();
-      break;
-    case rule::unlinked_inferred:
-      param(f.param).report_unlinked_inferred_parameter();
-      break;
-    case rule::contradiction:
-      param(condition().subject).report_contradiction(condition());
-      break;
-    case rule::functional_conflict:
-      param(condition().subject).report_functional_conflict(condition());
-      break;
-    case rule::generated_not_optional:
-      param(condition().subject).report_generated_not_optional();
-      break;
-  }
+  const condition_record* condition =
+      about_condition ? &(*sets[static_cast<int>(F.set)])[static_cast<std::size_t>(F.condition)] : nullptr;
+  if constexpr (std::is_same_v<tag, none>)
+    report<F>(untagged_param<text_v<name::value>>{}, condition, name::value.data());
+  else
+    report<F>(static_cast<const typename tag::ezs_declared&>(skill.param(static_cast<std::size_t>(p))), condition,
+              name::value.data());
 }
 
 /// The tree rules' first finding, with what its diagnostic names (tree_problem).
@@ -156,9 +203,9 @@ constexpr tree_problem first_tree_problem(const S& skill, const skill_info& info
 template <skill_description S>
 consteval bool check_description() {
 #ifndef EZS_NO_CHECKS
-  detail::description_finding found;
-  rules::all(skill_info_v<S>.view(), found);
-  if (found.found != detail::description_finding::rule::none) detail::blame_description<S>(found);
+  if constexpr (constexpr auto& found = detail::description_finding_v<S>;
+                found.found != detail::description_finding::rule::none)
+    detail::blame_description<S, found>();
   if constexpr (skill_info_v<S>.tree.rule != tree_rule::none) detail::report_tree_problem<S, skill_info_v<S>.tree>();
 #endif
   return true;

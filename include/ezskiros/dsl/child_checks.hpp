@@ -9,6 +9,7 @@
 
 #include <ezskiros/dsl/fixed_string.hpp>
 #include <ezskiros/dsl/param.hpp>
+#include <ezskiros/dsl/param_tag.hpp>
 #include <ezskiros/dsl/skill_info.hpp>
 
 namespace ezs {
@@ -62,24 +63,6 @@ constexpr int similar_param(const description_view& d, std::string_view name) {
   const std::size_t limit = name.size() / 3 > 1 ? name.size() / 3 : 1;
   return best >= 0 && edit_distance(name, d.params[best].name) <= limit ? best : -1;
 }
-
-/// The tag type (`Place::ezs_param_PlacingLocation`) of parameter `I` of `Child`, found by its line among the
-/// hidden friends of `Child` and of the skills it extends (argument-dependent lookup through the pointer).
-template <class Child, int I>
-struct param_tag {
-  using type = none;
-};
-template <class Child, int I>
-requires(I >= 0) && requires {
-  ezs_param_tag(
-      line_tag<skill_info_v<Child>.params[I].at.line, __builtin_strlen(skill_info_v<Child>.params[I].at.file)>{},
-      static_cast<const Child*>(nullptr));
-}
-struct param_tag<Child, I> {
-  using type = decltype(ezs_param_tag(
-      line_tag<skill_info_v<Child>.params[I].at.line, __builtin_strlen(skill_info_v<Child>.params[I].at.file)>{},
-      static_cast<const Child*>(nullptr)));
-};
 
 template <class Child, std::size_t... I>
 type_list<typename param_tag<Child, static_cast<int>(I)>::type...> tags_of(std::index_sequence<I...>);

@@ -262,27 +262,27 @@ class param final : public subject<Class> {
   constexpr param(skill_base* owner, const char* file, unsigned line, const V& default_value)
       : subject<Class>(owner, detail::with_default<Class>(record(file, line), default_value)) {}
 
-  // Blame this parameter (docs/architecture.md#readable-diagnostics). g++ prints the Tag (`Pick::ezs_param_GraspPose`),
-  // clang the object.
-  constexpr void report_unlinked_inferred_parameter() const override {
+  // Blame this parameter (docs/architecture.md#readable-diagnostics): called on a skill object's member by the
+  // check that found it (check.hpp). g++ prints the Tag (`Pick::ezs_param_GraspPose`), clang the object.
+  constexpr void report_unlinked_inferred_parameter() const {
     diagnostic::
         inferred_parameter_is_not_linked_to_a_required_or_optional_one__see_troubleshooting_md_unlinked_inferred();
   }
   // About one condition: its blame names the property and both classes (diagnostics.hpp); clang prints the
   // parameter too ('&skill.Gripper->report_contradiction(...)').
-  constexpr void report_contradiction(const condition_record& c) const override {
+  constexpr void report_contradiction(const condition_record& c) const {
     if (c.blame == nullptr) diagnostic::condition_is_both_asserted_and_negated__see_troubleshooting_md_contradiction();
     c.blame->contradiction();
   }
-  constexpr void report_functional_conflict(const condition_record& c) const override {
+  constexpr void report_functional_conflict(const condition_record& c) const {
     if (c.blame == nullptr)
       diagnostic::functional_property_has_two_values_for_one_subject__see_troubleshooting_md_functional_conflict();
     c.blame->functional_conflict();
   }
-  constexpr void report_duplicate_name() const override {
+  constexpr void report_duplicate_name() const {
     diagnostic::parameter_name_declared_twice__see_troubleshooting_md_duplicate_parameter();
   }
-  constexpr void report_generated_not_optional() const override {
+  constexpr void report_generated_not_optional() const {
     diagnostic::generated_parameter_must_be_optional__see_troubleshooting_md_generate_not_optional();
   }
 
@@ -321,6 +321,7 @@ struct line_tag {};
   struct ezs_param_##Name {                                                                         \
     static constexpr ::std::string_view name = #Name;                                               \
     using type = Type;                                                                              \
+    using ezs_declared = ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind>;             \
   };                                                                                                \
   template <class = void>                                                                           \
   friend constexpr auto ezs_param_tag(::ezs::line_tag<__LINE__, sizeof(__FILE__) - 1>, const void*) \

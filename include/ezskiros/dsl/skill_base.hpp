@@ -12,9 +12,10 @@ namespace ezs {
 
 class skill_base;
 
-/// The part of a parameter the checks see. Its virtual report_* members are how a compile-time check
-/// blames the parameter: the compiler prints the parameter object and its type
-/// (docs/architecture.md#readable-diagnostics).
+/// The part of a parameter the checks see. Not polymorphic: a compile-time check that blames a parameter finds
+/// its declared type by its tag (param_tag.hpp) and calls the report_* member of that type, so that the compiler
+/// prints the parameter object and its type (docs/architecture.md#readable-diagnostics), and only the parameters
+/// of a skill that has a finding get report members instantiated.
 class param_base {
  public:
   param_record ezs_record;
@@ -24,12 +25,6 @@ class param_base {
   constexpr param_base(skill_base* owner, param_record record);
   param_base(const param_base&) = delete;
   param_base& operator=(const param_base&) = delete;
-
-  constexpr virtual void report_unlinked_inferred_parameter() const = 0;
-  constexpr virtual void report_contradiction(const condition_record& c) const = 0;
-  constexpr virtual void report_functional_conflict(const condition_record& c) const = 0;
-  constexpr virtual void report_duplicate_name() const = 0;
-  constexpr virtual void report_generated_not_optional() const = 0;
 
  protected:
   constexpr ~param_base() = default;
