@@ -71,6 +71,11 @@ constexpr bool polarity(const condition_record& c) {
   return c.kind == condition_kind::data ? normalize(c).positive : c.positive;
 }
 
+/// The index of the top-level record after record i of a set (past the alternatives of an any_of).
+constexpr std::size_t next_top_level(const condition_record* set, std::size_t i) {
+  return set[i].kind == condition_kind::any_of ? i + 1 + set[i].alternatives : i + 1;
+}
+
 /// Calls f(index) for each top-level record of a set (the alternatives of an any_of are skipped).
 template <class F>
 constexpr void for_each_top_level(const condition_record* set, std::size_t n, F&& f) {
@@ -120,27 +125,30 @@ constexpr void unlinked_inferred(const description_view& d, Reporter& report) {
 /// subject in one set.
 template <class Reporter>
 constexpr void contradictions(const description_view& d, Reporter& report) {
+  // Loops rather than for_each_top_level's lambdas, and the cheap tests first: constant evaluation of this rule
+  // was most of what the rules cost per skill (bench/compile/instruction_counts.sh).
   for (int s = 0; s < 3; ++s) {
     const condition_record* set = d.sets[s];
     const std::size_t n = d.set_sizes[s];
-    for_each_top_level(set, n, [&](std::size_t i) {
-      for_each_top_level(set, i, [&](std::size_t j) {
-        const condition_record& a = set[i];
+    for (std::size_t i = 0; i < n; i = next_top_level(set, i)) {
+      const condition_record& a = set[i];
+      for (std::size_t j = 0; j < i; j = next_top_level(set, j)) {
         const condition_record& b = set[j];
+        if (a.kind != b.kind || a.subject != b.subject) continue;
         if (same_statement(a, b) && polarity(a) != polarity(b)) {
           report.contradiction(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
-          return;
+          continue;
         }
-        const bool functional_pair = a.functional && b.functional && a.positive && b.positive && a.kind == b.kind &&
-                                     a.subject == b.subject && same_entity(a.property, b.property);
-        if (!functional_pair) return;
+        const bool functional_pair =
+            a.functional && b.functional && a.positive && b.positive && same_entity(a.property, b.property);
+        if (!functional_pair) continue;
         const bool differ = (a.kind == condition_kind::relation && a.object != b.object) ||
                             (a.kind == condition_kind::data && a.op == compare_op::eq && b.op == compare_op::eq &&
                              !(a.value == b.value));
         if (differ)
           report.functional_conflict(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
-      });
-    });
+      }
+    }
   }
 }
 

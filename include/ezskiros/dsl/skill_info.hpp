@@ -53,14 +53,16 @@ struct record_span {
   [[nodiscard]] constexpr const T* end() const { return items + count; }
 };
 
+/// A skill's record. It points at the records of the skill's described object (described_v): copying them into
+/// arrays of its own cost both compilers more than the checks that read them (bench/compile/instruction_counts.sh).
 struct skill_info {
   std::string_view name;
   std::size_t param_count = 0;
-  param_record params[skill_base::max_params]{};
+  const param_record* params = nullptr;
   std::size_t set_sizes[3]{};
-  condition_record sets[3][condition_set::capacity]{};
+  const condition_record* sets[3]{};
   std::size_t term_relation_count = 0;
-  term_relation_record term_relations[skill_base::max_term_relations]{};
+  const term_relation_record* term_relations = nullptr;
   /// What the tree rules found in `expand() const`, for a static compound skill whose checks are on.
   tree_problem tree{};
 
@@ -87,23 +89,30 @@ namespace detail {
 template <class S>
 constexpr tree_problem first_tree_problem(const S& skill, const skill_info& info);
 
+/// A skill object whose description() has run, as a constant: the records skill_info_v points at.
+template <class S>
+struct described final : S {
+  constexpr described() { this->description(); }
+};
+template <class S>
+inline constexpr described<S> described_v{};
+
 /// constexpr, not consteval: as the initializer of skill_info_v, a consteval call costs clang 14 more (80 million
 /// instructions of the skill library's 1.8 billion, bench/compile/instruction_counts.sh).
 template <class S>
 constexpr skill_info make_skill_info() {
-  S skill;
-  skill.description();
+  const S& skill = described_v<S>;
   skill_info info;
   info.name = S::name;
   info.param_count = skill.param_count();
-  for (std::size_t i = 0; i < skill.param_count(); ++i) info.params[i] = skill.param_records()[i];
+  info.params = skill.param_records();
   const condition_set* sets[3] = {&skill.pre, &skill.hold, &skill.post};
   for (int k = 0; k < 3; ++k) {
     info.set_sizes[k] = sets[k]->size();
-    for (std::size_t i = 0; i < sets[k]->size(); ++i) info.sets[k][i] = (*sets[k])[i];
+    info.sets[k] = sets[k]->begin();
   }
   info.term_relation_count = skill.term_relation_count();
-  for (std::size_t i = 0; i < skill.term_relation_count(); ++i) info.term_relations[i] = skill.term_relations()[i];
+  info.term_relations = skill.term_relations();
 #ifndef EZS_NO_CHECKS
   info.tree = first_tree_problem(skill, info);
 #endif

@@ -229,10 +229,19 @@ namespace detail {
 /// What an unset node points at as its skill: the name "unset", no parameters, and its key kept in the first
 /// parameter record (beyond param_count, so no rule sees it) for the unset-key diagnostic to name.
 template <fixed_string Key>
+struct unset_key_record {
+  static constexpr param_record make() {
+    param_record r;
+    r.name = Key.view();
+    return r;
+  }
+  static constexpr param_record params[1] = {make()};
+};
+template <fixed_string Key>
 consteval skill_info make_unset_info() {
   skill_info info;
   info.name = "unset";
-  info.params[0].name = Key.view();
+  info.params = unset_key_record<Key>::params;
   return info;
 }
 template <fixed_string Key>
