@@ -1,7 +1,8 @@
 #!/bin/sh
 # The compile-time fixed points that are not synthetic: the real SkiROS2 ontology set (generation, the header
 # alone, and two skills over it) and the project's skill library; g++ and clang++ -fsyntax-only, checked and
-# EZS_NO_CHECKS, the median of R runs with its range. Rows as dsl_overhead.sh prints them.
+# EZS_NO_CHECKS, the median of R runs with its range, and the same with the skills' records built
+# (registered.sh). Rows as dsl_overhead.sh prints them.
 # Usage: fixed_points.sh BUILD_DIR [R] [SKIROS2_OWL_DIR]
 set -eu
 BUILD=${1:-build}
@@ -11,16 +12,12 @@ OWL=${3:-$here/../../../shared/skiros2/owl}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 . "$here/timing.sh"
+. "$here/registered_row.sh"
 row() {  # row CASE FILE INCLUDES...: checked against EZS_NO_CHECKS, both compilers
   name=$1
   file=$2
   shift 2
-  for cxx in g++ clang++; do
-    c=$(best $cxx -std=c++20 -fsyntax-only "$@" "$file")
-    b=$(best $cxx -std=c++20 -fsyntax-only -DEZS_NO_CHECKS "$@" "$file")
-    ct=$(t "$c"); bt=$(t "$b"); cm=$(mem "$c")
-    printf "%-22s %-8s %-22s %-22s %-8s %-10s\n" "$name" "$cxx" "$(spread "$c")" "$(spread "$b")" "$(echo "scale=2; $ct / $bt" | bc)" "$((cm / 1024))"
-  done
+  for cxx in g++ clang++; do registered_row "$name" "$cxx" "$file" "$@"; done
 }
 inc="-I$here/../../include"
 if [ -f "$OWL/skiros.owl" ]; then

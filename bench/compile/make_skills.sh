@@ -1,6 +1,7 @@
 #!/bin/sh
 # Writes a translation unit of K skills with M conditions each over the project ontology, every skill
-# checked with EZS_SKILL_CHECK. Usage: make_skills.sh K M > file.cpp
+# checked with EZS_SKILL_CHECK; with EZS_BENCH_REGISTERED, each skill's record taken as a launcher's registry takes
+# it (registered.sh). Usage: make_skills.sh K M > file.cpp
 set -eu
 K=$1
 M=$2
@@ -40,3 +41,4 @@ while [ "$k" -lt "$K" ]; do
   echo "EZS_SKILL_CHECK(Skill$k);"
   k=$((k + 1))
 done
+"$(dirname "$0")/registered.sh" $(seq -f "Skill%g" 0 $((K - 1)))

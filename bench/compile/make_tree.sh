@@ -1,6 +1,7 @@
 #!/bin/sh
 # Writes a compound skill whose sequence has N children (four child skill types, each child with remaps and
-# specifies), checked with EZS_SKILL_CHECK. Usage: make_tree.sh N > file.cpp
+# specifies), checked with EZS_SKILL_CHECK, and its record for EZS_BENCH_REGISTERED (registered.sh).
+# Usage: make_tree.sh N > file.cpp
 set -eu
 N=$1
 cat <<'HEAD'
@@ -61,3 +62,4 @@ cat <<'TAIL'
 };
 EZS_SKILL_CHECK(Big);
 TAIL
+"$(dirname "$0")/registered.sh" Big

@@ -41,6 +41,10 @@ struct RealPlace : ezs::Skill<RealPlace> {
 };
 EZS_SKILL_CHECK(RealPlace);
 
+#ifdef EZS_BENCH_REGISTERED  // the records a launcher's registry takes (bench/compile/registered.sh)
+constexpr const ezs::skill_info* registered[] = {&ezs::skill_info_v<RealPick>, &ezs::skill_info_v<RealPlace>};
+#endif
+
 int main() {
   return 0;
 }
