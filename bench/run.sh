@@ -139,6 +139,13 @@ echo "children; skiros2_real_*: the six real SkiROS2 files (../shared/skiros2/ow
 echo "pick and place written against them (bench/compile/skiros2_real_skills.cpp); skill_library: the project's nine"
 echo "skills, every description checked (bench/compile/skill_library.cpp)."
 echo
+echo "Two baselines. checked_s/baseline_s is the file as written against EZS_NO_CHECKS: the skills are declared and"
+echo "checked, and with the checks compiled out nothing uses them, so the baseline builds no skill record. A program"
+echo "that runs its skills builds their records (\`ezs::skill_info_v\`, what the launcher's registry holds) with or"
+echo "without the checks: reg_checked_s/reg_baseline_s is the same file with each skill's record taken as the registry"
+echo "takes it (EZS_BENCH_REGISTERED, bench/compile/registered.sh), so its ratio is what the checks cost such a"
+echo "program. skiros2_real_header declares no skill: its two baselines are the same file."
+echo
 echo "## Editor feedback and precompiled headers"
 echo
 echo "\`bench/compile/editor_and_pch.sh\`, against the synthetic ontologies of N = 1000 and 10000 classes. clangd: \`clangd"

@@ -1,7 +1,8 @@
 #!/bin/sh
 # What a DSL change costs the compiler, without the noise of wall-clock time on a shared machine: the
 # instructions g++ and clang++ execute (valgrind --tool=callgrind, every child process counted) for
-# -fsyntax-only of the skill library (skill_library.cpp) and of a compound skill of 50 children (make_tree.sh),
+# -fsyntax-only of the skill library (skill_library.cpp), of 20 skills of 10 conditions (make_skills.sh) and of a
+# compound skill of 50 children (make_tree.sh),
 # checked and EZS_NO_CHECKS, for an earlier revision and the working tree. The counts are deterministic, so a
 # difference of 1% is a difference. The DSL headers and the library's come from each revision; the generated
 # ontology header from BUILD_DIR, or for OLD_REV from OLD_BUILD_DIR, a build of OLD_REV, when the generated header
@@ -24,6 +25,7 @@ git -C "$root" archive "$OLD" include skills/library/include | tar -x -C "$work/
 cp -r "$root/include" "$work/new/include"
 mkdir -p "$work/new/skills/library" && cp -r "$root/skills/library/include" "$work/new/skills/library/include"
 "$here/make_tree.sh" 50 > "$work/tree.cpp"
+"$here/make_skills.sh" 20 10 > "$work/skills.cpp"
 ontology_include() {  # the generated ontology header's directory in build directory $1
   if [ -d "$root/$1/ontologies/ezskiros_onto/include" ]; then echo "$root/$1/ontologies/ezskiros_onto/include"
   else echo "$1/ontologies/ezskiros_onto/include"; fi
@@ -46,8 +48,9 @@ count() {  # count REV CXX FILE [FLAGS]: instructions, summed over the driver an
 }
 echo "old = $(git -C "$root" rev-parse --short "$OLD"), new = the working tree ($(git -C "$root" rev-parse --short HEAD)$(git -C "$root" diff --quiet || echo ', modified')); instructions, millions"
 printf "%-18s %-8s %-10s %-10s %-9s %-10s %-10s %-9s %-9s %-9s\n" case compiler old new change old_base new_base change old_ratio new_ratio
-for case in skill_library tree_50_children; do
+for case in skill_library skills_20x10 tree_50_children; do
   file=$here/skill_library.cpp
+  [ "$case" = skills_20x10 ] && file=$work/skills.cpp
   [ "$case" = tree_50_children ] && file=$work/tree.cpp
   for cxx in g++ clang++; do
     oc=$(count old "$cxx" "$file"); nc=$(count new "$cxx" "$file")
