@@ -16,7 +16,7 @@ R=3
 . bench/compile/timing.sh
 ratio() { echo "scale=2; $1 / $2" | bc; }
 cost_slope() {  # slope() over the points where the checks cost a measurable time (> 0.01 s), and how many
-  awk '$2 > 0.01' | { pts=$(cat); n=$(printf '%s\n' "$pts" | grep -c .); printf '%s (%s points)' "$(printf '%s\n' "$pts" | slope)" "$n"; }
+  awk '$2 > 0.01' | { pts=$(cat); n=$(printf '%s\n' "$pts" | grep -c . || true); printf '%s (%s points)' "$(printf '%s\n' "$pts" | grep . | slope)" "$n"; }
 }
 slope() {  # least-squares slope of log(y) against log(x) over "x y" lines on stdin
   awk '{ x = log($1); y = log($2); n++; sx += x; sy += y; sxx += x * x; sxy += x * y }
