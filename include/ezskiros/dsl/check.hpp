@@ -79,7 +79,7 @@ struct param_name {
 
 /// Blames a finding on a parameter when its declared type cannot be found (param_tag.hpp: two parameters of one
 /// skill and the skill it extends declared on the same line of files whose names have the same length): the
-/// diagnostic names the rule and the parameter (g++: the template argument; clang: the member, in the call).
+/// diagnostic names the rule and the parameter (g++: the template argument; clang: report's last argument).
 template <const fixed_string Name>
 struct untagged_param {
   static constexpr void report_unlinked_inferred_parameter() {

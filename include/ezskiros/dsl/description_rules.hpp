@@ -79,10 +79,7 @@ constexpr std::size_t next_top_level(const condition_record* set, std::size_t i)
 /// Calls f(index) for each top-level record of a set (the alternatives of an any_of are skipped).
 template <class F>
 constexpr void for_each_top_level(const condition_record* set, std::size_t n, F&& f) {
-  for (std::size_t i = 0; i < n; ++i) {
-    f(i);
-    if (set[i].kind == condition_kind::any_of) i += set[i].alternatives;
-  }
+  for (std::size_t i = 0; i < n; i = next_top_level(set, i)) f(i);
 }
 
 /// A parameter name declared twice (a derived skill redeclaring a base skill's parameter).
