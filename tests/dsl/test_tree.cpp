@@ -217,9 +217,10 @@ TEST_CASE("the record keeps the first tree finding whole: a later one changes no
 }
 
 TEST_CASE("launch-time trees may name parameters that do not exist: did-you-mean and the list") {
-  // As a task file would: a binding record built at run time.
+  // As a task file would: a binding record built at run time, of a name that is no parameter (index -1).
   ezs::any_tree t = ezs::tree_of<Fetch>();
   t.bindings[0].child_param = "Targt";
+  t.bindings[0].child_index = -1;
   const auto problems = ezs::check_tree(ezs::trace_of<Fetch>(), t.view());
   REQUIRE(problems.size() == 2);
   CHECK(problems[0].message ==

@@ -64,6 +64,10 @@ constexpr int similar_param(const description_view& d, std::string_view name) {
   return best >= 0 && edit_distance(name, d.params[best].name) <= limit ? best : -1;
 }
 
+/// The index of `Child`'s parameter `Name`, or -1: one constant per child and name, however often it is bound.
+template <class Child, fixed_string Name>
+inline constexpr int child_param_index_v = skill_info_v<Child>.param_index(Name.view());
+
 template <class Child, std::size_t... I>
 type_list<typename param_tag<Child, static_cast<int>(I)>::type...> tags_of(std::index_sequence<I...>);
 
@@ -85,7 +89,7 @@ using closest_param_t =
 /// diagnostic when the name is unknown: the name written, the child, the closest parameter, all of them.
 template <fixed_string Name, class Child, class ClosestParameter, class AllParameters>
 struct child_parameter_lookup {
-  static constexpr bool found = skill_info_v<Child>.param_index(Name.view()) >= 0;
+  static constexpr bool found = detail::child_param_index_v<Child, Name> >= 0;
 };
 
 /// See docs/troubleshooting.md#names_a_parameter_of.
@@ -98,7 +102,7 @@ concept names_a_parameter_of = parameter_named<Name, Child, closest_param_t<Chil
 
 /// The declared type of `Child`'s parameter `Name` (an ontology class, XSD datatype or term type).
 template <class Child, fixed_string Name>
-using child_param_type_t = typename detail::param_tag<Child, skill_info_v<Child>.param_index(Name.view())>::type::type;
+using child_param_type_t = typename detail::param_tag<Child, detail::child_param_index_v<Child, Name>>::type::type;
 
 /// What a remap or specify binds, as a type (printed by name in diagnostics): a parameter (checked by its
 /// class), a class, a property, or a literal.

@@ -69,7 +69,7 @@ struct skill_info {
   /// The parameter called `n`, or -1.
   [[nodiscard]] constexpr int param_index(std::string_view n) const {
     for (std::size_t i = 0; i < param_count; ++i)
-      if (params[i].name == n) return static_cast<int>(i);
+      if (same_text(params[i].name, n)) return static_cast<int>(i);
     return -1;
   }
   [[nodiscard]] constexpr record_span<param_record> parameters() const { return {params, param_count}; }

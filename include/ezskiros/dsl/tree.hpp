@@ -37,6 +37,10 @@ enum class binding_kind : std::uint8_t {
 /// One remap or specify of a child: `remap<"PlacingLocation">(Target)`, `specify<"Relation">(skiros::at{})`.
 struct binding_record {
   std::string_view child_param;
+  /// The index of `child_param` among the child's parameters (-1: none of them), set where the binding is built
+  /// (child<>, a task file), so that the tree rules compare indices, not names: constant evaluation pays for
+  /// every character compared (bench/compile/instruction_counts.sh).
+  int child_index = -1;
   binding_kind kind = binding_kind::remap;
   int parent_param = -1;                       // remap, specify_param: the parent's parameter index
   const entity_names* term = nullptr;          // specify_term: the class or property
@@ -171,7 +175,7 @@ constexpr tree<1, sizeof...(Args)> make_child(source_line at, const Args&... arg
   t.nodes[0].binding_count = static_cast<int>(sizeof...(Args));
   t.nodes[0].at = at;
   std::size_t i = 0;
-  ((t.bindings[i++] = args.record), ...);
+  ((t.bindings[i] = args.record, t.bindings[i++].child_index = child_param_index_v<Child, Args::name>), ...);
   return t;
 }
 }  // namespace detail

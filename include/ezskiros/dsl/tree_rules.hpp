@@ -15,10 +15,11 @@ namespace ezs::rules {
 inline constexpr int kConstant = -2;
 inline constexpr int kUnbound = -1;
 
-constexpr const binding_record* binding_for(const tree_view& t, const node_record& n, std::string_view child_param) {
+/// The binding of node `n` for its skill's parameter `child_param` (an index), or null.
+constexpr const binding_record* binding_for(const tree_view& t, const node_record& n, int child_param) {
   for (int i = 0; i < n.binding_count; ++i) {
     const binding_record& b = t.bindings[n.first_binding + i];
-    if (same_text(b.child_param, child_param)) return &b;
+    if (b.child_index == child_param) return &b;
   }
   return nullptr;
 }
@@ -32,12 +33,11 @@ constexpr int parent_param_named(const description_view& parent, std::string_vie
 /// The parent parameter a child parameter stands for: its remap/specify, or the parent's parameter of the same
 /// name (SkiROS2 matches names unless remapped).
 constexpr int parent_of(const description_view& parent, const tree_view& t, const node_record& n, int child_param) {
-  const param_record& p = n.skill->params[child_param];
-  if (const binding_record* b = binding_for(t, n, p.name)) {
+  if (const binding_record* b = binding_for(t, n, child_param)) {
     if (b->kind == binding_kind::remap || b->kind == binding_kind::specify_param) return b->parent_param;
     return kConstant;
   }
-  return parent_param_named(parent, p.name);
+  return parent_param_named(parent, n.skill->params[child_param].name);
 }
 
 constexpr bool is_sequence(node_kind k) {
@@ -90,7 +90,7 @@ constexpr void scan_earlier_siblings(const tree_view& t, const parent_nodes& par
       const int i = n.skill->param_index(name);
       if (i >= 0 && (n.skill->params[i].options & option_unspecify) == 0 &&
           (n.skill->params[i].kind == param_kind::inferred || n.skill->params[i].kind == param_kind::optional) &&
-          !binding_for(t, n, name))
+          !binding_for(t, n, i))
         provided = true;
     });
 }
@@ -184,24 +184,27 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
   const skill_info& child = *n.skill;
   for (int i = 0; i < n.binding_count; ++i) {
     const binding_record& b = t.bindings[n.first_binding + i];
-    const int target = child.param_index(b.child_param);
+    const int target = b.child_index;
     if (target < 0) {
       report.unknown_child_param(node, i);
       continue;
     }
     // The same child parameter bound twice.
     for (int j = 0; j < i; ++j)
-      if (same_text(t.bindings[n.first_binding + j].child_param, b.child_param)) report.bound_twice(node, target);
+      if (t.bindings[n.first_binding + j].child_index == target) report.bound_twice(node, target);
     if (b.kind != binding_kind::remap && b.kind != binding_kind::specify_param) continue;
     // Two of the child's parameters would bind this parent parameter: another binding to it, or the child's own
-    // parameter of the parent parameter's name left to name matching (remaps of one child apply together).
-    const std::string_view parent_name = parent.params[b.parent_param].name;
-    const int same_name = child.param_index(parent_name);
-    if (same_name >= 0 && same_name != target && !binding_for(t, n, parent_name)) report.remap_clash(node, same_name);
+    // parameter of the parent parameter's name left to name matching (remaps of one child apply together): an
+    // unbound parameter whose parent term (parent_terms, by name) is this one.
+    for (std::size_t q = 0; q < child.param_count; ++q) {
+      const int same_name = static_cast<int>(q);
+      if (same_name != target && terms(node, same_name) == b.parent_param && !binding_for(t, n, same_name))
+        report.remap_clash(node, same_name);
+    }
     for (int j = 0; j < i; ++j) {
       const binding_record& other = t.bindings[n.first_binding + j];
       if ((other.kind == binding_kind::remap || other.kind == binding_kind::specify_param) &&
-          other.parent_param == b.parent_param && !same_text(other.child_param, b.child_param))
+          other.parent_param == b.parent_param && other.child_index != target)
         report.remap_clash(node, target);
     }
   }
@@ -226,10 +229,9 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
                             const node_record& b, int b_child_param, int b_parent) {
   if (a_parent != b_parent) return false;
   if (a_parent >= 0 || a_child_param < 0 || b_child_param < 0) return true;
-  const std::string_view an = a.skill->params[a_child_param].name, bn = b.skill->params[b_child_param].name;
-  if (a_parent == kUnbound) return same_text(an, bn);
-  const binding_record* ab = binding_for(t, a, an);
-  const binding_record* bb = binding_for(t, b, bn);
+  if (a_parent == kUnbound) return same_text(a.skill->params[a_child_param].name, b.skill->params[b_child_param].name);
+  const binding_record* ab = binding_for(t, a, a_child_param);
+  const binding_record* bb = binding_for(t, b, b_child_param);
   if (ab == nullptr || bb == nullptr || ab->kind != bb->kind) return false;
   switch (ab->kind) {
     case binding_kind::specify_element:

@@ -88,6 +88,7 @@ class TaskConverter {
   binding_record binding(const TaskArg& a, const skill_info& skill) {
     binding_record b{};
     b.child_param = tree().keep(a.name);
+    b.child_index = skill.param_index(a.name);
     b.at = at(a.line);
     if (!a.value.empty() && a.value[0] == '$') {
       b.kind = binding_kind::remap;
