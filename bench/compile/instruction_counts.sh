@@ -10,7 +10,10 @@
 # `cmake --build /tmp/old/build --target ezskiros_onto_generate`). A compilation that fails stops the run: its
 # count would measure how far the compiler got. Slow (about a minute per compilation): for comparing
 # revisions, not for CI.
-# Usage: instruction_counts.sh OLD_REV [BUILD_DIR [OLD_BUILD_DIR]]   (needs valgrind: apt-get install valgrind)
+# With REGISTERED=1, a second table: the working tree's counts with each skill's record taken as a launcher's
+# registry takes it (EZS_BENCH_REGISTERED, registered.sh), checked and EZS_NO_CHECKS: the checks' cost to a
+# program that runs its skills (docs/benchmarks.md, "Two baselines").
+# Usage: [REGISTERED=1] instruction_counts.sh OLD_REV [BUILD_DIR [OLD_BUILD_DIR]]   (needs valgrind: apt-get install valgrind)
 set -eu
 OLD=$1
 BUILD=${2:-build}
@@ -59,5 +62,19 @@ for case in skill_library skills_20x10 tree_50_children; do
       "$((oc / 1000000))" "$((nc / 1000000))" "$(echo "scale=1; 100 * ($nc - $oc) / $oc" | bc)%" \
       "$((ob / 1000000))" "$((nb / 1000000))" "$(echo "scale=1; 100 * ($nb - $ob) / $ob" | bc)%" \
       "$(echo "scale=3; $oc / $ob" | bc)" "$(echo "scale=3; $nc / $nb" | bc)"
+  done
+done
+[ "${REGISTERED:-0}" = 1 ] || exit 0
+echo
+echo "the working tree, each skill's record registered (EZS_BENCH_REGISTERED); instructions, millions"
+printf "%-18s %-8s %-12s %-12s %-9s\n" case compiler reg_checked reg_baseline ratio
+for case in skill_library skills_20x10 tree_50_children; do
+  file=$here/skill_library.cpp
+  [ "$case" = skills_20x10 ] && file=$work/skills.cpp
+  [ "$case" = tree_50_children ] && file=$work/tree.cpp
+  for cxx in g++ clang++; do
+    rc=$(count new "$cxx" "$file" -DEZS_BENCH_REGISTERED)
+    rb=$(count new "$cxx" "$file" -DEZS_BENCH_REGISTERED -DEZS_NO_CHECKS)
+    printf "%-18s %-8s %-12s %-12s %-9s\n" "$case" "$cxx" "$((rc / 1000000))" "$((rb / 1000000))" "$(echo "scale=3; $rc / $rb" | bc)"
   done
 done
