@@ -52,7 +52,7 @@ class condition_set {
   }
   template <std::size_t N>
   constexpr condition_set& operator+=(const disjunction<N>& d) {
-    condition_record head{};
+    condition_record head = blank_condition();
     head.kind = condition_kind::any_of;
     head.alternatives = static_cast<std::uint8_t>(N);
     head.at = d.alternatives[0].at;

@@ -22,7 +22,7 @@ template <class Property, class Subject>
 requires subject_in_domain<Property, Subject>
 constexpr condition has_property(const Subject& subject, const char* file = __builtin_FILE(),
                                  unsigned line = __builtin_LINE()) {
-  condition_record r{};
+  condition_record r = blank_condition();
   r.kind = condition_kind::has_property;
   r.property = &names_of<Property>;
   r.subject = subject.ezs_index;
@@ -34,7 +34,7 @@ constexpr condition has_property(const Subject& subject, const char* file = __bu
 template <class Subject>
 constexpr condition is_specified(const Subject& subject, const char* file = __builtin_FILE(),
                                  unsigned line = __builtin_LINE()) {
-  condition_record r{};
+  condition_record r = blank_condition();
   r.kind = condition_kind::is_specified;
   r.subject = subject.ezs_index;
   r.at = {file, line};
@@ -46,7 +46,7 @@ template <class Type, class Subject>
 requires narrows<Type, Subject>
 constexpr condition on_type(const Subject& subject, const char* file = __builtin_FILE(),
                             unsigned line = __builtin_LINE()) {
-  condition_record r{};
+  condition_record r = blank_condition();
   r.kind = condition_kind::on_type;
   r.type = &names_of<Type>;
   r.subject = subject.ezs_index;
@@ -63,7 +63,7 @@ template <class Property, class Subject, class Object>
 requires valid_relation<Property, Subject, Object>
 constexpr condition abstract_relation(const Subject& subject, const Object& object, const char* file = __builtin_FILE(),
                                       unsigned line = __builtin_LINE()) {
-  condition_record r{};
+  condition_record r = blank_condition();
   r.kind = condition_kind::abstract_relation;
   r.property = &names_of<Property>;
   r.blame = &diagnostic::on_condition_v<Property, class_of_t<Subject>, class_of_t<Object>>;
@@ -82,7 +82,7 @@ template <class Subject>
 requires ontology_class<class_of_t<Subject>>
 constexpr condition generate(const Subject& subject, const char* file = __builtin_FILE(),
                              unsigned line = __builtin_LINE()) {
-  condition_record r{};
+  condition_record r = blank_condition();
   r.kind = condition_kind::generate;
   r.subject = subject.ezs_index;
   r.at = {file, line};

@@ -53,7 +53,7 @@ concept ordered_datatype = true;
 
 template <class V>
 constexpr literal_value to_literal(const V& v) {
-  literal_value out;
+  literal_value out{};
   out.kind = detail::kind_of_value<V>();
   if constexpr (std::is_same_v<std::remove_cvref_t<V>, bool>)
     out.boolean = v;
@@ -69,7 +69,7 @@ constexpr literal_value to_literal(const V& v) {
 /// 'typed_value<ezs::xsd::string>'", naming both types.
 template <class Datatype>
 struct typed_value {
-  literal_value value;
+  literal_value value{};
   template <class V>
   requires value_of_datatype<V, Datatype>
   constexpr typed_value(const V& v) : value(to_literal(v)) {}  // NOLINT(google-explicit-constructor): literals
@@ -81,10 +81,10 @@ template <class Property, class SubjectClass>
 struct data_ref {
   using value_type = typed_value<range_t<Property>>;
   int subject;
-  source_line at;
+  source_line at{"", 0};
 
   constexpr condition compare(compare_op op, const literal_value& v) const {
-    condition_record r{};
+    condition_record r = blank_condition();
     r.kind = condition_kind::data;
     r.property = &names_of<Property>;
     r.blame = &diagnostic::on_condition_v<Property, SubjectClass, range_t<Property>>;
@@ -198,7 +198,7 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
   /// Used by the generated relation members: `Subject.property(object)`.
   template <class Property, class Object>
   constexpr condition ezs_relate(const Object& object, const char* file, unsigned line) const {
-    condition_record r{};
+    condition_record r = blank_condition();
     r.kind = condition_kind::relation;
     r.property = &names_of<Property>;
     r.blame = &diagnostic::on_condition_v<Property, Class, class_of_t<Object>>;

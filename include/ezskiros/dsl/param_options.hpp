@@ -25,7 +25,7 @@ constexpr condition from_option(condition c) {
 }
 /// `P.StateProperty() op "Idle"`, written without the generated property type (the DSL does not include it).
 constexpr condition state_is(int subject, compare_op op, source_line at) {
-  condition_record r{};
+  condition_record r = blank_condition();
   r.kind = condition_kind::data;
   r.subject = subject;
   r.property = &state_property;

@@ -1,5 +1,12 @@
 // The trace of a skill description as plain records: what the compiler checks (consteval), what the
 // launcher checks at launch, and what the skill manager executes. Literal types only, no allocation.
+//
+// A condition record and what it holds (literal_value, source_line, record_text) have no default member
+// initializers and no member with a constructor: value-initialized, they are all zeros, and a skill's condition
+// sets hold 32 of them whatever it uses (condition.hpp). clang 14 initializes an array's unused elements in
+// constant evaluation one by one when the element type has a default member initializer or a constructor, and
+// not at all when its value-initialization is zeros (bench/compile/instruction_counts.sh measures the
+// difference on 20 skills). A condition's builder starts from blank_condition().
 #pragma once
 
 #include <cstddef>
@@ -21,9 +28,11 @@ enum class param_kind : std::uint8_t { required, optional, inferred, robot };
 
 /// Where a parameter or condition was written (`__builtin_FILE()`/`__builtin_LINE()`: clang 14 with
 /// libstdc++ 12 has no std::source_location).
+/// No default member initializers (see the top of this file): whatever holds one initializes it, as
+/// `source_line at{"", 0}` or from `__builtin_FILE()`, so that `file` is never null where it is read.
 struct source_line {
-  const char* file = "";
-  unsigned line = 0;
+  const char* file;
+  unsigned line;
 };
 
 /// A class of the compiled ontology as data: its names and its direct super-classes. Records point at these,
@@ -48,6 +57,20 @@ constexpr bool same_text(std::string_view a, std::string_view b) {
 #endif
 }
 
+/// A std::string_view without a constructor (see the top of this file): what a literal's text is held as.
+struct record_text {
+  const char* chars;
+  std::size_t size;
+  constexpr operator std::string_view() const { return size == 0 ? std::string_view() : std::string_view(chars, size); }
+  constexpr record_text& operator=(std::string_view s) {
+    chars = s.data();
+    size = s.size();
+    return *this;
+  }
+  friend constexpr bool operator==(const record_text& a, const record_text& b) { return same_text(a, b); }
+  friend constexpr bool operator==(const record_text& a, std::string_view b) { return same_text(a, b); }
+};
+
 /// Reflexive, transitive subsumption over class nodes (both non-null), by IRI (see same_entity).
 constexpr bool is_subclass(const class_node* sub, const class_node* super) {
   if (same_text(sub->iri, super->iri)) return true;
@@ -61,10 +84,10 @@ enum class param_type : std::uint8_t { element, literal, class_term, property_te
 
 /// A literal a data condition compares with, typed by the C++ value the user wrote.
 struct literal_value {
-  value_kind kind = value_kind::any;
-  bool boolean = false;   // boolean
-  double number = 0;      // number, integer
-  std::string_view text;  // value_kind::string
+  value_kind kind;   // value_kind::any when zero
+  bool boolean;      // boolean
+  double number;     // number, integer
+  record_text text;  // value_kind::string
   friend constexpr bool operator==(const literal_value&, const literal_value&) = default;
 };
 
@@ -81,8 +104,8 @@ struct param_record {
   /// same_entity).
   bool has_default = false;
   const class_node* cls = nullptr;  // element: its class; literal: its XSD datatype
-  source_line at;
-  literal_value default_literal;
+  source_line at{"", 0};
+  literal_value default_literal{};
   const entity_names* default_term = nullptr;
 };
 
@@ -97,7 +120,7 @@ struct term_relation_record {
   int property = -1;
   int subject = -1;
   int object = -1;
-  source_line at;
+  source_line at{"", 0};
 };
 
 /// The CURIE and IRI of a class or property, one object per entity: records point at it, which keeps them
@@ -129,21 +152,32 @@ enum class condition_kind : std::uint8_t {
 };
 enum class compare_op : std::uint8_t { eq, ne, lt, le, gt, ge };
 
+/// No default member initializers (see the top of this file): a builder starts from blank_condition().
 struct condition_record {
-  condition_kind kind = condition_kind::relation;
-  bool positive = true;                    // false: negated with ~
-  bool functional = false;                 // the property is owl:FunctionalProperty
-  compare_op op = compare_op::eq;          // data
-  std::uint8_t alternatives = 0;           // any_of: the records that follow and belong to it
-  bool from_option = false;                // added by ezs::lock & co.: the warnings on written ones skip it
-  int subject = -1;                        // parameter index
-  int object = -1;                         // parameter index (relation, abstract_relation)
-  const entity_names* property = nullptr;  // relation, abstract_relation, data, has_property
-  const entity_names* type = nullptr;      // on_type: the class the parameter must have
-  literal_value value;                     // data
+  condition_kind kind;           // relation when zero
+  bool positive;                 // false: negated with ~
+  bool functional;               // the property is owl:FunctionalProperty
+  compare_op op;                 // data (eq when zero)
+  std::uint8_t alternatives;     // any_of: the records that follow and belong to it
+  bool from_option;              // added by ezs::lock & co.: the warnings on written ones skip it
+  int subject;                   // parameter index, -1 for none
+  int object;                    // parameter index (relation, abstract_relation), -1 for none
+  const entity_names* property;  // relation, abstract_relation, data, has_property
+  const entity_names* type;      // on_type: the class the parameter must have
+  literal_value value;           // data
   source_line at;
   /// Names the property and classes in a compile-time diagnostic about this condition (diagnostics.hpp).
-  const diagnostic::condition_blame* blame = nullptr;
+  const diagnostic::condition_blame* blame;
 };
+
+/// A condition record before its builder fills it: a positive relation with no subject, no object, no property.
+constexpr condition_record blank_condition() {
+  condition_record r{};
+  r.positive = true;
+  r.subject = -1;
+  r.object = -1;
+  r.at.file = "";
+  return r;
+}
 
 }  // namespace ezs

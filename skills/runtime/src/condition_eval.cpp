@@ -53,7 +53,7 @@ bool compare_literal(const Literal& have, compare_op op, const literal_value& wa
       return apply(op, v, want.boolean);
     }
     default:
-      return apply(op, std::string_view(have.lexical), want.text);
+      return apply(op, std::string_view(have.lexical), std::string_view(want.text));
   }
 }
 

@@ -159,7 +159,7 @@ class ConfigChecker {
     const config_use* first = nullptr;
     for (const auto& u : traced.uses)
       if (u.read == config_read::choice && (first == nullptr || u.at.line < first->at.line)) first = &u;
-    return first != nullptr ? first->at : source_line{};
+    return first != nullptr ? first->at : source_line{"", 0};
   }
 
   /// Whether trace `t` fixed each choice to what the configuration selects (given, or the choice's fallback):

@@ -317,7 +317,7 @@ LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, co
       const any_tree& t = out.compounds.emplace(s.info, s.tree(c)).first->second;
       structure_ok = built_as_the_compiler_requires(*s.info, t, report) && structure_ok;
     } catch (const std::exception& e) {  // a configured value expand() could not use (std::stoi, ...)
-      const source_line at = c.uses().empty() ? source_line{} : c.uses().back().at;
+      const source_line at = c.uses().empty() ? source_line{"", 0} : c.uses().back().at;
       report.error("configured-tree", at.file, static_cast<int>(at.line),
                    "compound skill '" + std::string(s.info->name) + "': expand() threw \"" + e.what() +
                        "\" after reading the configuration here");

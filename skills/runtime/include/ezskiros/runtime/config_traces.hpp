@@ -19,7 +19,7 @@ struct ConfigTrace {
   std::map<std::string, std::string> choices;
   any_tree tree;
   std::string failure;           // what expand() threw, if it did (the tree is then empty)
-  source_line last_read;         // where it last read the configuration (a failure is usually that read's value)
+  source_line last_read{"", 0};  // where it last read the configuration (a failure is usually that read's value)
   std::vector<config_use> uses;  // what this trace read, in order
 };
 
