@@ -52,7 +52,7 @@ struct config_use {
   std::vector<std::string> alternatives;  // choice
   std::optional<std::string> fallback;
   std::optional<double> min, max;  // literal
-  source_line at{"", 0};
+  source_line at = no_source_line;
 };
 
 /// A configured value, as specify<> binds it to a child's parameter: the key it was read from and its text.

@@ -31,7 +31,7 @@ struct any_tree {
   }
   /// A processor of `kind` over `children`, which may be any number (a tree built at start: one child per
   /// value). `at` is where it is written, for a retry count's diagnostic.
-  any_tree(node_kind kind, std::vector<any_tree> children, int retries = 0, source_line at = {"", 0}) {
+  any_tree(node_kind kind, std::vector<any_tree> children, int retries = 0, source_line at = no_source_line) {
     node_record root{};
     root.kind = kind;
     root.retries = retries;

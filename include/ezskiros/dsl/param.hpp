@@ -81,7 +81,7 @@ template <class Property, class SubjectClass>
 struct data_ref {
   using value_type = typed_value<range_t<Property>>;
   int subject;
-  source_line at{"", 0};
+  source_line at = no_source_line;
 
   constexpr condition compare(compare_op op, const literal_value& v) const {
     condition_record r = blank_condition();

@@ -28,12 +28,14 @@ enum class param_kind : std::uint8_t { required, optional, inferred, robot };
 
 /// Where a parameter or condition was written (`__builtin_FILE()`/`__builtin_LINE()`: clang 14 with
 /// libstdc++ 12 has no std::source_location).
-/// No default member initializers (see the top of this file): whatever holds one initializes it, as
-/// `source_line at{"", 0}` or from `__builtin_FILE()`, so that `file` is never null where it is read.
+/// No default member initializers (see the top of this file): whatever holds one initializes it, to
+/// no_source_line or from `__builtin_FILE()`, so that `file` is never null where it is read.
 struct source_line {
   const char* file;
   unsigned line;
 };
+/// Where nothing was recorded: no file name, line 0.
+inline constexpr source_line no_source_line{"", 0};
 
 /// A class of the compiled ontology as data: its names and its direct super-classes. Records point at these,
 /// so subsumption over records (at compile time and at launch) walks the same lattice the C++ types encode.
@@ -104,7 +106,7 @@ struct param_record {
   /// same_entity).
   bool has_default = false;
   const class_node* cls = nullptr;  // element: its class; literal: its XSD datatype
-  source_line at{"", 0};
+  source_line at = no_source_line;
   literal_value default_literal{};
   const entity_names* default_term = nullptr;
 };
@@ -120,7 +122,7 @@ struct term_relation_record {
   int property = -1;
   int subject = -1;
   int object = -1;
-  source_line at{"", 0};
+  source_line at = no_source_line;
 };
 
 /// The CURIE and IRI of a class or property, one object per entity: records point at it, which keeps them
@@ -176,7 +178,7 @@ constexpr condition_record blank_condition() {
   r.positive = true;
   r.subject = -1;
   r.object = -1;
-  r.at.file = "";
+  r.at = no_source_line;
   return r;
 }
 

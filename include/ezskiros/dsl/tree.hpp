@@ -48,7 +48,7 @@ struct binding_record {
   literal_value value{};                       // specify_literal
   std::string_view element;                    // specify_element: the element id as written
   std::string_view config_key;                 // a configured value's key (LaunchConfig::get<C>), else empty
-  source_line at{"", 0};
+  source_line at = no_source_line;
 };
 
 struct node_record {
@@ -60,7 +60,7 @@ struct node_record {
   int binding_count = 0;
   int first_child = -1;  // pre-order layout: the first child follows its parent
   int next_sibling = -1;
-  source_line at{"", 0};
+  source_line at = no_source_line;
 };
 
 /// A tree of N nodes and B bindings, root at 0.
@@ -320,10 +320,10 @@ constexpr auto processor(int retries, source_line at, const Children&... childre
 }
 }  // namespace detail
 
-#define EZS_PROCESSOR_(fn, kind)                                        \
-  template <tree_node... Children>                                      \
-  constexpr auto fn(const Children&... children) {                      \
-    return detail::processor<node_kind::kind>(0, {"", 0}, children...); \
+#define EZS_PROCESSOR_(fn, kind)                                               \
+  template <tree_node... Children>                                             \
+  constexpr auto fn(const Children&... children) {                             \
+    return detail::processor<node_kind::kind>(0, no_source_line, children...); \
   }
 EZS_PROCESSOR_(sequence, sequence)
 EZS_PROCESSOR_(sequence_star, sequence_star)
@@ -346,7 +346,7 @@ constexpr auto retry_on_fail(int n, const Child& c, const char* file = __builtin
 /// Its child; a failure is reported as success.
 template <tree_node Child>
 constexpr auto no_fail(const Child& c) {
-  return detail::processor<node_kind::no_fail>(0, {"", 0}, c);
+  return detail::processor<node_kind::no_fail>(0, no_source_line, c);
 }
 
 // ---- trees that depend on launch configuration -----------------------------------------------------------

@@ -159,7 +159,7 @@ class ConfigChecker {
     const config_use* first = nullptr;
     for (const auto& u : traced.uses)
       if (u.read == config_read::choice && (first == nullptr || u.at.line < first->at.line)) first = &u;
-    return first != nullptr ? first->at : source_line{"", 0};
+    return first != nullptr ? first->at : no_source_line;
   }
 
   /// Whether trace `t` fixed each choice to what the configuration selects (given, or the choice's fallback):
@@ -262,7 +262,7 @@ class ConfigChecker {
       bool configured = false;
       for (int i = 0; i < n.binding_count; ++i) {
         const binding_record& b = t.bindings[static_cast<std::size_t>(n.first_binding + i)];
-        const int p = child.param_index(b.child_param);
+        const int p = b.child_index;
         if (p < 0) continue;  // reported by the tree rules
         const auto pi = static_cast<std::size_t>(p);
         if (b.kind == binding_kind::specify_term && b.term != nullptr) values[pi] = std::string(b.term->iri);

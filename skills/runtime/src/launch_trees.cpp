@@ -103,7 +103,7 @@ class TaskConverter {
       b.element = tree().keep(a.value);
       return b;
     }
-    const int p = skill.param_index(a.name);
+    const int p = b.child_index;
     const param_type type = p >= 0 ? skill.params[p].type : param_type::element;
     b.kind = type == param_type::literal   ? binding_kind::specify_literal
              : type == param_type::element ? binding_kind::specify_element
@@ -273,7 +273,7 @@ Report check_start_elements(const skill_info& owner, const any_tree& tree, const
     if (n.kind != node_kind::skill || n.skill == nullptr) continue;
     for (int i = 0; i < n.binding_count; ++i) {
       const binding_record& b = tree.bindings[static_cast<std::size_t>(n.first_binding + i)];
-      const int p = n.skill->param_index(b.child_param);
+      const int p = b.child_index;
       if (b.kind != binding_kind::specify_element || p < 0) continue;
       const param_record& param = n.skill->params[p];
       const std::string value(b.element), iri = world.expand(value);
@@ -317,7 +317,7 @@ LaunchTrees build_launch_trees(const Task* task, const SkillRegistry& skills, co
       const any_tree& t = out.compounds.emplace(s.info, s.tree(c)).first->second;
       structure_ok = built_as_the_compiler_requires(*s.info, t, report) && structure_ok;
     } catch (const std::exception& e) {  // a configured value expand() could not use (std::stoi, ...)
-      const source_line at = c.uses().empty() ? source_line{"", 0} : c.uses().back().at;
+      const source_line at = c.uses().empty() ? no_source_line : c.uses().back().at;
       report.error("configured-tree", at.file, static_cast<int>(at.line),
                    "compound skill '" + std::string(s.info->name) + "': expand() threw \"" + e.what() +
                        "\" after reading the configuration here");

@@ -23,7 +23,7 @@ std::string describe_flags(const std::map<std::string, bool>& flags) {
 /// Where a finding about the whole trace is reported: the skill's first parameter (expand() threw before it
 /// built anything to point at), as the file and line a Problem takes.
 std::pair<std::string, int> declared_at(const skill_info& s) {
-  const source_line at = s.param_count > 0 ? s.params[0].at : source_line{"", 0};
+  const source_line at = s.param_count > 0 ? s.params[0].at : no_source_line;
   return {at.file != nullptr ? at.file : "", static_cast<int>(at.line)};
 }
 

@@ -18,8 +18,9 @@ namespace ezs::runtime {
 struct ConfigTrace {
   std::map<std::string, std::string> choices;
   any_tree tree;
-  std::string failure;           // what expand() threw, if it did (the tree is then empty)
-  source_line last_read{"", 0};  // where it last read the configuration (a failure is usually that read's value)
+  std::string failure;  // what expand() threw, if it did (the tree is then empty)
+  /// Where it last read the configuration (a failure is usually that read's value).
+  source_line last_read = no_source_line;
   std::vector<config_use> uses;  // what this trace read, in order
 };
 
