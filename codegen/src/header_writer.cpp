@@ -166,10 +166,12 @@ class Writer {
 
   // Entities grouped by namespace, in name order: forward declarations make declaration order irrelevant
   // for properties (inverse pairs refer to each other).
+  /// The properties, which name each other (`using inverse`) before both are defined, and each namespace's
+  /// sentinel. Classes need none: they are written parents first and named only after their definitions.
   void forward_declarations() {
     std::map<std::string, std::vector<std::string>> by_ns;
     for (const auto& [iri, c] : model_.classes)
-      if (model_.canonical(iri) == iri) by_ns[names_.classes.at(iri).ns].push_back(names_.classes.at(iri).name);
+      if (model_.canonical(iri) == iri) by_ns[names_.classes.at(iri).ns];
     for (const auto& [iri, p] : model_.properties)
       by_ns[names_.properties.at(iri).ns].push_back(names_.properties.at(iri).name);
     for (auto& [ns, ids] : by_ns) {
@@ -417,14 +419,16 @@ class Writer {
   /// property's own struct, so that a failed check reads "no matching function for call to 'skiros::hasA::hasA'"
   /// with the concept and both classes. Every name is qualified or reserved (ezs_): a property may be called
   /// `object_property` or `condition`.
+  /// The body passes `this` to the base's constructor, whose type names the property: no template argument list
+  /// per property, and one defaulted `::ezs::call_site` instead of a file and a line, both measured cheaper
+  /// (docs/benchmarks.md#the-generated-header-by-section).
   void free_call_constructor(const std::string& name) {
     out_ << "  constexpr " << name << "() = default;\n"
          << "  template <class ezs_Subject, class ezs_Object>\n"
          << "    requires ::ezs::valid_relation<" << name << ", ezs_Subject, ezs_Object>\n"
          << "  constexpr " << name << "(const ezs_Subject& ezs_subject, const ezs_Object& ezs_object, "
-         << "const char* ezs_file = __builtin_FILE(), unsigned ezs_line = __builtin_LINE())\n"
-         << "      : ::ezs::object_property{ezs_subject.template ezs_relate<" << name
-         << ">(ezs_object, ezs_file, ezs_line)} {}\n";
+         << "::ezs::call_site ezs_at = {})\n"
+         << "      : ::ezs::object_property(this, ezs_subject, ezs_object, ezs_at) {}\n";
   }
 
   /// owl:allValuesFrom restrictions: one specialization of ezs::value_restriction per class that has one
@@ -500,19 +504,15 @@ class Writer {
     if (p.kind == PropertyKind::object) {
       out_ << "  template <class ezs_Object>\n"
            << "    requires ::ezs::valid_relation<" << q << ", ezs_Self, ezs_Object>\n"
-           << "  constexpr auto " << member
-           << "(const ezs_Object& ezs_object, const char* ezs_file = __builtin_FILE(), "
-              "unsigned ezs_line = __builtin_LINE()) const {\n"
-           << "    return static_cast<const ezs_Self&>(*this).template ezs_relate<" << q
-           << ">(ezs_object, ezs_file, ezs_line);\n"
+           << "  constexpr auto " << member << "(const ezs_Object& ezs_object, ::ezs::call_site ezs_at = {}) const {\n"
+           << "    return static_cast<const ezs_Self&>(*this).template ezs_relate<" << q << ">(ezs_object, ezs_at);\n"
            << "  }\n";
     } else {
       // A template (ezs_S = ezs_Self) so that the constraint is checked at the call, when Self is complete.
       out_ << "  template <class ezs_S = ezs_Self>\n"
            << "    requires ::ezs::valid_data_subject<" << q << ", ezs_S>\n"
-           << "  constexpr auto " << member
-           << "(const char* ezs_file = __builtin_FILE(), unsigned ezs_line = __builtin_LINE()) const {\n"
-           << "    return static_cast<const ezs_S&>(*this).template ezs_data<" << q << ">(ezs_file, ezs_line);\n"
+           << "  constexpr auto " << member << "(::ezs::call_site ezs_at = {}) const {\n"
+           << "    return static_cast<const ezs_S&>(*this).template ezs_data<" << q << ">(ezs_at);\n"
            << "  }\n";
     }
   }

@@ -43,7 +43,10 @@ TEST_CASE("classes become structs with IRI and CURIE, virtual bases only where a
                  "  static constexpr const char* curie = \"base:Thing1\";\n"
                  "  using ezs_set = ::ezs_gen_ontology::set;\n};\n"));
   CHECK(contains(h, "struct Tool : virtual ::base::Thing1 {"));
-  // Parents are defined before children.
+  // Parents are defined before children, so classes need no forward declarations; properties, which name their
+  // inverses, have them.
+  CHECK(!contains(h, "struct Thing1;\n"));
+  CHECK(contains(h, "struct heldBy;\nstruct holds;\n"));
   CHECK(h.find("struct Thing1 {") < h.find("struct Gadget :"));
   CHECK(h.find("struct Gadget :") < h.find("struct MultiTool :"));
 }
@@ -57,10 +60,9 @@ TEST_CASE("properties carry domain, range, super, inverse and functional traits"
                  "  constexpr holds() = default;\n"
                  "  template <class ezs_Subject, class ezs_Object>\n"
                  "    requires ::ezs::valid_relation<holds, ezs_Subject, ezs_Object>\n"
-                 "  constexpr holds(const ezs_Subject& ezs_subject, const ezs_Object& ezs_object, const char* "
-                 "ezs_file = __builtin_FILE(), unsigned ezs_line = __builtin_LINE())\n"
-                 "      : ::ezs::object_property{ezs_subject.template ezs_relate<holds>(ezs_object, ezs_file, "
-                 "ezs_line)} {}\n"));
+                 "  constexpr holds(const ezs_Subject& ezs_subject, const ezs_Object& ezs_object, "
+                 "::ezs::call_site ezs_at = {})\n"
+                 "      : ::ezs::object_property(this, ezs_subject, ezs_object, ezs_at) {}\n"));
   CHECK(contains(h,
                  "  using domain = ::ezs::union_of<::base::Gadget, ::base::Place>;\n"
                  "  using range = ::base::Tool;\n"
@@ -84,12 +86,12 @@ TEST_CASE("the member surface has one member per property") {
   CHECK(contains(h,
                  "  template <class ezs_Object>\n"
                  "    requires ::ezs::valid_relation<::base::holds, ezs_Self, ezs_Object>\n"
-                 "  constexpr auto holds(const ezs_Object& ezs_object, const char* ezs_file = __builtin_FILE(), "
-                 "unsigned ezs_line = __builtin_LINE()) const {\n"));
+                 "  constexpr auto holds(const ezs_Object& ezs_object, ::ezs::call_site ezs_at = {}) const {\n"
+                 "    return static_cast<const ezs_Self&>(*this).template ezs_relate<::base::holds>(ezs_object, "
+                 "ezs_at);\n"));
   CHECK(contains(h,
                  "  template <class ezs_S = ezs_Self>\n    requires ::ezs::valid_data_subject<::base::weight, ezs_S>\n"
-                 "  constexpr auto weight(const char* ezs_file = __builtin_FILE(), unsigned ezs_line = "
-                 "__builtin_LINE()) const {\n"));
+                 "  constexpr auto weight(::ezs::call_site ezs_at = {}) const {\n"));
 }
 
 TEST_CASE("same input, same bytes, the outer namespace wraps everything") {

@@ -197,7 +197,7 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
 
   /// Used by the generated relation members: `Subject.property(object)`.
   template <class Property, class Object>
-  constexpr condition ezs_relate(const Object& object, const char* file, unsigned line) const {
+  constexpr condition ezs_relate(const Object& object, call_site at) const {
     condition_record r = blank_condition();
     r.kind = condition_kind::relation;
     r.property = &names_of<Property>;
@@ -205,13 +205,13 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
     r.functional = Property::functional;
     r.subject = ezs_index;
     r.object = object.ezs_index;
-    r.at = {file, line};
+    r.at = {at.file, at.line};
     return {r};
   }
   /// Used by the generated data members: `Subject.property()`.
   template <class Property>
-  constexpr data_ref<Property, Class> ezs_data(const char* file, unsigned line) const {
-    return {ezs_index, {file, line}};
+  constexpr data_ref<Property, Class> ezs_data(call_site at) const {
+    return {ezs_index, {at.file, at.line}};
   }
 
  protected:

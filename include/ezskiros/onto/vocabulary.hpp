@@ -23,6 +23,18 @@ struct thing {
 /// Marks an absent trait (no inverse property).
 struct none {};
 
+/// Where a generated relation was written: the last parameter of the free call and of the relation members,
+/// defaulted with `= {}`, so the caller's file and line are taken where the call is. One defaulted parameter
+/// instead of two (`const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()`, as the DSL's own
+/// functions have) because a 10,000-class header declares 10,000 of them: one is cheaper for g++ to parse
+/// (docs/benchmarks.md#the-generated-header-by-section).
+struct call_site {
+  const char* file;
+  unsigned line;
+  constexpr call_site(const char* file_ = __builtin_FILE(), unsigned line_ = __builtin_LINE())
+      : file(file_), line(line_) {}
+};
+
 template <class... Ts>
 struct type_list {};
 
@@ -221,6 +233,13 @@ struct object_property : condition {
   using super = type_list<>;
   using inverse = none;
   static constexpr bool functional = false;
+
+  constexpr object_property() = default;
+  /// The free call's work, done here once instead of written out in each generated constructor (which passes
+  /// `this`: its type names the property, so no template argument list is spelled per property).
+  template <class Property, class Subject, class Object>
+  constexpr object_property(const Property* /*self*/, const Subject& subject, const Object& object, call_site at)
+      : condition{subject.template ezs_relate<Property>(object, at)} {}
 };
 
 /// Base of every generated data property (`skiros::ContainerState`), with the same defaults.
