@@ -90,7 +90,12 @@ echo "What each section of the header costs, the synthetic ontology of N = 10000
 echo "its section lines (\`bench/compile/header_sections.sh\`). The properties are structs on one non-template base"
 echo "(a base template per property was most of g++'s time for the header); each object property still declares a"
 echo "constructor template, for the free call \`skiros::hasA(Object, GraspPose)\`: the row without them is the same"
-echo "header with those constructors cut out (it cannot write the free call), to show what they cost."
+echo "header with those constructors cut out (it cannot write the free call), to show what they cost. What made the"
+echo "header cheaper, each measured in instructions (callgrind, deterministic): an entity holds its CURIE only, its"
+echo "IRI spelled by \`ezs::iri_v\` where a program uses it (a second string per class and property was the largest"
+echo "cost left in the classes); the free call's constructor passes \`this\` to the base's constructor instead"
+echo "of spelling a template argument list, and every relation takes its caller's line through one defaulted"
+echo "\`ezs::call_site\` instead of two defaulted parameters; classes have no forward declarations."
 echo
 echo '```text'
 bench/compile/header_sections.sh "$BUILD" "$R" 10000

@@ -25,7 +25,7 @@ cut_before() {
 # The same prefix without the object properties' free-call constructors (from the defaulted constructor to the
 # end of the constructor template), to show what they cost.
 no_free_calls() {
-  awk '/^  constexpr [A-Za-z0-9_]+\(\) = default;$/ { skip = 1 } !skip { print } skip && /^      : ::ezs::object_property\{/ { skip = 0 }'
+  awk '/^  constexpr [A-Za-z0-9_]+\(\) = default;$/ { skip = 1 } !skip { print } skip && /^      : ::ezs::object_property\(/ { skip = 0 }'
 }
 printf "%-50s %-8s %-22s %-8s\n" "N = $N: up to" compiler "median [min-max] (s)" "+ (s)"
 for cxx in g++ clang++; do

@@ -1,7 +1,7 @@
 // The primitives of the library that act in the simulation, written as users write theirs
 // (ezs::runtime::PrimitiveOf<S>): move_arm plans and executes, the gripper opens and closes; with the world-model
 // utilities (world_model_primitives.cpp), they are what primitives() gives the executor. Parameters are read through
-// the descriptions' members, ontology terms through the generated ::iri.
+// the descriptions' members, ontology terms through ezs::iri_v.
 #include <cstdio>
 
 #include <ezskiros/library/primitives.hpp>
@@ -17,7 +17,7 @@ using runtime::PrimitiveContext;
 using runtime::PrimitiveOf;
 using runtime::Status;
 
-const std::string kAt(skiros::at::iri), kContainerState(skiros::ContainerState::iri);
+const std::string kAt(ezs::iri_v<skiros::at>), kContainerState(ezs::iri_v<skiros::ContainerState>);
 const std::string kXsdString = "http://www.w3.org/2001/XMLSchema#string";
 
 SimEnvironment& env(PrimitiveContext& c) {

@@ -11,7 +11,7 @@ using runtime::PrimitiveContext;
 using runtime::PrimitiveOf;
 using runtime::Status;
 
-const std::string kContain(skiros::contain::iri);
+const std::string kContain(ezs::iri_v<skiros::contain>);
 
 class WmMoveObjectImpl : public PrimitiveOf<WmMoveObject> {
  public:
@@ -45,7 +45,7 @@ class WmSetPropertiesImpl : public PrimitiveOf<WmSetProperties> {
 class WmAddElementImpl : public PrimitiveOf<WmAddElement> {
  public:
   Status execute(PrimitiveContext& c) override {
-    const std::string element_class(ezs::class_of_t<decltype(skill.Element)>::iri);
+    const std::string element_class(ezs::iri_v<ezs::class_of_t<decltype(skill.Element)>>);
     if (!c[skill.Element].empty()) {
       failure = "Element is already bound to " + c.world.curie(c[skill.Element]) + "; wm_add_element adds a new one";
       return Status::failure;
