@@ -91,11 +91,10 @@ echo "its section lines (\`bench/compile/header_sections.sh\`). The properties a
 echo "(a base template per property was most of g++'s time for the header); each object property still declares a"
 echo "constructor template, for the free call \`skiros::hasA(Object, GraspPose)\`: the row without them is the same"
 echo "header with those constructors cut out (it cannot write the free call), to show what they cost. What made the"
-echo "header cheaper, each measured in instructions (callgrind, deterministic): an entity holds its CURIE only, its"
-echo "IRI spelled by \`ezs::iri_v\` where a program uses it (a second string per class and property was the largest"
-echo "cost left in the classes); the free call's constructor passes \`this\` to the base's constructor instead"
-echo "of spelling a template argument list, and every relation takes its caller's line through one defaulted"
-echo "\`ezs::call_site\` instead of two defaulted parameters; classes have no forward declarations."
+echo "header cheaper, each measured in instructions (callgrind, deterministic): the free call's constructor passes"
+echo "\`this\` to the base's constructor instead of spelling a template argument list, every relation takes its"
+echo "caller's line through one defaulted \`ezs::call_site\` instead of two defaulted parameters, and classes have"
+echo "no forward declarations."
 echo
 echo '```text'
 bench/compile/header_sections.sh "$BUILD" "$R" 10000

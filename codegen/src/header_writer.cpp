@@ -86,7 +86,6 @@ class Writer {
       : model_(m), names_(n), opt_(o), diag_(d) {
     outer_ = opt_.outer_namespace.empty() ? std::string() : "::" + opt_.outer_namespace;
     set_ns_ = "ezs_gen_" + cpp_identifier(opt_.set_name);
-    collect_prefixes();
   }
 
   std::string run() {
@@ -116,33 +115,6 @@ class Writer {
   Diagnostics& diag_;
   std::ostringstream out_;
   std::string outer_, set_ns_;
-  std::map<std::string, std::string> prefix_iris_;  // CURIE prefix -> the IRI it abbreviates, unambiguous only
-  std::set<std::string> ambiguous_prefixes_;        // prefixes that stand for two IRIs in the merged inputs
-
-  /// The header writes each entity's CURIE only; ezs::iri_v expands it with the set's `prefixes`. A prefix two
-  /// input files bind to different IRIs would expand wrongly, so its entities' CURIEs are written `<iri>`.
-  void collect_prefixes() {
-    auto note = [&](const std::string& iri) {
-      const std::string c = model_.curie(iri);
-      if (c.empty() || c.front() == '<') return;
-      const std::size_t colon = c.find(':');
-      const std::string prefix = c.substr(0, colon);
-      const std::string head = iri.substr(0, iri.size() - (c.size() - colon - 1));
-      auto [it, fresh] = prefix_iris_.emplace(prefix, head);
-      if (!fresh && it->second != head) ambiguous_prefixes_.insert(prefix);
-    };
-    for (const auto& [iri, c] : model_.classes)
-      if (names_.classes.count(iri) != 0 && model_.canonical(iri) == iri) note(iri);
-    for (const auto& [iri, p] : model_.properties)
-      if (names_.properties.count(iri) != 0) note(iri);
-    for (const auto& p : ambiguous_prefixes_) prefix_iris_.erase(p);
-  }
-  /// The CURIE written for an entity, from which ezs::iri_v gets its IRI back (see collect_prefixes).
-  std::string header_curie(const std::string& iri) const {
-    std::string c = model_.curie(iri);
-    if (c.empty() || c.front() == '<') return c;
-    return ambiguous_prefixes_.count(c.substr(0, c.find(':'))) != 0 ? "<" + iri + ">" : c;
-  }
 
   std::string qualified(const CppName& n) const { return outer_ + "::" + n.ns + "::" + n.name; }
   std::string qualified(const std::string& property_iri) const { return qualified(names_.properties.at(property_iri)); }
@@ -186,10 +158,6 @@ class Writer {
          << "  static constexpr std::uint64_t fingerprint = " << fp << ";\n"
          << "  static constexpr std::size_t class_count = " << model_.classes.size() << ";\n"
          << "  static constexpr std::size_t property_count = " << model_.properties.size() << ";\n"
-         << "  /// The CURIE prefixes of this set's classes and properties, by which ezs::iri_v spells their IRIs.\n"
-         << "  static constexpr ::ezs::prefix_binding prefixes[] = {";
-    for (const auto& [prefix, iri] : prefix_iris_) out_ << "{" << quoted(prefix) << ", " << quoted(iri) << "}, ";
-    out_ << "{}};\n"
          << "  /// The relation members of a parameter whose class belongs to this set.\n"
          << "  template <class ezs_Self>\n  using surface = relations<ezs_Self>;\n"
          << "};\n"
@@ -318,8 +286,9 @@ class Writer {
         sep = ", ";
       }
       // const char*, not std::string_view: a constant initialised without a constructor to evaluate (10,000
-      // string_views cost the compilers seconds); ezs::curie_v is the string_view, ezs::iri_v the expanded IRI.
-      out_ << " {\n  static constexpr const char* curie = " << quoted(header_curie(iri)) << ";\n";
+      // string_views cost the compilers seconds); ezs::iri_v and ezs::curie_v are the string_views.
+      out_ << " {\n  static constexpr const char* iri = " << quoted(iri) << ";\n"
+           << "  static constexpr const char* curie = " << quoted(model_.curie(iri)) << ";\n";
       // A class with one generated parent inherits the set from it (every class of a header is of its set):
       // a declaration fewer per class, which a 10,000-class header pays for. Two parents would make the name
       // ambiguous, so a class with several declares it again, as does a root.
@@ -431,8 +400,8 @@ class Writer {
          << ".\n";
     out_ << "struct " << n.name << " : ::ezs::" << (data ? "data" : "object") << "_property {\n";
     if (!data) free_call_constructor(n.name);
-    out_ << "  static constexpr const char* curie = " << quoted(header_curie(p.iri)) << ";\n"
-         << "  using ezs_set = " << outer_ << "::" << set_ns_ << "::set;\n"
+    out_ << "  static constexpr const char* iri = " << quoted(p.iri) << ";\n"
+         << "  static constexpr const char* curie = " << quoted(model_.curie(p.iri)) << ";\n"
          << "  using domain = " << class_constraint(model_.effective_domain(p.iri)) << ";\n"
          << "  using range = " << (data ? datatype(p) : class_constraint(model_.effective_range(p.iri))) << ";\n";
     // super, inverse and functional are written only where they differ from the base's defaults.

@@ -13,13 +13,12 @@ static_assert(std::is_same_v<ezs::inverse_t<sumo::hasPart>, sumo::part>);
 static_assert(std::is_same_v<ezs::domain_t<skiros::hasA>, ezs::thing>);
 static_assert(std::is_same_v<ezs::range_t<skiros::PositionX>, ezs::xsd::float_>);
 static_assert(ezs::curie_v<skiros::Product> == "skiros:Product");
-// The header holds CURIEs; ezs::iri_v spells the IRI from the CURIE and the set's prefixes.
 static_assert(ezs::iri_v<rparts::GripperEffector> ==
               "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector");
 static_assert(ezs::iri_v<cora::robotPart> == "http://www.inf.ufrgs.br/phi-group/ontologies/cora.owl#robotPart");
 static_assert(ezs::names_of<skiros::hasA>.iri == "http://rvmi.aau.dk/ontologies/skiros.owl#hasA");
 static_assert(ezs::iri_v<ezs::thing> == "http://www.w3.org/2002/07/owl#Thing");
-// Properties belong to the set too (ezs_set), but are no classes.
+// Properties are no classes.
 static_assert(ezs::ontology_class<skiros::Product> && !ezs::ontology_class<skiros::hasA> &&
               !ezs::ontology_class<skiros::PositionX>);
 // skirosExtra.owl adds a second parent to skiros:Product, merged into the same class.

@@ -21,22 +21,25 @@ bool contains(const std::string& text, const std::string& part) {
 }
 }  // namespace
 
-TEST_CASE("classes become structs with their CURIE, virtual bases only where a diamond needs them") {
+TEST_CASE("classes become structs with IRI and CURIE, virtual bases only where a diamond needs them") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
   // MultiTool reaches Thing1 through Gadget and through Tool: those two edges are virtual (one Thing1), its own
   // edges to Gadget and Tool are not (it is the only class below them).
   CHECK(contains(h,
                  "struct MultiTool : ::base::Gadget, ::base::Tool {\n"
+                 "  static constexpr const char* iri = \"http://example.org/base.owl#MultiTool\";\n"
                  "  static constexpr const char* curie = \"base:MultiTool\";\n"
                  "  using ezs_set = ::ezs_gen_ontology::set;\n"
                  "  using ezs_parents = ::ezs::type_list<::base::Gadget, ::base::Tool>;\n};\n"));
   // One parent: the set is inherited, the parent named without a type_list. A root declares the set.
   CHECK(contains(h,
                  "/// A small device.\nstruct Gadget : virtual ::base::Thing1 {\n"
+                 "  static constexpr const char* iri = \"http://example.org/base.owl#Gadget\";\n"
                  "  static constexpr const char* curie = \"base:Gadget\";\n"
                  "  using ezs_parents = ::base::Thing1;\n};\n"));
   CHECK(contains(h,
                  "struct Thing1 {\n"
+                 "  static constexpr const char* iri = \"http://example.org/base.owl#Thing1\";\n"
                  "  static constexpr const char* curie = \"base:Thing1\";\n"
                  "  using ezs_set = ::ezs_gen_ontology::set;\n};\n"));
   CHECK(contains(h, "struct Tool : virtual ::base::Thing1 {"));
@@ -66,9 +69,7 @@ TEST_CASE("properties carry domain, range, super, inverse and functional traits"
                  "  using inverse = ::base::heldBy;\n};\n"));
   CHECK(contains(h,
                  "  using super = ::ezs::type_list<::base::holds>;\n  static constexpr bool functional = true;\n};\n"));
-  CHECK(contains(h,
-                 "struct weight : ::ezs::data_property {\n  static constexpr const char* curie = \"base:weight\";\n"
-                 "  using ezs_set = ::ezs_gen_ontology::set;\n"));
+  CHECK(contains(h, "struct weight : ::ezs::data_property {\n  static constexpr const char* iri"));
   CHECK(contains(h, "  using range = ::ezs::xsd::float_;\n"));
   CHECK(contains(h, "struct label2 : ::ezs::data_property {"));
 }

@@ -217,11 +217,8 @@ TEST_CASE("the issue's injections: the header compiles, defines nothing, and sho
   const std::string header = ezs_test::slurp(dir.file("evil.hpp"));
   // The directives are still there, but inside comments and string literals: no line of the header starts one.
   CHECK(header.find("\n%:") == std::string::npos);
-  CHECK(header.find("curie = \"evil:A\\012%:define\\012%:error_injected\";") != std::string::npos);
-  CHECK(header.find("curie = \"evil2:X\\012%:define private public\";") != std::string::npos);
-  // ezs::iri_v spells the IRIs back from the CURIEs and the set's prefixes.
-  CHECK(header.find("prefixes[] = {{\"evil\", \"http://example.org/evil.owl#\"}, {\"evil2\", "
-                    "\"http://example.org/evil2.owl#\"}, ") != std::string::npos);
+  CHECK(header.find("\"http://example.org/evil.owl#A\\012%:define\\012%:error_injected\"") != std::string::npos);
+  CHECK(header.find("\"http://example.org/evil2.owl#X\\012%:define private public\"") != std::string::npos);
   CHECK(header.find("/// ends in a backslash<U+005C><U+000C>\n") != std::string::npos);
   check_headers_compile(dir.path.string(), {"evil.hpp", "evil_digest.hpp"});
 }

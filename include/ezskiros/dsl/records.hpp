@@ -125,13 +125,14 @@ struct term_relation_record {
   source_line at = no_source_line;
 };
 
-/// The CURIE and IRI of a class or property, one object per entity (ezs::names_of, in onto/vocabulary.hpp):
-/// records point at it, which keeps them small (constant evaluation copies them) and makes "the same property"
-/// a pointer comparison.
+/// The CURIE and IRI of a class or property, one object per entity: records point at it, which keeps them
+/// small (constant evaluation copies them) and makes "the same property" a pointer comparison.
 struct entity_names {
   std::string_view curie;
   std::string_view iri;
 };
+template <class T>
+inline constexpr entity_names names_of{T::curie, T::iri};
 
 /// The same class or property (both non-null). By IRI, not by address: under -fsanitize=address g++ does not
 /// fold comparisons of inline variables' addresses (not even with null) in constant expressions.

@@ -98,78 +98,23 @@ struct value_restriction {
 };
 template <class P, class C>
 using value_restriction_t = typename value_restriction<P, C>::type;
-
-/// A CURIE prefix of a generated set and the IRI it abbreviates: a generated set's `prefixes`.
-struct prefix_binding {
-  std::string_view prefix;
-  std::string_view iri;
-};
-
-namespace detail {
-/// A generated entity's IRI as two pieces: the IRI its CURIE's prefix abbreviates and the CURIE's local part
-/// (a CURIE written `<iri>`, whose prefix would be ambiguous or which has none, is the IRI itself).
-struct iri_pieces {
-  std::string_view head;
-  std::string_view tail;
-};
-template <std::size_t N>
-constexpr iri_pieces split_curie(std::string_view curie, const prefix_binding (&prefixes)[N]) {
-  if (!curie.empty() && curie.front() == '<') return {curie.substr(1, curie.size() - 2), {}};
-  const std::size_t colon = curie.find(':');
-  for (const prefix_binding& b : prefixes)
-    if (b.prefix == curie.substr(0, colon)) return {b.iri, curie.substr(colon + 1)};
-  return {curie, {}};  // not reached: ezskiros-gen lists every prefix its CURIEs use
-}
-template <std::size_t N>
-struct iri_text {
-  char chars[N + 1];
-};
-template <std::size_t N>
-constexpr iri_text<N> join(iri_pieces p) {
-  iri_text<N> t{};
-  for (std::size_t i = 0; i < p.head.size(); ++i) t.chars[i] = p.head[i];
-  for (std::size_t i = 0; i < p.tail.size(); ++i) t.chars[p.head.size() + i] = p.tail[i];
-  return t;
-}
-/// The IRI of a generated class or property, spelled out once per entity a program uses. The generated header
-/// holds only the CURIE: a second string per entity was the largest cost left in a 10,000-class header
-/// (docs/benchmarks.md#the-generated-header-by-section).
 template <class T>
-struct expanded_iri {
-  static constexpr iri_pieces pieces = split_curie(T::curie, T::ezs_set::prefixes);
-  static constexpr std::size_t size = pieces.head.size() + pieces.tail.size();
-  static constexpr iri_text<size> text = join<size>(pieces);
-};
-template <class T>
-constexpr std::string_view iri_of() {
-  if constexpr (requires { typename T::ezs_set; })
-    return {expanded_iri<T>::text.chars, expanded_iri<T>::size};
-  else
-    return T::iri;  // the vocabulary's own (owl:Thing, the XSD datatypes), which name it
-}
-}  // namespace detail
-
-/// The IRI of a class, property or datatype.
-template <class T>
-inline constexpr std::string_view iri_v = detail::iri_of<T>();
+inline constexpr std::string_view iri_v = T::iri;
 template <class T>
 inline constexpr std::string_view curie_v = T::curie;
-/// What records point at for a class or property (entity_names, dsl/records.hpp).
-template <class T>
-inline constexpr entity_names names_of{T::curie, iri_v<T>};
 
 template <class P>
 concept ObjectProperty = std::derived_from<P, object_property>;
 template <class P>
 concept DataProperty = std::derived_from<P, data_property>;
 
-/// A class generated from an ontology: it belongs to a generated set, as its properties do.
+/// A class generated from an ontology (it belongs to a generated set).
 template <class C>
 concept ontology_class = requires {
   typename C::ezs_set;
+  C::iri;
   C::curie;
-}
-&&!std::is_base_of_v<object_property, C> && !std::is_base_of_v<data_property, C>;
+};
 
 // ---- subsumption ---------------------------------------------------------------------------------------
 namespace detail {
@@ -235,7 +180,7 @@ struct parent_nodes<type_list<Ps...>> {
 template <class C>
 constexpr class_node make_class_node() {
   using parents = parent_nodes<typename parent_list<C>::type>;
-  return {C::curie, iri_v<C>, parents::data, parents::size};
+  return {C::curie, C::iri, parents::data, parents::size};
 }
 }  // namespace detail
 
