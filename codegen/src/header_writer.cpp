@@ -164,10 +164,9 @@ class Writer {
          << "}  // namespace " << set_ns_ << "\n\n";
   }
 
-  // Entities grouped by namespace, in name order: forward declarations make declaration order irrelevant
-  // for properties (inverse pairs refer to each other).
-  /// The properties, which name each other (`using inverse`) before both are defined, and each namespace's
-  /// sentinel. Classes need none: they are written parents first and named only after their definitions.
+  /// Forward declarations of the properties, by namespace in name order (inverse pairs name each other before
+  /// both are defined), and each namespace's sentinel. Classes need none: they are written parents first and
+  /// named only after their definitions.
   void forward_declarations() {
     std::map<std::string, std::vector<std::string>> by_ns;
     for (const auto& [iri, c] : model_.classes)
