@@ -170,7 +170,7 @@ class Writer {
   void forward_declarations() {
     std::map<std::string, std::vector<std::string>> by_ns;
     for (const auto& [iri, c] : model_.classes)
-      if (model_.canonical(iri) == iri) by_ns[names_.classes.at(iri).ns];
+      if (model_.canonical(iri) == iri) by_ns[names_.classes.at(iri).ns];  // its namespace gets the sentinel
     for (const auto& [iri, p] : model_.properties)
       by_ns[names_.properties.at(iri).ns].push_back(names_.properties.at(iri).name);
     for (auto& [ns, ids] : by_ns) {

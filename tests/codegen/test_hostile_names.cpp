@@ -187,7 +187,7 @@ TEST_CASE("the issue's injections: the header compiles, defines nothing, and sho
       << turtle_iri(ascii(owl + "A\n%:define\n%:error injected")) << " a owl:Class ;\n"
       << "  rdfs:comment " << turtle_string(ascii("ends in a backslash\\\f")) << " .\n";
   for (const char* name : {"range", "domain", "inverse", "super", "functional", "iri", "Self", "S", "size_t", "linux",
-                           "unix", "typeof", "object_property", "ezs_set"}) {
+                           "unix", "typeof", "object_property", "ezs_set", "call_site", "file", "line"}) {
     ttl << "<" << owl << name << "> a owl:ObjectProperty ; rdfs:domain <" << owl << "Thing> .\n";
     ttl << "<" << owl << "C" << name << "> a owl:Class ; rdfs:subClassOf <" << owl << "Thing> .\n";
   }

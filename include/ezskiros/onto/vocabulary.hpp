@@ -27,7 +27,8 @@ struct none {};
 /// defaulted with `= {}`, so the caller's file and line are taken where the call is. One defaulted parameter
 /// instead of two (`const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()`, as the DSL's own
 /// functions have) because a 10,000-class header declares 10,000 of them: one is cheaper for g++ to parse
-/// (docs/benchmarks.md#the-generated-header-by-section).
+/// (docs/benchmarks.md#the-generated-header-by-section). Not source_line, which the records hold: that one stays
+/// an aggregate without constructors, which constant evaluation copies cheaply (dsl/records.hpp).
 struct call_site {
   const char* file;
   unsigned line;
