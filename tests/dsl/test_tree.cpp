@@ -74,6 +74,31 @@ struct Bounce : ezs::Skill<Bounce> {
   }
 };
 
+// A disjunction guarantees none of its alternatives, and requires none alone: neither sibling contradicts the
+// other, although an alternative of each is the negation of the other's condition.
+struct MaybeDrop : ezs::Skill<MaybeDrop> {
+  static constexpr std::string_view name = "maybe_drop";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() { post += ~Gripper.contain(Object) || Gripper.ContainerState() == "Empty"; }
+};
+struct HoldOrEmpty : ezs::Skill<HoldOrEmpty> {
+  static constexpr std::string_view name = "hold_or_empty";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() { pre += ~Gripper.contain(Object) || Gripper.ContainerState() == "Empty"; }
+};
+struct Hedge : ezs::Skill<Hedge> {
+  static constexpr std::string_view name = "hedge";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<MaybeDrop>(), ezs::child<Drop>(), ezs::child<Grasp>(), ezs::child<HoldOrEmpty>());
+  }
+};
+EZS_SKILL_CHECK(Hedge);
+
 struct Fetch : ezs::Skill<Fetch> {
   static constexpr std::string_view name = "fetch";
   EZS_REQUIRED(rparts::ArmDevice, Arm);
@@ -139,6 +164,21 @@ TEST_CASE("sibling rules reason about elements, not parameter positions") {
   const auto shared = ezs::check_tree(ezs::trace_of<Travel>(), same_name.view());
   REQUIRE(shared.size() == 1);
   CHECK(shared[0].code == "sibling-contradiction");
+}
+
+TEST_CASE("the sibling rule compares top-level conditions: a disjunction's alternatives are not facts") {
+  CHECK(ezs::check_tree(ezs::trace_of<Hedge>(), ezs::tree_of<Hedge>().view()).empty());
+  // Each disjunction replaced by its first alternative alone (MaybeDrop by Drop, HoldOrEmpty by Grasp), the same
+  // children contradict each other: the second Drop requires what the first negates, and the second Grasp
+  // negates what the first guarantees.
+  ezs::any_tree plain = ezs::tree_of<Hedge>();
+  plain.nodes[1].skill = &ezs::trace_of<Drop>();
+  plain.nodes[4].skill = &ezs::trace_of<Grasp>();
+  const auto problems = ezs::check_tree(ezs::trace_of<Hedge>(), plain.view());
+  REQUIRE(problems.size() == 2);
+  CHECK(problems[0].message.find("child 'drop' pre-condition 1 (on 'Gripper', line ") != std::string::npos);
+  CHECK(problems[0].message.find("contradicts post-condition 1 of the earlier sibling 'drop'") != std::string::npos);
+  CHECK(problems[1].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
 }
 
 TEST_CASE("a tree that depends on launch configuration is checked at launch, with the same rules") {

@@ -246,7 +246,8 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
 }
 
 /// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
-/// the same elements, guarantees false in its post-conditions. Conditions are compared in the parent's terms
+/// the same elements, guarantees false in its post-conditions. Top-level conditions only: the alternatives of a
+/// disjunction are neither required nor guaranteed one by one. Conditions are compared in the parent's terms
 /// (parent_terms), subjects first: most pairs differ there.
 template <class Reporter>
 constexpr void check_sibling_contradictions(const tree_view& t, const parent_terms& terms, int seq, Reporter& report) {
@@ -256,6 +257,7 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
     for (std::size_t k = 0; k < ln.skill->set_sizes[0]; ++k) {
       const condition_record& pre = ln.skill->sets[0][k];
       const int pre_subject = terms(later, pre.subject);
+      if (pre.kind == condition_kind::any_of) k += pre.alternatives;  // a disjunction requires none alone
       if (pre.kind == condition_kind::any_of || pre_subject < 0) continue;
       const int pre_object = terms(later, pre.object);
       int verdict_node = -1;
@@ -266,6 +268,7 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
         const node_record& en = t.nodes[earlier];
         for (std::size_t q = 0; q < en.skill->set_sizes[2]; ++q) {
           const condition_record& post = en.skill->sets[2][q];
+          if (post.kind == condition_kind::any_of) q += post.alternatives;  // guarantees none of them
           if (terms(earlier, post.subject) != pre_subject) continue;
           const int post_object = terms(earlier, post.object);
           if (same_statement_as(pre, pre_subject, pre_object, post, pre_subject, post_object) &&
