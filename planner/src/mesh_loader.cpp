@@ -12,8 +12,24 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cstdio>
+#include <new>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define EZS_MESH_READER_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EZS_MESH_READER_SANITIZED 1
+#endif
+#endif
+#ifdef EZS_MESH_READER_SANITIZED
+#include <sanitizer/common_interface_defs.h>
+#endif
 
 namespace ezs::planner {
 
@@ -41,6 +57,8 @@ TriangleMesh read_with_assimp(const std::string& path, const Eigen::Vector3d& sc
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_SortByPType | aiProcess_PreTransformVertices);
+  // Assimp catches what its importer throws and keeps only the text: std::bad_alloc's is the capped memory.
+  if (scene == nullptr && std::strcmp(importer.GetErrorString(), std::bad_alloc().what()) == 0) throw std::bad_alloc();
   if (scene == nullptr) throw std::runtime_error(path + ": cannot read the mesh: " + importer.GetErrorString());
   TriangleMesh m;
   std::size_t triangles = 0;
@@ -89,10 +107,35 @@ void write_all(int fd, const void* data, std::size_t size) {
   }
 }
 
+/// Caps the address space at what the process has mapped plus `extra` bytes: relative, because a sanitizer's
+/// shadow memory is terabytes of mappings already. An allocation past it fails (std::bad_alloc).
+void cap_address_space(std::size_t extra) {
+  std::FILE* statm = std::fopen("/proc/self/statm", "r");
+  if (statm == nullptr) return;
+  unsigned long pages = 0;
+  const bool read = std::fscanf(statm, "%lu", &pages) == 1;
+  std::fclose(statm);
+  if (!read) return;
+  const rlim_t limit = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE)) + extra;
+  const rlimit r{limit, limit};
+  ::setrlimit(RLIMIT_AS, &r);
+}
+
 [[noreturn]] void child_reads(int fd, const std::string& path, const Eigen::Vector3d& scale) {
   // A fault dies by its signal, whatever handlers the parent installed (a test runner's, a sanitizer's).
   for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
   ::alarm(kMeshReadSeconds);  // a reader that loops or deadlocks is killed (SIGALRM) and reported as hung
+  cap_address_space(kMeshReadMemoryMiB << 20);  // a reader that asks for too much is refused it
+  // The child is Assimp's sandbox: its answer is the pipe, and every way it ends is the parent's error. What it
+  // writes to stderr is not the user's (nor, under a sanitizer, is its report of a failed allocation, which dies
+  // instead of throwing: the callback keeps a fuzzer's death handler from taking the child's end for its own).
+  if (const int null_fd = ::open("/dev/null", O_WRONLY); null_fd >= 0) {
+    ::dup2(null_fd, STDERR_FILENO);
+    ::close(null_fd);
+  }
+#ifdef EZS_MESH_READER_SANITIZED
+  __sanitizer_set_death_callback(+[] { ::_exit(4); });
+#endif
   try {
     const TriangleMesh m = read_with_assimp(path, scale);
     const std::uint64_t counts[2] = {m.vertices.size(), m.triangles.size()};
@@ -100,6 +143,11 @@ void write_all(int fd, const void* data, std::size_t size) {
     write_all(fd, counts, sizeof counts);
     write_all(fd, m.vertices.data(), m.vertices.size() * sizeof(double));
     write_all(fd, m.triangles.data(), m.triangles.size() * sizeof(std::uint32_t));
+  } catch (const std::bad_alloc&) {
+    const std::string what = path + ": the mesh reader (Assimp) needs over " + std::to_string(kMeshReadMemoryMiB) +
+                             " MiB for this file (it names more than the file holds): it is no mesh ezskiros can read";
+    write_all(fd, "E", 1);
+    write_all(fd, what.data(), what.size());
   } catch (const std::exception& e) {
     const std::string what = e.what();
     write_all(fd, "E", 1);

@@ -79,6 +79,31 @@ TEST_CASE("a file that crashes Assimp is an error naming it, and the caller goes
   CHECK(ezs::planner::load_mesh(written("after.obj", kTetrahedronObj), Eigen::Vector3d::Ones()).triangles.size() == 12);
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define EZS_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EZS_TEST_SANITIZED 1
+#endif
+#endif
+
+TEST_CASE("a file that makes Assimp ask for gigabytes is an error naming it (the reader's memory is capped)") {
+  // Found by the mesh fuzz target: a 1 KiB COLLADA file with a stray byte in a triangle's indices, for which
+  // Assimp 5.2 asks for 3 GiB, then 12.
+  const std::string runaway = EZS_BAD_INPUTS "/fuzz/mesh_collada_runaway_allocation.dae";
+  const std::string error = error_of(runaway);
+  CAPTURE(error);
+#ifndef EZS_TEST_SANITIZED
+  CHECK(error == runaway + ": the mesh reader (Assimp) needs over " + std::to_string(ezs::planner::kMeshReadMemoryMiB) +
+                     " MiB for this file (it names more than the file holds): it is no mesh ezskiros can read");
+#else
+  // Under a sanitizer a failed allocation ends the reader instead of throwing.
+  CHECK(error.rfind(runaway + ": the mesh reader (Assimp) crashed on this file (exit 4)", 0) == 0);
+#endif
+  CHECK(ezs::planner::load_mesh(written("after_runaway.obj", kTetrahedronObj), Eigen::Vector3d::Ones())
+            .triangles.size() == 12);
+}
+
 TEST_CASE("a triangle that names a vertex the mesh lacks is refused (ODE would read past the vertices)") {
   const std::string bad = written("bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n");
   const std::string error = error_of(bad);
