@@ -1,7 +1,8 @@
 // libFuzzer: a URDF's collision mesh file (Assimp's STL, COLLADA and OBJ importers, then the project's own checks
 // on size, vertices and triangles), and the convex hull of what it read (Qhull). The first byte picks the format.
-// Assimp runs in load_mesh's child process, so its own crashes (it found one: tests/bad_inputs/fuzz/
-// mesh_collada_null_deref.dae) are errors here, as they are for a user; what this target guards is ezskiros's
+// Assimp runs in load_mesh's child process, so its own crashes and runaway allocations (it found one of each:
+// tests/bad_inputs/fuzz/mesh_collada_null_deref.dae, mesh_collada_runaway_allocation.dae) are errors here, as
+// they are for a user; what this target guards is ezskiros's
 // side: the child's answer, the checks, and Qhull on whatever a file holds.
 #include <unistd.h>
 
