@@ -121,6 +121,11 @@ void cap_address_space(std::size_t extra) {
   ::setrlimit(RLIMIT_AS, &r);
 }
 
+#ifdef EZS_MESH_READER_SANITIZED
+/// How the child ends when its sanitizer dies (a failed allocation, under the cap): the parent reports the exit.
+constexpr int kSanitizerDeathExit = 4;
+#endif
+
 [[noreturn]] void child_reads(int fd, const std::string& path, const Eigen::Vector3d& scale) {
   // A fault dies by its signal, whatever handlers the parent installed (a test runner's, a sanitizer's).
   for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
@@ -134,7 +139,7 @@ void cap_address_space(std::size_t extra) {
     ::close(null_fd);
   }
 #ifdef EZS_MESH_READER_SANITIZED
-  __sanitizer_set_death_callback(+[] { ::_exit(4); });
+  __sanitizer_set_death_callback(+[] { ::_exit(kSanitizerDeathExit); });
 #endif
   try {
     const TriangleMesh m = read_with_assimp(path, scale);
