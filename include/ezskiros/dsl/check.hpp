@@ -144,11 +144,11 @@ struct tree_problem_recorder {
   const tree_view& tree;
   tree_problem found{};
 
-  constexpr void unknown_child_param(int, int) {}  // rejected where it is written (child_checks.hpp)
-  constexpr void bound_twice(int node, int p) { first(tree_rule::bound_twice, node, p); }
-  constexpr void remap_clash(int node, int p) {
-    first(tree_rule::remap_clash, node, p, rules::parent_of(parent, tree, tree.nodes[node], p));
-  }
+  // Rejected where they are written, by child<>'s constraints (child_checks.hpp): a tree built from child<>
+  // calls has none of these.
+  constexpr void unknown_child_param(int, int) {}
+  constexpr void bound_twice(int, int) {}
+  constexpr void remap_clash(int, int) {}
   constexpr void unprovided(int node, int p) {
     first(tree_rule::unprovided, node, p, similar_param(parent, tree.nodes[node].skill->params[p].name));
   }

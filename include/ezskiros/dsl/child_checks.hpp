@@ -314,6 +314,112 @@ typename detail::term_relation_binding<Child, 0, Args...>::checked_subject,
                              typename detail::term_relation_binding<Child, 1, Args...>::checked_subject,
                              typename detail::term_relation_binding<Child, 1, Args...>::checked_object>;
 
+// ---- the bindings of one child<> call together -------------------------------------------------------------
+/// How often one child<> call binds the child's parameter `ChildParameter` (a tag type: it names the child and
+/// the parameter). Its template arguments are the diagnostic (docs/troubleshooting.md#bound-twice).
+template <class ChildParameter, int TimesBound>
+struct child_parameter_bindings {
+  static constexpr bool once = TimesBound <= 1;
+};
+/// The child's parameter `ChildParameter` is bound to the parent's `ParentParameter` and so, in the same call, is
+/// `AlsoBoundBy` (none: no other): by another remap, or left unbound and matched to it by name, since remaps of
+/// one child apply together (docs/troubleshooting.md#remap-clash).
+template <class ChildParameter, class ParentParameter, class AlsoBoundBy>
+struct parent_parameter_binding {
+  static constexpr bool alone = std::is_same_v<AlsoBoundBy, none>;
+};
+
+/// See docs/troubleshooting.md#bound-twice.
+template <class Bindings>
+concept bound_once = Bindings::once;
+/// See docs/troubleshooting.md#remap-clash.
+template <class Binding>
+concept binds_its_parent_parameter_alone = Binding::alone;
+
+namespace detail {
+/// The parent parameter a remap or specify binds (its tag type), or none.
+template <class V>
+struct bound_parent_tag {
+  using type = none;
+};
+template <class V>
+requires requires {
+  typename V::ezs_tag;
+}
+struct bound_parent_tag<V> {
+  using type = typename V::ezs_tag;
+};
+
+/// A parameter tag's name; none's is empty.
+template <class Tag>
+inline constexpr std::string_view tag_name_v = Tag::name;
+template <>
+inline constexpr std::string_view tag_name_v<none>{};
+
+/// The first binding of a child<> call that does not apply alone: `arg` binds child parameter `param`, which
+/// the call binds `times` times, or whose parent parameter child parameter `also` binds too (-1: none).
+struct binding_finding {
+  int arg = -1;
+  int param = -1;
+  int times = 1;
+  int also = -1;
+};
+/// `params[i]`: the child parameter binding i binds; `parents[i]`: the parent parameter it binds (empty: none, a
+/// constant); `same_name[i]`: the child's parameter of that parent parameter's name (-1: none), which is matched
+/// to it by name when no binding binds it (remaps of one child apply together).
+constexpr binding_finding first_binding_finding(const int* params, const std::string_view* parents,
+                                                const int* same_name, std::size_t count) {
+  const auto times_bound = [&](int p) {
+    int n = 0;
+    for (std::size_t i = 0; i < count; ++i) n += params[i] == p ? 1 : 0;
+    return n;
+  };
+  for (std::size_t i = 0; i < count; ++i)
+    if (const int n = times_bound(params[i]); n > 1) return {static_cast<int>(i), params[i], n, -1};
+  for (std::size_t i = 0; i < count; ++i) {
+    if (parents[i].empty()) continue;
+    for (std::size_t j = 0; j < count; ++j)
+      if (j != i && params[j] != params[i] && same_text(parents[j], parents[i]))
+        return {static_cast<int>(i), params[i], 1, params[j]};
+    if (same_name[i] >= 0 && same_name[i] != params[i] && times_bound(same_name[i]) == 0)
+      return {static_cast<int>(i), params[i], 1, same_name[i]};
+  }
+  return {};
+}
+
+/// The bindings of one child<> call, and the two types their diagnostics print (none where all is well: the
+/// parameters' tags are looked up only for a binding that is wrong).
+template <class Child, class... Args>
+struct call_bindings {
+  static constexpr int params[] = {child_param_index_v<Child, Args::name>...};
+  static constexpr std::string_view parents[] = {
+      tag_name_v<typename bound_parent_tag<typename Args::value_type>::type>...};
+  static constexpr int same_name[] = {
+      std::is_same_v<typename bound_parent_tag<typename Args::value_type>::type, none>
+          ? -1
+          : skill_info_v<Child>.param_index(tag_name_v<typename bound_parent_tag<typename Args::value_type>::type>)...};
+  static constexpr binding_finding found = first_binding_finding(params, parents, same_name, sizeof...(Args));
+  using arg = typename nth_type<found.arg >= 0 ? found.arg : 0, Args...>::type;
+  using child_parameter = typename param_tag<Child, found.param>::type;
+  using bindings = child_parameter_bindings<child_parameter, found.times>;
+  using parent_binding = parent_parameter_binding<
+      child_parameter,
+      std::conditional_t<(found.also >= 0), typename bound_parent_tag<typename arg::value_type>::type, none>,
+      typename param_tag<Child, found.also>::type>;
+};
+}  // namespace detail
+
+/// The remaps and specifies of one child<> call apply together: each child parameter bound once, each parent
+/// parameter bound to one child parameter (with EZS_NO_CHECKS: any).
+#ifndef EZS_NO_CHECKS
+template <class Child, class... Args>
+concept bindings_apply_together = bound_once<typename detail::call_bindings<Child, Args...>::bindings> &&
+    binds_its_parent_parameter_alone<typename detail::call_bindings<Child, Args...>::parent_binding>;
+#else
+template <class Child, class... Args>
+concept bindings_apply_together = true;
+#endif
+
 /// A remap or specify that is valid for `Child` (with EZS_NO_CHECKS: any remap or specify).
 #ifndef EZS_NO_CHECKS
 template <class Arg, class Child>

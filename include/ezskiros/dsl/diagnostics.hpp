@@ -14,8 +14,6 @@
 namespace ezs::diagnostic {
 
 // The tree rules' (tree_diagnostics.hpp calls them).
-inline void child_parameter_bound_twice__see_troubleshooting_md_bound_twice() {}
-inline void remap_makes_two_child_parameters_share_one_parent_parameter__see_troubleshooting_md_remap_clash() {}
 inline void required_child_parameter_is_not_provided__see_troubleshooting_md_unprovided_parameter() {}
 inline void parent_and_child_parameter_classes_cannot_both_hold__see_troubleshooting_md_incompatible_classes() {}
 inline void

@@ -13,11 +13,10 @@ namespace ezs {
 
 struct skill_info;
 
-/// The tree rules' findings (tree_rules.hpp), as the compile-time check names them.
+/// The tree rules' findings (tree_rules.hpp), as the compile-time check names them. Not bound-twice and
+/// remap-clash: child<> refuses those where they are written (bindings_apply_together, child_checks.hpp).
 enum class tree_rule : std::uint8_t {
   none,
-  bound_twice,            // bound-twice
-  remap_clash,            // remap-clash
   unprovided,             // unprovided-parameter
   incompatible,           // incompatible-classes
   sibling_contradiction,  // sibling-contradiction
@@ -35,7 +34,7 @@ struct tree_problem {
   const skill_info* child = nullptr;  // the child's record (an unset's keeps its key); retry_count: none
   int param = -1;                     // the child's parameter
   unsigned line = 0;                  // where the child<> (the unset, the retry_on_fail) is written
-  int parent_param = -1;  // remap_clash, incompatible: the parent's parameter; unprovided: the closest name, or -1
+  int parent_param = -1;              // incompatible: the parent's parameter; unprovided: the closest name, or -1
   const skill_info* other = nullptr;  // sibling_contradiction: the earlier sibling; unset_key: the closest child
   int other_param = -1;               // unset_key: that child's parameter closest to the key, or -1
   int condition = -1;                 // sibling_contradiction: the child's pre-condition

@@ -181,7 +181,8 @@ constexpr tree<1, sizeof...(Args)> make_child(source_line at, const Args&... arg
 }  // namespace detail
 
 /// A child skill with its remaps and specifies. Each argument is checked against the child's parameters
-/// where it is written (child_checks.hpp): an unknown name, an incompatible class, a wrong value. One
+/// where it is written (child_checks.hpp): an unknown name, an incompatible class, a wrong value, a parameter
+/// bound twice, two child parameters bound to one parent parameter. One
 /// overload per arity rather than a pack: a constraint on a pack is a fold, which g++ does not explain. The
 /// defaulted file and line are the call's: the tree rules' diagnostics name that line.
 template <skill_description Child>
@@ -189,33 +190,36 @@ constexpr tree<1, 0> child(const char* file = __builtin_FILE(), unsigned line = 
   return detail::make_child<Child>({file, line});
 }
 template <skill_description Child, class A1>
-requires child_argument_of<A1, Child> && term_relations_fit<Child, A1>
+requires child_argument_of<A1, Child> && term_relations_fit<Child, A1> && bindings_apply_together<Child, A1>
 constexpr tree<1, 1> child(const A1& a1, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
   return detail::make_child<Child>({file, line}, a1);
 }
 template <skill_description Child, class A1, class A2>
-requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && term_relations_fit<Child, A1, A2>
+requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && term_relations_fit<Child, A1, A2> &&
+    bindings_apply_together<Child, A1, A2>
 constexpr tree<1, 2> child(const A1& a1, const A2& a2, const char* file = __builtin_FILE(),
                            unsigned line = __builtin_LINE()) {
   return detail::make_child<Child>({file, line}, a1, a2);
 }
 template <skill_description Child, class A1, class A2, class A3>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-    term_relations_fit<Child, A1, A2, A3>
+    term_relations_fit<Child, A1, A2, A3> && bindings_apply_together<Child, A1, A2, A3>
 constexpr tree<1, 3> child(const A1& a1, const A2& a2, const A3& a3, const char* file = __builtin_FILE(),
                            unsigned line = __builtin_LINE()) {
   return detail::make_child<Child>({file, line}, a1, a2, a3);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-    child_argument_of<A4, Child> && term_relations_fit<Child, A1, A2, A3, A4>
+    child_argument_of<A4, Child> && term_relations_fit<Child, A1, A2, A3, A4> &&
+    bindings_apply_together<Child, A1, A2, A3, A4>
 constexpr tree<1, 4> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const char* file = __builtin_FILE(),
                            unsigned line = __builtin_LINE()) {
   return detail::make_child<Child>({file, line}, a1, a2, a3, a4);
 }
 template <skill_description Child, class A1, class A2, class A3, class A4, class A5>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
-    child_argument_of<A4, Child> && child_argument_of<A5, Child> && term_relations_fit<Child, A1, A2, A3, A4, A5>
+    child_argument_of<A4, Child> && child_argument_of<A5, Child> && term_relations_fit<Child, A1, A2, A3, A4, A5> &&
+    bindings_apply_together<Child, A1, A2, A3, A4, A5>
 constexpr tree<1, 5> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5,
                            const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
   return detail::make_child<Child>({file, line}, a1, a2, a3, a4, a5);
@@ -223,7 +227,7 @@ constexpr tree<1, 5> child(const A1& a1, const A2& a2, const A3& a3, const A4& a
 template <skill_description Child, class A1, class A2, class A3, class A4, class A5, class A6>
 requires child_argument_of<A1, Child> && child_argument_of<A2, Child> && child_argument_of<A3, Child> &&
     child_argument_of<A4, Child> && child_argument_of<A5, Child> && child_argument_of<A6, Child> &&
-    term_relations_fit<Child, A1, A2, A3, A4, A5, A6>
+    term_relations_fit<Child, A1, A2, A3, A4, A5, A6> && bindings_apply_together<Child, A1, A2, A3, A4, A5, A6>
 constexpr tree<1, 6> child(const A1& a1, const A2& a2, const A3& a3, const A4& a4, const A5& a5, const A6& a6,
                            const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
   return detail::make_child<Child>({file, line}, a1, a2, a3, a4, a5, a6);

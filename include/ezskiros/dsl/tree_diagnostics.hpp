@@ -15,16 +15,6 @@
 
 namespace ezs::diagnostic {
 
-template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line>
-constexpr void bound_twice(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/,
-                           unsigned /*line*/) {
-  child_parameter_bound_twice__see_troubleshooting_md_bound_twice();
-}
-template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line, fixed_string ParentParameter>
-constexpr void remap_clash(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/, unsigned /*line*/,
-                           const char* /*parent_parameter*/) {
-  remap_makes_two_child_parameters_share_one_parent_parameter__see_troubleshooting_md_remap_clash();
-}
 template <fixed_string Parent, fixed_string Child, fixed_string Parameter, unsigned Line, fixed_string DidYouMean>
 constexpr void unprovided(const char* /*parent*/, const char* /*child*/, const char* /*parameter*/, unsigned /*line*/,
                           const char* /*did_you_mean*/) {
@@ -109,12 +99,7 @@ constexpr void report_tree_problem() {
   constexpr auto& parent = text_v<N::parent>;
   constexpr auto& child = text_v<N::child>;
   constexpr auto& param = text_v<N::param>;
-  if constexpr (P.rule == tree_rule::bound_twice)
-    diagnostic::bound_twice<parent, child, param, P.line>(N::parent.data(), N::child.data(), N::param.data(), P.line);
-  else if constexpr (P.rule == tree_rule::remap_clash)
-    diagnostic::remap_clash<parent, child, param, P.line, text_v<N::parent_param>>(
-        N::parent.data(), N::child.data(), N::param.data(), P.line, N::parent_param.data());
-  else if constexpr (P.rule == tree_rule::unprovided)
+  if constexpr (P.rule == tree_rule::unprovided)
     diagnostic::unprovided<parent, child, param, P.line, text_v<N::parent_param>>(
         N::parent.data(), N::child.data(), N::param.data(), P.line, N::parent_param.data());
   else if constexpr (P.rule == tree_rule::incompatible)

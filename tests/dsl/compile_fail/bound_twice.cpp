@@ -1,12 +1,13 @@
 // The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
 // clang-format off
-// The same child parameter remapped twice: which one holds?
-// EXPECT-ALL: child_parameter_bound_twice__see_troubleshooting_md_bound_twice
-// EXPECT-GCC: in 'constexpr' expansion of 'ezs::check_description<PickFake>\(\)'
-// EXPECT-GCC: ezs::diagnostic::bound_twice\(.*\[with .*Parent = ezs::fixed_string<10>{"pick_fake"}; .*Child = ezs::fixed_string<15>{"wm_move_object"}; .*Parameter = ezs::fixed_string<14>{"StartLocation"}; unsigned int Line = 22\]
-// EXPECT-CLANG: in call to 'bound_twice\(&"pick_fake"\[0\], &"wm_move_object"\[0\], &"StartLocation"\[0\], 22\)'
-// EXPECT-CLANG: EZS_SKILL_CHECK\(PickFake\)
-// EXPECT-CLANGD: static_assert expression is not an integral constant expression
+// The same child parameter remapped twice: which one holds? Refused at the child<> call, naming the parent's
+// parameters (in the call's arguments), the child's parameter and how often it is bound.
+// EXPECT-GCC: no matching function for call to .child<WmMoveObject>\(ezs::remap_arg<ezs::fixed_string<14>{"StartLocation"}, ezs::param<PickFake::ezs_param_Container,
+// EXPECT-GCC: Bindings::once .with Bindings = ezs::child_parameter_bindings<WmMoveObject::ezs_param_StartLocation, 2>.' evaluated to .false.
+// EXPECT-CLANG: no matching function for call to 'child'
+// EXPECT-CLANG: because 'child_parameter_bindings<ezs_param_StartLocation, 2>::once' evaluated to false
+// EXPECT-CLANGD: Line [0-9]+: no matching function for call to 'child'
+// EXPECT-CLANGD-EDITOR: because 'child_parameter_bindings<ezs_param_StartLocation, 2>::once' evaluated to false
 #include "wm_skills.hpp"
 
 struct PickFake : ezs::Skill<PickFake> {
@@ -19,7 +20,7 @@ struct PickFake : ezs::Skill<PickFake> {
 #ifdef EZS_CLEAN_TWIN
     return ezs::child<WmMoveObject>(ezs::remap<"StartLocation">(Container), ezs::remap<"TargetLocation">(Gripper));
 #else
-    return ezs::child<WmMoveObject>(ezs::remap<"StartLocation">(Container), ezs::remap<"StartLocation">(Gripper));
+    return ezs::child<WmMoveObject>(ezs::remap<"StartLocation">(Container), ezs::remap<"StartLocation">(Gripper));  // <- error
 #endif
   }
 };

@@ -1,11 +1,15 @@
 // The EXPECT lines are regexes on one line each, and the mistakes stay as written: not formatted.
 // clang-format off
 // remap<"TargetLocation">(StartLocation) while the child's own StartLocation also matches the parent's by name:
-// two child parameters bind one parent parameter (remaps of one child apply together, not in turn).
-// EXPECT-ALL: remap_makes_two_child_parameters_share_one_parent_parameter__see_troubleshooting_md_remap_clash
-// EXPECT-GCC: ezs::diagnostic::remap_clash\(.*\[with .*Parent = ezs::fixed_string<8>{"shuffle"}; .*Child = ezs::fixed_string<15>{"wm_move_object"}; .*Parameter = ezs::fixed_string<14>{"StartLocation"}; unsigned int Line = 21; .*ParentParameter = ezs::fixed_string<14>{"StartLocation"}\]
-// EXPECT-CLANG: in call to 'remap_clash\(&"shuffle"\[0\], &"wm_move_object"\[0\], &"StartLocation"\[0\], 21, &"StartLocation"\[0\]\)'
-// EXPECT-CLANGD: static_assert expression is not an integral constant expression
+// two child parameters bind one parent parameter (remaps of one child apply together, not in turn). Refused at
+// the child<> call: the child parameter remapped, the parent parameter (which names the parent) and the child
+// parameter that binds it too.
+// EXPECT-GCC: no matching function for call to .child<WmMoveObject>\(ezs::remap_arg<ezs::fixed_string<15>{"TargetLocation"}, ezs::param<Shuffle::ezs_param_StartLocation,
+// EXPECT-GCC: Binding::alone .with Binding = ezs::parent_parameter_binding<WmMoveObject::ezs_param_TargetLocation, Shuffle::ezs_param_StartLocation, WmMoveObject::ezs_param_StartLocation>.' evaluated to .false.
+// EXPECT-CLANG: no matching function for call to 'child'
+// EXPECT-CLANG: aka 'parent_parameter_binding<WmMoveObject::ezs_param_TargetLocation, Shuffle::ezs_param_StartLocation, WmMoveObject::ezs_param_StartLocation>'
+// EXPECT-CLANGD: Line [0-9]+: no matching function for call to 'child'
+// EXPECT-CLANGD-EDITOR: parent_parameter_binding<WmMoveObject::ezs_param_TargetLocation, Shuffle::ezs_param_StartLocation, WmMoveObject::ezs_param_StartLocation>
 #include "wm_skills.hpp"
 
 struct Shuffle : ezs::Skill<Shuffle> {
@@ -18,7 +22,7 @@ struct Shuffle : ezs::Skill<Shuffle> {
 #ifdef EZS_CLEAN_TWIN
     return ezs::child<WmMoveObject>(ezs::remap<"TargetLocation">(Elsewhere));
 #else
-    return ezs::child<WmMoveObject>(ezs::remap<"TargetLocation">(StartLocation));
+    return ezs::child<WmMoveObject>(ezs::remap<"TargetLocation">(StartLocation));  // <- error
 #endif
   }
 };
