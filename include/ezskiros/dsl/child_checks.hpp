@@ -321,12 +321,13 @@ template <class ChildParameter, int TimesBound>
 struct child_parameter_bindings {
   static constexpr bool once = TimesBound <= 1;
 };
-/// The child's parameter `ChildParameter` is bound to the parent's `ParentParameter` and so, in the same call, is
-/// `AlsoBoundBy` (none: no other): by another remap, or left unbound and matched to it by name, since remaps of
-/// one child apply together (docs/troubleshooting.md#remap-clash).
-template <class ChildParameter, class ParentParameter, class AlsoBoundBy>
+/// The child's parameter `ChildParameter` is bound to the parent's `ParentParameter`, alone or not: in the same
+/// call `AlsoBoundBy` is too, by another remap, or left unbound and matched to it by name, since remaps of one
+/// child apply together (docs/troubleshooting.md#remap-clash). `Alone` is decided by index, not by the tags: a
+/// tag is none where its lookup is ambiguous (two parameters declared on one line).
+template <class ChildParameter, class ParentParameter, class AlsoBoundBy, bool Alone>
 struct parent_parameter_binding {
-  static constexpr bool alone = std::is_same_v<AlsoBoundBy, none>;
+  static constexpr bool alone = Alone;
 };
 
 /// See docs/troubleshooting.md#bound-twice.
@@ -405,7 +406,7 @@ struct call_bindings {
   using parent_binding = parent_parameter_binding<
       child_parameter,
       std::conditional_t<(found.also >= 0), typename bound_parent_tag<typename arg::value_type>::type, none>,
-      typename param_tag<Child, found.also>::type>;
+      typename param_tag<Child, found.also>::type, (found.also < 0)>;
 };
 }  // namespace detail
 

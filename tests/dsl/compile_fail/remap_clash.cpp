@@ -5,11 +5,11 @@
 // the child<> call: the child parameter remapped, the parent parameter (which names the parent) and the child
 // parameter that binds it too.
 // EXPECT-GCC: no matching function for call to .child<WmMoveObject>\(ezs::remap_arg<ezs::fixed_string<15>{"TargetLocation"}, ezs::param<Shuffle::ezs_param_StartLocation,
-// EXPECT-GCC: Binding::alone .with Binding = ezs::parent_parameter_binding<WmMoveObject::ezs_param_TargetLocation, Shuffle::ezs_param_StartLocation, WmMoveObject::ezs_param_StartLocation>.' evaluated to .false.
+// EXPECT-GCC: Binding::alone .with Binding = ezs::parent_parameter_binding<WmMoveObject::ezs_param_TargetLocation, Shuffle::ezs_param_StartLocation, WmMoveObject::ezs_param_StartLocation, false>.' evaluated to .false.
 // EXPECT-CLANG: no matching function for call to 'child'
-// EXPECT-CLANG: aka 'parent_parameter_binding<WmMoveObject::ezs_param_TargetLocation, Shuffle::ezs_param_StartLocation, WmMoveObject::ezs_param_StartLocation>'
+// EXPECT-CLANG: aka 'parent_parameter_binding<WmMoveObject::ezs_param_TargetLocation, Shuffle::ezs_param_StartLocation, WmMoveObject::ezs_param_StartLocation,
 // EXPECT-CLANGD: Line [0-9]+: no matching function for call to 'child'
-// EXPECT-CLANGD-EDITOR: parent_parameter_binding<WmMoveObject::ezs_param_TargetLocation, Shuffle::ezs_param_StartLocation, WmMoveObject::ezs_param_StartLocation>
+// EXPECT-CLANGD-EDITOR: because 'parent_parameter_binding<ezs_param_TargetLocation, ezs_param_StartLocation, ezs_param_StartLocation, false>::alone' evaluated to false
 #include "wm_skills.hpp"
 
 struct Shuffle : ezs::Skill<Shuffle> {

@@ -3,9 +3,9 @@
 // Two remaps of one child to the same parent parameter: the move would start and end at Spot. Refused at the
 // child<> call, naming both child parameters and the parent parameter.
 // EXPECT-GCC: no matching function for call to .child<WmMoveObject>\(ezs::remap_arg<ezs::fixed_string<14>{"StartLocation"}, ezs::param<Rearrange::ezs_param_Spot,
-// EXPECT-GCC: Binding::alone .with Binding = ezs::parent_parameter_binding<WmMoveObject::ezs_param_StartLocation, Rearrange::ezs_param_Spot, WmMoveObject::ezs_param_TargetLocation>.' evaluated to .false.
+// EXPECT-GCC: Binding::alone .with Binding = ezs::parent_parameter_binding<WmMoveObject::ezs_param_StartLocation, Rearrange::ezs_param_Spot, WmMoveObject::ezs_param_TargetLocation, false>.' evaluated to .false.
 // EXPECT-CLANG: no matching function for call to 'child'
-// EXPECT-CLANG: aka 'parent_parameter_binding<WmMoveObject::ezs_param_StartLocation, Rearrange::ezs_param_Spot, WmMoveObject::ezs_param_TargetLocation>'
+// EXPECT-CLANG: aka 'parent_parameter_binding<WmMoveObject::ezs_param_StartLocation, Rearrange::ezs_param_Spot, WmMoveObject::ezs_param_TargetLocation,
 // EXPECT-CLANGD: Line [0-9]+: no matching function for call to 'child'
 #include "wm_skills.hpp"
 
