@@ -11,7 +11,7 @@ if(EZS_BUILD_TESTS)
   # The compile-time benchmarks at toy sizes (label compile: they run the compilers, like the compile tests).
   add_test(NAME bench.compile.smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/compile/smoke.sh ${PROJECT_BINARY_DIR})
   set_tests_properties(bench.compile.smoke PROPERTIES LABELS compile
-    PASS_REGULAR_EXPRESSION "synthetic N=100 K=3 M=4: compiles.*tree_3_children +clang[+][+].*skill_library +clang[+][+]")
+    PASS_REGULAR_EXPRESSION "synthetic N=100 K=3 M=4: compiles.*tree_3_children +clang[+][+].*skill_library +clang[+][+].*unconstrained +compiles +compiles")
   add_test(NAME bench.launch.smoke COMMAND bench_launch --benchmark_filter=/100/ --benchmark_min_time=0.01)
 endif()
 

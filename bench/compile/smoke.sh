@@ -1,6 +1,7 @@
 #!/bin/sh
 # The compile-time benchmarks at toy sizes, one run each, so they cannot silently break (ctest bench.compile.smoke):
-# the synthetic ontology and skills, the overhead script, the fixed points, editor feedback and PCH, the header by section. Usage: smoke.sh BUILD_DIR
+# the synthetic ontology and skills, the overhead script, the fixed points, editor feedback and PCH, the header by
+# section, the relation-surface member forms (compiled only). Usage: smoke.sh BUILD_DIR
 set -eu
 BUILD=$1
 here=$(cd "$(dirname "$0")" && pwd)
@@ -16,3 +17,4 @@ echo "synthetic N=100 K=3 M=4: compiles"
 "$here/fixed_points.sh" "$BUILD" 1
 "$here/editor_and_pch.sh" "$BUILD" 1 100
 "$here/header_sections.sh" "$BUILD" 1 100
+"$here/member_forms.sh" --compile-only 200 3
