@@ -421,11 +421,24 @@ template <class Child, class... Args>
 concept bindings_apply_together = true;
 #endif
 
+/// Whether the declaration of `Child`'s parameter `Name` is found by its line: `ChildParameter` is its tag type,
+/// none where a skill extending another declares a parameter on the same line as one of the base's (the lookup
+/// is ambiguous). The bound value is checked against the declared type, so such a parameter cannot be bound.
+template <class Child, fixed_string Name, class ChildParameter>
+struct child_parameter_declaration {
+  static constexpr bool found_by_its_line = !std::is_same_v<ChildParameter, none>;
+};
+
+/// See docs/troubleshooting.md#declared_on_a_line_of_its_own.
+template <class Child, fixed_string Name>
+concept declared_on_a_line_of_its_own =
+    child_parameter_declaration<Child, Name, closest_param_t<Child, Name>>::found_by_its_line;
+
 /// A remap or specify that is valid for `Child` (with EZS_NO_CHECKS: any remap or specify).
 #ifndef EZS_NO_CHECKS
 template <class Arg, class Child>
-concept child_argument_of =
-    detail::binding_argument<Arg> && names_a_parameter_of<Child, Arg::name> && binding_value_fits<Arg, Child>;
+concept child_argument_of = detail::binding_argument<Arg> && names_a_parameter_of<Child, Arg::name> &&
+    declared_on_a_line_of_its_own<Child, Arg::name> && binding_value_fits<Arg, Child>;
 #else
 template <class Arg, class Child>
 concept child_argument_of = detail::binding_argument<Arg>;
