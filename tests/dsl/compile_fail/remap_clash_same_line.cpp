@@ -9,13 +9,7 @@
 // EXPECT-CLANG: no matching function for call to 'child'
 // EXPECT-CLANG: because 'parent_parameter_binding<ezs_param_TargetLocation, ezs_param_StartLocation, none, false>::alone' evaluated to false
 // EXPECT-CLANGD: Line [0-9]+: no matching function for call to 'child'
-#include <ezskiros/ezskiros.hpp>
-#include <ezskiros/onto/skiros.hpp>
-
-struct Move : ezs::Skill<Move> { static constexpr std::string_view name = "move"; EZS_REQUIRED(skiros::Location, StartLocation); constexpr void description() {} }; struct MoveTo : Move { static constexpr std::string_view name = "move_to"; EZS_OPTIONAL(skiros::Location, Via);
-  EZS_REQUIRED(skiros::Location, TargetLocation);
-  constexpr void description() {}
-};
+#include "same_line_skills.hpp"
 
 struct Shuffle : ezs::Skill<Shuffle> {
   static constexpr std::string_view name = "shuffle";

@@ -10,13 +10,7 @@
 // EXPECT-CLANG: because 'declared_on_a_line_of_its_own<MoveTo, remap_arg<{{86, 105, 97, 0}}
 // EXPECT-CLANG: because 'child_parameter_declaration<MoveTo, ezs::fixed_string<4>{{86, 105, 97, 0}}, closest_param_t<MoveTo, ezs::fixed_string<4>{{86, 105, 97, 0}}> >::found_by_its_line' evaluated to false
 // EXPECT-CLANGD: Line [0-9]+: no matching function for call to 'child'
-#include <ezskiros/ezskiros.hpp>
-#include <ezskiros/onto/skiros.hpp>
-
-struct Move : ezs::Skill<Move> { static constexpr std::string_view name = "move"; EZS_REQUIRED(skiros::Location, StartLocation); constexpr void description() {} }; struct MoveTo : Move { static constexpr std::string_view name = "move_to"; EZS_OPTIONAL(skiros::Location, Via);
-  EZS_REQUIRED(skiros::Location, TargetLocation);
-  constexpr void description() {}
-};
+#include "same_line_skills.hpp"
 
 struct Shuffle : ezs::Skill<Shuffle> {
   static constexpr std::string_view name = "shuffle";
