@@ -145,7 +145,8 @@ struct tree_problem_recorder {
   tree_problem found{};
 
   // Rejected where they are written, by child<>'s constraints (child_checks.hpp): a tree built from child<>
-  // calls has none of these.
+  // calls has none of these, so the rules skip the last two (rules::check_child_bindings).
+  static constexpr bool bindings_refused_where_written = true;
   constexpr void unknown_child_param(int, int) {}
   constexpr void bound_twice(int, int) {}
   constexpr void remap_clash(int, int) {}

@@ -189,6 +189,9 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
       report.unknown_child_param(node, i);
       continue;
     }
+    // A tree built from child<> calls was refused these where they are written (bindings_apply_together); the
+    // compile-time check says so, and does not look again.
+    if constexpr (requires { Reporter::bindings_refused_where_written; }) continue;
     // The same child parameter bound twice.
     for (int j = 0; j < i; ++j)
       if (t.bindings[n.first_binding + j].child_index == target) report.bound_twice(node, target);
