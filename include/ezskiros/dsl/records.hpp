@@ -46,16 +46,22 @@ struct class_node {
   std::size_t parent_count = 0;
 };
 
-/// Equal names or IRIs. In constant evaluation std::string_view's == is libstdc++'s char_traits loop, which
-/// clang interprets call by call: that was most of clang's time for a compound skill's tree checks, which
-/// compare IRIs and parameter names pairwise (bench/compile/instruction_counts.sh). clang evaluates
-/// __builtin_memcmp itself. g++ runs the loop quickly, and cannot fold __builtin_memcmp over the characters of
-/// a template argument (a remap's fixed_string), so it keeps ==.
+/// Equal names or IRIs. In constant evaluation std::string_view's == is libstdc++'s char_traits loop, two calls
+/// of lt() per character, which both compilers interpret call by call: that was most of clang's time for a
+/// compound skill's tree checks, which compare IRIs and parameter names pairwise, and 4% of g++'s for the skill
+/// library (bench/compile/instruction_counts.sh). clang evaluates __builtin_memcmp itself. g++ cannot fold
+/// __builtin_memcmp over the characters of a template argument (a remap's fixed_string), so it gets a loop
+/// without calls, from the last character: the IRIs of one ontology share their namespace and differ at the end.
 constexpr bool same_text(std::string_view a, std::string_view b) {
 #if defined(__clang__)
   return a.size() == b.size() && (a.empty() || __builtin_memcmp(a.data(), b.data(), a.size()) == 0);
 #else
-  return a == b;
+  if (a.size() != b.size()) return false;
+  const char* pa = a.data();
+  const char* pb = b.data();
+  for (std::size_t i = a.size(); i-- > 0;)
+    if (pa[i] != pb[i]) return false;
+  return true;
 #endif
 }
 
