@@ -59,6 +59,8 @@ constexpr literal_value to_literal(const V& v) {
     out.boolean = v;
   else if constexpr (std::is_arithmetic_v<std::remove_cvref_t<V>>)
     out.number = static_cast<double>(v);
+  else if constexpr (std::is_convertible_v<const V&, const char*>)
+    out.text = text_of(v);  // a string literal: not counted by a call per character (records.hpp)
   else
     out.text = std::string_view(v);
   return out;
@@ -319,7 +321,7 @@ struct line_tag {};
 /// ambiguous (docs/skiros2-idioms.md#extending-a-description). What follows the name is the default value, if any.
 #define EZS_PARAM_(kind, Type, Name, ...)                                                           \
   struct ezs_param_##Name {                                                                         \
-    static constexpr ::std::string_view name = #Name;                                               \
+    static constexpr ::std::string_view name{#Name, sizeof(#Name) - 1};                             \
     using type = Type;                                                                              \
     using ezs_declared = ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind>;             \
   };                                                                                                \

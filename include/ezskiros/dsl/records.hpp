@@ -65,6 +65,13 @@ constexpr bool same_text(std::string_view a, std::string_view b) {
 #endif
 }
 
+/// The text of a NUL-terminated string, as std::string_view's constructor from `const char*` would give it, but
+/// measured by __builtin_strlen, which both compilers fold in constant evaluation: libstdc++'s constructor counts
+/// the characters with a call of eq() each there. The generated ontology gives each IRI and CURIE as a
+/// `const char*`, and every class and property a skill uses is measured once: 3% of the skill library's compile
+/// time (bench/compile/instruction_counts.sh).
+constexpr std::string_view text_of(const char* s) { return {s, __builtin_strlen(s)}; }
+
 /// A std::string_view without a constructor (see the top of this file): what a literal's text is held as.
 struct record_text {
   const char* chars;
@@ -138,7 +145,7 @@ struct entity_names {
   std::string_view iri;
 };
 template <class T>
-inline constexpr entity_names names_of{T::curie, T::iri};
+inline constexpr entity_names names_of{text_of(T::curie), text_of(T::iri)};
 
 /// The same class or property (both non-null). By IRI, not by address: under -fsanitize=address g++ does not
 /// fold comparisons of inline variables' addresses (not even with null) in constant expressions.

@@ -100,9 +100,9 @@ struct value_restriction {
 template <class P, class C>
 using value_restriction_t = typename value_restriction<P, C>::type;
 template <class T>
-inline constexpr std::string_view iri_v = T::iri;
+inline constexpr std::string_view iri_v = text_of(T::iri);
 template <class T>
-inline constexpr std::string_view curie_v = T::curie;
+inline constexpr std::string_view curie_v = text_of(T::curie);
 
 template <class P>
 concept ObjectProperty = std::derived_from<P, object_property>;
@@ -181,7 +181,7 @@ struct parent_nodes<type_list<Ps...>> {
 template <class C>
 constexpr class_node make_class_node() {
   using parents = parent_nodes<typename parent_list<C>::type>;
-  return {C::curie, C::iri, parents::data, parents::size};
+  return {text_of(C::curie), text_of(C::iri), parents::data, parents::size};
 }
 }  // namespace detail
 
