@@ -224,7 +224,7 @@ consteval bool names_unique() {
   constexpr std::string_view names[] = {std::string_view(S::name)...};
   bool clash = false;
   for (std::size_t i = 0; i < sizeof...(S); ++i)
-    for (std::size_t j = 0; j < i; ++j) clash = clash || names[i] == names[j];
+    for (std::size_t j = 0; j < i; ++j) clash = clash || same_text(names[i], names[j]);
   return !clash;
 }
 }  // namespace detail

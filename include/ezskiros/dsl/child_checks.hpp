@@ -166,8 +166,8 @@ template <class Kind, class Value, class ChildParameterType>
 struct binding_check;
 template <class ParentClass, class ChildClass>
 struct binding_check<binds_a_parameter, ParentClass, ChildClass> {
-  // An element can belong to both classes: one is a subclass of the other.
-  static constexpr bool fits = std::derived_from<ParentClass, ChildClass> || std::derived_from<ChildClass, ParentClass>;
+  // An element can belong to both classes: one is a subclass of the other (as class_is_subsumed_by tests it).
+  static constexpr bool fits = __is_base_of(ChildClass, ParentClass) || __is_base_of(ParentClass, ChildClass);
 };
 template <class Class, class ChildType>
 struct binding_check<binds_a_class, Class, ChildType> {
@@ -186,7 +186,7 @@ struct binding_check<binds_a_literal, V, ChildType> {
 template <class C, class ChildType>
 struct binding_check<binds_a_configured_value, C, ChildType> {
   static constexpr bool fits = (ontology_class<C> && ontology_class<ChildType>)
-                                   ? (std::derived_from<C, ChildType> || std::derived_from<ChildType, C>)
+                                   ? (__is_base_of(ChildType, C) || __is_base_of(C, ChildType))
                                    : (std::same_as<C, ChildType> || std::same_as<ChildType, xsd::literal>);
 };
 }  // namespace detail

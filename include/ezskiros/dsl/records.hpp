@@ -70,7 +70,9 @@ constexpr bool same_text(std::string_view a, std::string_view b) {
 /// the characters with a call of eq() each there. The generated ontology gives each IRI and CURIE as a
 /// `const char*`, and every class and property a skill uses is measured once: 3% of the skill library's compile
 /// time (bench/compile/instruction_counts.sh).
-constexpr std::string_view text_of(const char* s) { return {s, __builtin_strlen(s)}; }
+constexpr std::string_view text_of(const char* s) {
+  return {s, __builtin_strlen(s)};
+}
 
 /// A std::string_view without a constructor (see the top of this file): what a literal's text is held as.
 struct record_text {

@@ -5,6 +5,7 @@
 #include <concepts>
 #include <cstddef>
 #include <string_view>
+#include <type_traits>
 
 #include <ezskiros/dsl/condition.hpp>
 
@@ -99,9 +100,10 @@ template <class Self>
 struct Skill : skill_base {};
 
 /// A skill description type: derived from ezs::Skill (directly or through another skill), with a name and a
-/// constexpr description().
+/// constexpr description(). std::is_base_of_v rather than std::derived_from, whose std::is_convertible templates
+/// every skill instantiated again (0.8 million instructions each on g++, bench/compile/instruction_counts.sh).
 template <class S>
-concept skill_description = std::derived_from<S, skill_base> && requires(S& s) {
+concept skill_description = std::is_base_of_v<skill_base, S> && requires(S& s) {
   { S::name } -> std::convertible_to<std::string_view>;
   s.description();
 };

@@ -119,8 +119,11 @@ concept ontology_class = requires {
 
 // ---- subsumption ---------------------------------------------------------------------------------------
 namespace detail {
+/// The compiler's own test, not std::derived_from: that instantiates std::is_convertible's templates for every pair
+/// of classes a check compares (2% of the compile time of 20 skills, bench/compile/instruction_counts.sh). The
+/// generated classes derive publicly, and virtually from a base they reach twice, so the two agree on them.
 template <class C, class Required>
-struct class_is_subsumed_by : std::bool_constant<std::derived_from<C, Required>> {};
+struct class_is_subsumed_by : std::bool_constant<__is_base_of(Required, C)> {};
 template <class C>
 struct class_is_subsumed_by<C, thing> : std::true_type {};
 template <class C, class... Rs>
