@@ -162,12 +162,15 @@ struct checked_type<V> {
   using type = typename V::ezs_configured;
 };
 
+/// An element can belong to both classes: one is a subclass of the other (tested as class_is_subsumed_by tests it).
+template <class A, class B>
+inline constexpr bool classes_can_coincide = __is_base_of(A, B) || __is_base_of(B, A);
+
 template <class Kind, class Value, class ChildParameterType>
 struct binding_check;
 template <class ParentClass, class ChildClass>
 struct binding_check<binds_a_parameter, ParentClass, ChildClass> {
-  // An element can belong to both classes: one is a subclass of the other (as class_is_subsumed_by tests it).
-  static constexpr bool fits = __is_base_of(ChildClass, ParentClass) || __is_base_of(ParentClass, ChildClass);
+  static constexpr bool fits = classes_can_coincide<ParentClass, ChildClass>;
 };
 template <class Class, class ChildType>
 struct binding_check<binds_a_class, Class, ChildType> {
@@ -186,7 +189,7 @@ struct binding_check<binds_a_literal, V, ChildType> {
 template <class C, class ChildType>
 struct binding_check<binds_a_configured_value, C, ChildType> {
   static constexpr bool fits = (ontology_class<C> && ontology_class<ChildType>)
-                                   ? (__is_base_of(ChildType, C) || __is_base_of(C, ChildType))
+                                   ? classes_can_coincide<C, ChildType>
                                    : (std::same_as<C, ChildType> || std::same_as<ChildType, xsd::literal>);
 };
 }  // namespace detail
