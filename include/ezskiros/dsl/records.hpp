@@ -49,17 +49,29 @@ struct class_node {
 /// Equal names or IRIs. In constant evaluation std::string_view's == is libstdc++'s char_traits loop, two calls
 /// of lt() per character, which both compilers interpret call by call: that was most of clang's time for a
 /// compound skill's tree checks, which compare IRIs and parameter names pairwise, and 4% of g++'s for the skill
-/// library (bench/compile/instruction_counts.sh). clang evaluates __builtin_memcmp itself. g++ cannot fold
-/// __builtin_memcmp over the characters of a template argument (a remap's fixed_string), so it gets a loop
-/// without calls, from the last character: the IRIs of one ontology share their namespace and differ at the end.
+/// library (bench/compile/instruction_counts.sh). A character loop still costs about 30,000 instructions per
+/// character, so two equal IRIs of 50 characters cost 1.7 million; the compilers' own ways are cheaper:
+/// - g++ folds __builtin_memcmp over two string literals (the generated IRIs and CURIEs, parameter names) in one
+///   step, but not over a remap's fixed_string or an array built in the evaluation: __builtin_constant_p asks
+///   whether it folds, and the others get a loop without calls from the last character (the IRIs of one ontology
+///   share their namespace and differ at the end).
+/// - clang evaluates __builtin_memcmp character by character from the first, so it first compares the last
+///   character, and takes two views of the same characters (one generated name, read through two records) as
+///   equal without reading them: __builtin_constant_p(pa == pb) is false for pointers clang cannot compare in
+///   constant evaluation (two string literals).
 constexpr bool same_text(std::string_view a, std::string_view b) {
-#if defined(__clang__)
-  return a.size() == b.size() && (a.empty() || __builtin_memcmp(a.data(), b.data(), a.size()) == 0);
-#else
-  if (a.size() != b.size()) return false;
+  const std::size_t n = a.size();
+  if (n != b.size()) return false;
+  if (n == 0) return true;
   const char* pa = a.data();
   const char* pb = b.data();
-  for (std::size_t i = a.size(); i-- > 0;)
+#if defined(__clang__)
+  if (__builtin_constant_p(pa == pb) && pa == pb) return true;
+  return pa[n - 1] == pb[n - 1] && __builtin_memcmp(pa, pb, n) == 0;
+#else
+  if (!__builtin_is_constant_evaluated() || __builtin_constant_p(__builtin_memcmp(pa, pb, n)))
+    return __builtin_memcmp(pa, pb, n) == 0;
+  for (std::size_t i = n; i-- > 0;)
     if (pa[i] != pb[i]) return false;
   return true;
 #endif
