@@ -99,6 +99,17 @@ struct Hedge : ezs::Skill<Hedge> {
 };
 EZS_SKILL_CHECK(Hedge);
 
+// The latest earlier sibling that mentions a statement decides it: the second grasp needs the gripper empty,
+// which the first grasp contradicts but the drop after it guarantees again.
+struct Regrasp : ezs::Skill<Regrasp> {
+  static constexpr std::string_view name = "regrasp";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const { return ezs::sequence(ezs::child<Grasp>(), ezs::child<Drop>(), ezs::child<Grasp>()); }
+};
+EZS_SKILL_CHECK(Regrasp);
+
 struct Fetch : ezs::Skill<Fetch> {
   static constexpr std::string_view name = "fetch";
   EZS_REQUIRED(rparts::ArmDevice, Arm);
@@ -179,6 +190,20 @@ TEST_CASE("the sibling rule compares top-level conditions: a disjunction's alter
   CHECK(problems[0].message.find("child 'drop' pre-condition 1 (on 'Gripper', line ") != std::string::npos);
   CHECK(problems[0].message.find("contradicts post-condition 1 of the earlier sibling 'drop'") != std::string::npos);
   CHECK(problems[1].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
+}
+
+TEST_CASE("the sibling rule takes the latest earlier sibling that mentions the statement") {
+  CHECK(ezs::check_tree(ezs::trace_of<Regrasp>(), ezs::tree_of<Regrasp>().view()).empty());
+  // The drop replaced by one that guarantees only a disjunction (none of its alternatives alone): the first grasp
+  // is the latest to mention the statement, a contradiction blamed on that sibling's post-condition.
+  ezs::any_tree no_drop = ezs::tree_of<Regrasp>();
+  REQUIRE(no_drop.nodes.size() == 4);
+  no_drop.nodes[2].skill = &ezs::trace_of<MaybeDrop>();
+  const auto problems = ezs::check_tree(ezs::trace_of<Regrasp>(), no_drop.view());
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].code == "sibling-contradiction");
+  CHECK(problems[0].message.rfind("skill 'regrasp': child 'grasp' pre-condition 1 (on 'Gripper', line ", 0) == 0);
+  CHECK(problems[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
 }
 
 TEST_CASE("a tree that depends on launch configuration is checked at launch, with the same rules") {

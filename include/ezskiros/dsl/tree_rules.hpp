@@ -248,46 +248,65 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
   }
 }
 
+/// A post-condition of a sequence's child with its subject and object in the parent's terms (parent_terms).
+struct posted {
+  int node;
+  int post;
+  int subject;
+  int object;
+};
+
 /// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
 /// the same elements, guarantees false in its post-conditions. Top-level conditions only: the alternatives of a
-/// disjunction are neither required nor guaranteed one by one. Conditions are compared in the parent's terms
-/// (parent_terms), subjects first: most pairs differ there.
+/// disjunction are neither required nor guaranteed one by one. Conditions are compared in the parent's terms.
+/// One pass over the children in order lists each post-condition about a parent parameter once, with its terms
+/// (a pre-condition's subject is one, or it is skipped); each pre-condition reads that list from its end and
+/// stops at the latest match, instead of walking every earlier sibling's post-conditions.
 template <class Reporter>
 constexpr void check_sibling_contradictions(const tree_view& t, const parent_terms& terms, int seq, Reporter& report) {
-  for (int later = t.nodes[seq].first_child; later >= 0; later = t.nodes[later].next_sibling) {
-    if (t.nodes[later].kind != node_kind::skill) continue;
-    const node_record& ln = t.nodes[later];
-    for (std::size_t k = 0; k < ln.skill->set_sizes[0]; ++k) {
-      const condition_record& pre = ln.skill->sets[0][k];
-      const int pre_subject = terms(later, pre.subject);
-      if (pre.kind == condition_kind::any_of) k += pre.alternatives;  // a disjunction requires none alone
-      if (pre.kind == condition_kind::any_of || pre_subject < 0) continue;
-      const int pre_object = terms(later, pre.object);
-      int verdict_node = -1;
-      std::size_t verdict_post = 0;
-      for (int earlier = t.nodes[seq].first_child; earlier >= 0 && earlier != later;
-           earlier = t.nodes[earlier].next_sibling) {
-        if (t.nodes[earlier].kind != node_kind::skill) continue;
-        const node_record& en = t.nodes[earlier];
-        for (std::size_t q = 0; q < en.skill->set_sizes[2]; ++q) {
-          const condition_record& post = en.skill->sets[2][q];
-          if (post.kind == condition_kind::any_of) q += post.alternatives;  // guarantees none of them
-          if (terms(earlier, post.subject) != pre_subject) continue;
-          const int post_object = terms(earlier, post.object);
-          if (same_statement_as(pre, pre_subject, pre_object, post, pre_subject, post_object) &&
-              (pre.kind != condition_kind::relation ||
-               same_element(t, ln, pre.object, pre_object, en, post.object, post_object))) {
-            verdict_node = earlier;
-            verdict_post = q;
-          }
-        }
+  std::size_t capacity = 0;
+  for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling)
+    if (t.nodes[c].kind == node_kind::skill) capacity += t.nodes[c].skill->set_sizes[2];
+  if (capacity == 0) return;
+  posted* posts = new posted[capacity];
+  std::size_t count = 0;
+  for (int child = t.nodes[seq].first_child; child >= 0; child = t.nodes[child].next_sibling) {
+    if (t.nodes[child].kind != node_kind::skill) continue;
+    const node_record& n = t.nodes[child];
+    for (std::size_t k = 0; k < n.skill->set_sizes[0]; ++k) {
+      const condition_record& pre = n.skill->sets[0][k];
+      if (pre.kind == condition_kind::any_of) {
+        k += pre.alternatives;  // a disjunction requires none alone
+        continue;
       }
-      if (verdict_node < 0) continue;
-      if (polarity(t.nodes[verdict_node].skill->sets[2][verdict_post]) != polarity(pre))
-        report.sibling_contradiction(later, pre.subject, verdict_node, static_cast<int>(k),
-                                     static_cast<int>(verdict_post));
+      const int subject = terms(child, pre.subject);
+      if (subject < 0) continue;
+      const int object = terms(child, pre.object);
+      for (std::size_t e = count; e-- > 0;) {
+        const posted& p = posts[e];
+        if (p.subject != subject) continue;
+        const node_record& en = t.nodes[p.node];
+        const condition_record& post = en.skill->sets[2][p.post];
+        if (!same_statement_as(pre, subject, object, post, subject, p.object) ||
+            (pre.kind == condition_kind::relation &&
+             !same_element(t, n, pre.object, object, en, post.object, p.object)))
+          continue;
+        if (polarity(post) != polarity(pre))
+          report.sibling_contradiction(child, pre.subject, p.node, static_cast<int>(k), p.post);
+        break;
+      }
+    }
+    for (std::size_t q = 0; q < n.skill->set_sizes[2]; ++q) {
+      const condition_record& post = n.skill->sets[2][q];
+      if (post.kind == condition_kind::any_of) {
+        q += post.alternatives;  // guarantees none of them
+        continue;
+      }
+      if (const int subject = terms(child, post.subject); subject >= 0)
+        posts[count++] = {child, static_cast<int>(q), subject, terms(child, post.object)};
     }
   }
+  delete[] posts;
 }
 
 /// What a tree's builders cannot refuse as they build it, since a constant evaluation that fails there would
