@@ -122,21 +122,31 @@ struct literal_value {
 
 struct entity_names;
 
+/// No default member initializers, though its std::string_view has a constructor (see the top of this file):
+/// clang initializes each of a skill's 32 parameter records one by one whatever, and does less for each without
+/// them. A builder starts from blank_param().
 struct param_record {
   std::string_view name;
-  param_kind kind = param_kind::required;
-  param_type type = param_type::element;
-  std::uint8_t options = 0;  // param_option bits (ezs::lock, ezs::consume, ezs::unspecify)
+  param_kind kind;       // required when zero
+  param_type type;       // element when zero
+  std::uint8_t options;  // param_option bits (ezs::lock, ezs::consume, ezs::unspecify)
   /// EZS_REQUIRED(Type, Name, value): SkiROS2's addParam default, the value the parameter has when nothing binds
   /// it: default_literal, or (term parameters) the class or property default_term. A flag rather than a null
   /// test of default_term: constant evaluation under ASan cannot compare inline variables' addresses (see
   /// same_entity).
-  bool has_default = false;
-  const class_node* cls = nullptr;  // element: its class; literal: its XSD datatype
-  source_line at = no_source_line;
-  literal_value default_literal{};
-  const entity_names* default_term = nullptr;
+  bool has_default;
+  const class_node* cls;  // element: its class; literal: its XSD datatype
+  source_line at;
+  literal_value default_literal;
+  const entity_names* default_term;
 };
+
+/// A parameter record before its builder fills it: a required element parameter with no name, class or default.
+constexpr param_record blank_param() {
+  param_record r{};
+  r.at = no_source_line;
+  return r;
+}
 
 /// SkiROS2's ParamOptions, as bits of param_record::options: what the skill manager does with the parameter
 /// (docs/skiros2-idioms.md#paramoptions).

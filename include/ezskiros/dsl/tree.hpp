@@ -239,7 +239,7 @@ namespace detail {
 template <fixed_string Key>
 struct unset_key_record {
   static constexpr param_record make() {
-    param_record r;
+    param_record r = blank_param();
     r.name = Key.view();
     return r;
   }

@@ -186,7 +186,7 @@ ExecutionResult Executor::run(const LaunchTrees& trees, double max_seconds) {
   std::vector<param_record> params;
   Binding values;
   for (const TaskParam* p : task.params) {
-    param_record pr{};
+    param_record pr = blank_param();
     pr.name = p->name;
     params.push_back(pr);
     values.push_back(world_.expand(p->value));

@@ -53,7 +53,7 @@ class TaskChecker {
 
   void params() {
     for (const auto& p : task_.params) {
-      param_record r{};
+      param_record r = blank_param();
       r.name = p.name;
       r.kind = param_kind::required;
       r.type = param_type::element;
