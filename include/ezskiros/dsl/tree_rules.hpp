@@ -182,6 +182,12 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
                                     const parent_terms& terms, int node, Reporter& report) {
   const node_record& n = t.nodes[node];
   const skill_info& child = *n.skill;
+  constexpr bool refused_where_written = requires {
+    Reporter::bindings_refused_where_written;
+  };
+  // The child's parameters a remap or specify binds (the first 64): child<> checked their classes where it is
+  // written (binding_fits), so the compile-time check tests only the parameters matched by name.
+  std::uint64_t checked_where_written = 0;
   for (int i = 0; i < n.binding_count; ++i) {
     const binding_record& b = t.bindings[n.first_binding + i];
     const int target = b.child_index;
@@ -191,7 +197,10 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
     }
     // A tree built from child<> calls was refused these where they are written (bindings_apply_together); the
     // compile-time check says so, and does not look again.
-    if constexpr (requires { Reporter::bindings_refused_where_written; }) continue;
+    if constexpr (refused_where_written) {
+      if (target < 64) checked_where_written |= std::uint64_t{1} << target;
+      continue;
+    }
     // The same child parameter bound twice.
     for (int j = 0; j < i; ++j)
       if (t.bindings[n.first_binding + j].child_index == target) report.bound_twice(node, target);
@@ -217,7 +226,8 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
     if (bound == kUnbound && cp.kind == param_kind::required && !cp.has_default &&
         !provided_by_earlier_sibling(t, parents, node, cp.name))
       report.unprovided(node, static_cast<int>(p));
-    if (bound >= 0 && cp.type == param_type::element && parent.params[bound].type == param_type::element &&
+    if (bound >= 0 && (p >= 64 || (checked_where_written & (std::uint64_t{1} << p)) == 0) &&
+        cp.type == param_type::element && parent.params[bound].type == param_type::element &&
         !is_subclass(parent.params[bound].cls, cp.cls) && !is_subclass(cp.cls, parent.params[bound].cls))
       report.incompatible(node, static_cast<int>(p), bound);
   }
