@@ -266,6 +266,16 @@ struct posted {
   int object;
 };
 
+/// Frees a transient array when it goes out of scope, also when a launch-time reporter throws.
+template <class T>
+struct transient_array {
+  T* items;
+  constexpr explicit transient_array(std::size_t n) : items(new T[n]) {}
+  transient_array(const transient_array&) = delete;
+  transient_array& operator=(const transient_array&) = delete;
+  constexpr ~transient_array() { delete[] items; }
+};
+
 /// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
 /// the same elements, guarantees false in its post-conditions. Top-level conditions only: the alternatives of a
 /// disjunction are neither required nor guaranteed one by one. Conditions are compared in the parent's terms.
@@ -278,7 +288,8 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
   for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling)
     if (t.nodes[c].kind == node_kind::skill) capacity += t.nodes[c].skill->set_sizes[2];
   if (capacity == 0) return;
-  posted* posts = new posted[capacity];
+  const transient_array<posted> owned(capacity);
+  posted* const posts = owned.items;
   std::size_t count = 0;
   for (int child = t.nodes[seq].first_child; child >= 0; child = t.nodes[child].next_sibling) {
     if (t.nodes[child].kind != node_kind::skill) continue;
@@ -316,7 +327,6 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
         posts[count++] = {child, static_cast<int>(q), subject, terms(child, post.object)};
     }
   }
-  delete[] posts;
 }
 
 /// What a tree's builders cannot refuse as they build it, since a constant evaluation that fails there would
