@@ -144,37 +144,48 @@ constexpr condition_record in_parent_terms(const description_view& parent, const
   return out;
 }
 
+/// An array allocated for one evaluation of the rules and freed when it goes out of scope, also when a launch-time
+/// reporter throws (constant evaluation must free what it allocates before it ends).
+template <class T>
+struct transient_array {
+  T* items;
+  constexpr explicit transient_array(std::size_t n) : items(new T[n]) {}
+  transient_array(const transient_array&) = delete;
+  transient_array& operator=(const transient_array&) = delete;
+  constexpr ~transient_array() { delete[] items; }
+};
+
 /// Every skill node's parameters in the parent's terms (parent_of), computed once per tree: the sibling rule
 /// asks for them pairwise, and parent_of compares names, which constant evaluation pays for each time. The
-/// table is sized to the tree (transient allocation, freed before the evaluation ends).
+/// table is sized to the tree.
 class parent_terms {
  public:
-  constexpr parent_terms(const description_view& parent, const tree_view& t) : first_(new int[t.node_count + 1]) {
-    int total = 0;
-    for (std::size_t i = 0; i < t.node_count; ++i) {
-      first_[i] = total;
-      // By kind, not by a null test of `skill`: g++ under ASan cannot fold that (see same_entity).
-      if (t.nodes[i].kind == node_kind::skill) total += static_cast<int>(t.nodes[i].skill->param_count);
-    }
-    first_[t.node_count] = total;
-    terms_ = new int[total > 0 ? total : 1];
+  constexpr parent_terms(const description_view& parent, const tree_view& t)
+      : first_(t.node_count + 1), terms_(offsets(t, first_.items)) {
     for (std::size_t i = 0; i < t.node_count; ++i)
-      for (int p = 0; p < first_[i + 1] - first_[i]; ++p) terms_[first_[i] + p] = parent_of(parent, t, t.nodes[i], p);
-  }
-  parent_terms(const parent_terms&) = delete;
-  parent_terms& operator=(const parent_terms&) = delete;
-  constexpr ~parent_terms() {
-    delete[] first_;
-    delete[] terms_;
+      for (int p = 0; p < first_.items[i + 1] - first_.items[i]; ++p)
+        terms_.items[first_.items[i] + p] = parent_of(parent, t, t.nodes[i], p);
   }
   /// parent_of for parameter `param` of skill node `node`; a condition's absent subject or object (< 0) stays.
   [[nodiscard]] constexpr int operator()(int node, int param) const {
-    return param >= 0 ? terms_[first_[node] + param] : param;
+    return param >= 0 ? terms_.items[first_.items[node] + param] : param;
   }
 
  private:
-  int* first_;
-  int* terms_ = nullptr;
+  /// Fills `first` with where each node's parameters start in the table, and returns the table's size.
+  static constexpr std::size_t offsets(const tree_view& t, int* first) {
+    int total = 0;
+    for (std::size_t i = 0; i < t.node_count; ++i) {
+      first[i] = total;
+      // By kind, not by a null test of `skill`: g++ under ASan cannot fold that (see same_entity).
+      if (t.nodes[i].kind == node_kind::skill) total += static_cast<int>(t.nodes[i].skill->param_count);
+    }
+    first[t.node_count] = total;
+    return total > 0 ? static_cast<std::size_t>(total) : 1;
+  }
+
+  transient_array<int> first_;  // declared before terms_: offsets() fills it
+  transient_array<int> terms_;
 };
 
 template <class Reporter>
@@ -264,16 +275,6 @@ struct posted {
   int post;
   int subject;
   int object;
-};
-
-/// Frees a transient array when it goes out of scope, also when a launch-time reporter throws.
-template <class T>
-struct transient_array {
-  T* items;
-  constexpr explicit transient_array(std::size_t n) : items(new T[n]) {}
-  transient_array(const transient_array&) = delete;
-  transient_array& operator=(const transient_array&) = delete;
-  constexpr ~transient_array() { delete[] items; }
 };
 
 /// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
