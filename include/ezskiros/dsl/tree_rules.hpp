@@ -280,9 +280,10 @@ struct posted {
 /// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
 /// the same elements, guarantees false in its post-conditions. Top-level conditions only: the alternatives of a
 /// disjunction are neither required nor guaranteed one by one. Conditions are compared in the parent's terms.
-/// One pass over the children in order lists each post-condition about a parent parameter once, with its terms
-/// (a pre-condition's subject is one, or it is skipped); each pre-condition reads that list from its end and
-/// stops at the latest match, instead of walking every earlier sibling's post-conditions.
+/// A subject is compared when the parent gives it: a parent parameter, or a constant (a task file's element id,
+/// compared by same_element); a parameter the parent leaves unbound is skipped. One pass over the children in
+/// order lists each post-condition about such a subject once, with its terms; each pre-condition reads that list
+/// from its end and stops at the latest match, instead of walking every earlier sibling's post-conditions.
 template <class Reporter>
 constexpr void check_sibling_contradictions(const tree_view& t, const parent_terms& terms, int seq, Reporter& report) {
   std::size_t capacity = 0;
@@ -302,7 +303,7 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
         continue;
       }
       const int subject = terms(child, pre.subject);
-      if (subject < 0) continue;
+      if (subject == kUnbound) continue;
       const int object = terms(child, pre.object);
       for (std::size_t e = count; e-- > 0;) {
         const posted& p = posts[e];
@@ -310,6 +311,7 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
         const node_record& en = t.nodes[p.node];
         const condition_record& post = en.skill->sets[2][p.post];
         if (!same_statement_as(pre, subject, object, post, subject, p.object) ||
+            (subject == kConstant && !same_element(t, n, pre.subject, subject, en, post.subject, p.subject)) ||
             (pre.kind == condition_kind::relation &&
              !same_element(t, n, pre.object, object, en, post.object, p.object)))
           continue;
@@ -324,7 +326,7 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
         q += post.alternatives;  // guarantees none of them
         continue;
       }
-      if (const int subject = terms(child, post.subject); subject >= 0)
+      if (const int subject = terms(child, post.subject); subject != kUnbound)
         posts[count++] = {child, static_cast<int>(q), subject, terms(child, post.object)};
     }
   }
