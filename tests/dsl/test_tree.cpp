@@ -110,6 +110,39 @@ struct Regrasp : ezs::Skill<Regrasp> {
 };
 EZS_SKILL_CHECK(Regrasp);
 
+// A child that may not have run (no_fail) or a nested processor guarantees nothing, but may change what its
+// skills mention: the second grasp is not compared with the first. These compile.
+struct MaybeRegrasp : ezs::Skill<MaybeRegrasp> {
+  static constexpr std::string_view name = "maybe_regrasp";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Grasp>(), ezs::no_fail(ezs::child<Drop>()), ezs::child<Grasp>());
+  }
+};
+EZS_SKILL_CHECK(MaybeRegrasp);
+struct NestedRegrasp : ezs::Skill<NestedRegrasp> {
+  static constexpr std::string_view name = "nested_regrasp";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Grasp>(), ezs::sequence_star(ezs::child<Drop>()), ezs::child<Grasp>());
+  }
+};
+EZS_SKILL_CHECK(NestedRegrasp);
+// A retried skill needs its pre-conditions each time it starts: compared as a child of the sequence.
+struct RetriedRegrasp : ezs::Skill<RetriedRegrasp> {
+  static constexpr std::string_view name = "retried_regrasp";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Grasp>(), ezs::retry_on_fail(2, ezs::child<Grasp>()));
+  }
+};
+
 struct Fetch : ezs::Skill<Fetch> {
   static constexpr std::string_view name = "fetch";
   EZS_REQUIRED(rparts::ArmDevice, Arm);
@@ -194,16 +227,40 @@ TEST_CASE("the sibling rule compares top-level conditions: a disjunction's alter
 
 TEST_CASE("the sibling rule takes the latest earlier sibling that mentions the statement") {
   CHECK(ezs::check_tree(ezs::trace_of<Regrasp>(), ezs::tree_of<Regrasp>().view()).empty());
-  // The drop replaced by one that guarantees only a disjunction (none of its alternatives alone): the first grasp
-  // is the latest to mention the statement, a contradiction blamed on that sibling's post-condition.
+  // The drop replaced by one whose post-condition is a disjunction: it guarantees none of its alternatives, but
+  // may empty the gripper, so the second grasp may start.
+  ezs::any_tree maybe_drop = ezs::tree_of<Regrasp>();
+  REQUIRE(maybe_drop.nodes.size() == 4);
+  maybe_drop.nodes[2].skill = &ezs::trace_of<MaybeDrop>();
+  CHECK(ezs::check_tree(ezs::trace_of<Regrasp>(), maybe_drop.view()).empty());
+  // The drop replaced by one whose post-conditions do not mention the gripper: the first grasp is the latest to
+  // mention the statement, a contradiction blamed on that sibling's post-condition.
   ezs::any_tree no_drop = ezs::tree_of<Regrasp>();
-  REQUIRE(no_drop.nodes.size() == 4);
-  no_drop.nodes[2].skill = &ezs::trace_of<MaybeDrop>();
+  no_drop.nodes[2].skill = &ezs::trace_of<HoldOrEmpty>();
   const auto problems = ezs::check_tree(ezs::trace_of<Regrasp>(), no_drop.view());
   REQUIRE(problems.size() == 1);
   CHECK(problems[0].code == "sibling-contradiction");
   CHECK(problems[0].message.rfind("skill 'regrasp': child 'grasp' pre-condition 1 (on 'Gripper', line ", 0) == 0);
   CHECK(problems[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
+}
+
+TEST_CASE("the sibling rule: a no_fail or nested child may change what it mentions, a retried skill is compared") {
+  CHECK(ezs::check_tree(ezs::trace_of<MaybeRegrasp>(), ezs::tree_of<MaybeRegrasp>().view()).empty());
+  CHECK(ezs::check_tree(ezs::trace_of<NestedRegrasp>(), ezs::tree_of<NestedRegrasp>().view()).empty());
+  // A nested child whose skills do not mention the gripper changes nothing there: the first grasp decides.
+  ezs::any_tree plain = ezs::tree_of<MaybeRegrasp>();
+  REQUIRE(plain.nodes.size() == 5);
+  plain.nodes[2].kind = ezs::node_kind::sequence_star;
+  plain.nodes[3].skill = &ezs::trace_of<HoldOrEmpty>();
+  const auto nested = ezs::check_tree(ezs::trace_of<MaybeRegrasp>(), plain.view());
+  REQUIRE(nested.size() == 1);
+  CHECK(nested[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
+  const auto retried = ezs::check_tree(ezs::trace_of<RetriedRegrasp>(), ezs::tree_of<RetriedRegrasp>().view());
+  REQUIRE(retried.size() == 1);
+  CHECK(retried[0].code == "sibling-contradiction");
+  CHECK(retried[0].message.rfind("skill 'retried_regrasp': child 'grasp' pre-condition 1 (on 'Gripper', line ", 0) ==
+        0);
+  CHECK(retried[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
 }
 
 TEST_CASE("a tree that depends on launch configuration is checked at launch, with the same rules") {

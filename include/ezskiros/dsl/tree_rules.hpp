@@ -269,32 +269,81 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
   }
 }
 
-/// A post-condition of a sequence's child with its subject and object in the parent's terms (parent_terms).
+/// The skill a sequence's child runs, with its pre- and post-conditions: the child itself, or the skill under its
+/// retry_on_fail (which starts it again, so it needs the same pre-conditions, and succeeds only when it does);
+/// -1 for anything else.
+constexpr int skill_run_by(const tree_view& t, int node) {
+  while (t.nodes[node].kind == node_kind::retry_on_fail && t.nodes[node].first_child >= 0)
+    node = t.nodes[node].first_child;
+  return t.nodes[node].kind == node_kind::skill ? node : -1;
+}
+
+/// A post-condition of a sequence's child with its subject and object in the parent's terms (parent_terms), and
+/// whether the child guarantees it or only may make it so.
 struct posted {
   int node;
   int post;
   int subject;
   int object;
+  bool guaranteed;
 };
 
+/// Lists the post-conditions of skill node `s` whose subject the parent gives (parent_terms): its top-level ones
+/// as guaranteed when `guaranteed`, the alternatives of a disjunction (which guarantees none of them) and every
+/// one of a skill that may not have run as statements it may change.
+constexpr void list_posts(const tree_view& t, const parent_terms& terms, int s, bool guaranteed, posted* posts,
+                          std::size_t& count) {
+  const skill_info& k = *t.nodes[s].skill;
+  std::size_t alternatives_end = 0;  // past the alternatives of the latest disjunction
+  for (std::size_t q = 0; q < k.set_sizes[2]; ++q) {
+    const condition_record& post = k.sets[2][q];
+    if (post.kind == condition_kind::any_of) {
+      alternatives_end = q + 1 + post.alternatives;
+      continue;
+    }
+    if (const int subject = terms(s, post.subject); subject != kUnbound)
+      posts[count++] = {s, static_cast<int>(q), subject, terms(s, post.object), guaranteed && q >= alternatives_end};
+  }
+}
+
 /// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
-/// the same elements, guarantees false in its post-conditions. Top-level conditions only: the alternatives of a
-/// disjunction are neither required nor guaranteed one by one. Conditions are compared in the parent's terms.
-/// A subject is compared when the parent gives it: a parent parameter, or a constant (a task file's element id,
-/// compared by same_element); a parameter the parent leaves unbound is skipped. One pass over the children in
-/// order lists each post-condition about such a subject once, with its terms; each pre-condition reads that list
-/// from its end and stops at the latest match, instead of walking every earlier sibling's post-conditions.
+/// the same elements, guarantees false in its post-conditions: the sequence always fails there.
+/// - A child is a skill, or one under retry_on_fail (skill_run_by). Any other child (a nested processor, a
+///   no_fail whose skill may fail and report success) guarantees nothing, but what its skills' post-conditions
+///   mention it may change: a later pre-condition on that is not compared with the siblings before it.
+/// - Top-level pre-conditions only: a disjunction requires none of its alternatives alone. A disjunction among
+///   the post-conditions guarantees none of its alternatives and may change each.
+/// - Conditions are compared in the parent's terms. A subject is compared when the parent gives it: a parent
+///   parameter, or a constant (a task file's element id, compared by same_element); a parameter the parent
+///   leaves unbound is skipped.
+/// One pass over the children in order lists each post-condition about such a subject once, with its terms; each
+/// pre-condition reads that list from its end and stops at the latest match, instead of walking every earlier
+/// sibling's post-conditions.
 template <class Reporter>
-constexpr void check_sibling_contradictions(const tree_view& t, const parent_terms& terms, int seq, Reporter& report) {
+constexpr void check_sibling_contradictions(const tree_view& t, const parent_nodes& parents, const parent_terms& terms,
+                                            int seq, Reporter& report) {
+  // Pre-order layout: a child's subtree runs up to its next sibling, the last child's up to the sequence's end.
+  int seq_end = static_cast<int>(t.node_count);
+  for (int up = seq; up >= 0; up = parents[up])
+    if (t.nodes[up].next_sibling >= 0) {
+      seq_end = t.nodes[up].next_sibling;
+      break;
+    }
   std::size_t capacity = 0;
-  for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling)
-    if (t.nodes[c].kind == node_kind::skill) capacity += t.nodes[c].skill->set_sizes[2];
+  for (int i = seq + 1; i < seq_end; ++i)
+    if (t.nodes[i].kind == node_kind::skill) capacity += t.nodes[i].skill->set_sizes[2];
   if (capacity == 0) return;
   const transient_array<posted> owned(capacity);
   posted* const posts = owned.items;
   std::size_t count = 0;
-  for (int child = t.nodes[seq].first_child; child >= 0; child = t.nodes[child].next_sibling) {
-    if (t.nodes[child].kind != node_kind::skill) continue;
+  for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling) {
+    const int child = t.nodes[c].kind == node_kind::skill ? c : skill_run_by(t, c);
+    if (child < 0) {  // guarantees nothing, may change what its skills mention
+      const int end = t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : seq_end;
+      for (int s = c + 1; s < end; ++s)
+        if (t.nodes[s].kind == node_kind::skill) list_posts(t, terms, s, false, posts, count);
+      continue;
+    }
     const node_record& n = t.nodes[child];
     for (std::size_t k = 0; k < n.skill->set_sizes[0]; ++k) {
       const condition_record& pre = n.skill->sets[0][k];
@@ -315,20 +364,12 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_ter
             (pre.kind == condition_kind::relation &&
              !same_element(t, n, pre.object, object, en, post.object, p.object)))
           continue;
-        if (polarity(post) != polarity(pre))
+        if (p.guaranteed && polarity(post) != polarity(pre))
           report.sibling_contradiction(child, pre.subject, p.node, static_cast<int>(k), p.post);
         break;
       }
     }
-    for (std::size_t q = 0; q < n.skill->set_sizes[2]; ++q) {
-      const condition_record& post = n.skill->sets[2][q];
-      if (post.kind == condition_kind::any_of) {
-        q += post.alternatives;  // guarantees none of them
-        continue;
-      }
-      if (const int subject = terms(child, post.subject); subject != kUnbound)
-        posts[count++] = {child, static_cast<int>(q), subject, terms(child, post.object)};
-    }
+    list_posts(t, terms, child, true, posts, count);
   }
 }
 
@@ -358,7 +399,7 @@ constexpr void tree(const description_view& parent, const tree_view& t, Reporter
     const int n = static_cast<int>(i);
     if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, terms, n, report);
     if (t.nodes[i].kind == node_kind::unset) check_unset_key(t, n, report);
-    if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(t, terms, n, report);
+    if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(t, parents, terms, n, report);
   }
 }
 
