@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 #include <vector>
 
 #include "ezskiros/codegen/cpp_names.hpp"
@@ -59,6 +60,21 @@ std::size_t subclass_depth(const OntologyModel& model) {
   return deepest;
 }
 
+/// How many IRIs the header's list of classes with several parents holds (header_writer's joins()), or the first
+/// count past `limit`.
+std::size_t join_ancestors(const OntologyModel& model, std::size_t limit) {
+  std::map<std::string, std::set<std::string>> group_parents;
+  for (const auto& [member, c] : model.classes) {
+    const std::string& self = model.canonical(member);
+    for (const auto& p : c.parents)
+      if (model.canonical(p) != self) group_parents[self].insert(model.canonical(p));
+  }
+  std::size_t total = 0;
+  for (const auto& [iri, parents] : group_parents)
+    if (parents.size() > 1 && (total += model.ancestors(iri).size()) > limit) break;
+  return total;
+}
+
 /// What a header can hold and still compile in reasonable time (docs/hardening.md, "Limits").
 void check_generation_limits(const OntologyModel& model, const std::string& first_file) {
   const std::size_t entities = model.classes.size() + model.properties.size();
@@ -69,6 +85,10 @@ void check_generation_limits(const OntologyModel& model, const std::string& firs
   if (const std::size_t d = subclass_depth(model); d > limits::subclass_depth)
     throw InputError({first_file, 0}, "an rdfs:subClassOf chain " + std::to_string(d) + " classes deep; " +
                                           limits::limit_text(limits::subclass_depth));
+  if (const std::size_t n = join_ancestors(model, limits::join_ancestors); n > limits::join_ancestors)
+    throw InputError({first_file, 0}, "the classes with several parents are subsumed by more than " +
+                                          std::to_string(limits::join_ancestors) + " classes in all; " +
+                                          limits::limit_text(limits::join_ancestors));
 }
 
 }  // namespace

@@ -105,6 +105,7 @@ class Writer {
     surface();
     close_outer();
     value_restrictions();
+    joins();
     return out_.str();
   }
 
@@ -115,6 +116,7 @@ class Writer {
   Diagnostics& diag_;
   std::ostringstream out_;
   std::string outer_, set_ns_;
+  std::vector<std::string> joins_;  // the IRIs of the classes with several parents, as classes() writes them
 
   std::string qualified(const CppName& n) const { return outer_ + "::" + n.ns + "::" + n.name; }
   std::string qualified(const std::string& property_iri) const { return qualified(names_.properties.at(property_iri)); }
@@ -300,6 +302,7 @@ class Writer {
         std::vector<std::string> names;
         for (const auto& [name, p] : parents) names.push_back(name);
         out_ << "  using ezs_parents = " << template_of("::ezs::type_list", names) << ";\n";
+        joins_.push_back(iri);
       }
       out_ << "};\n";
     }
@@ -434,6 +437,29 @@ class Writer {
   /// (itself or through an ancestor) and property it applies to (the restricted one or a sub-property),
   /// naming what the values must be for a subject of that class. Only classes under a restricted one are
   /// visited: the cost follows the restrictions, not the ontology's size.
+  /// The classes with several parents, each as the IRIs of the classes it is subsumed by: an element of one is of
+  /// each, so two classes neither of which is a subclass of the other can still have an element in common
+  /// (ezs::set_joins, ezs::elements_can_be_both).
+  void joins() {
+    if (joins_.empty()) return;
+    out_ << "\n// Classes with several parents, with every class they are subsumed by: where two classes that do not\n"
+         << "// subsume each other meet.\ntemplate <>\nstruct ezs::set_joins<" << outer_ << "::" << set_ns_
+         << "::set> {\n";
+    std::string records;
+    for (std::size_t i = 0; i < joins_.size(); ++i) {
+      const auto& up = model_.ancestors(joins_[i]);
+      out_ << "  static constexpr const char* join" << i << "[] = {" << quoted(joins_[i]);
+      for (const auto& a : up)
+        if (a != joins_[i]) out_ << ", " << quoted(a);
+      out_ << "};\n";
+      records +=
+          (i == 0 ? "" : ", ") + std::string("{join") + std::to_string(i) + ", " + std::to_string(up.size()) + "}";
+    }
+    out_ << "  static constexpr ::ezs::class_join items[] = {" << records << "};\n"
+         << "  static constexpr ::ezs::class_joins all{items, " << joins_.size() << "};\n"
+         << "  static constexpr const ::ezs::class_joins* table = &all;\n};\n";
+  }
+
   void value_restrictions() {
     std::set<std::string> restricted_classes, restricted_properties;
     for (const auto& [iri, c] : model_.classes)

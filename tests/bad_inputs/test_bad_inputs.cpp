@@ -171,6 +171,21 @@ TEST_CASE("limits: files, scenes and headers past their documented size are refu
   CHECK(gen_error("chain.ttl", chain) == dir.file("chain.ttl") +
                                              ": error: an rdfs:subClassOf chain 101 classes deep; the limit is 100 "
                                              "(docs/hardening.md, \"Limits\")\n");
+  // A lattice 20 wide and 50 deep whose classes each have two parents: 1,000 classes, but each is subsumed by
+  // up to 1,000, which the header's list of classes with several parents would write out (ezs::set_joins).
+  std::string lattice = head;
+  for (int layer = 0; layer < 50; ++layer)
+    for (int j = 0; j < 20; ++j) {
+      lattice += "e:L" + std::to_string(layer) + "_" + std::to_string(j) + " a owl:Class";
+      if (layer > 0)
+        lattice += " ; rdfs:subClassOf e:L" + std::to_string(layer - 1) + "_" + std::to_string(j) + ", e:L" +
+                   std::to_string(layer - 1) + "_" + std::to_string((j + 1) % 20);
+      lattice += " .\n";
+    }
+  CHECK(gen_error("lattice.ttl", lattice) ==
+        dir.file("lattice.ttl") +
+            ": error: the classes with several parents are subsumed by more than 100000 classes in all; the limit is "
+            "100000 (docs/hardening.md, \"Limits\")\n");
 }
 
 TEST_CASE("a chain of 100,000 owl:equivalentClass statements is one class") {

@@ -51,6 +51,30 @@ TEST_CASE("classes become structs with IRI and CURIE, virtual bases only where a
   CHECK(h.find("struct Gadget :") < h.find("struct MultiTool :"));
 }
 
+TEST_CASE("the classes with several parents are listed for the set: where classes that do not subsume meet") {
+  const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
+  // A Gadget and a Tool can be one element, a MultiTool (ezs::elements_can_be_both).
+  CHECK(contains(h,
+                 "template <>\nstruct ezs::set_joins<::ezs_gen_ontology::set> {\n"
+                 "  static constexpr const char* join0[] = {\"http://example.org/base.owl#MultiTool\", "
+                 "\"http://example.org/base.owl#Gadget\", \"http://example.org/base.owl#Thing1\", "
+                 "\"http://example.org/base.owl#Tool\"};\n"
+                 "  static constexpr ::ezs::class_join items[] = {{join0, 4}};\n"
+                 "  static constexpr ::ezs::class_joins all{items, 1};\n"
+                 "  static constexpr const ::ezs::class_joins* table = &all;\n};\n"));
+  CHECK(h.find("struct MultiTool :") < h.find("struct ezs::set_joins"));
+  // An ontology without such a class leaves the primary template (no classes to look at).
+  const std::string flat =
+      generate({read_turtle_text("@prefix owl: <http://www.w3.org/2002/07/owl#> .\n"
+                                 "@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n"
+                                 "<http://e.org/o#A> a owl:Class .\n"
+                                 "<http://e.org/o#B> a owl:Class ; rdfs:subClassOf "
+                                 "<http://e.org/o#A> .\n",
+                                 "flat.ttl")});
+  CHECK(contains(flat, "struct B : "));
+  CHECK(!contains(flat, "set_joins"));
+}
+
 TEST_CASE("properties carry domain, range, super, inverse and functional traits") {
   const std::string h = generate({read_rdf_xml(ezs_test::data("base.owl"))});
   // The traits' defaults (no super-property, no inverse, not functional) are the base's, written only where they

@@ -143,6 +143,45 @@ struct RetriedRegrasp : ezs::Skill<RetriedRegrasp> {
   }
 };
 
+// Classes neither of which subsumes the other can still have an element in common, of a class below both:
+// cora:Robot is a sumo:Agent and a sumo:Device. A parent's agent binds a child's device, by remap and by name.
+struct UseDevice : ezs::Skill<UseDevice> {
+  static constexpr std::string_view name = "use_device";
+  EZS_REQUIRED(sumo::Device, Device);
+  constexpr void description() {}
+};
+struct UseWho : ezs::Skill<UseWho> {
+  static constexpr std::string_view name = "use_who";
+  EZS_REQUIRED(sumo::Device, Who);
+  constexpr void description() {}
+};
+struct AgentUsesItself : ezs::Skill<AgentUsesItself> {
+  static constexpr std::string_view name = "agent_uses_itself";
+  EZS_REQUIRED(sumo::Agent, Who);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<UseDevice>(ezs::remap<"Device">(Who)), ezs::child<UseWho>());
+  }
+};
+EZS_SKILL_CHECK(AgentUsesItself);
+static_assert(ezs::detail::classes_can_coincide<sumo::Agent, sumo::Device>);
+static_assert(ezs::detail::classes_can_coincide<sumo::Device, sumo::Agent>);
+static_assert(!ezs::detail::classes_can_coincide<sumo::Agent, rparts::ArmDevice>);
+static_assert(ezs::elements_can_be_both(&ezs::class_node_of<sumo::Agent>, &ezs::class_node_of<sumo::Device>));
+static_assert(!ezs::elements_can_be_both(&ezs::class_node_of<sumo::Agent>, &ezs::class_node_of<rparts::ArmDevice>));
+// The same by name with an arm: nothing is both an agent and an arm.
+struct UseArm : ezs::Skill<UseArm> {
+  static constexpr std::string_view name = "use_arm";
+  EZS_REQUIRED(rparts::ArmDevice, Who);
+  constexpr void description() {}
+};
+struct AgentUsesArm : ezs::Skill<AgentUsesArm> {
+  static constexpr std::string_view name = "agent_uses_arm";
+  EZS_REQUIRED(sumo::Agent, Who);
+  constexpr void description() {}
+  constexpr auto expand() const { return ezs::sequence(ezs::child<UseArm>()); }
+};
+
 struct Fetch : ezs::Skill<Fetch> {
   static constexpr std::string_view name = "fetch";
   EZS_REQUIRED(rparts::ArmDevice, Arm);
@@ -261,6 +300,16 @@ TEST_CASE("the sibling rule: a no_fail or nested child may change what it mentio
   CHECK(retried[0].message.rfind("skill 'retried_regrasp': child 'grasp' pre-condition 1 (on 'Gripper', line ", 0) ==
         0);
   CHECK(retried[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
+}
+
+TEST_CASE("classes that meet below both can be bound to each other, classes that do not cannot") {
+  CHECK(ezs::check_tree(ezs::trace_of<AgentUsesItself>(), ezs::tree_of<AgentUsesItself>().view()).empty());
+  const auto arm = ezs::check_tree(ezs::trace_of<AgentUsesArm>(), ezs::tree_of<AgentUsesArm>().view());
+  REQUIRE(arm.size() == 1);
+  CHECK(arm[0].code == "incompatible-classes");
+  CHECK(arm[0].message ==
+        "skill 'agent_uses_arm': child 'use_arm' parameter 'Who' (rparts:ArmDevice) is bound to the skill's 'Who' "
+        "(sumo:Agent); no element can be both [docs/troubleshooting.md#incompatible-classes]");
 }
 
 TEST_CASE("a tree that depends on launch configuration is checked at launch, with the same rules") {

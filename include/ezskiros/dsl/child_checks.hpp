@@ -162,9 +162,17 @@ struct checked_type<V> {
   using type = typename V::ezs_configured;
 };
 
-/// An element can belong to both classes: one is a subclass of the other (tested as class_is_subsumed_by tests it).
+/// Some class with several parents (the sets' joins) is below both A and B.
 template <class A, class B>
-inline constexpr bool classes_can_coincide = __is_base_of(A, B) || __is_base_of(B, A);
+struct meet_below : std::bool_constant<joins_meet(joins_of<A>(), iri_v<A>, iri_v<B>) ||
+                                       joins_meet(joins_of<B>(), iri_v<A>, iri_v<B>)> {};
+/// An element can belong to both classes (it has one class, below both): one is a subclass of the other (tested
+/// as class_is_subsumed_by tests it), or they meet below (elements_can_be_both over records). The joins are
+/// looked at only when neither subsumes the other.
+template <class A, class B>
+inline constexpr bool classes_can_coincide = std::conditional_t<
+    __is_base_of(A, B) || __is_base_of(B, A), std::true_type,
+    std::conditional_t<ontology_class<A> && ontology_class<B>, meet_below<A, B>, std::false_type>>::value;
 
 template <class Kind, class Value, class ChildParameterType>
 struct binding_check;

@@ -44,6 +44,22 @@ struct class_node {
   std::string_view iri;
   const class_node* const* parents = nullptr;
   std::size_t parent_count = 0;
+  /// The classes of its ontology with several parents (ezs::set_joins), where two classes that do not subsume
+  /// each other meet (elements_can_be_both); null when it has none.
+  const struct class_joins* joins = nullptr;
+};
+
+/// A class with several parents as the IRIs of every class it is subsumed by, itself included: where two classes
+/// that do not subsume each other meet. IRIs rather than class nodes, so that no class's node needs the nodes of
+/// the joins (nor, through theirs, of their ancestors): the generated header writes them as `const char*`.
+struct class_join {
+  const char* const* ancestors;
+  std::size_t ancestor_count;
+};
+/// The joins of one ontology.
+struct class_joins {
+  const class_join* items;
+  std::size_t count;
 };
 
 /// Equal names or IRIs. In constant evaluation std::string_view's == is libstdc++'s char_traits loop, two calls
@@ -106,6 +122,27 @@ constexpr bool is_subclass(const class_node* sub, const class_node* super) {
   for (std::size_t i = 0; i < sub->parent_count; ++i)
     if (is_subclass(sub->parents[i], super)) return true;
   return false;
+}
+
+/// Whether an element can be of both classes. A world-model element has one class, so it is of both when that
+/// class is below both: one class is a subclass of the other, or a class with several parents is a subclass of
+/// each (cora:Robot is a sumo:Agent and a sumo:Device).
+constexpr bool joins_meet(const class_joins* joins, std::string_view a, std::string_view b) {
+  for (std::size_t i = 0; joins != nullptr && i < joins->count; ++i) {
+    const class_join& j = joins->items[i];
+    bool below_a = false, below_b = false;
+    for (std::size_t k = 0; k < j.ancestor_count; ++k) {
+      const std::string_view up = text_of(j.ancestors[k]);
+      below_a = below_a || same_text(up, a);
+      below_b = below_b || same_text(up, b);
+    }
+    if (below_a && below_b) return true;
+  }
+  return false;
+}
+constexpr bool elements_can_be_both(const class_node* a, const class_node* b) {
+  return is_subclass(a, b) || is_subclass(b, a) || joins_meet(a->joins, a->iri, b->iri) ||
+         joins_meet(b->joins, a->iri, b->iri);
 }
 
 /// What a parameter's values are: elements of the world model, literals, or terms of the ontology.

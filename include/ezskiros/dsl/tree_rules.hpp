@@ -239,7 +239,7 @@ constexpr void check_child_bindings(const description_view& parent, const tree_v
       report.unprovided(node, static_cast<int>(p));
     if (bound >= 0 && (p >= 64 || (checked_where_written & (std::uint64_t{1} << p)) == 0) &&
         cp.type == param_type::element && parent.params[bound].type == param_type::element &&
-        !is_subclass(parent.params[bound].cls, cp.cls) && !is_subclass(cp.cls, parent.params[bound].cls))
+        !elements_can_be_both(parent.params[bound].cls, cp.cls))
       report.incompatible(node, static_cast<int>(p), bound);
   }
 }

@@ -167,6 +167,13 @@ struct parent_nodes;
 template <class C>
 constexpr class_node make_class_node();
 }  // namespace detail
+
+/// The classes of a generated set with several parents (class_join records): a header whose ontology has any
+/// specializes it (elements_can_be_both, detail::classes_can_coincide).
+template <class Set>
+struct set_joins {
+  static constexpr const class_joins* table = nullptr;
+};
 template <class C>
 inline constexpr class_node class_node_of = detail::make_class_node<C>();
 namespace detail {
@@ -181,10 +188,18 @@ struct parent_nodes<type_list<Ps...>> {
   static constexpr const class_node* const* data = nodes;
   static constexpr std::size_t size = sizeof...(Ps);
 };
+/// The joins of C's set; none for a datatype.
+template <class C>
+constexpr const class_joins* joins_of() {
+  if constexpr (requires { typename C::ezs_set; })
+    return set_joins<typename C::ezs_set>::table;
+  else
+    return nullptr;
+}
 template <class C>
 constexpr class_node make_class_node() {
   using parents = parent_nodes<typename parent_list<C>::type>;
-  return {text_of(C::curie), text_of(C::iri), parents::data, parents::size};
+  return {text_of(C::curie), text_of(C::iri), parents::data, parents::size, joins_of<C>()};
 }
 }  // namespace detail
 

@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "ezskiros/ontology/limits.hpp"
+
 namespace ezs::runtime {
 
 ClassLattice::ClassLattice(const ontology::OntologyModel& model) {
@@ -23,7 +25,20 @@ ClassLattice::ClassLattice(const ontology::OntologyModel& model) {
       if (auto it = by_iri_.find(p); it != by_iri_.end() && p != iri) parents.push_back(it->second);
     mutable_nodes[iri]->parents = parents.data();
     mutable_nodes[iri]->parent_count = parents.size();
+    // Its own IRI first, then its ancestors', as the generated header lists them, up to the header's limit: past
+    // it, classes that meet only below the rest are taken as disjoint (the check refuses more, never less).
+    if (const auto& above = model.ancestors(iri);
+        parents.size() > 1 && join_ancestor_count_ + above.size() <= ontology::limits::join_ancestors) {
+      auto& up = join_iris_.emplace_back(1, mutable_nodes[iri]->iri.data());
+      for (const auto& a : above)
+        if (auto it = by_iri_.find(a); it != by_iri_.end() && it->second != mutable_nodes[iri])
+          up.push_back(it->second->iri.data());
+      join_ancestor_count_ += above.size();
+      joins_.push_back({up.data(), up.size()});
+    }
   }
+  all_joins_ = {joins_.data(), joins_.size()};
+  for (class_node& n : nodes_) n.joins = &all_joins_;
 }
 
 const class_node* ClassLattice::find(const std::string& iri) const {

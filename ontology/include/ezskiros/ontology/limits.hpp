@@ -34,6 +34,9 @@ inline constexpr std::size_t scene_elements = 200000;
 inline constexpr std::size_t generated_entities = 20000;
 /// rdfs:subClassOf depth in one generated header (every ancestor is a virtual base of its descendants).
 inline constexpr std::size_t subclass_depth = 100;
+/// IRIs listed for the classes with several parents, each with every class it is subsumed by (ezs::set_joins):
+/// a wide lattice of such classes would list a number that grows with the square of its size.
+inline constexpr std::size_t join_ancestors = 100000;
 
 /// "... ; the limit is N (docs/hardening.md, "Limits")".
 inline std::string limit_text(std::size_t n) {
