@@ -206,14 +206,15 @@ TEST_CASE("task: a required parameter nothing provides") {
 static std::string with_third_child(const std::string& child) {
   return replaced(demo_task(), "\n  </sequence_star>", "\n    " + child + "\n  </sequence_star>");
 }
+// A place of `object` with `gripper` onto spot_b, as a task file's child.
+static std::string place(const std::string& object, const std::string& gripper = "rparts:GripperEffector-5") {
+  return "<skill type=\"place\" Object=\"" + object + "\" Gripper=\"" + gripper +
+         "\" PlacingLocation=\"skiros:TableSpot-7\"/>";
+}
 
 TEST_CASE("task: an earlier sibling's post-condition contradicts a pre-condition, on elements the task names") {
   // place, then place the same cup with the same gripper again: the first place leaves the gripper empty.
-  const auto r =
-      run_checks(demo_scene(),
-                 with_third_child("<skill type=\"place\" Object=\"skiros:Product-9\" "
-                                  "Gripper=\"rparts:GripperEffector-5\" PlacingLocation=\"skiros:TableSpot-7\"/>"),
-                 "sibling_named");
+  const auto r = run_checks(demo_scene(), with_third_child(place("skiros:Product-9")), "sibling_named");
   const auto& p = r.only("sibling-contradiction");
   CHECK(p.file == r.task_file);
   CHECK(p.line == 6);
@@ -227,28 +228,21 @@ TEST_CASE("task: the sibling rule compares named elements by id, and the latest 
   // A pick in between holds the cup again: the latest sibling that mentions the statement decides.
   const auto again = run_checks(
       demo_scene(),
-      replaced(demo_task(), "\n  </sequence_star>",
-               "\n    <skill type=\"pick\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>"
-               "\n    <skill type=\"place\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\" "
-               "PlacingLocation=\"skiros:TableSpot-7\"/>\n  </sequence_star>"),
+      with_third_child("<skill type=\"pick\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>\n    " +
+                       place("skiros:Product-9")),
       "sibling_again");
   CHECK(again.report.problems.empty());
   // Other elements: the first place emptied the gripper of the cup, not of a plate, and not a spare gripper.
   const std::string plate = "\nskiros:Product-20 a skiros:Product, owl:NamedIndividual ;\n    rdfs:label \"plate\" .\n";
-  const auto other_object = run_checks(demo_scene() + plate,
-                                       with_third_child("<skill type=\"place\" Object=\"skiros:Product-20\" "
-                                                        "Gripper=\"rparts:GripperEffector-5\" "
-                                                        "PlacingLocation=\"skiros:TableSpot-7\"/>"),
-                                       "sibling_object");
+  const auto other_object =
+      run_checks(demo_scene() + plate, with_third_child(place("skiros:Product-20")), "sibling_object");
   CHECK(ezs::runtime::format_text(other_object.report) == "0 error(s), 0 warning(s)\n");
   const std::string spare =
       "\nrparts:GripperEffector-21 a rparts:GripperEffector, owl:NamedIndividual ;\n    rdfs:label \"spare\" ;\n"
       "    sumo:part rparts:ArmDevice-3 ;\n    skiros:ContainerState \"Empty\"^^xsd:string .\n";
-  const auto other_subject = run_checks(demo_scene() + spare,
-                                        with_third_child("<skill type=\"place\" Object=\"skiros:Product-9\" "
-                                                         "Gripper=\"rparts:GripperEffector-21\" "
-                                                         "PlacingLocation=\"skiros:TableSpot-7\"/>"),
-                                        "sibling_subject");
+  const auto other_subject =
+      run_checks(demo_scene() + spare, with_third_child(place("skiros:Product-9", "rparts:GripperEffector-21")),
+                 "sibling_subject");
   CHECK(ezs::runtime::format_text(other_subject.report) == "0 error(s), 0 warning(s)\n");
 }
 
