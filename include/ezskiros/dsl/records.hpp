@@ -37,18 +37,6 @@ struct source_line {
 /// Where nothing was recorded: no file name, line 0.
 inline constexpr source_line no_source_line{"", 0};
 
-/// A class of the compiled ontology as data: its names and its direct super-classes. Records point at these,
-/// so subsumption over records (at compile time and at launch) walks the same lattice the C++ types encode.
-struct class_node {
-  std::string_view curie;
-  std::string_view iri;
-  const class_node* const* parents = nullptr;
-  std::size_t parent_count = 0;
-  /// The classes of its ontology with several parents (ezs::set_joins), where two classes that do not subsume
-  /// each other meet (elements_can_be_both); null when it has none.
-  const struct class_joins* joins = nullptr;
-};
-
 /// A class with several parents as the IRIs of every class it is subsumed by, itself included: where two classes
 /// that do not subsume each other meet. IRIs rather than class nodes, so that no class's node needs the nodes of
 /// the joins (nor, through theirs, of their ancestors): the generated header writes them as `const char*`.
@@ -60,6 +48,22 @@ struct class_join {
 struct class_joins {
   const class_join* items;
   std::size_t count;
+};
+/// No joins: what a class of an ontology without classes of several parents points at. An object rather than a
+/// null pointer, so that no test compares an address (constant evaluation under g++ with ASan cannot: see
+/// same_entity).
+inline constexpr class_joins no_joins{nullptr, 0};
+
+/// A class of the compiled ontology as data: its names and its direct super-classes. Records point at these,
+/// so subsumption over records (at compile time and at launch) walks the same lattice the C++ types encode.
+struct class_node {
+  std::string_view curie;
+  std::string_view iri;
+  const class_node* const* parents = nullptr;
+  std::size_t parent_count = 0;
+  /// The classes of its ontology with several parents (ezs::set_joins), where two classes that do not subsume
+  /// each other meet (elements_can_be_both).
+  const class_joins* joins = &no_joins;
 };
 
 /// Equal names or IRIs. In constant evaluation std::string_view's == is libstdc++'s char_traits loop, two calls
@@ -128,7 +132,7 @@ constexpr bool is_subclass(const class_node* sub, const class_node* super) {
 /// class is below both: one class is a subclass of the other, or a class with several parents is a subclass of
 /// each (cora:Robot is a sumo:Agent and a sumo:Device).
 constexpr bool joins_meet(const class_joins* joins, std::string_view a, std::string_view b) {
-  for (std::size_t i = 0; joins != nullptr && i < joins->count; ++i) {
+  for (std::size_t i = 0; i < joins->count; ++i) {
     const class_join& j = joins->items[i];
     bool below_a = false, below_b = false;
     for (std::size_t k = 0; k < j.ancestor_count; ++k) {

@@ -172,7 +172,7 @@ constexpr class_node make_class_node();
 /// specializes it (elements_can_be_both, detail::classes_can_coincide).
 template <class Set>
 struct set_joins {
-  static constexpr const class_joins* table = nullptr;
+  static constexpr const class_joins* table = &no_joins;
 };
 template <class C>
 inline constexpr class_node class_node_of = detail::make_class_node<C>();
@@ -194,7 +194,7 @@ constexpr const class_joins* joins_of() {
   if constexpr (requires { typename C::ezs_set; })
     return set_joins<typename C::ezs_set>::table;
   else
-    return nullptr;
+    return &no_joins;
 }
 template <class C>
 constexpr class_node make_class_node() {
