@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <set>
 #include <vector>
 
 #include "ezskiros/codegen/cpp_names.hpp"
@@ -63,14 +62,8 @@ std::size_t subclass_depth(const OntologyModel& model) {
 /// How many IRIs the header's list of classes with several parents holds (header_writer's joins()), or the first
 /// count past `limit`.
 std::size_t join_ancestors(const OntologyModel& model, std::size_t limit) {
-  std::map<std::string, std::set<std::string>> group_parents;
-  for (const auto& [member, c] : model.classes) {
-    const std::string& self = model.canonical(member);
-    for (const auto& p : c.parents)
-      if (model.canonical(p) != self) group_parents[self].insert(model.canonical(p));
-  }
   std::size_t total = 0;
-  for (const auto& [iri, parents] : group_parents)
+  for (const auto& [iri, parents] : group_parents(model))
     if (parents.size() > 1 && (total += model.ancestors(iri).size()) > limit) break;
   return total;
 }

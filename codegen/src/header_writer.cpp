@@ -266,18 +266,14 @@ class Writer {
   }
 
   void classes() {
-    std::map<std::string, std::set<std::string>> group_parents;  // canonical -> canonical parents of its group
-    for (const auto& [member, c] : model_.classes) {
-      const std::string& self = model_.canonical(member);
-      for (const auto& p : c.parents)
-        if (model_.canonical(p) != self) group_parents[self].insert(model_.canonical(p));
-    }
-    const auto virtual_edge = virtual_edges(group_parents);
+    const auto parents_of = codegen::group_parents(model_);
+    const auto virtual_edge = virtual_edges(parents_of);
     for (const auto& iri : topological_classes()) {
       const CppName& n = names_.classes.at(iri);
       enter(n.ns);
       std::map<std::string, std::string> parents;  // C++ name -> IRI, in the order they are written
-      for (const auto& p : group_parents[iri]) parents.emplace(qualified_class(p), p);
+      if (auto it = parents_of.find(iri); it != parents_of.end())
+        for (const auto& p : it->second) parents.emplace(qualified_class(p), p);
       const ClassInfo& info = model_.classes.at(iri);
       out_ << doc_line(info.comment, "");
       out_ << "struct " << n.name;
@@ -433,10 +429,6 @@ class Writer {
          << "      : ::ezs::object_property(this, ezs_subject, ezs_object, ezs_at) {}\n";
   }
 
-  /// owl:allValuesFrom restrictions: one specialization of ezs::value_restriction per class that has one
-  /// (itself or through an ancestor) and property it applies to (the restricted one or a sub-property),
-  /// naming what the values must be for a subject of that class. Only classes under a restricted one are
-  /// visited: the cost follows the restrictions, not the ontology's size.
   /// The classes with several parents, each as the IRIs of the classes it is subsumed by: an element of one is of
   /// each, so two classes neither of which is a subclass of the other can still have an element in common
   /// (ezs::set_joins, ezs::elements_can_be_both).
@@ -460,6 +452,10 @@ class Writer {
          << "  static constexpr const ::ezs::class_joins* table = &all;\n};\n";
   }
 
+  /// owl:allValuesFrom restrictions: one specialization of ezs::value_restriction per class that has one
+  /// (itself or through an ancestor) and property it applies to (the restricted one or a sub-property),
+  /// naming what the values must be for a subject of that class. Only classes under a restricted one are
+  /// visited: the cost follows the restrictions, not the ontology's size.
   void value_restrictions() {
     std::set<std::string> restricted_classes, restricted_properties;
     for (const auto& [iri, c] : model_.classes)
@@ -544,6 +540,16 @@ class Writer {
 };
 
 }  // namespace
+
+std::map<std::string, std::set<std::string>> group_parents(const OntologyModel& model) {
+  std::map<std::string, std::set<std::string>> out;
+  for (const auto& [member, c] : model.classes) {
+    const std::string& self = model.canonical(member);
+    for (const auto& p : c.parents)
+      if (model.canonical(p) != self) out[self].insert(model.canonical(p));
+  }
+  return out;
+}
 
 std::string write_digest(const OntologyModel& model, const HeaderOptions& options) {
   std::ostringstream out;

@@ -3,6 +3,8 @@
 // lets a parameter write `Gripper.at(StartPose)`. Same model, same bytes.
 #pragma once
 
+#include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,10 @@ struct HeaderOptions {
 
 std::string write_header(const ontology::OntologyModel& model, const CppNames& names, const HeaderOptions& options,
                          ontology::Diagnostics& diag);
+
+/// Each canonical class's direct super-classes as the header writes them: the canonical parents of its
+/// owl:equivalentClass group, itself left out. A class with several is a join (ezs::set_joins).
+std::map<std::string, std::set<std::string>> group_parents(const ontology::OntologyModel& model);
 
 /// The digest header (<ezskiros/onto/NAME_digest.hpp>): every entity's typing, for the launcher's drift check.
 std::string write_digest(const ontology::OntologyModel& model, const HeaderOptions& options);
