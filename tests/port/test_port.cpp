@@ -487,6 +487,11 @@ class GeneratorImpl : public ezs::runtime::PrimitiveOf<port::simple_params_examp
     return Status::success;
   }
 };
+// A skill that takes nothing and produces nothing: a first child of a selector before an unset.
+struct Idle : ezs::Skill<Idle> {
+  static constexpr std::string_view name = "idle";
+  constexpr void description() {}
+};
 struct NoteTwice : ezs::Skill<NoteTwice> {
   static constexpr std::string_view name = "note_twice";
   constexpr void description() {}
@@ -516,6 +521,31 @@ TEST_CASE("ezs::unset: the children after it do not get what earlier children pr
   const auto again = ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::unset<"Trajectory">(),
                                    ezs::child<TrajectoryGenerator>(), ezs::child<TrajectoryConsumer>());
   CHECK(ezs::check_tree(parent, ezs::view_of(again)).empty());
+  // An unset that has run whenever its sibling succeeded forgets (a nested sequence, a retry); one that may not
+  // have run (under a selector, a no_fail or a parallel_fs) forgets nothing for certain, and
+  // the rule reports only what is certain.
+  const auto nested =
+      ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::sequence(ezs::child<Idle>(), ezs::unset<"Trajectory">()),
+                    ezs::child<TrajectoryConsumer>());
+  const auto nested_problems = ezs::check_tree(parent, ezs::view_of(nested));
+  REQUIRE(nested_problems.size() == 1);
+  CHECK(nested_problems[0].code == "unprovided-parameter");
+  const auto retried =
+      ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::retry_on_fail(2, ezs::unset<"Trajectory">()),
+                    ezs::child<TrajectoryConsumer>());
+  CHECK(ezs::check_tree(parent, ezs::view_of(retried)).size() == 1);
+  const auto maybe =
+      ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::selector(ezs::child<Idle>(), ezs::unset<"Trajectory">()),
+                    ezs::child<TrajectoryConsumer>());
+  CHECK(ezs::check_tree(parent, ezs::view_of(maybe)).empty());
+  const auto tolerated = ezs::sequence(ezs::child<TrajectoryGenerator>(),
+                                       ezs::no_fail(ezs::sequence(ezs::child<Idle>(), ezs::unset<"Trajectory">())),
+                                       ezs::child<TrajectoryConsumer>());
+  CHECK(ezs::check_tree(parent, ezs::view_of(tolerated)).empty());
+  const auto raced =
+      ezs::sequence(ezs::child<TrajectoryGenerator>(), ezs::parallel_fs(ezs::child<Idle>(), ezs::unset<"Trajectory">()),
+                    ezs::child<TrajectoryConsumer>());
+  CHECK(ezs::check_tree(parent, ezs::view_of(raced)).empty());
   // The executor: the first note gets the generator's value, the second nothing.
   ezs::runtime::SkillRegistry skills;
   skills.add<TrajectoryGenerator>(true);

@@ -60,20 +60,30 @@ struct parent_nodes {
   }
 };
 
-/// Calls f(node index) for every skill and unset node in the subtree rooted at `node`, in order.
+/// Whether every child of a node of kind `k` has run when the node succeeds: a sequence's and a parallel_ff's
+/// children all succeed, a retry_on_fail's child succeeded on its last start. A selector's children after the
+/// first that succeeds, a parallel_fs's that it stopped and a no_fail's that failed part way may not have run.
+constexpr bool children_ran_if_succeeded(node_kind k) {
+  return is_sequence(k) || k == node_kind::parallel_ff || k == node_kind::retry_on_fail;
+}
+
+/// Calls f(node index, ran) for every skill and unset node in the subtree rooted at `node`, in order; `ran` says
+/// whether it has run when `node` succeeds (children_ran_if_succeeded on the whole path down).
 template <class F>
-constexpr void for_each_leaf_in(const tree_view& t, int node, F&& f) {
+constexpr void for_each_leaf_in(const tree_view& t, int node, F&& f, bool ran = true) {
   if (t.nodes[node].kind == node_kind::skill || t.nodes[node].kind == node_kind::unset) {
-    f(node);
+    f(node, ran);
     return;
   }
-  for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) for_each_leaf_in(t, c, f);
+  const bool children_ran = ran && children_ran_if_succeeded(t.nodes[node].kind);
+  for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) for_each_leaf_in(t, c, f, children_ran);
 }
 
 /// Whether the earlier siblings of `at` in its enclosing sequences, outermost first (the order they run in),
 /// leave a value under `name`: a skill has it as an inferred parameter (it grounds it) or an optional one (an
 /// output: SkiROS2's getOutputParams), not bound by the parent, and does not unspecify it (ezs::unspecify);
-/// an ezs::unset of `name` after it forgets it.
+/// an ezs::unset of `name` after it forgets it. The rule reports only what is certain: a skill that may not have
+/// run (for_each_leaf_in) still counts as providing, and an unset that may not have run forgets nothing.
 constexpr void scan_earlier_siblings(const tree_view& t, const parent_nodes& parents, int at, std::string_view name,
                                      bool& provided) {
   const int up = parents[at];
@@ -81,10 +91,10 @@ constexpr void scan_earlier_siblings(const tree_view& t, const parent_nodes& par
   scan_earlier_siblings(t, parents, up, name, provided);
   if (!is_sequence(t.nodes[up].kind)) return;
   for (int c = t.nodes[up].first_child; c >= 0 && c != at; c = t.nodes[c].next_sibling)
-    for_each_leaf_in(t, c, [&](int s) {
+    for_each_leaf_in(t, c, [&](int s, bool ran) {
       const node_record& n = t.nodes[s];
       if (n.kind == node_kind::unset) {
-        if (same_text(t.bindings[n.first_binding].child_param, name)) provided = false;
+        if (ran && same_text(t.bindings[n.first_binding].child_param, name)) provided = false;
         return;
       }
       const int i = n.skill->param_index(name);
