@@ -110,8 +110,9 @@ struct Regrasp : ezs::Skill<Regrasp> {
 };
 EZS_SKILL_CHECK(Regrasp);
 
-// A child that may not have run (no_fail) or a nested processor guarantees nothing, but may change what its
-// skills mention: the second grasp is not compared with the first. These compile.
+// A child that may not have run (no_fail) guarantees nothing, but may change what its skills mention: the second
+// grasp is not compared with the first. A nested sequence's children are compared as if written in its place:
+// the drop under the sequence_star guarantees the gripper empty again. These compile.
 struct MaybeRegrasp : ezs::Skill<MaybeRegrasp> {
   static constexpr std::string_view name = "maybe_regrasp";
   EZS_REQUIRED(rparts::GripperEffector, Gripper);
@@ -141,6 +142,26 @@ struct RetriedRegrasp : ezs::Skill<RetriedRegrasp> {
   constexpr auto expand() const {
     return ezs::sequence(ezs::child<Grasp>(), ezs::retry_on_fail(2, ezs::child<Grasp>()));
   }
+};
+
+// The same grasp twice, once inside a nested sequence: not checked here (it does not compile), but by the test.
+struct GraspIntoNested : ezs::Skill<GraspIntoNested> {
+  static constexpr std::string_view name = "grasp_into_nested";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const { return ezs::sequence(ezs::child<Grasp>(), ezs::sequence(ezs::child<Grasp>())); }
+};
+struct GraspOutOfNested : ezs::Skill<GraspOutOfNested> {
+  static constexpr std::string_view name = "grasp_out_of_nested";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    const auto drop_and_grasp = ezs::sequence_star(ezs::child<Drop>(), ezs::child<Grasp>());
+    return ezs::sequence(drop_and_grasp, ezs::child<Grasp>());
+  }
+  static constexpr unsigned outer_grasp_line = __LINE__ - 2;
 };
 
 // Classes neither of which subsumes the other can still have an element in common, of a class below both:
@@ -300,6 +321,23 @@ TEST_CASE("the sibling rule: a no_fail or nested child may change what it mentio
   CHECK(retried[0].message.rfind("skill 'retried_regrasp': child 'grasp' pre-condition 1 (on 'Gripper', line ", 0) ==
         0);
   CHECK(retried[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
+}
+
+TEST_CASE("the sibling rule compares a nested sequence's children with the siblings around it") {
+  const auto into = ezs::check_tree(ezs::trace_of<GraspIntoNested>(), ezs::tree_of<GraspIntoNested>().view());
+  REQUIRE(into.size() == 1);
+  CHECK(into[0].code == "sibling-contradiction");
+  CHECK(into[0].message.rfind("skill 'grasp_into_nested': child 'grasp' pre-condition 1 (on 'Gripper', line ", 0) == 0);
+  CHECK(into[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
+  const auto out = ezs::check_tree(ezs::trace_of<GraspOutOfNested>(), ezs::tree_of<GraspOutOfNested>().view());
+  REQUIRE(out.size() == 1);
+  CHECK(out[0].code == "sibling-contradiction");
+  CHECK(out[0].line == GraspOutOfNested::outer_grasp_line);  // the grasp after the sequence_star
+  CHECK(out[0].message.find("contradicts post-condition 1 of the earlier sibling 'grasp'") != std::string::npos);
+  // Under a selector the nested grasp may not have run: it may change the statement, and is not blamed.
+  ezs::any_tree maybe = ezs::tree_of<GraspOutOfNested>();
+  maybe.nodes[1].kind = ezs::node_kind::selector;
+  CHECK(ezs::check_tree(ezs::trace_of<GraspOutOfNested>(), maybe.view()).empty());
 }
 
 TEST_CASE("classes that meet below both can be bound to each other, classes that do not cannot") {

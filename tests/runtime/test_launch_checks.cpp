@@ -246,6 +246,19 @@ TEST_CASE("task: the sibling rule compares named elements by id, and the latest 
   CHECK(ezs::runtime::format_text(other_subject.report) == "0 error(s), 0 warning(s)\n");
 }
 
+TEST_CASE("task: the sibling rule compares the children of a nested sequence with the siblings before it") {
+  // The second place inside a sequence of its own (libxml2 numbers it line 7): it runs right after the first.
+  const auto nested =
+      run_checks(demo_scene(), with_third_child("<sequence>\n      " + place("skiros:Product-9") + "\n    </sequence>"),
+                 "sibling_nested");
+  const auto& p = nested.only("sibling-contradiction");
+  CHECK(p.line == 7);
+  CHECK(p.message ==
+        "task 'demo': child 'place' pre-condition 5 (on 'Gripper', line 63) contradicts post-condition 2 of the "
+        "earlier sibling 'place' (line 66) [docs/troubleshooting.md#sibling-contradiction]");
+  CHECK(nested.report.problems.size() == 1);
+}
+
 TEST_CASE("task: a task parameter of an incompatible class") {
   const std::string task =
       "<task name=\"t\">\n  <param name=\"Gripper\" type=\"skiros:Location\" value=\"skiros:TableSpot-6\"/>\n"

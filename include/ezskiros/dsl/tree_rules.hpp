@@ -316,40 +316,22 @@ constexpr void list_posts(const tree_view& t, const parent_terms& terms, int s, 
   }
 }
 
-/// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
-/// the same elements, guarantees false in its post-conditions: the sequence always fails there.
-/// - A child is a skill, or one under retry_on_fail (skill_run_by). Any other child (a nested processor, a
-///   no_fail whose skill may fail and report success) guarantees nothing, but what its skills' post-conditions
-///   mention it may change: a later pre-condition on that is not compared with the siblings before it.
-/// - Top-level pre-conditions only: a disjunction requires none of its alternatives alone. A disjunction among
-///   the post-conditions guarantees none of its alternatives and may change each.
-/// - Conditions are compared in the parent's terms. A subject is compared when the parent gives it: a parent
-///   parameter, or a constant (a task file's element id, compared by same_element); a parameter the parent
-///   leaves unbound is skipped.
-/// One pass over the children in order lists each post-condition about such a subject once, with its terms; each
-/// pre-condition reads that list from its end and stops at the latest match, instead of walking every earlier
-/// sibling's post-conditions.
+/// Compares the children of sequence `seq` (its subtree ends before node `seq_end`) in order, with `posts` holding
+/// what the siblings before them posted (check_sibling_contradictions). A nested sequence's children run in the
+/// same order as the enclosing one's, each only after the one before succeeded: they are compared as if written
+/// in its place.
 template <class Reporter>
-constexpr void check_sibling_contradictions(const tree_view& t, const parent_nodes& parents, const parent_terms& terms,
-                                            int seq, Reporter& report) {
-  // Pre-order layout: a child's subtree runs up to its next sibling, the last child's up to the sequence's end.
-  int seq_end = static_cast<int>(t.node_count);
-  for (int up = seq; up >= 0; up = parents[up])
-    if (t.nodes[up].next_sibling >= 0) {
-      seq_end = t.nodes[up].next_sibling;
-      break;
-    }
-  std::size_t capacity = 0;
-  for (int i = seq + 1; i < seq_end; ++i)
-    if (t.nodes[i].kind == node_kind::skill) capacity += t.nodes[i].skill->set_sizes[2];
-  if (capacity == 0) return;
-  const transient_array<posted> owned(capacity);
-  posted* const posts = owned.items;
-  std::size_t count = 0;
+constexpr void compare_children(const tree_view& t, const parent_terms& terms, int seq, int seq_end, posted* posts,
+                                std::size_t& count, Reporter& report) {
   for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling) {
     const int child = t.nodes[c].kind == node_kind::skill ? c : skill_run_by(t, c);
-    if (child < 0) {  // guarantees nothing, may change what its skills mention
+    if (child < 0) {
       const int end = t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : seq_end;
+      if (is_sequence(t.nodes[c].kind)) {
+        compare_children(t, terms, c, end, posts, count, report);
+        continue;
+      }
+      // guarantees nothing, may change what its skills mention
       for (int s = c + 1; s < end; ++s)
         if (t.nodes[s].kind == node_kind::skill) list_posts(t, terms, s, false, posts, count);
       continue;
@@ -383,6 +365,40 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_nod
   }
 }
 
+/// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
+/// the same elements, guarantees false in its post-conditions: the sequence always fails there.
+/// - A child is a skill, or one under retry_on_fail (skill_run_by). The children of a nested sequence are
+///   compared as the enclosing sequence's (compare_children); tree() checks only the outermost of nested
+///   sequences. Any other child (a selector, a parallel, a no_fail whose skill may fail and report success)
+///   guarantees nothing, but what its skills' post-conditions mention it may change: a later pre-condition on
+///   that is not compared with the siblings before it.
+/// - Top-level pre-conditions only: a disjunction requires none of its alternatives alone. A disjunction among
+///   the post-conditions guarantees none of its alternatives and may change each.
+/// - Conditions are compared in the parent's terms. A subject is compared when the parent gives it: a parent
+///   parameter, or a constant (a task file's element id, compared by same_element); a parameter the parent
+///   leaves unbound is skipped.
+/// One pass over the children in order lists each post-condition about such a subject once, with its terms; each
+/// pre-condition reads that list from its end and stops at the latest match, instead of walking every earlier
+/// sibling's post-conditions.
+template <class Reporter>
+constexpr void check_sibling_contradictions(const tree_view& t, const parent_nodes& parents, const parent_terms& terms,
+                                            int seq, Reporter& report) {
+  // Pre-order layout: a child's subtree runs up to its next sibling, the last child's up to the sequence's end.
+  int seq_end = static_cast<int>(t.node_count);
+  for (int up = seq; up >= 0; up = parents[up])
+    if (t.nodes[up].next_sibling >= 0) {
+      seq_end = t.nodes[up].next_sibling;
+      break;
+    }
+  std::size_t capacity = 0;
+  for (int i = seq + 1; i < seq_end; ++i)
+    if (t.nodes[i].kind == node_kind::skill) capacity += t.nodes[i].skill->set_sizes[2];
+  if (capacity == 0) return;
+  const transient_array<posted> owned(capacity);
+  std::size_t count = 0;
+  compare_children(t, terms, seq, seq_end, owned.items, count, report);
+}
+
 /// What a tree's builders cannot refuse as they build it, since a constant evaluation that fails there would
 /// fail inside the skill's record (skill_info_v): a retry count outside 0..max_retries, and a latch that does not
 /// stand on a skill just after a skill in a sequence (latch_fits). The compile-time check reports them with the
@@ -401,6 +417,8 @@ constexpr void check_structure(const tree_view& t, Reporter& report) {
   }
 }
 
+/// The tree rules, in the order a reader fixes them: each child's bindings and each unset's key in the tree's
+/// order, then the contradictions between siblings (a wrong binding can be what makes two siblings disagree).
 template <class Reporter>
 constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
   const parent_nodes parents(t);
@@ -409,7 +427,11 @@ constexpr void tree(const description_view& parent, const tree_view& t, Reporter
     const int n = static_cast<int>(i);
     if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, terms, n, report);
     if (t.nodes[i].kind == node_kind::unset) check_unset_key(t, n, report);
-    if (is_sequence(t.nodes[i].kind)) check_sibling_contradictions(t, parents, terms, n, report);
+  }
+  for (std::size_t i = 0; i < t.node_count; ++i) {
+    const int n = static_cast<int>(i);
+    if (is_sequence(t.nodes[i].kind) && (parents[n] < 0 || !is_sequence(t.nodes[parents[n]].kind)))
+      check_sibling_contradictions(t, parents, terms, n, report);
   }
 }
 
