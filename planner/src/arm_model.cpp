@@ -5,6 +5,7 @@
 #include "ezskiros/planner/convex_hull.hpp"
 #include "ezskiros/planner/mesh_loader.hpp"
 #include "ezskiros/planner/urdf_resources.hpp"
+#include "number_text.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -392,10 +393,10 @@ IkResult ArmModel::ik(const Eigen::Isometry3d& target, const Joints& seed, std::
   // Beyond the arm's reach no seed helps: say so at once.
   double reach = 0;
   for (const auto& l : links_) reach += l.origin.translation().norm();
-  if ((target.translation() - links_[0].origin.translation()).norm() > reach)
+  if (const double distance = (target.translation() - links_[0].origin.translation()).norm(); distance > reach)
     return {std::nullopt,
-            "the target is out of reach (" + std::to_string(target.translation().norm()) + " m from the base, reach " +
-                std::to_string(reach) + " m)",
+            "the target is out of reach (" + number_text(distance) + " m from the base, reach " + number_text(reach) +
+                " m)",
             0};
   Joints q = seed;
   for (r.attempts = 1; r.attempts <= attempts; ++r.attempts) {

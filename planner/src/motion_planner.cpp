@@ -1,5 +1,7 @@
 #include "ezskiros/planner/motion_planner.hpp"
 
+#include "number_text.hpp"
+
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -130,7 +132,7 @@ PlanResult MotionPlanner::plan(const Joints& start, const Joints& goal, const Pl
       [&] { return ++iterations > max_iterations || std::chrono::steady_clock::now() > deadline; });
   const ob::PlannerStatus status = ss.solve(ptc);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    r.reason = "no collision-free path found within " + std::to_string(options.time_budget) + " s / " +
+    r.reason = "no collision-free path found within " + number_text(options.time_budget) + " s / " +
                std::to_string(max_iterations) + " iterations (" + options.planner + ")";
     return done();
   }

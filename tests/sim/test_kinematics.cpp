@@ -86,6 +86,6 @@ TEST_CASE("inverse kinematics says why when the target is out of reach, at once"
   std::mt19937_64 rng(1);
   const auto r = arm.ik(ezs_test::down_at(3.0, 0, 0.5), ezs_test::home(), rng);
   CHECK_FALSE(r.q.has_value());
-  CHECK(r.reason.rfind("the target is out of reach", 0) == 0);
+  CHECK(r.reason == "the target is out of reach (3.04138 m from the base, reach 1.53913 m)");
   CHECK(r.attempts == 0);
 }

@@ -141,7 +141,7 @@ TEST_CASE("planning to a pose tries another goal configuration when the first li
   o.max_iterations = 2000;
   const auto direct = mp.plan(start, beyond, o);
   REQUIRE_FALSE(direct.ok);
-  CHECK(direct.reason == "no collision-free path found within 2.000000 s / 2000 iterations (RRTConnect)");
+  CHECK(direct.reason == "no collision-free path found within 2 s / 2000 iterations (RRTConnect)");
   const auto r = mp.plan_to_pose(start, target, o);
   REQUIRE_MESSAGE(r.ok, r.reason);
   CHECK(r.path.back()[0] < 0.5);

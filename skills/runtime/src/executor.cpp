@@ -3,6 +3,7 @@
 #include <exception>
 
 #include "ezskiros/ontology/limits.hpp"
+#include "ezskiros/runtime/literals.hpp"
 #include "ezskiros/runtime/processors.hpp"
 #include "ezskiros/runtime/skill_node.hpp"
 #include "ezskiros/runtime/unset_node.hpp"
@@ -220,7 +221,7 @@ ExecutionResult Executor::run(const LaunchTrees& trees, double max_seconds) {
     if (env_.time() > end) {
       root->preempt("out of time");
       s = Status::failure;
-      r.failure = "the task did not finish within " + std::to_string(max_seconds) + " s";
+      r.failure = "the task did not finish within " + number_text(max_seconds) + " s";
     }
   }
   r.status = s;

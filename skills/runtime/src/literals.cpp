@@ -1,8 +1,8 @@
 #include "ezskiros/runtime/literals.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <sstream>
 
 #include "ezskiros/ontology/rdf_graph.hpp"
 
@@ -60,14 +60,17 @@ std::string literal_text(const literal_value& v) {
     case value_kind::boolean:
       return v.boolean ? "true" : "false";
     case value_kind::number:
-    case value_kind::integer: {
-      std::ostringstream s;
-      s << v.number;
-      return s.str();
-    }
+    case value_kind::integer:
+      return number_text(v.number);
     default:
       return std::string(v.text);
   }
+}
+
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 }  // namespace ezs::runtime

@@ -10,6 +10,7 @@
 
 #include "ezskiros/runtime/frames.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
+#include "ezskiros/runtime/literals.hpp"
 
 namespace ezs::runtime {
 
@@ -39,12 +40,6 @@ const DataValue* value_of(const Element& e, const std::string& property) {
   return nullptr;
 }
 
-std::string shown(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
 void check_numbers(const WorldModel& w, const Element& e, const std::string& file, Report& report) {
   const std::string who = w.curie(e.id);
   for (const auto& d : e.data) {
@@ -66,28 +61,28 @@ void check_numbers(const WorldModel& w, const Element& e, const std::string& fil
       if (const auto v = number_of(d->value.lexical); v && std::isfinite(*v)) {
         if (*v <= 0)
           report.error("non-positive-size", file, d->line,
-                       who + " skiros:" + axis + " is " + shown(*v) + ": sizes are positive (metres)");
+                       who + " skiros:" + axis + " is " + number_text(*v) + ": sizes are positive (metres)");
         else if (*v < kMinSize || *v > kMaxSize)
           report.error("size-out-of-range", file, d->line,
-                       who + " skiros:" + axis + " is " + shown(*v) + " m: sizes are from " + shown(kMinSize) + " to " +
-                           shown(kMaxSize) + " m");
+                       who + " skiros:" + axis + " is " + number_text(*v) + " m: sizes are from " +
+                           number_text(kMinSize) + " to " + number_text(kMaxSize) + " m");
       }
   if (const DataValue* d = value_of(e, S + "Weight"))
     if (const auto v = number_of(d->value.lexical); v && std::isfinite(*v)) {
       if (*v <= 0)
         report.error("non-positive-weight", file, d->line,
-                     who + " skiros:Weight is " + shown(*v) + ": a weight is positive (kilograms)");
+                     who + " skiros:Weight is " + number_text(*v) + ": a weight is positive (kilograms)");
       else if (*v < kMinWeight || *v > kMaxWeight)
         report.error("weight-out-of-range", file, d->line,
-                     who + " skiros:Weight is " + shown(*v) + " kg: weights are from " + shown(kMinWeight) + " to " +
-                         shown(kMaxWeight) + " kg");
+                     who + " skiros:Weight is " + number_text(*v) + " kg: weights are from " + number_text(kMinWeight) +
+                         " to " + number_text(kMaxWeight) + " kg");
     }
   for (const char* axis : {"PositionX", "PositionY", "PositionZ"})
     if (const DataValue* d = value_of(e, S + axis))
       if (const auto v = number_of(d->value.lexical); v && std::isfinite(*v) && std::abs(*v) > kMaxPosition)
         report.error("position-out-of-range", file, d->line,
-                     who + " skiros:" + axis + " is " + shown(*v) + " m: positions are within " + shown(kMaxPosition) +
-                         " m of the origin");
+                     who + " skiros:" + axis + " is " + number_text(*v) + " m: positions are within " +
+                         number_text(kMaxPosition) + " m of the origin");
 }
 
 void check_orientation(const WorldModel& w, const Element& e, const std::string& file, Report& report) {
@@ -106,7 +101,7 @@ void check_orientation(const WorldModel& w, const Element& e, const std::string&
                  w.curie(e.id) + " has the orientation quaternion (0, 0, 0, 0), which is no rotation");
   else if (std::abs(norm - 1) > 1e-3)
     report.warning("orientation-not-unit", file, q[3]->line,
-                   w.curie(e.id) + " has an orientation quaternion of norm " + shown(norm) +
+                   w.curie(e.id) + " has an orientation quaternion of norm " + number_text(norm) +
                        "; it is normalised (write a unit quaternion to silence this)");
 }
 
