@@ -50,11 +50,32 @@ repeat() {  # repeat TEXT COUNT: TEXT, COUNT times, no newline
 { printf '@prefix owl: <http://www.w3.org/2002/07/owl#> .\n@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n'
   printf '@prefix e: <http://example.org/chain#> .\n<http://example.org/chain> a owl:Ontology .\ne:C0 a owl:Class .\n'
   awk 'BEGIN { for (i = 1; i < 100; i++) printf "e:C%d a owl:Class ; rdfs:subClassOf e:C%d .\n", i, i - 1 }'; } > "$WORK/chain.ttl"
+# A lattice 100 wide and 12 deep whose classes each have two parents: 816,600 rdfs:subClassOf paths from its
+# classes to their ancestors, under the paths limit (tests/bad_inputs: one 4 wide and 17 deep is over it).
+{ printf '@prefix owl: <http://www.w3.org/2002/07/owl#> .\n@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n'
+  printf '@prefix e: <http://example.org/lattice#> .\n<http://example.org/lattice> a owl:Ontology .\n'
+  awk 'BEGIN { for (l = 0; l < 12; l++) for (j = 0; j < 100; j++) {
+    printf "e:L%d_%d a owl:Class", l, j
+    if (l > 0) printf " ; rdfs:subClassOf e:L%d_%d, e:L%d_%d", l - 1, j, l - 1, (j + 1) % 100
+    printf " .\n" } }'; } > "$WORK/lattice.ttl"
+# 99 classes each with the same 1,000 parents: the header lists 99,099 IRIs for them (ezs::set_joins), under
+# the join limit.
+{ printf '@prefix owl: <http://www.w3.org/2002/07/owl#> .\n@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n'
+  printf '@prefix e: <http://example.org/fan#> .\n<http://example.org/fan> a owl:Ontology .\n'
+  awk 'BEGIN { for (i = 0; i < 1000; i++) printf "e:R%d a owl:Class .\n", i
+    for (k = 0; k < 99; k++) {
+      printf "e:F%d a owl:Class ; rdfs:subClassOf e:R0", k
+      for (i = 1; i < 1000; i++) printf ", e:R%d", i
+      printf " .\n" } }'; } > "$WORK/fan.ttl"
 mkdir -p "$WORK/gen"
 "$APP" gen --owl "$WORK/classes.ttl" --out "$WORK/gen" --name classes --quiet
 "$APP" gen --owl "$WORK/chain.ttl" --out "$WORK/gen" --name chain --quiet
 printf '#include <ezskiros/ezskiros.hpp>\n#include "classes.hpp"\n' > "$WORK/gen/classes.cpp"
 printf '#include <ezskiros/ezskiros.hpp>\n#include "chain.hpp"\n' > "$WORK/gen/chain.cpp"
+for o in lattice fan; do
+  "$APP" gen --owl "$WORK/$o.ttl" --out "$WORK/gen" --name $o --quiet
+  printf '#include <ezskiros/ezskiros.hpp>\n#include "%s.hpp"\n' $o > "$WORK/gen/$o.cpp"
+done
 
 rows=$(
   measure "scene file of 64 MiB (one 64 MB literal), \`ezskiros check\`" "64 MiB per file" \
@@ -75,6 +96,18 @@ rows=$(
     g++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/chain.cpp"
   measure "subclass chain 100 deep, header, \`clang++ -fsyntax-only\`" "depth 100" \
     clang++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/chain.cpp"
+  measure "lattice of 1,200 classes, 816,600 paths, header, \`g++ -fsyntax-only\`" "1,000,000 paths" \
+    g++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/lattice.cpp"
+  measure "lattice of 1,200 classes, 816,600 paths, header, \`clang++ -fsyntax-only\`" "1,000,000 paths" \
+    clang++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/lattice.cpp"
+  measure "99 classes of 1,000 parents each, 99,099 join IRIs, \`ezskiros gen\`" "100,000 IRIs" \
+    "$APP" gen --owl "$WORK/fan.ttl" --out "$WORK/gen" --name fan --quiet
+  measure "its header, \`g++ -fsyntax-only\`" "100,000 IRIs" \
+    g++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/fan.cpp"
+  measure "its header, \`clang++ -fsyntax-only\`" "100,000 IRIs" \
+    clang++ -std=c++20 -fsyntax-only -Iinclude -I"$WORK/gen" "$WORK/gen/fan.cpp"
+  measure "the demo with those classes loaded too, \`ezskiros check\`" "100,000 IRIs" \
+    "$APP" check --scene $DEMO/workcell.turtle --task $TASK --ontology ontologies/ezskiros.ttl "$WORK/fan.ttl"
 )
 
 {

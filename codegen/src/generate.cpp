@@ -68,6 +68,43 @@ std::size_t join_ancestors(const OntologyModel& model, std::size_t limit) {
   return total;
 }
 
+/// How many rdfs:subClassOf paths lead from the header's classes to their ancestors, summed over the classes
+/// (group_parents, the header's inheritance), or the first count past `limit`. g++ walks the base classes of a
+/// class along each path: a lattice of classes with two parents each has 2^depth paths from its deepest class,
+/// and 20 wide and 22 deep took g++ 87 s for 440 classes on 2026-12-22 (clang++ 0.5 s). Counted from the roots
+/// down (as subclass_depth, without recursion): a class has one path through each parent plus each of the
+/// parent's.
+std::size_t inheritance_paths(const OntologyModel& model, std::size_t limit) {
+  const auto parents = group_parents(model);
+  std::map<std::string, std::size_t> waiting;  // parents whose paths are not counted yet
+  std::map<std::string, std::vector<std::string>> children;
+  for (const auto& [iri, ps] : parents) {
+    waiting.try_emplace(iri, 0);
+    for (const auto& p : ps) {
+      waiting.try_emplace(p, 0);
+      children[p].push_back(iri);
+      ++waiting[iri];
+    }
+  }
+  std::map<std::string, std::size_t> paths;  // class -> paths from it up, saturated at limit + 1
+  std::vector<std::string> ready;
+  for (const auto& [c, n] : waiting)
+    if (n == 0) ready.push_back(c);
+  std::size_t total = 0;
+  while (!ready.empty()) {
+    const std::string c = ready.back();
+    ready.pop_back();
+    const std::size_t here = paths[c];
+    if ((total += here) > limit) return limit + 1;
+    for (const auto& child : children[c]) {
+      std::size_t& theirs = paths[child];
+      theirs = std::min(limit + 1, theirs + 1 + here);
+      if (--waiting[child] == 0) ready.push_back(child);
+    }
+  }
+  return total;
+}
+
 /// What a header can hold and still compile in reasonable time (docs/hardening.md, "Limits").
 void check_generation_limits(const OntologyModel& model, const std::string& first_file) {
   const std::size_t entities = model.classes.size() + model.properties.size();
@@ -82,6 +119,11 @@ void check_generation_limits(const OntologyModel& model, const std::string& firs
     throw InputError({first_file, 0}, "the classes with several parents are subsumed by more than " +
                                           std::to_string(limits::join_ancestors) + " classes in all; " +
                                           limits::limit_text(limits::join_ancestors));
+  if (inheritance_paths(model, limits::inheritance_paths) > limits::inheritance_paths)
+    throw InputError({first_file, 0}, "the classes reach their ancestors along more than " +
+                                          std::to_string(limits::inheritance_paths) +
+                                          " rdfs:subClassOf paths in all (classes with several parents, stacked); " +
+                                          limits::limit_text(limits::inheritance_paths));
 }
 
 }  // namespace

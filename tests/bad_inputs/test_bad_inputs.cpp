@@ -186,6 +186,28 @@ TEST_CASE("limits: files, scenes and headers past their documented size are refu
         dir.file("lattice.ttl") +
             ": error: the classes with several parents are subsumed by more than 100000 classes in all; the limit is "
             "100000 (docs/hardening.md, \"Limits\")\n");
+  // A lattice 4 wide: few classes subsume each, but the deepest reaches the top along 2^(depth - 1) paths, which
+  // g++ walks. 16 deep it has 524,152 paths in all and is generated; 17 deep, 1,048,432, and it is refused.
+  const auto narrow = [&](int depth) {
+    std::string ttl = head;
+    for (int layer = 0; layer < depth; ++layer)
+      for (int j = 0; j < 4; ++j) {
+        ttl += "e:N" + std::to_string(layer) + "_" + std::to_string(j) + " a owl:Class";
+        if (layer > 0)
+          ttl += " ; rdfs:subClassOf e:N" + std::to_string(layer - 1) + "_" + std::to_string(j) + ", e:N" +
+                 std::to_string(layer - 1) + "_" + std::to_string((j + 1) % 4);
+        ttl += " .\n";
+      }
+    return ttl;
+  };
+  dir.write("narrow16.ttl", narrow(16));
+  CHECK(ezs_test::run_command(ezs::app::gen_command(),
+                              {"--owl", dir.file("narrow16.ttl"), "--out", dir.path.string(), "--quiet"})
+            .code == ezs::app::exit_code::ok);
+  CHECK(gen_error("narrow17.ttl", narrow(17)) ==
+        dir.file("narrow17.ttl") +
+            ": error: the classes reach their ancestors along more than 1000000 rdfs:subClassOf paths in all (classes "
+            "with several parents, stacked); the limit is 1000000 (docs/hardening.md, \"Limits\")\n");
 }
 
 TEST_CASE("a chain of 100,000 owl:equivalentClass statements is one class") {

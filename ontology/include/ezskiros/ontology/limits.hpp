@@ -37,6 +37,10 @@ inline constexpr std::size_t subclass_depth = 100;
 /// IRIs listed for the classes with several parents, each with every class it is subsumed by (ezs::set_joins):
 /// a wide lattice of such classes would list a number that grows with the square of its size.
 inline constexpr std::size_t join_ancestors = 100000;
+/// rdfs:subClassOf paths from the generated classes to their ancestors, summed over the classes: g++'s time on
+/// a header grows with them, and classes with several parents stacked multiply them (codegen's
+/// inheritance_paths). Real ontologies have few such classes, and few paths.
+inline constexpr std::size_t inheritance_paths = 1000000;
 
 /// "... ; the limit is N (docs/hardening.md, "Limits")".
 inline std::string limit_text(std::size_t n) {
