@@ -1,7 +1,7 @@
 #!/bin/sh
 # What an input at each documented limit costs (ontology/include/ezskiros/ontology/limits.hpp): wall time and
 # peak memory of the command that reads it, measured here, written into docs/hardening.md between the
-# "limits" markers. Usage: bench/limits/run.sh [BUILD_DIR]   (about 3 minutes on 2 cores)
+# "limits" markers. Usage: bench/limits/run.sh [BUILD_DIR]   (under a minute on 2 cores)
 set -eu
 cd "$(dirname "$0")/../.."
 BUILD=${1:-build}
