@@ -86,11 +86,18 @@ constexpr void for_each_top_level(const condition_record* set, std::size_t n, F&
 template <class Reporter>
 constexpr void duplicate_names(const description_view& d, Reporter& report) {
   for (std::size_t i = 0; i < d.param_count; ++i)
-    for (std::size_t j = 0; j < i; ++j)
+    for (std::size_t j = 0; j < i; ++j) {
+#if defined(__clang__)
+      // Most names differ in size. clang pays for each call in constant evaluation (the arguments' copies), so
+      // the sizes are compared without one; g++ caches calls with constant arguments and pays more for the two
+      // size() calls here (bench/compile/instruction_counts.sh).
+      if (d.params[i].name.size() != d.params[j].name.size()) continue;
+#endif
       if (same_text(d.params[i].name, d.params[j].name)) {
         report.duplicate_name(static_cast<int>(i), static_cast<int>(j));
         break;
       }
+    }
 }
 
 /// An inferred parameter must be connected, through positive relations of the pre-conditions (directly or via
