@@ -171,40 +171,32 @@ TEST_CASE("limits: files, scenes and headers past their documented size are refu
   CHECK(gen_error("chain.ttl", chain) == dir.file("chain.ttl") +
                                              ": error: an rdfs:subClassOf chain 101 classes deep; the limit is 100 "
                                              "(docs/hardening.md, \"Limits\")\n");
-  // A lattice 20 wide and 50 deep whose classes each have two parents: 1,000 classes, but each is subsumed by
-  // up to 1,000, which the header's list of classes with several parents would write out (ezs::set_joins).
-  std::string lattice = head;
-  for (int layer = 0; layer < 50; ++layer)
-    for (int j = 0; j < 20; ++j) {
-      lattice += "e:L" + std::to_string(layer) + "_" + std::to_string(j) + " a owl:Class";
-      if (layer > 0)
-        lattice += " ; rdfs:subClassOf e:L" + std::to_string(layer - 1) + "_" + std::to_string(j) + ", e:L" +
-                   std::to_string(layer - 1) + "_" + std::to_string((j + 1) % 20);
-      lattice += " .\n";
-    }
-  CHECK(gen_error("lattice.ttl", lattice) ==
-        dir.file("lattice.ttl") +
-            ": error: the classes with several parents are subsumed by more than 100000 classes in all; the limit is "
-            "100000 (docs/hardening.md, \"Limits\")\n");
-  // A lattice 4 wide: few classes subsume each, but the deepest reaches the top along 2^(depth - 1) paths, which
-  // g++ walks. 16 deep it has 524,152 paths in all and is generated; 17 deep, 1,048,432, and it is refused.
-  const auto narrow = [&](int depth) {
+  // A lattice `width` classes wide and `depth` deep, each class with two parents in the layer above.
+  const auto lattice = [&](int width, int depth) {
     std::string ttl = head;
     for (int layer = 0; layer < depth; ++layer)
-      for (int j = 0; j < 4; ++j) {
-        ttl += "e:N" + std::to_string(layer) + "_" + std::to_string(j) + " a owl:Class";
+      for (int j = 0; j < width; ++j) {
+        ttl += "e:L" + std::to_string(layer) + "_" + std::to_string(j) + " a owl:Class";
         if (layer > 0)
-          ttl += " ; rdfs:subClassOf e:N" + std::to_string(layer - 1) + "_" + std::to_string(j) + ", e:N" +
-                 std::to_string(layer - 1) + "_" + std::to_string((j + 1) % 4);
+          ttl += " ; rdfs:subClassOf e:L" + std::to_string(layer - 1) + "_" + std::to_string(j) + ", e:L" +
+                 std::to_string(layer - 1) + "_" + std::to_string((j + 1) % width);
         ttl += " .\n";
       }
     return ttl;
   };
-  dir.write("narrow16.ttl", narrow(16));
+  // 20 wide and 50 deep: 1,000 classes, but each is subsumed by up to 1,000, which the header's list of classes
+  // with several parents would write out (ezs::set_joins).
+  CHECK(gen_error("lattice.ttl", lattice(20, 50)) ==
+        dir.file("lattice.ttl") +
+            ": error: the classes with several parents are subsumed by more than 100000 classes in all; the limit is "
+            "100000 (docs/hardening.md, \"Limits\")\n");
+  // 4 wide: few classes subsume each, but the deepest reaches the top along 2^(depth - 1) paths, which g++ walks.
+  // 16 deep it has 524,152 paths in all and is generated; 17 deep, 1,048,432, and it is refused.
+  dir.write("narrow16.ttl", lattice(4, 16));
   CHECK(ezs_test::run_command(ezs::app::gen_command(),
                               {"--owl", dir.file("narrow16.ttl"), "--out", dir.path.string(), "--quiet"})
             .code == ezs::app::exit_code::ok);
-  CHECK(gen_error("narrow17.ttl", narrow(17)) ==
+  CHECK(gen_error("narrow17.ttl", lattice(4, 17)) ==
         dir.file("narrow17.ttl") +
             ": error: the classes reach their ancestors along more than 1000000 rdfs:subClassOf paths in all (classes "
             "with several parents, stacked); the limit is 1000000 (docs/hardening.md, \"Limits\")\n");
