@@ -61,8 +61,9 @@ struct parent_nodes {
 };
 
 /// Whether every child of a node of kind `k` has run when the node succeeds: a sequence's and a parallel_ff's
-/// children all succeed, a retry_on_fail's child succeeded on its last start. A selector's children after the
-/// first that succeeds, a parallel_fs's that it stopped and a no_fail's that failed part way may not have run.
+/// children all succeed, a retry_on_fail's child succeeded on its last start. A selector succeeds through one
+/// child, known only when it runs (one before it may have failed part way); a parallel_fs stops the others at
+/// the first success; a no_fail's child may have failed part way.
 constexpr bool children_ran_if_succeeded(node_kind k) {
   return is_sequence(k) || k == node_kind::parallel_ff || k == node_kind::retry_on_fail;
 }
