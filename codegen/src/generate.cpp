@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 #include <vector>
 
 #include "ezskiros/codegen/cpp_names.hpp"
@@ -28,79 +29,70 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// The longest rdfs:subClassOf chain, over canonical classes (iteratively: no recursion per level).
-std::size_t subclass_depth(const OntologyModel& model) {
-  std::map<std::string, std::size_t> depth;  // canonical class -> its depth (roots: 1)
-  std::map<std::string, std::size_t> waiting;
+/// The classes of `parents` (each canonical class's direct parents, group_parents) with every class after its
+/// parents: Kahn's algorithm, without recursion, so that a deep ontology cannot overflow the stack. The depth
+/// and path limits below are counted over this order.
+std::vector<std::string> parents_first(const std::map<std::string, std::set<std::string>>& parents) {
+  std::map<std::string, std::size_t> waiting;  // parents not yet in the order
   std::map<std::string, std::vector<std::string>> children;
-  for (const auto& [iri, c] : model.classes) {
-    const std::string& self = model.canonical(iri);
-    waiting.try_emplace(self, 0);
-    for (const auto& p : c.parents)
-      if (const std::string& cp = model.canonical(p); cp != self) {
-        children[cp].push_back(self);
-        ++waiting[self];
-      }
-  }
-  std::vector<std::string> ready;
-  for (const auto& [c, n] : waiting)
-    if (n == 0) ready.push_back(c);
-  for (const auto& c : ready) depth[c] = 1;
-  std::size_t deepest = ready.empty() ? 0 : 1;
-  while (!ready.empty()) {
-    const std::string c = ready.back();
-    ready.pop_back();
-    for (const auto& child : children[c]) {
-      depth[child] = std::max(depth[child], depth[c] + 1);
-      deepest = std::max(deepest, depth[child]);
-      if (--waiting[child] == 0) ready.push_back(child);
+  for (const auto& [c, ps] : parents) {
+    waiting.try_emplace(c, 0);
+    for (const auto& p : ps) {
+      waiting.try_emplace(p, 0);
+      children[p].push_back(c);
+      ++waiting[c];
     }
+  }
+  std::vector<std::string> order;
+  for (const auto& [c, n] : waiting)
+    if (n == 0) order.push_back(c);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    for (const auto& child : children[order[i]])
+      if (--waiting[child] == 0) order.push_back(child);
+  return order;
+}
+
+/// The parents of `c` in `parents`, or none.
+const std::set<std::string>& parents_of(const std::map<std::string, std::set<std::string>>& parents,
+                                        const std::string& c) {
+  static const std::set<std::string> none;
+  const auto it = parents.find(c);
+  return it == parents.end() ? none : it->second;
+}
+
+/// The longest rdfs:subClassOf chain of the header's classes (roots: 1).
+std::size_t subclass_depth(const std::map<std::string, std::set<std::string>>& parents) {
+  std::map<std::string, std::size_t> depth;
+  std::size_t deepest = 0;
+  for (const auto& c : parents_first(parents)) {
+    std::size_t d = 1;
+    for (const auto& p : parents_of(parents, c)) d = std::max(d, depth[p] + 1);
+    deepest = std::max(deepest, depth[c] = d);
   }
   return deepest;
 }
 
 /// How many IRIs the header's list of classes with several parents holds (header_writer's joins()), or the first
 /// count past `limit`.
-std::size_t join_ancestors(const OntologyModel& model, std::size_t limit) {
+std::size_t join_ancestors(const OntologyModel& model, const std::map<std::string, std::set<std::string>>& parents,
+                           std::size_t limit) {
   std::size_t total = 0;
-  for (const auto& [iri, parents] : group_parents(model))
-    if (parents.size() > 1 && (total += model.ancestors(iri).size()) > limit) break;
+  for (const auto& [iri, ps] : parents)
+    if (ps.size() > 1 && (total += model.ancestors(iri).size()) > limit) break;
   return total;
 }
 
-/// How many rdfs:subClassOf paths lead from the header's classes to their ancestors, summed over the classes
-/// (group_parents, the header's inheritance), or the first count past `limit`. g++ walks the base classes of a
-/// class along each path: a lattice of classes with two parents each has 2^depth paths from its deepest class,
-/// and 20 wide and 22 deep took g++ 87 s for 440 classes on 2026-12-22 (clang++ 0.5 s). Counted from the roots
-/// down (as subclass_depth, without recursion): a class has one path through each parent plus each of the
-/// parent's.
-std::size_t inheritance_paths(const OntologyModel& model, std::size_t limit) {
-  const auto parents = group_parents(model);
-  std::map<std::string, std::size_t> waiting;  // parents whose paths are not counted yet
-  std::map<std::string, std::vector<std::string>> children;
-  for (const auto& [iri, ps] : parents) {
-    waiting.try_emplace(iri, 0);
-    for (const auto& p : ps) {
-      waiting.try_emplace(p, 0);
-      children[p].push_back(iri);
-      ++waiting[iri];
-    }
-  }
+/// How many rdfs:subClassOf paths lead from the header's classes to their ancestors, summed over the classes,
+/// or the first count past `limit`. g++ walks the base classes of a class along each path: a lattice of classes
+/// with two parents each has 2^depth paths from its deepest class, and 20 wide and 22 deep took g++ 87 s for 440
+/// classes on 2026-12-22 (clang++ 0.5 s). A class has one path through each parent plus each of the parent's.
+std::size_t inheritance_paths(const std::map<std::string, std::set<std::string>>& parents, std::size_t limit) {
   std::map<std::string, std::size_t> paths;  // class -> paths from it up, saturated at limit + 1
-  std::vector<std::string> ready;
-  for (const auto& [c, n] : waiting)
-    if (n == 0) ready.push_back(c);
   std::size_t total = 0;
-  while (!ready.empty()) {
-    const std::string c = ready.back();
-    ready.pop_back();
-    const std::size_t here = paths[c];
-    if ((total += here) > limit) return limit + 1;
-    for (const auto& child : children[c]) {
-      std::size_t& theirs = paths[child];
-      theirs = std::min(limit + 1, theirs + 1 + here);
-      if (--waiting[child] == 0) ready.push_back(child);
-    }
+  for (const auto& c : parents_first(parents)) {
+    std::size_t here = 0;
+    for (const auto& p : parents_of(parents, c)) here = std::min(limit + 1, here + 1 + paths[p]);
+    if ((total += paths[c] = here) > limit) return limit + 1;
   }
   return total;
 }
@@ -112,14 +104,15 @@ void check_generation_limits(const OntologyModel& model, const std::string& firs
     throw InputError({first_file, 0}, "the ontology has " + std::to_string(entities) +
                                           " classes and properties, too many for one header; " +
                                           limits::limit_text(limits::generated_entities));
-  if (const std::size_t d = subclass_depth(model); d > limits::subclass_depth)
+  const auto parents = group_parents(model);  // the header's inheritance, which the other limits are about
+  if (const std::size_t d = subclass_depth(parents); d > limits::subclass_depth)
     throw InputError({first_file, 0}, "an rdfs:subClassOf chain " + std::to_string(d) + " classes deep; " +
                                           limits::limit_text(limits::subclass_depth));
-  if (const std::size_t n = join_ancestors(model, limits::join_ancestors); n > limits::join_ancestors)
+  if (const std::size_t n = join_ancestors(model, parents, limits::join_ancestors); n > limits::join_ancestors)
     throw InputError({first_file, 0}, "the classes with several parents are subsumed by more than " +
                                           std::to_string(limits::join_ancestors) + " classes in all; " +
                                           limits::limit_text(limits::join_ancestors));
-  if (inheritance_paths(model, limits::inheritance_paths) > limits::inheritance_paths)
+  if (inheritance_paths(parents, limits::inheritance_paths) > limits::inheritance_paths)
     throw InputError({first_file, 0}, "the classes reach their ancestors along more than " +
                                           std::to_string(limits::inheritance_paths) +
                                           " rdfs:subClassOf paths in all (classes with several parents, stacked); " +
