@@ -164,6 +164,20 @@ struct GraspOutOfNested : ezs::Skill<GraspOutOfNested> {
   static constexpr unsigned outer_grasp_line = __LINE__ - 2;
 };
 
+// After a grasp, every alternative of the selector needs the gripper empty: the selector always fails. Not checked
+// here (it does not compile), but by the test.
+struct GraspAgainSomehow : ezs::Skill<GraspAgainSomehow> {
+  static constexpr std::string_view name = "grasp_again_somehow";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Grasp>(),
+                         ezs::selector(ezs::child<Grasp>(), ezs::retry_on_fail(1, ezs::child<Grasp>())));
+  }
+  static constexpr unsigned alternatives_line = __LINE__ - 2;
+};
+
 // Classes neither of which subsumes the other can still have an element in common, of a class below both:
 // cora:Robot is a sumo:Agent and a sumo:Device. A parent's agent binds a child's device, by remap and by name.
 struct UseDevice : ezs::Skill<UseDevice> {
@@ -338,6 +352,46 @@ TEST_CASE("the sibling rule compares a nested sequence's children with the sibli
   ezs::any_tree maybe = ezs::tree_of<GraspOutOfNested>();
   maybe.nodes[1].kind = ezs::node_kind::selector;
   CHECK(ezs::check_tree(ezs::trace_of<GraspOutOfNested>(), maybe.view()).empty());
+}
+
+TEST_CASE(
+    "the sibling rule: a selector whose every alternative is contradicted, a parallel_ff with one child that is") {
+  const ezs::skill_info& parent = ezs::trace_of<GraspAgainSomehow>();
+  const ezs::any_tree tree = ezs::tree_of<GraspAgainSomehow>();
+  REQUIRE(tree.nodes.size() == 6);  // sequence, grasp, selector, grasp, retry_on_fail, grasp
+  const std::string message = "skill 'grasp_again_somehow': child 'grasp' pre-condition 1 (on 'Gripper', line " +
+                              std::to_string(ezs::trace_of<Grasp>().sets[0][0].at.line) +
+                              ") contradicts post-condition 1 of the earlier sibling 'grasp' (line " +
+                              std::to_string(ezs::trace_of<Grasp>().sets[2][0].at.line) +
+                              ") [docs/troubleshooting.md#sibling-contradiction]";
+  // Reported once, at the first alternative.
+  const auto both = ezs::check_tree(parent, tree.view());
+  REQUIRE(both.size() == 1);
+  CHECK(both[0].code == "sibling-contradiction");
+  CHECK(both[0].line == GraspAgainSomehow::alternatives_line);
+  CHECK(both[0].message == message);
+  ezs::any_tree star = tree;
+  star.nodes[2].kind = ezs::node_kind::selector_star;
+  CHECK(ezs::check_tree(parent, star.view()).size() == 1);
+  // An alternative that may succeed: a drop (the gripper holds the object), or a no_fail.
+  ezs::any_tree drop = tree;
+  drop.nodes[5].skill = &ezs::trace_of<Drop>();
+  CHECK(ezs::check_tree(parent, drop.view()).empty());
+  ezs::any_tree no_fail = tree;
+  no_fail.nodes[4].kind = ezs::node_kind::no_fail;
+  CHECK(ezs::check_tree(parent, no_fail.view()).empty());
+  // A parallel_ff fails with its first failing child: each contradicted one is reported.
+  ezs::any_tree all = tree;
+  all.nodes[2].kind = ezs::node_kind::parallel_ff;
+  const auto parallel = ezs::check_tree(parent, all.view());
+  REQUIRE(parallel.size() == 2);
+  CHECK(parallel[0].message == message);
+  CHECK(parallel[1].message == message);
+  drop.nodes[2].kind = ezs::node_kind::parallel_ff;
+  REQUIRE(ezs::check_tree(parent, drop.view()).size() == 1);
+  // A parallel_fs ends with whichever child finishes first: not compared.
+  all.nodes[2].kind = ezs::node_kind::parallel_fs;
+  CHECK(ezs::check_tree(parent, all.view()).empty());
 }
 
 TEST_CASE("classes that meet below both can be bound to each other, classes that do not cannot") {

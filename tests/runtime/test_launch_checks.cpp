@@ -259,6 +259,28 @@ TEST_CASE("task: the sibling rule compares the children of a nested sequence wit
   CHECK(nested.report.problems.size() == 1);
 }
 
+TEST_CASE("task: a selector whose every alternative an earlier sibling contradicts always fails") {
+  // Two places of the cup just placed (libxml2 numbers the first line 7): neither can start, reported once.
+  const auto both = run_checks(demo_scene(),
+                               with_third_child("<selector>\n      " + place("skiros:Product-9") + "\n      " +
+                                                place("skiros:Product-9") + "\n    </selector>"),
+                               "sibling_selector");
+  const auto& p = both.only("sibling-contradiction");
+  CHECK(p.line == 7);
+  CHECK(p.message ==
+        "task 'demo': child 'place' pre-condition 5 (on 'Gripper', line 63) contradicts post-condition 2 of the "
+        "earlier sibling 'place' (line 66) [docs/troubleshooting.md#sibling-contradiction]");
+  CHECK(both.report.problems.size() == 1);
+  // A pick as the second alternative can start: the selector may succeed.
+  const auto either = run_checks(
+      demo_scene(),
+      with_third_child("<selector>\n      " + place("skiros:Product-9") +
+                       "\n      <skill type=\"pick\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>"
+                       "\n    </selector>"),
+      "sibling_selector_pick");
+  CHECK(ezs::runtime::format_text(either.report) == "0 error(s), 0 warning(s)\n");
+}
+
 TEST_CASE("task: a task parameter of an incompatible class") {
   const std::string task =
       "<task name=\"t\">\n  <param name=\"Gripper\" type=\"skiros:Location\" value=\"skiros:TableSpot-6\"/>\n"

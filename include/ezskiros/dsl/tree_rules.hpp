@@ -317,6 +317,90 @@ constexpr void list_posts(const tree_view& t, const parent_terms& terms, int s, 
   }
 }
 
+/// A pre-condition is contradicted when the latest earlier post-condition about the same statement, about the
+/// same elements, guarantees it false: the child fails as it starts.
+struct contradiction_found {
+  int pre = -1;       // the pre-condition of the child, -1 if none (from `from` on) is contradicted
+  std::size_t entry;  // the posts entry that contradicts it
+};
+
+/// The first top-level pre-condition of skill node `child`, from index `from` on, that the post-conditions listed
+/// so far (posts, `count` of them) contradict.
+constexpr contradiction_found next_contradicted_pre(const tree_view& t, const parent_terms& terms, int child,
+                                                    const posted* posts, std::size_t count, std::size_t from) {
+  const node_record& n = t.nodes[child];
+  for (std::size_t k = from; k < n.skill->set_sizes[0]; ++k) {
+    const condition_record& pre = n.skill->sets[0][k];
+    if (pre.kind == condition_kind::any_of) {
+      k += pre.alternatives;  // a disjunction requires none alone
+      continue;
+    }
+    const int subject = terms(child, pre.subject);
+    if (subject == kUnbound) continue;
+    const int object = terms(child, pre.object);
+    for (std::size_t e = count; e-- > 0;) {
+      const posted& p = posts[e];
+      if (p.subject != subject) continue;
+      const node_record& en = t.nodes[p.node];
+      const condition_record& post = en.skill->sets[2][p.post];
+      if (!same_statement_as(pre, subject, object, post, subject, p.object) ||
+          (subject == kConstant && !same_element(t, n, pre.subject, subject, en, post.subject, p.subject)) ||
+          (pre.kind == condition_kind::relation && !same_element(t, n, pre.object, object, en, post.object, p.object)))
+        continue;
+      if (p.guaranteed && polarity(post) != polarity(pre)) return {static_cast<int>(k), e};
+      break;
+    }
+  }
+  return {-1, 0};
+}
+
+/// Reports each pre-condition of skill node `child` that the post-conditions listed so far contradict.
+template <class Reporter>
+constexpr void report_contradicted_pres(const tree_view& t, const parent_terms& terms, int child, const posted* posts,
+                                        std::size_t count, Reporter& report) {
+  for (contradiction_found f = next_contradicted_pre(t, terms, child, posts, count, 0); f.pre >= 0;
+       f = next_contradicted_pre(t, terms, child, posts, count, static_cast<std::size_t>(f.pre) + 1))
+    report.sibling_contradiction(child, t.nodes[child].skill->sets[0][f.pre].subject, posts[f.entry].node, f.pre,
+                                 posts[f.entry].post);
+}
+
+/// A child of a sequence that is neither a skill nor a sequence, compared with what the siblings before it posted:
+/// - a parallel_ff fails when one of its children fails: each skill among its children (or under a retry_on_fail
+///   there) whose pre-condition is contradicted is reported;
+/// - a selector fails when all of its children fail: when every child is such a skill and each has a contradicted
+///   pre-condition, the first child's is reported. A child that is not a skill may succeed, so nothing is.
+/// A parallel_fs ends with the status of whichever child finishes first, and a no_fail never fails: neither is
+/// compared. Their children's post-conditions are listed by compare_children as statements it may change.
+template <class Reporter>
+constexpr void compare_processor(const tree_view& t, const parent_terms& terms, int node, const posted* posts,
+                                 std::size_t count, Reporter& report) {
+  const node_kind kind = t.nodes[node].kind;
+  const bool selector = kind == node_kind::selector || kind == node_kind::selector_star;
+  if (!selector && kind != node_kind::parallel_ff) return;
+  int first = -1;  // a selector's first child, when each of its children is contradicted
+  contradiction_found first_found{};
+  for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
+    const int child = skill_run_by(t, c);
+    if (child < 0) {
+      if (selector) return;  // it may succeed
+      continue;
+    }
+    if (!selector) {
+      report_contradicted_pres(t, terms, child, posts, count, report);
+      continue;
+    }
+    const contradiction_found f = next_contradicted_pre(t, terms, child, posts, count, 0);
+    if (f.pre < 0) return;  // this child may succeed
+    if (first < 0) {
+      first = child;
+      first_found = f;
+    }
+  }
+  if (first >= 0)
+    report.sibling_contradiction(first, t.nodes[first].skill->sets[0][first_found.pre].subject,
+                                 posts[first_found.entry].node, first_found.pre, posts[first_found.entry].post);
+}
+
 /// Compares the children of sequence `seq` (its subtree ends before node `seq_end`) in order, with `posts` holding
 /// what the siblings before them posted (check_sibling_contradictions). A nested sequence's children run in the
 /// same order as the enclosing one's, each only after the one before succeeded: they are compared as if written
@@ -332,36 +416,16 @@ constexpr void compare_children(const tree_view& t, const parent_terms& terms, i
         compare_children(t, terms, c, end, posts, count, report);
         continue;
       }
+      compare_processor(t, terms, c, posts, count, report);
       // guarantees nothing, may change what its skills mention
       for (int s = c + 1; s < end; ++s)
         if (t.nodes[s].kind == node_kind::skill) list_posts(t, terms, s, false, posts, count);
       continue;
     }
-    const node_record& n = t.nodes[child];
-    for (std::size_t k = 0; k < n.skill->set_sizes[0]; ++k) {
-      const condition_record& pre = n.skill->sets[0][k];
-      if (pre.kind == condition_kind::any_of) {
-        k += pre.alternatives;  // a disjunction requires none alone
-        continue;
-      }
-      const int subject = terms(child, pre.subject);
-      if (subject == kUnbound) continue;
-      const int object = terms(child, pre.object);
-      for (std::size_t e = count; e-- > 0;) {
-        const posted& p = posts[e];
-        if (p.subject != subject) continue;
-        const node_record& en = t.nodes[p.node];
-        const condition_record& post = en.skill->sets[2][p.post];
-        if (!same_statement_as(pre, subject, object, post, subject, p.object) ||
-            (subject == kConstant && !same_element(t, n, pre.subject, subject, en, post.subject, p.subject)) ||
-            (pre.kind == condition_kind::relation &&
-             !same_element(t, n, pre.object, object, en, post.object, p.object)))
-          continue;
-        if (p.guaranteed && polarity(post) != polarity(pre))
-          report.sibling_contradiction(child, pre.subject, p.node, static_cast<int>(k), p.post);
-        break;
-      }
-    }
+    for (contradiction_found f = next_contradicted_pre(t, terms, child, posts, count, 0); f.pre >= 0;
+         f = next_contradicted_pre(t, terms, child, posts, count, static_cast<std::size_t>(f.pre) + 1))
+      report.sibling_contradiction(child, t.nodes[child].skill->sets[0][f.pre].subject, posts[f.entry].node, f.pre,
+                                   posts[f.entry].post);
     list_posts(t, terms, child, true, posts, count);
   }
 }
@@ -370,9 +434,10 @@ constexpr void compare_children(const tree_view& t, const parent_terms& terms, i
 /// the same elements, guarantees false in its post-conditions: the sequence always fails there.
 /// - A child is a skill, or one under retry_on_fail (skill_run_by). The children of a nested sequence are
 ///   compared as the enclosing sequence's (compare_children); tree() checks only the outermost of nested
-///   sequences. Any other child (a selector, a parallel, a no_fail whose skill may fail and report success)
-///   guarantees nothing, but what its skills' post-conditions mention it may change: a later pre-condition on
-///   that is not compared with the siblings before it.
+///   sequences. A selector or a parallel_ff that fails as it starts is reported (compare_processor). Any other
+///   child (a selector, a parallel, a no_fail whose skill may fail and report success) guarantees nothing, but
+///   what its skills' post-conditions mention it may change: a later pre-condition on that is not compared with
+///   the siblings before it.
 /// - Top-level pre-conditions only: a disjunction requires none of its alternatives alone. A disjunction among
 ///   the post-conditions guarantees none of its alternatives and may change each.
 /// - Conditions are compared in the parent's terms. A subject is compared when the parent gives it: a parent
