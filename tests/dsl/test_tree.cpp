@@ -380,15 +380,19 @@ TEST_CASE(
   ezs::any_tree no_fail = tree;
   no_fail.nodes[4].kind = ezs::node_kind::no_fail;
   CHECK(ezs::check_tree(parent, no_fail.view()).empty());
-  // A parallel_ff fails with its first failing child: each contradicted one is reported.
+  // A parallel_ff fails with its first failing child. Its children start in order within one tick: the second
+  // grasp is compared with what the first may change, and is not reported; after a drop it is not either.
   ezs::any_tree all = tree;
   all.nodes[2].kind = ezs::node_kind::parallel_ff;
   const auto parallel = ezs::check_tree(parent, all.view());
-  REQUIRE(parallel.size() == 2);
+  REQUIRE(parallel.size() == 1);
+  CHECK(parallel[0].line == GraspAgainSomehow::alternatives_line);
   CHECK(parallel[0].message == message);
-  CHECK(parallel[1].message == message);
   drop.nodes[2].kind = ezs::node_kind::parallel_ff;
-  REQUIRE(ezs::check_tree(parent, drop.view()).size() == 1);
+  CHECK(ezs::check_tree(parent, drop.view()).size() == 1);  // the grasp, before the drop
+  ezs::any_tree drop_first = all;
+  drop_first.nodes[3].skill = &ezs::trace_of<Drop>();
+  CHECK(ezs::check_tree(parent, drop_first.view()).empty());
   // A parallel_fs ends with whichever child finishes first: not compared.
   all.nodes[2].kind = ezs::node_kind::parallel_fs;
   CHECK(ezs::check_tree(parent, all.view()).empty());

@@ -364,41 +364,58 @@ constexpr void report_contradicted_pres(const tree_view& t, const parent_terms& 
                                  posts[f.entry].post);
 }
 
-/// A child of a sequence that is neither a skill nor a sequence, compared with what the siblings before it posted:
-/// - a parallel_ff fails when one of its children fails: each skill among its children (or under a retry_on_fail
-///   there) whose pre-condition is contradicted is reported;
-/// - a selector fails when all of its children fail: when every child is such a skill and each has a contradicted
-///   pre-condition, the first child's is reported. A child that is not a skill may succeed, so nothing is.
-/// A parallel_fs ends with the status of whichever child finishes first, and a no_fail never fails: neither is
-/// compared. Their children's post-conditions are listed by compare_children as statements it may change.
+/// Lists the post-conditions of the skill nodes in [from, end) as statements they may change (list_posts).
+constexpr void list_may_change(const tree_view& t, const parent_terms& terms, int from, int end, posted* posts,
+                               std::size_t& count) {
+  for (int s = from; s < end; ++s)
+    if (t.nodes[s].kind == node_kind::skill) list_posts(t, terms, s, false, posts, count);
+}
+
+/// A child of a sequence that is neither a skill nor a sequence (its subtree ends before node `end`), compared with
+/// what the siblings before it posted; then what its skills post is listed as statements it may change. It
+/// guarantees none of them: a no_fail's skill may fail and report success, a selector's or a parallel's children
+/// may not all run.
+/// - A selector fails when all of its children fail: when every child is a skill (or one under retry_on_fail)
+///   with a contradicted pre-condition, the first child's is reported. A child that fails as it starts changes
+///   nothing, so each is compared with the same siblings.
+/// - A parallel_ff fails with its first failing child. Its children start in order within one tick, and one that
+///   started may have changed what it mentions already: each is compared with the siblings before the parallel
+///   and with what the children before it may change.
+/// - A parallel_fs ends with the status of whichever child finishes first, and a no_fail never fails: they are
+///   not compared.
 template <class Reporter>
-constexpr void compare_processor(const tree_view& t, const parent_terms& terms, int node, const posted* posts,
-                                 std::size_t count, Reporter& report) {
+constexpr void compare_processor(const tree_view& t, const parent_terms& terms, int node, int end, posted* posts,
+                                 std::size_t& count, Reporter& report) {
   const node_kind kind = t.nodes[node].kind;
-  const bool selector = kind == node_kind::selector || kind == node_kind::selector_star;
-  if (!selector && kind != node_kind::parallel_ff) return;
-  int first = -1;  // a selector's first child, when each of its children is contradicted
-  contradiction_found first_found{};
-  for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
-    const int child = skill_run_by(t, c);
-    if (child < 0) {
-      if (selector) return;  // it may succeed
-      continue;
+  if (kind == node_kind::parallel_ff) {
+    for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
+      if (const int child = skill_run_by(t, c); child >= 0)
+        report_contradicted_pres(t, terms, child, posts, count, report);
+      list_may_change(t, terms, c, t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : end, posts, count);
     }
-    if (!selector) {
-      report_contradicted_pres(t, terms, child, posts, count, report);
-      continue;
-    }
-    const contradiction_found f = next_contradicted_pre(t, terms, child, posts, count, 0);
-    if (f.pre < 0) return;  // this child may succeed
-    if (first < 0) {
-      first = child;
-      first_found = f;
-    }
+    return;
   }
-  if (first >= 0)
-    report.sibling_contradiction(first, t.nodes[first].skill->sets[0][first_found.pre].subject,
-                                 posts[first_found.entry].node, first_found.pre, posts[first_found.entry].post);
+  if (kind == node_kind::selector || kind == node_kind::selector_star) {
+    int first = -1;  // the first child, while each child so far is contradicted
+    contradiction_found first_found{};
+    for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
+      const int child = skill_run_by(t, c);
+      const contradiction_found f =
+          child >= 0 ? next_contradicted_pre(t, terms, child, posts, count, 0) : contradiction_found{};
+      if (f.pre < 0) {  // this child may succeed
+        first = -1;
+        break;
+      }
+      if (first < 0) {
+        first = child;
+        first_found = f;
+      }
+    }
+    if (first >= 0)
+      report.sibling_contradiction(first, t.nodes[first].skill->sets[0][first_found.pre].subject,
+                                   posts[first_found.entry].node, first_found.pre, posts[first_found.entry].post);
+  }
+  list_may_change(t, terms, node + 1, end, posts, count);
 }
 
 /// Compares the children of sequence `seq` (its subtree ends before node `seq_end`) in order, with `posts` holding
@@ -412,20 +429,13 @@ constexpr void compare_children(const tree_view& t, const parent_terms& terms, i
     const int child = t.nodes[c].kind == node_kind::skill ? c : skill_run_by(t, c);
     if (child < 0) {
       const int end = t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : seq_end;
-      if (is_sequence(t.nodes[c].kind)) {
+      if (is_sequence(t.nodes[c].kind))
         compare_children(t, terms, c, end, posts, count, report);
-        continue;
-      }
-      compare_processor(t, terms, c, posts, count, report);
-      // guarantees nothing, may change what its skills mention
-      for (int s = c + 1; s < end; ++s)
-        if (t.nodes[s].kind == node_kind::skill) list_posts(t, terms, s, false, posts, count);
+      else
+        compare_processor(t, terms, c, end, posts, count, report);
       continue;
     }
-    for (contradiction_found f = next_contradicted_pre(t, terms, child, posts, count, 0); f.pre >= 0;
-         f = next_contradicted_pre(t, terms, child, posts, count, static_cast<std::size_t>(f.pre) + 1))
-      report.sibling_contradiction(child, t.nodes[child].skill->sets[0][f.pre].subject, posts[f.entry].node, f.pre,
-                                   posts[f.entry].post);
+    report_contradicted_pres(t, terms, child, posts, count, report);
     list_posts(t, terms, child, true, posts, count);
   }
 }
@@ -434,10 +444,10 @@ constexpr void compare_children(const tree_view& t, const parent_terms& terms, i
 /// the same elements, guarantees false in its post-conditions: the sequence always fails there.
 /// - A child is a skill, or one under retry_on_fail (skill_run_by). The children of a nested sequence are
 ///   compared as the enclosing sequence's (compare_children); tree() checks only the outermost of nested
-///   sequences. A selector or a parallel_ff that fails as it starts is reported (compare_processor). Any other
-///   child (a selector, a parallel, a no_fail whose skill may fail and report success) guarantees nothing, but
-///   what its skills' post-conditions mention it may change: a later pre-condition on that is not compared with
-///   the siblings before it.
+///   sequences. Any other child (a selector, a parallel, a no_fail whose skill may fail and report success)
+///   guarantees nothing, but what its skills' post-conditions mention it may change: a later pre-condition on
+///   that is not compared with the siblings before it. A selector or a parallel_ff that always fails as it
+///   starts is reported (compare_processor).
 /// - Top-level pre-conditions only: a disjunction requires none of its alternatives alone. A disjunction among
 ///   the post-conditions guarantees none of its alternatives and may change each.
 /// - Conditions are compared in the parent's terms. A subject is compared when the parent gives it: a parent
