@@ -212,16 +212,21 @@ static std::string place(const std::string& object, const std::string& gripper =
          "\" PlacingLocation=\"skiros:TableSpot-7\"/>";
 }
 
-TEST_CASE("task: an earlier sibling's post-condition contradicts a pre-condition, on elements the task names") {
-  // place, then place the same cup with the same gripper again: the first place leaves the gripper empty.
-  const auto r = run_checks(demo_scene(), with_third_child(place("skiros:Product-9")), "sibling_named");
+// The one problem of a task whose second place of the cup, at task line `line`, comes after the first: the
+// first place leaves the gripper empty.
+static void check_place_after_place(const ezs_test::LaunchRun& r, int line) {
   const auto& p = r.only("sibling-contradiction");
   CHECK(p.file == r.task_file);
-  CHECK(p.line == 6);
+  CHECK(p.line == line);
   CHECK(p.message ==
         "task 'demo': child 'place' pre-condition 5 (on 'Gripper', line 63) contradicts post-condition 2 of the "
         "earlier sibling 'place' (line 66) [docs/troubleshooting.md#sibling-contradiction]");
   CHECK(r.report.problems.size() == 1);
+}
+
+TEST_CASE("task: an earlier sibling's post-condition contradicts a pre-condition, on elements the task names") {
+  // place, then place the same cup with the same gripper again: the first place leaves the gripper empty.
+  check_place_after_place(run_checks(demo_scene(), with_third_child(place("skiros:Product-9")), "sibling_named"), 6);
 }
 
 TEST_CASE("task: the sibling rule compares named elements by id, and the latest earlier sibling decides") {
@@ -251,12 +256,7 @@ TEST_CASE("task: the sibling rule compares the children of a nested sequence wit
   const auto nested =
       run_checks(demo_scene(), with_third_child("<sequence>\n      " + place("skiros:Product-9") + "\n    </sequence>"),
                  "sibling_nested");
-  const auto& p = nested.only("sibling-contradiction");
-  CHECK(p.line == 7);
-  CHECK(p.message ==
-        "task 'demo': child 'place' pre-condition 5 (on 'Gripper', line 63) contradicts post-condition 2 of the "
-        "earlier sibling 'place' (line 66) [docs/troubleshooting.md#sibling-contradiction]");
-  CHECK(nested.report.problems.size() == 1);
+  check_place_after_place(nested, 7);
 }
 
 TEST_CASE("task: a selector whose every alternative an earlier sibling contradicts always fails") {
@@ -265,12 +265,7 @@ TEST_CASE("task: a selector whose every alternative an earlier sibling contradic
                                with_third_child("<selector>\n      " + place("skiros:Product-9") + "\n      " +
                                                 place("skiros:Product-9") + "\n    </selector>"),
                                "sibling_selector");
-  const auto& p = both.only("sibling-contradiction");
-  CHECK(p.line == 7);
-  CHECK(p.message ==
-        "task 'demo': child 'place' pre-condition 5 (on 'Gripper', line 63) contradicts post-condition 2 of the "
-        "earlier sibling 'place' (line 66) [docs/troubleshooting.md#sibling-contradiction]");
-  CHECK(both.report.problems.size() == 1);
+  check_place_after_place(both, 7);
   // A pick as the second alternative can start: the selector may succeed.
   const auto either = run_checks(
       demo_scene(),
