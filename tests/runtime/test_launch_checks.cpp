@@ -276,6 +276,36 @@ TEST_CASE("task: a selector whose every alternative an earlier sibling contradic
   CHECK(ezs::runtime::format_text(either.report) == "0 error(s), 0 warning(s)\n");
 }
 
+TEST_CASE("task: the sibling rule takes a task parameter, its value and the value's IRI for one element") {
+  // The gripper of the second place written three ways: as the element id, as another task parameter with
+  // the same value, as the id's IRI. Each is the gripper the first place (given $Hand) left empty, at line 6.
+  const auto task = [](const std::string& second) {
+    return "<task name=\"demo\">\n"
+           "  <param name=\"Hand\" type=\"rparts:GripperEffector\" value=\"rparts:GripperEffector-5\"/>\n"
+           "  <param name=\"Also\" type=\"rparts:GripperEffector\" value=\"rparts:GripperEffector-5\"/>\n"
+           "  <sequence_star>\n"
+           "    " +
+           place("skiros:Product-9", "$Hand") + "\n    " + second +
+           "\n  </sequence_star>\n"
+           "</task>\n";
+  };
+  check_place_after_place(run_checks(demo_scene(), task(place("skiros:Product-9")), "sibling_value"), 6);
+  check_place_after_place(run_checks(demo_scene(), task(place("skiros:Product-9", "$Also")), "sibling_same_value"), 6);
+  // The first place with the id and the second with its IRI, no task parameter involved.
+  const std::string iri = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5";
+  check_place_after_place(run_checks(demo_scene(), with_third_child(place("skiros:Product-9", iri)), "sibling_iri"), 6);
+  // Another gripper, by parameter: no contradiction.
+  const std::string spare =
+      "\nrparts:GripperEffector-21 a rparts:GripperEffector, owl:NamedIndividual ;\n    rdfs:label \"spare\" ;\n"
+      "    sumo:part rparts:ArmDevice-3 ;\n    skiros:ContainerState \"Empty\"^^xsd:string .\n";
+  const auto other = run_checks(
+      demo_scene() + spare,
+      replaced(task(place("skiros:Product-9", "$Also")), "value=\"rparts:GripperEffector-5\"/>\n  <sequence_star>",
+               "value=\"rparts:GripperEffector-21\"/>\n  <sequence_star>"),
+      "sibling_other_value");
+  CHECK(ezs::runtime::format_text(other.report) == "0 error(s), 0 warning(s)\n");
+}
+
 TEST_CASE("task: a task parameter of an incompatible class") {
   const std::string task =
       "<task name=\"t\">\n  <param name=\"Gripper\" type=\"skiros:Location\" value=\"skiros:TableSpot-6\"/>\n"

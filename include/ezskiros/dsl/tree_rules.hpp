@@ -169,20 +169,43 @@ struct transient_array {
 /// Every skill node's parameters in the parent's terms (parent_of), computed once per tree: the sibling rule
 /// asks for them pairwise, and parent_of compares names, which constant evaluation pays for each time. The
 /// table is sized to the tree.
+///
+/// The sibling rule compares elements (element()). At compile time they are the parent's terms. At launch a
+/// task's reporter may say which terms name one element (`int element_term(int node, int param, int term)`): two
+/// task parameters with the same value, an element id written as an argument and a task parameter with it as
+/// value, two spellings of one id (an id no task parameter has gets a term of its own past the parent's
+/// parameters, which only the sibling rule compares). The other rules keep the terms as written: a binding names
+/// the parameter it binds.
 class parent_terms {
  public:
-  constexpr parent_terms(const description_view& parent, const tree_view& t)
-      : first_(t.node_count + 1), terms_(offsets(t, first_.items)) {
+  template <class Reporter>
+  constexpr parent_terms(const description_view& parent, const tree_view& t, Reporter& report)
+      : first_(t.node_count + 1),
+        terms_(offsets(t, first_.items) * (says_elements<Reporter> ? 2 : 1)),
+        element_items_(terms_.items + (says_elements<Reporter> ? first_.items[t.node_count] : 0)) {
     for (std::size_t i = 0; i < t.node_count; ++i)
-      for (int p = 0; p < first_.items[i + 1] - first_.items[i]; ++p)
+      for (int p = 0; p < first_.items[i + 1] - first_.items[i]; ++p) {
         terms_.items[first_.items[i] + p] = parent_of(parent, t, t.nodes[i], p);
+        if constexpr (says_elements<Reporter>)
+          element_items_[first_.items[i] + p] =
+              report.element_term(static_cast<int>(i), p, terms_.items[first_.items[i] + p]);
+      }
   }
   /// parent_of for parameter `param` of skill node `node`; a condition's absent subject or object (< 0) stays.
   [[nodiscard]] constexpr int operator()(int node, int param) const {
     return param >= 0 ? terms_.items[first_.items[node] + param] : param;
   }
+  /// The same, as the element it names (the class comment).
+  [[nodiscard]] constexpr int element(int node, int param) const {
+    return param >= 0 ? element_items_[first_.items[node] + param] : param;
+  }
 
  private:
+  template <class Reporter>
+  static constexpr bool says_elements = requires(Reporter& r) {
+    r.element_term(0, 0, 0);
+  };
+
   /// Fills `first` with where each node's parameters start in the table, and returns the table's size.
   static constexpr std::size_t offsets(const tree_view& t, int* first) {
     int total = 0;
@@ -196,7 +219,8 @@ class parent_terms {
   }
 
   transient_array<int> first_;  // declared before terms_: offsets() fills it
-  transient_array<int> terms_;
+  transient_array<int> terms_;  // the terms, then (for a reporter that says which name one element) the elements
+  int* element_items_;          // where the elements start in terms_: the terms themselves if the reporter does not say
 };
 
 template <class Reporter>
@@ -312,8 +336,9 @@ constexpr void list_posts(const tree_view& t, const parent_terms& terms, int s, 
       alternatives_end = q + 1 + post.alternatives;
       continue;
     }
-    if (const int subject = terms(s, post.subject); subject != kUnbound)
-      posts[count++] = {s, static_cast<int>(q), subject, terms(s, post.object), guaranteed && q >= alternatives_end};
+    if (const int subject = terms.element(s, post.subject); subject != kUnbound)
+      posts[count++] = {s, static_cast<int>(q), subject, terms.element(s, post.object),
+                        guaranteed && q >= alternatives_end};
   }
 }
 
@@ -335,9 +360,9 @@ constexpr contradiction_found next_contradicted_pre(const tree_view& t, const pa
       k += pre.alternatives;  // a disjunction requires none alone
       continue;
     }
-    const int subject = terms(child, pre.subject);
+    const int subject = terms.element(child, pre.subject);
     if (subject == kUnbound) continue;
-    const int object = terms(child, pre.object);
+    const int object = terms.element(child, pre.object);
     for (std::size_t e = count; e-- > 0;) {
       const posted& p = posts[e];
       if (p.subject != subject) continue;
@@ -498,7 +523,7 @@ constexpr void check_structure(const tree_view& t, Reporter& report) {
 template <class Reporter>
 constexpr void tree(const description_view& parent, const tree_view& t, Reporter& report) {
   const parent_nodes parents(t);
-  const parent_terms terms(parent, t);
+  const parent_terms terms(parent, t, report);
   for (std::size_t i = 0; i < t.node_count; ++i) {
     const int n = static_cast<int>(i);
     if (t.nodes[i].kind == node_kind::skill) check_child_bindings(parent, t, parents, terms, n, report);
