@@ -90,6 +90,11 @@ class tree_reporter {
 
   [[nodiscard]] const std::vector<description_problem>& problems() const { return problems_; }
 
+ protected:
+  /// The tree the rules run on, for a reporter that says more about it (a task's: which arguments name one
+  /// element).
+  [[nodiscard]] const tree_view& tree() const { return tree_; }
+
  private:
   std::string_view parent_name_;
   std::string_view parent_kind_;

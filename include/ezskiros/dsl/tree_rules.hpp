@@ -476,8 +476,9 @@ constexpr void compare_children(const tree_view& t, const parent_terms& terms, i
 /// - Top-level pre-conditions only: a disjunction requires none of its alternatives alone. A disjunction among
 ///   the post-conditions guarantees none of its alternatives and may change each.
 /// - Conditions are compared in the parent's terms. A subject is compared when the parent gives it: a parent
-///   parameter, or a constant (a task file's element id, compared by same_element); a parameter the parent
-///   leaves unbound is skipped.
+///   parameter, or a constant (a configured element, compared by same_element); a parameter the parent leaves
+///   unbound is skipped. At launch a task file's arguments are compared by the element they name
+///   (parent_terms::element).
 /// One pass over the children in order lists each post-condition about such a subject once, with its terms; each
 /// pre-condition reads that list from its end and stops at the latest match, instead of walking every earlier
 /// sibling's post-conditions.

@@ -24,7 +24,7 @@ class TaskTreeReporter : public tree_reporter {
  public:
   TaskTreeReporter(std::string_view task, const description_view& parent, const tree_view& t,
                    const std::vector<std::string>& param_iris, const WorldModel& world)
-      : tree_reporter(task, parent, t, "task"), view_(t), world_(world), next_id_(static_cast<int>(param_iris.size())) {
+      : tree_reporter(task, parent, t, "task"), world_(world), next_id_(static_cast<int>(param_iris.size())) {
     for (std::size_t i = 0; i < param_iris.size(); ++i)
       same_as_.push_back(param_iris[i].empty() ? static_cast<int>(i)
                                                : by_iri_.try_emplace(param_iris[i], static_cast<int>(i)).first->second);
@@ -36,7 +36,7 @@ class TaskTreeReporter : public tree_reporter {
   [[nodiscard]] int element_term(int node, int param, int term) {
     if (term >= 0) return same_as_[static_cast<std::size_t>(term)];
     if (term != rules::kConstant) return term;
-    const binding_record* b = rules::binding_for(view_, view_.nodes[node], param);
+    const binding_record* b = rules::binding_for(tree(), tree().nodes[node], param);
     if (b == nullptr || b->kind != binding_kind::specify_element) return term;
     std::string iri = world_.expand(std::string(b->element));
     if (iri.empty()) return term;  // an unknown prefix: reported by the argument checks
@@ -46,7 +46,6 @@ class TaskTreeReporter : public tree_reporter {
   }
 
  private:
-  const tree_view& view_;
   const WorldModel& world_;
   std::unordered_map<std::string, int> by_iri_;  // an element's IRI -> its id
   std::vector<int> same_as_;                     // task parameter -> the first with the same value
