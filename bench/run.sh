@@ -129,7 +129,11 @@ echo
 echo "Fitted exponent of the checked compile time against K x M (1 = linear): g++ **$(slope < "$WORK/km_fit")**,"
 echo "clang++ **$(slope < "$WORK/km_fit_clang")**; the cost of the checks themselves (checked minus unchecked): g++"
 echo "**$(cost_slope < "$WORK/km_cost_gcc")**, clang++ **$(cost_slope < "$WORK/km_cost_clang")**. New skills here use new"
-echo "properties, so the classes used grow with K x M until every class of the ontology is used."
+echo "properties, so the classes used grow with K x M until every class of the ontology is used. What made the"
+echo "large rows cheaper: a skill's parameters are found by their line through conversion functions of the skill"
+echo "(surrogate calls, param_tag.hpp), not hidden friends. The friends of all skills of one namespace were one"
+echo "overload set, which both compilers compare every new friend with: a cost quadratic in the parameters of a"
+echo "translation unit, most of the last row's time before (docs/benchmarks.md of 2026-12-21, in git)."
 echo
 echo "## Fixed points"
 echo

@@ -302,37 +302,55 @@ class param final : public subject<Class> {
   }
 };
 
-/// Distinguishes overloads of a skill's ezs_param_tag(): a parameter is found by the line it was declared on and
+/// Distinguishes a skill's parameters at compile time: a parameter is found by the line it was declared on and
 /// the length of its file's name (free where it is declared, a builtin where it is looked up; hashing the name
 /// cost clang++ 12% of the skill library's compile time).
 template <unsigned Line, std::size_t FileLength>
 struct line_tag {};
 
+/// What each parameter's conversion function converts its skill to (EZS_PARAM_): a pointer to a function from
+/// its line_tag to its tag type. Never called; calling a skill with a line_tag selects it (param_tag.hpp).
+template <class Tag, unsigned Line, std::size_t FileLength>
+using param_key = Tag (*)(line_tag<Line, FileLength>);
+
+namespace detail {
+/// Finds a parameter's tag type by its line among the conversion functions of `S` and of the skills it extends.
+/// Every EZS_PARAM_ makes it a friend, so that parameters declared in a private section are found too.
+struct param_lookup {
+  template <class S, unsigned Line, std::size_t FileLength>
+  static auto tag(const S& s, line_tag<Line, FileLength> l) -> decltype(s(l));
+};
+}  // namespace detail
+
 }  // namespace ezs
 
 /// Declares a parameter. The name is written once: it names the member, the tag type and the string.
 /// __FILE__/__LINE__, not __builtin_LINE(): in a default member initializer the latter is the constructor's line.
-/// ezs_param_tag(line_tag<...>, skill*) lets compile-time checks name a parameter they found in a trace (one
-/// parameter per line). A hidden friend, found by argument-dependent lookup through the pointer to the skill, so
-/// that a skill extending another (deriving from it) still finds its base's parameters, which a static member of
-/// the derived skill would hide. A template, so that the friends of two skills of one namespace, on the same line
-/// of two files, are two functions (their return types differ). Limitation: a skill extending another, with a
-/// parameter on the same line as one of the base's, in a file whose name has the same length, makes the lookup
-/// ambiguous (docs/skiros2-idioms.md#extending-a-description). What follows the name is the default value, if any.
-#define EZS_PARAM_(kind, Type, Name, ...)                                                           \
-  struct ezs_param_##Name {                                                                         \
-    static constexpr ::std::string_view name{#Name, sizeof(#Name) - 1};                             \
-    using type = Type;                                                                              \
-    using ezs_declared = ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind>;             \
-  };                                                                                                \
-  template <class = void>                                                                           \
-  friend constexpr auto ezs_param_tag(::ezs::line_tag<__LINE__, sizeof(__FILE__) - 1>, const void*) \
-      ->ezs_param_##Name {                                                                          \
-    return {};                                                                                      \
-  }                                                                                                 \
-  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                                \
-  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                              \
-    this, __FILE__, __LINE__ __VA_OPT__(, __VA_ARGS__)                                              \
+///
+/// How compile-time checks find a parameter they found in a trace by its line (one parameter per line): each
+/// parameter declares a conversion of its skill to a param_key, a pointer to a function from its line_tag to its
+/// tag type, so that calling the skill with a line_tag (param_lookup) selects that conversion as a surrogate call
+/// function and yields the tag type. Conversion functions rather than:
+/// - static member functions, because those of a skill extending another (deriving from it) would hide its base's
+///   parameters, while a conversion function hides only one to the same type;
+/// - hidden friends (what this was), because every friend of one name in one namespace is one overload set, and g++
+///   and clang++ compare each new friend with all before it: 1,000 skills of 20 parameters took g++ 127 s and
+///   clang++ 46 s to parse, against 18 and 15 s now (bench/compile/make_synthetic_skills.sh 1000 1000 10).
+/// The conversion is declared, never defined: it is only named in unevaluated operands. Limitation: a skill
+/// extending another, with a parameter on the same line as one of the base's, in a file whose name has the same
+/// length, makes the lookup ambiguous (docs/skiros2-idioms.md#extending-a-description). What follows the name is
+/// the default value, if any.
+#define EZS_PARAM_(kind, Type, Name, ...)                                               \
+  struct ezs_param_##Name {                                                             \
+    static constexpr ::std::string_view name{#Name, sizeof(#Name) - 1};                 \
+    using type = Type;                                                                  \
+    using ezs_declared = ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind>; \
+  };                                                                                    \
+  friend struct ::ezs::detail::param_lookup;                                            \
+  operator ::ezs::param_key<ezs_param_##Name, __LINE__, sizeof(__FILE__) - 1>() const;  \
+  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                    \
+  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                  \
+    this, __FILE__, __LINE__ __VA_OPT__(, __VA_ARGS__)                                  \
   }
 
 #define EZS_CHECK_DEFAULT_(Type, ...)                                                                       \
