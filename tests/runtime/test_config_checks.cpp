@@ -58,6 +58,22 @@ struct Handle : ezs::Skill<Handle> {
 };
 constexpr unsigned kWeightLine = kModeLine + 5;
 
+// Two places of the parent's object, each with the gripper it lets go of from configuration: where the two keys
+// name one gripper, the second place needs what the first let go of.
+constexpr unsigned kPlaceTwiceLine = __LINE__ + 9;  // the second child<Place>
+struct PlaceTwice : ezs::Skill<PlaceTwice> {
+  static constexpr std::string_view name = "place_twice";
+  EZS_REQUIRED(skiros::Product, Object);
+  EZS_REQUIRED(skiros::Location, Spot);
+  constexpr void description() {}
+  ezs::any_tree expand(const ezs::LaunchConfig& c) const {
+    return ezs::sequence(ezs::child<Place>(ezs::remap<"PlacingLocation">(Spot),
+                                           ezs::specify<"Gripper">(c.get<rparts::GripperEffector>("twice.first"))),
+                         ezs::child<Place>(ezs::remap<"PlacingLocation">(Spot),
+                                           ezs::specify<"Gripper">(c.get<rparts::GripperEffector>("twice.second"))));
+  }
+};
+
 // A value expand() cannot use: std::stoi throws on "many".
 constexpr unsigned kRetriesLine = __LINE__ + 5;
 struct Retry : ezs::Skill<Retry> {
@@ -114,7 +130,9 @@ template <class S>
 Checked check(const ezs_test::TempDir& dir, const std::string& yaml,
               std::initializer_list<std::pair<std::string, std::string>> overrides = {}) {
   const std::string skill(S::name);
-  const std::string args = skill == "handle" ? " Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"" : "";
+  const std::string args = skill == "handle" ? " Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\""
+                           : skill == "place_twice" ? " Object=\"skiros:Product-9\" Spot=\"skiros:TableSpot-7\""
+                                                    : "";
   dir.write("task.xml", "<task name=\"t\">\n  <skill type=\"" + skill + "\"" + args + "/>\n</task>\n");
   ezs::runtime::LaunchOptions o;
   o.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
@@ -247,6 +265,34 @@ TEST_CASE("every alternative of a choice is traced, not only the one the configu
         "earlier sibling 'place' (line 66) [docs/troubleshooting.md#sibling-contradiction]");
   CHECK(quick.report.notes ==
         std::vector<std::string>{"compound skill 'handle': 2 trace(s), one per alternative of handle.mode"});
+}
+
+TEST_CASE("the sibling rule takes configured element ids for elements, not for their spellings") {
+  ezs_test::TempDir dir("config_elements");
+  const std::string contradiction =
+      "skill 'place_twice': child 'place' pre-condition 5 (on 'Gripper', line 63) contradicts post-condition 2 of "
+      "the earlier sibling 'place' (line 66) [docs/troubleshooting.md#sibling-contradiction]";
+  SUBCASE("one gripper, as a CURIE and as its IRI") {
+    const Checked c =
+        check<PlaceTwice>(dir,
+                          "twice:\n  first: rparts:GripperEffector-5\n"
+                          "  second: http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#GripperEffector-5\n");
+    const auto& p = c.only("sibling-contradiction");
+    CHECK(p.line == static_cast<int>(kPlaceTwiceLine));
+    CHECK(p.message == contradiction);
+    CHECK(c.report.problems.size() == 1);
+  }
+  SUBCASE("one gripper, as a CURIE twice") {
+    CHECK(check<PlaceTwice>(dir, "twice:\n  first: rparts:GripperEffector-5\n  second: rparts:GripperEffector-5\n")
+              .only("sibling-contradiction")
+              .message == contradiction);
+  }
+  SUBCASE("two grippers: no contradiction (the second is not in the scene)") {
+    const Checked c =
+        check<PlaceTwice>(dir, "twice:\n  first: rparts:GripperEffector-5\n  second: rparts:GripperEffector-6\n");
+    REQUIRE(c.report.problems.size() == 1);
+    CHECK(c.report.problems[0].code == "configured-value");
+  }
 }
 
 TEST_CASE("a tree expand() cannot build with the configuration given is an error at the read") {

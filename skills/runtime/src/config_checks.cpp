@@ -10,6 +10,7 @@
 
 #include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/runtime/config_traces.hpp"
+#include "ezskiros/runtime/element_tree_reporter.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/literals.hpp"
 #include "ezskiros/runtime/term_relation_checks.hpp"
@@ -85,6 +86,12 @@ class ConfigChecker {
 
   bool can_check_values() const { return in_.scene != nullptr && in_.loaded != nullptr; }
 
+  /// The tree rules on a traced tree; with a scene, its configured element ids are compared as IRIs (the
+  /// sibling rule takes `skiros:Product-9` and its IRI for one element).
+  std::vector<description_problem> tree_problems(const skill_info& s, const tree_view& t) const {
+    return in_.scene != nullptr ? check_tree_in(s, t, *in_.scene) : check_tree(s, t);
+  }
+
   /// Reports `p` with `with` (which trace found it) unless this skill's checks reported the same problem
   /// (code, file, line, message) already: an alternative's problem only where the running tree has none.
   void add(Problem p, const std::string& with = {}) {
@@ -101,7 +108,7 @@ class ConfigChecker {
     uses_ = &traced.uses;
     // The running tree first: its problems are reported as they are; an alternative's only where they differ.
     if (const any_tree* running = trees_.tree_of(s.info)) {
-      for (const auto& p : check_tree(*s.info, running->view()))
+      for (const auto& p : tree_problems(*s.info, running->view()))
         add({Severity::error, p.code, p.file, static_cast<int>(p.line), p.message});
       if (can_check_values()) bound_values(s, *running, "");
     }
@@ -117,7 +124,7 @@ class ConfigChecker {
             t.choices.empty() ? "" : with);
         continue;
       }
-      for (const auto& p : check_tree(*s.info, t.tree.view()))
+      for (const auto& p : tree_problems(*s.info, t.tree.view()))
         add({Severity::error, p.code, p.file, static_cast<int>(p.line), p.message}, with);
       if (can_check_values()) bound_values(s, t.tree, with);
     }

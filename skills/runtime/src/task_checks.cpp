@@ -4,10 +4,10 @@
 
 #include <functional>
 #include <set>
-#include <unordered_map>
 
 #include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/runtime/class_lattice.hpp"
+#include "ezskiros/runtime/element_tree_reporter.hpp"
 #include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/literals.hpp"
@@ -16,41 +16,6 @@
 namespace ezs::runtime {
 
 namespace {
-
-/// The tree rules' reporter for a task file, which also says which of the task's arguments name one element
-/// (rules::parent_terms): task parameters with the same value, element ids written as arguments and task
-/// parameters' values, compared as IRIs (a CURIE and the IRI it stands for are one element).
-class TaskTreeReporter : public tree_reporter {
- public:
-  TaskTreeReporter(std::string_view task, const description_view& parent, const tree_view& t,
-                   const std::vector<std::string>& param_iris, const WorldModel& world)
-      : tree_reporter(task, parent, t, "task"), world_(world), next_id_(static_cast<int>(param_iris.size())) {
-    for (std::size_t i = 0; i < param_iris.size(); ++i)
-      same_as_.push_back(param_iris[i].empty() ? static_cast<int>(i)
-                                               : by_iri_.try_emplace(param_iris[i], static_cast<int>(i)).first->second);
-  }
-
-  /// The element `term` names: the first task parameter with its value; for an element id written as an
-  /// argument, that parameter if there is one, else an id of its own past the task's parameters (the sibling
-  /// rule only compares these); else `term`.
-  [[nodiscard]] int element_term(int node, int param, int term) {
-    if (term >= 0) return same_as_[static_cast<std::size_t>(term)];
-    if (term != rules::kConstant) return term;
-    const binding_record* b = rules::binding_for(tree(), tree().nodes[node], param);
-    if (b == nullptr || b->kind != binding_kind::specify_element) return term;
-    std::string iri = world_.expand(std::string(b->element));
-    if (iri.empty()) return term;  // an unknown prefix: reported by the argument checks
-    const auto [found, added] = by_iri_.try_emplace(std::move(iri), next_id_);
-    if (added) ++next_id_;
-    return found->second;
-  }
-
- private:
-  const WorldModel& world_;
-  std::unordered_map<std::string, int> by_iri_;  // an element's IRI -> its id
-  std::vector<int> same_as_;                     // task parameter -> the first with the same value
-  int next_id_;
-};
 
 class TaskChecker {
  public:
@@ -67,7 +32,7 @@ class TaskChecker {
     params();
     const tree_view view = tree_.records.view();
     description_view parent{param_records_.data(), param_records_.size(), {nullptr, nullptr, nullptr}, {0, 0, 0}};
-    TaskTreeReporter rules_report(task_.name, parent, view, param_values_, world());
+    ElementTreeReporter rules_report(task_.name, parent, view, "task", param_values_, world());
     rules::tree(parent, view, rules_report);
     for (const auto& p : rules_report.problems()) report_.error(p.code, file_, static_cast<int>(p.line), p.message);
     for (const auto& n : tree_.records.nodes)
