@@ -45,6 +45,15 @@ TEST_CASE("a scene loads into typed elements with labels, data values and relati
   CHECK(w.curie(cup->id) == "skiros:Product-9");
 }
 
+TEST_CASE("an element id written as a CURIE, an IRI or an IRI in angle brackets is one IRI") {
+  Demo d;
+  const WorldModel& w = *d.world;
+  CHECK(w.expand("skiros:Product-9") == S + "Product-9");
+  CHECK(w.expand(S + "Product-9") == S + "Product-9");
+  CHECK(w.expand("<" + S + "Product-9>") == S + "Product-9");
+  CHECK(w.expand("nope:Product-9").empty());  // an unknown prefix
+}
+
 TEST_CASE("queries by class include subclasses, by property include sub-properties") {
   Demo d;
   const WorldModel& w = *d.world;

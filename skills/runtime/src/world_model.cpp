@@ -177,8 +177,9 @@ std::vector<const Relation*> WorldModel::relations_of(const std::string& subject
 }
 
 std::string WorldModel::expand(const std::string& id) const {
-  if (id.find("://") != std::string::npos) return id;
+  // The brackets first: `<http://...>` holds "://" too.
   if (id.size() > 2 && id.front() == '<' && id.back() == '>') return id.substr(1, id.size() - 2);
+  if (id.find("://") != std::string::npos) return id;
   return ontology_->expand(id).value_or(std::string());
 }
 

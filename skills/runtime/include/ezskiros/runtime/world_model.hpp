@@ -101,7 +101,7 @@ class WorldModel {
 
   /// The element id as a CURIE of the ontology's prefixes (skiros:Product-3).
   [[nodiscard]] std::string curie(const std::string& iri) const { return ontology_->curie(iri); }
-  /// An id written as a CURIE or an IRI, as an IRI (empty if the prefix is unknown).
+  /// An id written as a CURIE, an IRI or an IRI in angle brackets, as an IRI (empty if the prefix is unknown).
   [[nodiscard]] std::string expand(const std::string& id) const;
 
   friend bool operator==(const WorldModel& a, const WorldModel& b) {
