@@ -334,8 +334,8 @@ struct param_lookup {
 /// - static member functions, because those of a skill extending another (deriving from it) would hide its base's
 ///   parameters, while a conversion function hides only one to the same type;
 /// - hidden friends (what this was), because every friend of one name in one namespace is one overload set, and g++
-///   and clang++ compare each new friend with all before it: 1,000 skills of 20 parameters took g++ 127 s and
-///   clang++ 46 s to parse, against 18 and 15 s now (bench/compile/make_synthetic_skills.sh 1000 1000 10).
+///   and clang++ compare each new friend with all before it, which made parsing quadratic in the parameters of a
+///   translation unit (docs/benchmarks.md, "Compile time against the description size K x M").
 /// The conversion is declared, never defined: it is only named in unevaluated operands. Limitation: a skill
 /// extending another, with a parameter on the same line as one of the base's, in a file whose name has the same
 /// length, makes the lookup ambiguous (docs/skiros2-idioms.md#extending-a-description). What follows the name is

@@ -16,8 +16,7 @@ ElementTreeReporter::ElementTreeReporter(std::string_view parent_name, const des
 }
 
 int ElementTreeReporter::element_term(int node, int param, int term) {
-  if (term >= 0)
-    return static_cast<std::size_t>(term) < same_as_.size() ? same_as_[static_cast<std::size_t>(term)] : term;
+  if (term >= 0) return same_as_[static_cast<std::size_t>(term)];  // a parent parameter: one entry each
   if (term != rules::kConstant) return term;
   const binding_record* b = rules::binding_for(tree(), tree().nodes[node], param);
   if (b == nullptr || b->kind != binding_kind::specify_element) return term;
