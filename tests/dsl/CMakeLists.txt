@@ -19,7 +19,7 @@ ezskiros_add_ontology(ezs_test_semantics NAME semantics
 ezskiros_compile_test(NAME dsl_subsumption_semantics SOURCE semantics.cpp EXPECT pass
   INCLUDES ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_BINARY_DIR}/ezs_test_semantics/include)
 
-add_executable(test_dsl test_trace.cpp test_tree.cpp)
+add_executable(test_dsl test_trace.cpp test_tree.cpp test_description_rules.cpp)
 target_link_libraries(test_dsl PRIVATE ezskiros_onto ezs_doctest_main)
 ezskiros_warnings(test_dsl)
 doctest_discover_tests(test_dsl TEST_PREFIX "dsl.")

@@ -82,30 +82,51 @@ constexpr void for_each_top_level(const condition_record* set, std::size_t n, F&
   for (std::size_t i = 0; i < n; i = next_top_level(set, i)) f(i);
 }
 
-/// A parameter name declared twice (a derived skill redeclaring a base skill's parameter).
+/// A name's size and its first and last characters, folded into one integer: two names with different keys
+/// differ, and most names of one skill have different keys, so the rules compare integers where they compared
+/// text (each comparison a call the compilers pay for in constant evaluation).
+constexpr unsigned name_key(std::string_view name) {
+  const std::size_t size = name.size();
+  if (size == 0) return 0;
+  const char* text = name.data();  // not front()/back(): two calls more per name
+  return static_cast<unsigned>(size << 16) ^ static_cast<unsigned>(static_cast<unsigned char>(text[0]) << 8) ^
+         static_cast<unsigned char>(text[size - 1]);
+}
+
+/// A parameter name declared twice (a derived skill redeclaring a base skill's parameter). Each name goes into a
+/// hash table of the first parameters of each name, by name_key: one probe per parameter, where comparing every
+/// pair of names was most of what the rules cost a skill of 20 parameters (bench/compile/instruction_counts.sh).
+/// Reports each later parameter with the first one of its name, as the pairwise comparison did.
 template <class Reporter>
 constexpr void duplicate_names(const description_view& d, Reporter& report) {
-  for (std::size_t i = 0; i < d.param_count; ++i)
-    for (std::size_t j = 0; j < i; ++j) {
-#if defined(__clang__)
-      // Most names differ in size. clang pays for each call in constant evaluation (the arguments' copies), so
-      // the sizes are compared without one; g++ caches calls with constant arguments and pays more for the two
-      // size() calls here (bench/compile/instruction_counts.sh).
-      if (d.params[i].name.size() != d.params[j].name.size()) continue;
-#endif
-      if (same_text(d.params[i].name, d.params[j].name)) {
-        report.duplicate_name(static_cast<int>(i), static_cast<int>(j));
-        break;
-      }
+  constexpr unsigned slots = 128;  // more than twice the parameters compared, so that probes stay short
+  unsigned key_of[64]{};
+  int first_plus_one[slots]{};  // 1 + the index of the first parameter in the slot, 0 for an empty slot
+  const std::size_t n = d.param_count < 64 ? d.param_count : 64;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string_view name = d.params[i].name;
+    const unsigned key = name_key(name);
+    key_of[i] = key;
+    unsigned slot = (key * 2654435761u) >> 25;  // Knuth's multiplicative hash, 7 bits
+    bool repeated = false;
+    for (; first_plus_one[slot] != 0 && !repeated; slot = (slot + 1) % slots) {
+      const int first = first_plus_one[slot] - 1;
+      repeated = key_of[first] == key && same_text(d.params[first].name, name);
+      if (repeated) report.duplicate_name(static_cast<int>(i), first);
     }
+    if (!repeated) first_plus_one[slot] = static_cast<int>(i) + 1;
+  }
 }
 
 /// An inferred parameter must be connected, through positive relations of the pre-conditions (directly or via
 /// other parameters), to a required or optional one: otherwise grounding has nothing to start from.
 template <class Reporter>
 constexpr void unlinked_inferred(const description_view& d, Reporter& report) {
-  int group[64]{};
   const std::size_t n = d.param_count < 64 ? d.param_count : 64;
+  bool any_inferred = false;  // most skills have none: then the groups below are not worth building
+  for (std::size_t i = 0; i < n && !any_inferred; ++i) any_inferred = d.params[i].kind == param_kind::inferred;
+  if (!any_inferred) return;
+  int group[64]{};
   for (std::size_t i = 0; i < n; ++i) group[i] = static_cast<int>(i);
   auto find = [&](int x) {
     while (group[x] != x) x = group[x] = group[group[x]];
@@ -129,16 +150,26 @@ constexpr void unlinked_inferred(const description_view& d, Reporter& report) {
 /// subject in one set.
 template <class Reporter>
 constexpr void contradictions(const description_view& d, Reporter& report) {
-  // Loops rather than for_each_top_level's lambdas, and the cheap tests first: constant evaluation of this rule
-  // was most of what the rules cost per skill (bench/compile/instruction_counts.sh).
+  // Only conditions of one kind about one subject can contradict each other. Their kinds and subjects are read
+  // into an array once, so that the pairs compare integers: constant evaluation of this rule, reading two records
+  // per pair, was most of what the rules cost per skill (bench/compile/instruction_counts.sh).
   for (int s = 0; s < 3; ++s) {
     const condition_record* set = d.sets[s];
     const std::size_t n = d.set_sizes[s];
-    for (std::size_t i = 0; i < n; i = next_top_level(set, i)) {
-      const condition_record& a = set[i];
-      for (std::size_t j = 0; j < i; j = next_top_level(set, j)) {
+    std::size_t top[64]{};  // the top-level records (not the alternatives of an any_of)
+    int key[64]{};          // their kind and subject
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < n && m < 64; i = next_top_level(set, i), ++m) {
+      top[m] = i;
+      key[m] = static_cast<int>(set[i].kind) << 16 ^ set[i].subject;
+    }
+    for (std::size_t x = 1; x < m; ++x)
+      for (std::size_t y = 0; y < x; ++y) {
+        if (key[x] != key[y]) continue;
+        const std::size_t i = top[x];
+        const std::size_t j = top[y];
+        const condition_record& a = set[i];
         const condition_record& b = set[j];
-        if (a.kind != b.kind || a.subject != b.subject) continue;
         if (same_statement(a, b) && polarity(a) != polarity(b)) {
           report.contradiction(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
           continue;
@@ -152,7 +183,6 @@ constexpr void contradictions(const description_view& d, Reporter& report) {
         if (differ)
           report.functional_conflict(static_cast<condition_set_id>(s), static_cast<int>(j), static_cast<int>(i));
       }
-    }
   }
 }
 
