@@ -217,7 +217,7 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
   }
 
  protected:
-  constexpr subject(skill_base* owner, param_record record) : param_base(owner, record) {}
+  constexpr subject(skill_base* owner, const param_record& record) : param_base(owner, record) {}
   constexpr ~subject() = default;
 };
 

@@ -19,11 +19,10 @@ class skill_base;
 /// of a skill that has a finding get report members instantiated.
 class param_base {
  public:
-  param_record ezs_record;
   skill_base* ezs_owner;
   int ezs_index;
 
-  constexpr param_base(skill_base* owner, param_record record);
+  constexpr param_base(skill_base* owner, const param_record& record);
   param_base(const param_base&) = delete;
   param_base& operator=(const param_base&) = delete;
 
@@ -68,15 +67,16 @@ class skill_base {
   constexpr void ezs_set_kind(int index, param_kind kind) { records_[index].kind = kind; }
 
   /// Called by each parameter's constructor, in declaration order: the index is the parameter's identity in
-  /// condition records.
-  constexpr int ezs_register(const param_base* p) {
+  /// condition records. The skill keeps the parameter's one record (ezs_set_option and ezs_set_kind change it), so
+  /// the parameter keeps none: constant evaluation copied it twice per parameter.
+  constexpr int ezs_register(const param_base* p, const param_record& record) {
     if (param_count_ == max_params) {
       if (__builtin_is_constant_evaluated())
         diagnostic::too_many_parameters_in_one_skill__see_troubleshooting_md_capacity();
       throw capacity_exceeded{"more than 32 parameters in one skill"};
     }
     params_[param_count_] = p;
-    records_[param_count_] = p->ezs_record;
+    records_[param_count_] = record;
     return static_cast<int>(param_count_++);
   }
 
@@ -92,8 +92,8 @@ class skill_base {
   std::size_t term_relation_count_ = 0;
 };
 
-constexpr param_base::param_base(skill_base* owner, param_record record)
-    : ezs_record(record), ezs_owner(owner), ezs_index(owner->ezs_register(this)) {}
+constexpr param_base::param_base(skill_base* owner, const param_record& record)
+    : ezs_owner(owner), ezs_index(owner->ezs_register(this, record)) {}
 
 /// The CRTP base of a skill description: `struct Pick : ezs::Skill<Pick> { ... }`.
 template <class Self>
