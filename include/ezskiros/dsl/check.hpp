@@ -14,6 +14,9 @@
 
 namespace ezs {
 
+static_assert(skill_base::max_params <= rules::max_compared && condition_set::capacity <= rules::max_compared,
+              "the description rules would not look at every parameter or condition of a skill");
+
 namespace detail {
 
 /// The rules' view of a live skill object.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include <ezskiros/dsl/records.hpp>
 
@@ -82,14 +83,18 @@ constexpr void for_each_top_level(const condition_record* set, std::size_t n, F&
   for (std::size_t i = 0; i < n; i = next_top_level(set, i)) f(i);
 }
 
+/// The most parameters, and top-level conditions of one set, the rules look at: twice what a skill holds
+/// (skill_base::max_params, condition_set::capacity; check.hpp asserts it), so the bound never cuts a description.
+inline constexpr std::size_t max_compared = 64;
+
 /// A name's size and its first and last characters, folded into one integer: two names with different keys
 /// differ, and most names of one skill have different keys, so the rules compare integers where they compared
 /// text (each comparison a call the compilers pay for in constant evaluation).
-constexpr unsigned name_key(std::string_view name) {
+constexpr std::uint32_t name_key(std::string_view name) {
   const std::size_t size = name.size();
   if (size == 0) return 0;
   const char* text = name.data();  // not front()/back(): two calls more per name
-  return static_cast<unsigned>(size << 16) ^ static_cast<unsigned>(static_cast<unsigned char>(text[0]) << 8) ^
+  return static_cast<std::uint32_t>(size << 16) ^ static_cast<std::uint32_t>(static_cast<unsigned char>(text[0]) << 8) ^
          static_cast<unsigned char>(text[size - 1]);
 }
 
@@ -99,15 +104,18 @@ constexpr unsigned name_key(std::string_view name) {
 /// Reports each later parameter with the first one of its name, as the pairwise comparison did.
 template <class Reporter>
 constexpr void duplicate_names(const description_view& d, Reporter& report) {
-  constexpr unsigned slots = 128;  // more than twice the parameters compared, so that probes stay short
-  unsigned key_of[64]{};
+  constexpr unsigned slot_bits = 7;
+  constexpr unsigned slots = 1u << slot_bits;  // twice the parameters compared, so that probes stay short
+  static_assert(slots >= 2 * max_compared);
+  std::uint32_t key_of[max_compared]{};
   int first_plus_one[slots]{};  // 1 + the index of the first parameter in the slot, 0 for an empty slot
-  const std::size_t n = d.param_count < 64 ? d.param_count : 64;
+  const std::size_t n = d.param_count < max_compared ? d.param_count : max_compared;
   for (std::size_t i = 0; i < n; ++i) {
     const std::string_view name = d.params[i].name;
-    const unsigned key = name_key(name);
+    const std::uint32_t key = name_key(name);
     key_of[i] = key;
-    unsigned slot = (key * 2654435761u) >> 25;  // Knuth's multiplicative hash, 7 bits
+    // Knuth's multiplicative hash: the top bits of the 32-bit product.
+    std::uint32_t slot = (key * std::uint32_t{2654435761u}) >> (32 - slot_bits);
     bool repeated = false;
     for (; first_plus_one[slot] != 0 && !repeated; slot = (slot + 1) % slots) {
       const int first = first_plus_one[slot] - 1;
@@ -122,11 +130,11 @@ constexpr void duplicate_names(const description_view& d, Reporter& report) {
 /// other parameters), to a required or optional one: otherwise grounding has nothing to start from.
 template <class Reporter>
 constexpr void unlinked_inferred(const description_view& d, Reporter& report) {
-  const std::size_t n = d.param_count < 64 ? d.param_count : 64;
+  const std::size_t n = d.param_count < max_compared ? d.param_count : max_compared;
   bool any_inferred = false;  // most skills have none: then the groups below are not worth building
   for (std::size_t i = 0; i < n && !any_inferred; ++i) any_inferred = d.params[i].kind == param_kind::inferred;
   if (!any_inferred) return;
-  int group[64]{};
+  int group[max_compared]{};
   for (std::size_t i = 0; i < n; ++i) group[i] = static_cast<int>(i);
   auto find = [&](int x) {
     while (group[x] != x) x = group[x] = group[group[x]];
@@ -138,7 +146,7 @@ constexpr void unlinked_inferred(const description_view& d, Reporter& report) {
     if (c.kind != condition_kind::relation || !c.positive || c.subject < 0 || c.object < 0) return;
     group[find(c.subject)] = find(c.object);
   });
-  bool anchored[64]{};
+  bool anchored[max_compared]{};
   for (std::size_t i = 0; i < n; ++i)
     if (d.params[i].kind != param_kind::inferred) anchored[find(static_cast<int>(i))] = true;
   for (std::size_t i = 0; i < n; ++i)
@@ -156,10 +164,10 @@ constexpr void contradictions(const description_view& d, Reporter& report) {
   for (int s = 0; s < 3; ++s) {
     const condition_record* set = d.sets[s];
     const std::size_t n = d.set_sizes[s];
-    std::size_t top[64]{};  // the top-level records (not the alternatives of an any_of)
-    int key[64]{};          // their kind and subject
+    std::size_t top[max_compared]{};  // the top-level records (not the alternatives of an any_of)
+    int key[max_compared]{};          // their kind and subject
     std::size_t m = 0;
-    for (std::size_t i = 0; i < n && m < 64; i = next_top_level(set, i), ++m) {
+    for (std::size_t i = 0; i < n && m < max_compared; i = next_top_level(set, i), ++m) {
       top[m] = i;
       key[m] = static_cast<int>(set[i].kind) << 16 ^ set[i].subject;
     }
