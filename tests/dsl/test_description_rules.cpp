@@ -107,6 +107,24 @@ constexpr recorder unlinked() {
   return r;
 }
 
+// A chain written backwards, Robot to Location to Hand to Object: each pass over the pre-conditions anchors one
+// more link, so a rule that made one pass would report Robot and Location. Pose is related only by a negation,
+// Tool and Far only to each other.
+constexpr auto inferred = ezs::param_kind::inferred;
+constexpr std::array<ezs::param_record, 7> kChain = {
+    param("Robot", inferred), param("Location", inferred), param("Object"),        param("Pose", inferred),
+    param("Tool", inferred),  param("Far", inferred),      param("Hand", inferred)};
+constexpr std::array<ezs::condition_record, 5> kChainPre = {relation(0, 1), relation(1, 6), relation(6, 2),
+                                                            relation(3, 2, false), relation(4, 5)};
+
+constexpr recorder chain() {
+  recorder r;
+  const ezs::description_view d{
+      kChain.data(), kChain.size(), {kChainPre.data(), nullptr, nullptr}, {kChainPre.size(), 0, 0}};
+  ezs::rules::unlinked_inferred(d, r);
+  return r;
+}
+
 constexpr recorder kDuplicates = duplicates();
 static_assert(kDuplicates.count == 3);
 static_assert(kDuplicates.found[0] == finding{'d', 6, 0});
@@ -121,6 +139,12 @@ static_assert(kContradictions.found[1] == finding{'c', 1, 7});
 constexpr recorder kUnlinked = unlinked();
 static_assert(kUnlinked.count == 1);
 static_assert(kUnlinked.found[0] == finding{'u', 2, -1});
+
+constexpr recorder kChainFound = chain();
+static_assert(kChainFound.count == 3);
+static_assert(kChainFound.found[0] == finding{'u', 3, -1});
+static_assert(kChainFound.found[1] == finding{'u', 4, -1});
+static_assert(kChainFound.found[2] == finding{'u', 5, -1});
 
 }  // namespace
 
@@ -143,4 +167,12 @@ TEST_CASE("unlinked inferred: the linked one passes, the other is reported") {
   const recorder r = unlinked();
   REQUIRE(r.count == 1);
   CHECK(r.found[0] == finding{'u', 2, -1});
+}
+
+TEST_CASE("unlinked inferred: a chain written backwards is linked, a negation or a pair of inferred ones is not") {
+  const recorder r = chain();
+  REQUIRE(r.count == 3);
+  CHECK(r.found[0] == finding{'u', 3, -1});  // Pose: only a negated relation
+  CHECK(r.found[1] == finding{'u', 4, -1});  // Tool and Far: related only to each other
+  CHECK(r.found[2] == finding{'u', 5, -1});
 }

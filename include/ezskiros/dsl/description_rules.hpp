@@ -127,31 +127,34 @@ constexpr void duplicate_names(const description_view& d, Reporter& report) {
 }
 
 /// An inferred parameter must be connected, through positive relations of the pre-conditions (directly or via
-/// other parameters), to a required or optional one: otherwise grounding has nothing to start from.
+/// other parameters), to a required or optional one: otherwise grounding has nothing to start from. The parameters
+/// are bits of one integer (max_compared is 64), and the anchored set grows along the relations until a pass adds
+/// nothing: integers where a union-find's arrays cost constant evaluation more than a skill's few passes do.
 template <class Reporter>
 constexpr void unlinked_inferred(const description_view& d, Reporter& report) {
+  static_assert(max_compared <= 64, "one bit per parameter");
   const std::size_t n = d.param_count < max_compared ? d.param_count : max_compared;
-  bool any_inferred = false;  // most skills have none: then the groups below are not worth building
-  for (std::size_t i = 0; i < n && !any_inferred; ++i) any_inferred = d.params[i].kind == param_kind::inferred;
-  if (!any_inferred) return;
-  int group[max_compared]{};
-  for (std::size_t i = 0; i < n; ++i) group[i] = static_cast<int>(i);
-  auto find = [&](int x) {
-    while (group[x] != x) x = group[x] = group[group[x]];
-    return x;
-  };
+  std::uint64_t inferred = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (d.params[i].kind == param_kind::inferred) inferred |= std::uint64_t{1} << i;
+  if (inferred == 0) return;  // most skills have none
+  const std::uint64_t all = n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  std::uint64_t anchored = all & ~inferred;
   const condition_record* pre = d.sets[0];
-  for_each_top_level(pre, d.set_sizes[0], [&](std::size_t i) {
-    const condition_record& c = pre[i];
-    if (c.kind != condition_kind::relation || !c.positive || c.subject < 0 || c.object < 0) return;
-    group[find(c.subject)] = find(c.object);
-  });
-  bool anchored[max_compared]{};
+  for (bool grew = true; grew && (anchored & inferred) != inferred;) {
+    grew = false;
+    for_each_top_level(pre, d.set_sizes[0], [&](std::size_t i) {
+      const condition_record& c = pre[i];
+      if (c.kind != condition_kind::relation || !c.positive || c.subject < 0 || c.object < 0) return;
+      if (static_cast<std::size_t>(c.subject) >= n || static_cast<std::size_t>(c.object) >= n) return;
+      const std::uint64_t ends = std::uint64_t{1} << c.subject | std::uint64_t{1} << c.object;
+      if ((anchored & ends) == 0 || (anchored & ends) == ends) return;
+      anchored |= ends;
+      grew = true;
+    });
+  }
   for (std::size_t i = 0; i < n; ++i)
-    if (d.params[i].kind != param_kind::inferred) anchored[find(static_cast<int>(i))] = true;
-  for (std::size_t i = 0; i < n; ++i)
-    if (d.params[i].kind == param_kind::inferred && !anchored[find(static_cast<int>(i))])
-      report.unlinked_inferred(static_cast<int>(i));
+    if ((inferred & ~anchored) >> i & 1) report.unlinked_inferred(static_cast<int>(i));
 }
 
 /// The same condition asserted and negated in one set, and two values of a functional property for one
