@@ -96,31 +96,38 @@ struct described final : S {
 template <class S>
 inline constexpr described<S> described_v{};
 
-/// constexpr, not consteval: as the initializer of skill_info_v, a consteval call costs clang 14 more (80 million
-/// instructions of the skill library's 1.8 billion, bench/compile/instruction_counts.sh).
-template <class S>
-constexpr skill_info make_skill_info() {
-  const S& skill = described_v<S>;
+/// A described skill object's record, without its tree: one function for every skill type, so that a skill costs the
+/// compilers an evaluation of it and no instantiation of its own (bench/compile/instruction_counts.sh).
+constexpr skill_info record_of(const skill_base& skill, std::string_view name) {
   skill_info info;
-  info.name = S::name;
+  info.name = name;
   info.param_count = skill.param_count();
   info.params = skill.param_records();
-  const condition_set* sets[3] = {&skill.pre, &skill.hold, &skill.post};
-  for (int k = 0; k < 3; ++k) {
-    info.set_sizes[k] = sets[k]->size();
-    info.sets[k] = sets[k]->begin();
-  }
+  info.set_sizes[0] = skill.pre.size();
+  info.sets[0] = skill.pre.begin();
+  info.set_sizes[1] = skill.hold.size();
+  info.sets[1] = skill.hold.begin();
+  info.set_sizes[2] = skill.post.size();
+  info.sets[2] = skill.post.begin();
   info.term_relation_count = skill.term_relation_count();
   info.term_relations = skill.term_relations();
-#ifndef EZS_NO_CHECKS
-  info.tree = first_tree_problem(skill, info);
-#endif
+  return info;
+}
+
+/// A static compound skill's record (tree.hpp's skill_info_v<S> for static_compound S): with what the tree rules
+/// found in its tree. constexpr, not consteval: as the initializer of skill_info_v, a consteval call costs clang 14
+/// more (80 million instructions of the skill library's 1.8 billion, bench/compile/instruction_counts.sh).
+template <class S>
+constexpr skill_info make_compound_info() {
+  skill_info info = record_of(described_v<S>, S::name);
+  info.tree = first_tree_problem(described_v<S>, info);
   return info;
 }
 }  // namespace detail
 
-/// The constant description of skill type S.
+/// The constant description of skill type S. A static compound skill's adds what the tree rules found
+/// (tree.hpp); every other skill's is the same non-template function's record.
 template <class S>
-inline constexpr skill_info skill_info_v = detail::make_skill_info<S>();
+inline constexpr skill_info skill_info_v = detail::record_of(detail::described_v<S>, S::name);
 
 }  // namespace ezs

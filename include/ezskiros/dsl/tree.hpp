@@ -364,6 +364,12 @@ template <class S>
 concept static_compound = requires(const S& s) {
   { s.expand() } -> tree_node;
 };
+#ifndef EZS_NO_CHECKS
+/// A static compound skill's record carries what the tree rules found in its tree (skill_info.hpp).
+template <class S>
+requires static_compound<S>
+inline constexpr skill_info skill_info_v<S> = detail::make_compound_info<S>();
+#endif
 /// A compound skill whose tree depends on launch configuration.
 template <class S>
 concept configured_compound = requires(const S& s, const LaunchConfig& c) {
