@@ -216,7 +216,7 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
     return {ezs_index, {at.file, at.line}};
   }
 
- protected:
+  /// Public, with the destructor: EZS_PARAM_ initializes this base of an aggregate param from the skill's class.
   constexpr subject(skill_base* owner, const param_record& record) : param_base(owner, record) {}
   constexpr ~subject() = default;
 };
@@ -231,6 +231,20 @@ concept default_value_for = (xsd_datatype<Class> && value_of_datatype<V, Class>)
                             (std::same_as<Class, class_term> && requires { typename V::ezs_term; });
 
 namespace detail {
+/// A parameter's record, as EZS_PARAM_ writes it: a template over the parameter's class only, so that the
+/// parameters of one class share one instantiation (param has no constructor of its own, see there).
+template <class Class>
+constexpr param_record record_for(std::string_view name, param_kind kind, const char* file, unsigned line) {
+  return {.name = name,
+          .kind = kind,
+          .type = param_type_of<Class>(),
+          .options = 0,
+          .has_default = false,
+          .cls = &class_node_of<Class>,
+          .at = {file, line},
+          .default_literal = {},
+          .default_term = nullptr};
+}
 /// Checked where the parameter is declared, by the static_assert EZS_PARAM_ writes: a constraint here would be
 /// reported by g++ only as "could not convert {...}", and at the skill's first use rather than at its line.
 template <class Class, class V>
@@ -246,10 +260,19 @@ constexpr param_record with_default(param_record r, const V& v) {
     r.default_term = &names_of<typename V::ezs_term>;
   return r;
 }
+template <class Class, class V>
+constexpr param_record record_for(std::string_view name, param_kind kind, const char* file, unsigned line,
+                                  const V& default_value) {
+  return with_default<Class>(record_for<Class>(name, kind, file, line), default_value);
+}
 }  // namespace detail
 
 /// A parameter of kind `Kind`, named by `Tag::name`, whose values are elements of ontology class `Class` (or
 /// literals of an XSD datatype, or ontology terms).
+///
+/// An aggregate: EZS_PARAM_ initializes its subject<Class> base with the parameter's record (record_for), so it has
+/// no constructor of its own. Every parameter is its own type, and a constructor per parameter type was one more
+/// function for the compilers to instantiate per parameter, checks on or off (bench/compile/instruction_counts.sh).
 template <class Tag, class Class, param_kind Kind>
 requires parameter_type<Class>
 class param final : public subject<Class> {
@@ -257,12 +280,6 @@ class param final : public subject<Class> {
   using ezs_class = Class;
   using ezs_tag = Tag;
   static constexpr param_kind ezs_kind = Kind;
-
-  constexpr param(skill_base* owner, const char* file, unsigned line) : subject<Class>(owner, record(file, line)) {}
-  /// With a default value (SkiROS2's `addParam("Duration", 0.0, ParamTypes.Required)`).
-  template <class V>
-  constexpr param(skill_base* owner, const char* file, unsigned line, const V& default_value)
-      : subject<Class>(owner, detail::with_default<Class>(record(file, line), default_value)) {}
 
   // Blame this parameter (docs/architecture.md#readable-diagnostics): called on a skill object's member by the
   // check that found it (check.hpp). g++ prints the Tag (`Pick::ezs_param_GraspPose`), clang the object.
@@ -286,19 +303,6 @@ class param final : public subject<Class> {
   }
   constexpr void report_generated_not_optional() const {
     diagnostic::generated_parameter_must_be_optional__see_troubleshooting_md_generate_not_optional();
-  }
-
- private:
-  static constexpr param_record record(const char* file, unsigned line) {
-    return {.name = Tag::name,
-            .kind = Kind,
-            .type = param_type_of<Class>(),
-            .options = 0,
-            .has_default = false,
-            .cls = &class_node_of<Class>,
-            .at = {file, line},
-            .default_literal = {},
-            .default_term = nullptr};
   }
 };
 
@@ -340,17 +344,20 @@ struct param_lookup {
 /// extending another, with a parameter on the same line as one of the base's, in a file whose name has the same
 /// length, makes the lookup ambiguous (docs/skiros2-idioms.md#extending-a-description). What follows the name is
 /// the default value, if any.
-#define EZS_PARAM_(kind, Type, Name, ...)                                               \
-  struct ezs_param_##Name {                                                             \
-    static constexpr ::std::string_view name{#Name, sizeof(#Name) - 1};                 \
-    using type = Type;                                                                  \
-    using ezs_declared = ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind>; \
-  };                                                                                    \
-  friend struct ::ezs::detail::param_lookup;                                            \
-  operator ::ezs::param_key<ezs_param_##Name, __LINE__, sizeof(__FILE__) - 1>() const;  \
-  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                    \
-  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                  \
-    this, __FILE__, __LINE__ __VA_OPT__(, __VA_ARGS__)                                  \
+#define EZS_PARAM_(kind, Type, Name, ...)                                                              \
+  struct ezs_param_##Name {                                                                            \
+    static constexpr ::std::string_view name{#Name, sizeof(#Name) - 1};                                \
+    using type = Type;                                                                                 \
+    using ezs_declared = ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind>;                \
+  };                                                                                                   \
+  friend struct ::ezs::detail::param_lookup;                                                           \
+  operator ::ezs::param_key<ezs_param_##Name, __LINE__, sizeof(__FILE__) - 1>() const;                 \
+  __VA_OPT__(EZS_CHECK_DEFAULT_(Type, __VA_ARGS__);)                                                   \
+  ::ezs::param<ezs_param_##Name, Type, ::ezs::param_kind::kind> Name {                                 \
+    {                                                                                                  \
+      this, ::ezs::detail::record_for<Type>(ezs_param_##Name::name, ::ezs::param_kind::kind, __FILE__, \
+                                            __LINE__ __VA_OPT__(, __VA_ARGS__))                        \
+    }                                                                                                  \
   }
 
 #define EZS_CHECK_DEFAULT_(Type, ...)                                                                       \
