@@ -98,31 +98,31 @@ constexpr std::uint32_t name_key(std::string_view name) {
          static_cast<unsigned char>(text[size - 1]);
 }
 
-/// A parameter name declared twice (a derived skill redeclaring a base skill's parameter). Each name goes into a
-/// hash table of the first parameters of each name, by name_key: one probe per parameter, where comparing every
-/// pair of names was most of what the rules cost a skill of 20 parameters (bench/compile/instruction_counts.sh).
-/// Reports each later parameter with the first one of its name, as the pairwise comparison did.
+/// One of 64 bits for an integer key (Knuth's multiplicative hash, the top six bits of the 32-bit product): a rule
+/// marks each key's bit and compares records only where two keys share one.
+constexpr std::uint64_t key_bit(std::uint32_t key) {
+  return std::uint64_t{1} << ((key * std::uint32_t{2654435761u}) >> 26);
+}
+
+/// A parameter name declared twice (a derived skill redeclaring a base skill's parameter). Each name's key marks a
+/// bit; only a name whose bit is marked already is compared with the names before it, where comparing every pair of
+/// names was most of what the rules cost a skill of 20 parameters (bench/compile/instruction_counts.sh). Reports
+/// each later parameter with the first one of its name, as the pairwise comparison did.
 template <class Reporter>
 constexpr void duplicate_names(const description_view& d, Reporter& report) {
-  constexpr unsigned slot_bits = 7;
-  constexpr unsigned slots = 1u << slot_bits;  // twice the parameters compared, so that probes stay short
-  static_assert(slots >= 2 * max_compared);
-  std::uint32_t key_of[max_compared]{};
-  int first_plus_one[slots]{};  // 1 + the index of the first parameter in the slot, 0 for an empty slot
   const std::size_t n = d.param_count < max_compared ? d.param_count : max_compared;
+  std::uint64_t seen = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const std::string_view name = d.params[i].name;
     const std::uint32_t key = name_key(name);
-    key_of[i] = key;
-    // Knuth's multiplicative hash: the top bits of the 32-bit product.
-    std::uint32_t slot = (key * std::uint32_t{2654435761u}) >> (32 - slot_bits);
-    bool repeated = false;
-    for (; first_plus_one[slot] != 0 && !repeated; slot = (slot + 1) % slots) {
-      const int first = first_plus_one[slot] - 1;
-      repeated = key_of[first] == key && same_text(d.params[first].name, name);
-      if (repeated) report.duplicate_name(static_cast<int>(i), first);
-    }
-    if (!repeated) first_plus_one[slot] = static_cast<int>(i) + 1;
+    const std::uint64_t bit = key_bit(key);
+    if ((seen & bit) != 0)
+      for (std::size_t j = 0; j < i; ++j)
+        if (name_key(d.params[j].name) == key && same_text(d.params[j].name, name)) {
+          report.duplicate_name(static_cast<int>(i), static_cast<int>(j));
+          break;
+        }
+    seen |= bit;
   }
 }
 
