@@ -41,6 +41,9 @@ class skill_base {
 
   skill_base(const skill_base&) = delete;  // parameters point at their owner
   skill_base& operator=(const skill_base&) = delete;
+  /// Deleted, not absent: `if (skill)` or `out << skill` would otherwise convert a skill of one parameter through
+  /// that parameter's lookup conversion (EZS_PARAM_, declared and never defined), and the program fail to link.
+  operator bool() const = delete;  // a skill is no truth value: docs/troubleshooting.md#skill-as-bool
 
   [[nodiscard]] constexpr std::size_t param_count() const { return param_count_; }
   [[nodiscard]] constexpr const param_base& param(std::size_t i) const { return *params_[i]; }
