@@ -22,23 +22,16 @@ template <class Property, class Subject>
 requires subject_in_domain<Property, Subject>
 constexpr condition has_property(const Subject& subject, const char* file = __builtin_FILE(),
                                  unsigned line = __builtin_LINE()) {
-  condition_record r = blank_condition();
-  r.kind = condition_kind::has_property;
-  r.property = &names_of<Property>;
-  r.subject = subject.ezs_index;
-  r.at = {file, line};
-  return {r};
+  return {make_condition(condition_kind::has_property, subject.ezs_index, -1, &names_of<Property>, nullptr, false,
+                         nullptr, {file, line})};
 }
 
 /// The parameter is bound (useful for an EZS_OPTIONAL one).
 template <class Subject>
 constexpr condition is_specified(const Subject& subject, const char* file = __builtin_FILE(),
                                  unsigned line = __builtin_LINE()) {
-  condition_record r = blank_condition();
-  r.kind = condition_kind::is_specified;
-  r.subject = subject.ezs_index;
-  r.at = {file, line};
-  return {r};
+  return {make_condition(condition_kind::is_specified, subject.ezs_index, -1, nullptr, nullptr, false, nullptr,
+                         {file, line})};
 }
 
 /// The element bound to the parameter is of class `Type`, a subclass of the parameter's class.
@@ -46,12 +39,8 @@ template <class Type, class Subject>
 requires narrows<Type, Subject>
 constexpr condition on_type(const Subject& subject, const char* file = __builtin_FILE(),
                             unsigned line = __builtin_LINE()) {
-  condition_record r = blank_condition();
-  r.kind = condition_kind::on_type;
-  r.type = &names_of<Type>;
-  r.subject = subject.ezs_index;
-  r.at = {file, line};
-  return {r};
+  return {make_condition(condition_kind::on_type, subject.ezs_index, -1, nullptr, &names_of<Type>, false, nullptr,
+                         {file, line})};
 }
 
 /// The ontology relates the classes of the two elements by `Property` (SkiROS2's AbstractConditionRelation):
@@ -63,14 +52,9 @@ template <class Property, class Subject, class Object>
 requires valid_relation<Property, Subject, Object>
 constexpr condition abstract_relation(const Subject& subject, const Object& object, const char* file = __builtin_FILE(),
                                       unsigned line = __builtin_LINE()) {
-  condition_record r = blank_condition();
-  r.kind = condition_kind::abstract_relation;
-  r.property = &names_of<Property>;
-  r.blame = &diagnostic::on_condition_v<Property, class_of_t<Subject>, class_of_t<Object>>;
-  r.subject = subject.ezs_index;
-  r.object = object.ezs_index;
-  r.at = {file, line};
-  return {r};
+  return {make_condition(condition_kind::abstract_relation, subject.ezs_index, object.ezs_index, &names_of<Property>,
+                         nullptr, false, &diagnostic::on_condition_v<Property, class_of_t<Subject>, class_of_t<Object>>,
+                         {file, line})};
 }
 
 /// The skill creates the element (SkiROS2's ConditionGenerate): as a post-condition, the parameter is bound,
@@ -82,11 +66,8 @@ template <class Subject>
 requires ontology_class<class_of_t<Subject>>
 constexpr condition generate(const Subject& subject, const char* file = __builtin_FILE(),
                              unsigned line = __builtin_LINE()) {
-  condition_record r = blank_condition();
-  r.kind = condition_kind::generate;
-  r.subject = subject.ezs_index;
-  r.at = {file, line};
-  return {r};
+  return {
+      make_condition(condition_kind::generate, subject.ezs_index, -1, nullptr, nullptr, false, nullptr, {file, line})};
 }
 
 }  // namespace ezs

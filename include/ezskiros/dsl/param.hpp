@@ -86,16 +86,8 @@ struct data_ref {
   source_line at = no_source_line;
 
   constexpr condition compare(compare_op op, const literal_value& v) const {
-    condition_record r = blank_condition();
-    r.kind = condition_kind::data;
-    r.property = &names_of<Property>;
-    r.blame = &diagnostic::on_condition_v<Property, SubjectClass, range_t<Property>>;
-    r.functional = Property::functional;
-    r.subject = subject;
-    r.op = op;
-    r.value = v;
-    r.at = at;
-    return {r};
+    return {make_data_condition(subject, &names_of<Property>, Property::functional,
+                                &diagnostic::on_condition_v<Property, SubjectClass, range_t<Property>>, op, v, at)};
   }
 
   // Members rather than hidden friends: a member operator== gets no reversed C++20 candidate, which g++ 12
@@ -200,15 +192,9 @@ class subject : public param_base, public detail::relations_of<subject<Class>, C
   /// Used by the generated relation members: `Subject.property(object)`.
   template <class Property, class Object>
   constexpr condition ezs_relate(const Object& object, call_site at) const {
-    condition_record r = blank_condition();
-    r.kind = condition_kind::relation;
-    r.property = &names_of<Property>;
-    r.blame = &diagnostic::on_condition_v<Property, Class, class_of_t<Object>>;
-    r.functional = Property::functional;
-    r.subject = ezs_index;
-    r.object = object.ezs_index;
-    r.at = {at.file, at.line};
-    return {r};
+    return {make_condition(condition_kind::relation, ezs_index, object.ezs_index, &names_of<Property>, nullptr,
+                           Property::functional, &diagnostic::on_condition_v<Property, Class, class_of_t<Object>>,
+                           {at.file, at.line})};
   }
   /// Used by the generated data members: `Subject.property()`.
   template <class Property>

@@ -260,4 +260,33 @@ constexpr condition_record blank_condition() {
   return r;
 }
 
+/// A condition record from what its builder knows. The builders are templates instantiated for every parameter
+/// type and property (`Subject.contain(Object)`, `ezs::on_type<C>(P)`); each holds one call of this function
+/// instead of filling a blank_condition() field by field, which both compilers instantiated again in every one
+/// (clang++ most: bench/compile/instruction_counts.sh).
+constexpr condition_record make_condition(condition_kind kind, int subject, int object, const entity_names* property,
+                                          const entity_names* type, bool functional,
+                                          const diagnostic::condition_blame* blame, source_line at) {
+  condition_record r = blank_condition();
+  r.kind = kind;
+  r.subject = subject;
+  r.object = object;
+  r.property = property;
+  r.type = type;
+  r.functional = functional;
+  r.blame = blame;
+  r.at = at;
+  return r;
+}
+
+/// A data condition's record (`Subject.Property() op value`), as make_condition.
+constexpr condition_record make_data_condition(int subject, const entity_names* property, bool functional,
+                                               const diagnostic::condition_blame* blame, compare_op op,
+                                               const literal_value& value, source_line at) {
+  condition_record r = make_condition(condition_kind::data, subject, -1, property, nullptr, functional, blame, at);
+  r.op = op;
+  r.value = value;
+  return r;
+}
+
 }  // namespace ezs
