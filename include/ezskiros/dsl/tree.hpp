@@ -107,18 +107,40 @@ struct specify_arg {
   binding_record record;
 };
 
+namespace detail {
+/// A binding of the child's parameter `child_param`, written at `at`, before its kind and value.
+constexpr binding_record binding_of(std::string_view child_param, source_line at) {
+  binding_record r{};
+  r.child_param = child_param;
+  r.at = at;
+  return r;
+}
+/// A remap's binding, by one non-template function: remap<> is instantiated for every name and parameter type, and
+/// filling the record field by field there was instantiated again each time (as records.hpp's make_condition).
+constexpr binding_record remap_record(std::string_view child_param, int parent_param, source_line at) {
+  binding_record r = binding_of(child_param, at);
+  r.kind = binding_kind::remap;
+  r.parent_param = parent_param;
+  return r;
+}
+/// A child node's record, as remap_record.
+constexpr node_record child_node(const skill_info* skill, int binding_count, source_line at) {
+  node_record r{};
+  r.kind = node_kind::skill;
+  r.skill = skill;
+  r.binding_count = binding_count;
+  r.at = at;
+  return r;
+}
+}  // namespace detail
+
 /// The child's parameter `Name` is the parent's parameter `p` (SkiROS2 remap).
 template <fixed_string Name, class P>
 requires requires {
   typename P::ezs_tag;
 }
 constexpr remap_arg<Name, P> remap(const P& p, const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
-  binding_record r{};
-  r.child_param = Name.view();
-  r.kind = binding_kind::remap;
-  r.parent_param = p.ezs_index;
-  r.at = {file, line};
-  return {r};
+  return {detail::remap_record(Name.view(), p.ezs_index, {file, line})};
 }
 
 /// The class `C` as a value, for specify of an ezs::class_term parameter:
@@ -135,9 +157,7 @@ inline constexpr class_value<C> type{};
 template <fixed_string Name, class V>
 constexpr specify_arg<Name, detail::specify_value_t<V>> specify(const V& v, const char* file = __builtin_FILE(),
                                                                 unsigned line = __builtin_LINE()) {
-  binding_record r{};
-  r.child_param = Name.view();
-  r.at = {file, line};
+  binding_record r = detail::binding_of(Name.view(), {file, line});
   using T = detail::specify_value_t<V>;
   if constexpr (requires { typename T::ezs_configured; }) {  // LaunchConfig::get<C>: checked at launch
     constexpr param_type type = param_type_of<typename T::ezs_configured>();
@@ -169,11 +189,7 @@ constexpr specify_arg<Name, detail::specify_value_t<V>> specify(const V& v, cons
 namespace detail {
 template <class Child, class... Args>
 constexpr tree<1, sizeof...(Args)> make_child(source_line at, const Args&... args) {
-  tree<1, sizeof...(Args)> t{};
-  t.nodes[0].kind = node_kind::skill;
-  t.nodes[0].skill = &skill_info_v<Child>;
-  t.nodes[0].binding_count = static_cast<int>(sizeof...(Args));
-  t.nodes[0].at = at;
+  tree<1, sizeof...(Args)> t{{child_node(&skill_info_v<Child>, static_cast<int>(sizeof...(Args)), at)}};
   std::size_t i = 0;
   ((t.bindings[i] = args.record, t.bindings[i++].child_index = child_param_index_v<Child, Args::name>), ...);
   return t;
