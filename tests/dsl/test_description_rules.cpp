@@ -99,12 +99,18 @@ constexpr std::array<ezs::param_record, 3> kInferred = {param("Object"), param("
                                                         param("Pose", ezs::param_kind::inferred)};
 constexpr std::array<ezs::condition_record, 1> kLink = {relation(1, 0)};
 
-constexpr recorder unlinked() {
+/// unlinked_inferred on parameters `params` with the pre-conditions `pre`.
+template <std::size_t P, std::size_t C>
+constexpr recorder unlinked_in(const std::array<ezs::param_record, P>& params,
+                               const std::array<ezs::condition_record, C>& pre) {
   recorder r;
-  const ezs::description_view d{
-      kInferred.data(), kInferred.size(), {kLink.data(), nullptr, nullptr}, {kLink.size(), 0, 0}};
+  const ezs::description_view d{params.data(), P, {pre.data(), nullptr, nullptr}, {C, 0, 0}};
   ezs::rules::unlinked_inferred(d, r);
   return r;
+}
+
+constexpr recorder unlinked() {
+  return unlinked_in(kInferred, kLink);
 }
 
 // A chain written backwards, Robot to Location to Hand to Object: each pass over the pre-conditions anchors one
@@ -118,11 +124,7 @@ constexpr std::array<ezs::condition_record, 5> kChainPre = {relation(0, 1), rela
                                                             relation(3, 2, false), relation(4, 5)};
 
 constexpr recorder chain() {
-  recorder r;
-  const ezs::description_view d{
-      kChain.data(), kChain.size(), {kChainPre.data(), nullptr, nullptr}, {kChainPre.size(), 0, 0}};
-  ezs::rules::unlinked_inferred(d, r);
-  return r;
+  return unlinked_in(kChain, kChainPre);
 }
 
 constexpr recorder kDuplicates = duplicates();
