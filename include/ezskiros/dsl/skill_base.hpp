@@ -69,9 +69,9 @@ class skill_base {
   /// Called by ezs::make_required, make_optional, make_inferred: an extending skill changes a base parameter's kind.
   constexpr void ezs_set_kind(int index, param_kind kind) { records_[index].kind = kind; }
 
-  /// Called by each parameter's constructor, in declaration order: the index is the parameter's identity in
-  /// condition records. The skill keeps the parameter's one record (ezs_set_option and ezs_set_kind change it), so
-  /// the parameter keeps none: constant evaluation copied it twice per parameter.
+  /// Called by param_base's constructor, for each parameter in declaration order: the index is the parameter's
+  /// identity in condition records. The skill keeps the parameter's one record (ezs_set_option and ezs_set_kind
+  /// change it), so the parameter keeps none: constant evaluation copied it twice per parameter.
   constexpr int ezs_register(const param_base* p, const param_record& record) {
     if (param_count_ == max_params) {
       if (__builtin_is_constant_evaluated())
