@@ -25,15 +25,10 @@ constexpr condition from_option(condition c) {
 }
 /// `P.StateProperty() op "Idle"`, written without the generated property type (the DSL does not include it).
 constexpr condition state_is(int subject, compare_op op, source_line at) {
-  condition_record r = blank_condition();
-  r.kind = condition_kind::data;
-  r.subject = subject;
-  r.property = &state_property;
-  r.op = op;
-  r.value.kind = value_kind::string;
-  r.value.text = state_idle;
-  r.at = at;
-  return from_option({r});
+  literal_value idle{};
+  idle.kind = value_kind::string;
+  idle.text = state_idle;
+  return from_option({make_data_condition(subject, &state_property, false, nullptr, op, idle, at)});
 }
 
 /// What the options take: a parameter of the skill whose description() is running.

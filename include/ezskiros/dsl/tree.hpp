@@ -123,10 +123,10 @@ constexpr binding_record remap_record(std::string_view child_param, int parent_p
   r.parent_param = parent_param;
   return r;
 }
-/// A child node's record, as remap_record.
-constexpr node_record child_node(const skill_info* skill, int binding_count, source_line at) {
+/// A leaf's record (a child skill, an unset), as remap_record.
+constexpr node_record leaf_node(node_kind kind, const skill_info* skill, int binding_count, source_line at) {
   node_record r{};
-  r.kind = node_kind::skill;
+  r.kind = kind;
   r.skill = skill;
   r.binding_count = binding_count;
   r.at = at;
@@ -189,7 +189,8 @@ constexpr specify_arg<Name, detail::specify_value_t<V>> specify(const V& v, cons
 namespace detail {
 template <class Child, class... Args>
 constexpr tree<1, sizeof...(Args)> make_child(source_line at, const Args&... args) {
-  tree<1, sizeof...(Args)> t{{child_node(&skill_info_v<Child>, static_cast<int>(sizeof...(Args)), at)}};
+  tree<1, sizeof...(Args)> t{
+      {leaf_node(node_kind::skill, &skill_info_v<Child>, static_cast<int>(sizeof...(Args)), at)}};
   std::size_t i = 0;
   ((t.bindings[i] = args.record, t.bindings[i++].child_index = child_param_index_v<Child, Args::name>), ...);
   return t;
@@ -277,14 +278,8 @@ inline constexpr skill_info unset_info_v = make_unset_info<Key>();
 /// must be a parameter name of an earlier child in the tree (rules::check_unset_key, unset-key).
 template <fixed_string Key>
 constexpr tree<1, 1> unset(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
-  tree<1, 1> t{};
-  t.nodes[0].kind = node_kind::unset;
-  t.nodes[0].skill = &detail::unset_info_v<Key>;
-  t.nodes[0].binding_count = 1;
-  t.nodes[0].at = {file, line};
-  t.bindings[0].child_param = Key.view();
-  t.bindings[0].at = {file, line};
-  return t;
+  return {{detail::leaf_node(node_kind::unset, &detail::unset_info_v<Key>, 1, {file, line})},
+          {detail::binding_of(Key.view(), {file, line})}};
 }
 
 /// SkiROS2's `addChild(child, latch=True)`: the previous sibling's post-conditions become pre-conditions of this
