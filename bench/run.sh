@@ -29,7 +29,7 @@ mkdir -p "$WORK/inc/ezskiros/onto"
 echo "# Benchmarks"
 echo
 echo "Produced by \`bench/run.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo),"
-echo "$(g++ --version | head -1), $(clang++ --version | head -1). Times are the median of $R runs with their range [min-max] (one run where a run takes over 20 s); ratios are of the medians, measured"
+echo "$(g++ --version | head -1), $(clang++ --version | head -1). Times are the median of $R runs with their range [min-max]; ratios are of the medians, measured"
 echo "side by side in this one run. Benchmarks are not part of the tests' pass/fail (a smoke test runs them)."
 echo
 echo "## Compile time of the checks, against the ontology size N (K = 20 skills x M = 10 conditions)"

@@ -1,6 +1,7 @@
 # Sourced by the benchmark scripts: R runs of a command in scratch directory $work, printed as
-# "MEDIAN_S PEAK_KB MIN_S MAX_S RUNS" (wall times; the peak memory of all runs). One run when a run takes over 20 s
-# (the spread is then far below the differences measured); a failing command stops the run: a compile that
+# "MEDIAN_S PEAK_KB MIN_S MAX_S RUNS" (wall times; the peak memory of all runs). Every command runs R times, the
+# long ones too: a compile of 20 s varies by seconds, and a row of one run once read a ratio well above what
+# repeated runs of the same file gave, with nothing in the table to show it. A failing command stops the run: a compile that
 # fails is never timed. t, mem and spread read the fields: `$(t "$x")` is the median, `$(spread "$x")` the
 # median with its range, as the tables print it.
 best() {
@@ -12,7 +13,6 @@ best() {
       return 1
     fi
     tail -1 "$work/time" >> "$work/times"
-    if [ "$(cut -d' ' -f1 < "$work/time" | cut -d. -f1)" -ge 20 ]; then break; fi
   done
   sort -n "$work/times" | awk '{ t[NR] = $1; if ($2 > m) m = $2 }
     END { printf "%s %s %s %s %d\n", t[int((NR + 1) / 2)], m, t[1], t[NR], NR }'
