@@ -178,6 +178,49 @@ struct GraspAgainSomehow : ezs::Skill<GraspAgainSomehow> {
   static constexpr unsigned alternatives_line = __LINE__ - 2;
 };
 
+// After a grasp, each alternative of the selector starts with a grasp: the first is a nested sequence, which fails
+// as its first child does. Not checked here (it does not compile), but by the test.
+struct GraspAgainInSteps : ezs::Skill<GraspAgainInSteps> {
+  static constexpr std::string_view name = "grasp_again_in_steps";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Grasp>(),
+                         ezs::selector(ezs::sequence(ezs::child<Grasp>(), ezs::child<Drop>()), ezs::child<Grasp>()));
+  }
+  static constexpr unsigned nested_grasp_line = __LINE__ - 2;
+};
+
+// A grasp retried beside a drop: the drop, running in parallel, empties the gripper between the retries, so the
+// grasp that fails as it first starts may succeed on a later start. It compiles.
+struct RegraspBesideDrop : ezs::Skill<RegraspBesideDrop> {
+  static constexpr std::string_view name = "regrasp_beside_drop";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Grasp>(),
+                         ezs::parallel_ff(ezs::retry_on_fail(3, ezs::child<Grasp>()), ezs::child<Drop>()));
+  }
+  static constexpr unsigned retried_grasp_line = __LINE__ - 2;
+};
+EZS_SKILL_CHECK(RegraspBesideDrop);
+
+// The same inside one branch of a parallel: a sequence of a grasp and a retried grasp, beside a drop.
+struct RegraspInBranch : ezs::Skill<RegraspInBranch> {
+  static constexpr std::string_view name = "regrasp_in_branch";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::parallel_ff(ezs::sequence(ezs::child<Grasp>(), ezs::retry_on_fail(3, ezs::child<Grasp>())),
+                            ezs::child<Drop>());
+  }
+  static constexpr unsigned retried_grasp_line = __LINE__ - 3;
+};
+EZS_SKILL_CHECK(RegraspInBranch);
+
 // Classes neither of which subsumes the other can still have an element in common, of a class below both:
 // cora:Robot is a sumo:Agent and a sumo:Device. A parent's agent binds a child's device, by remap and by name.
 struct UseDevice : ezs::Skill<UseDevice> {
@@ -393,9 +436,88 @@ TEST_CASE(
   ezs::any_tree drop_first = all;
   drop_first.nodes[3].skill = &ezs::trace_of<Drop>();
   CHECK(ezs::check_tree(parent, drop_first.view()).empty());
-  // A parallel_fs ends with whichever child finishes first: not compared.
+  // A parallel_fs ends with whichever child finishes first, and ticks its first child first: that one fails as it
+  // starts, and so does the parallel. A later child is not compared: the first may finish first.
   all.nodes[2].kind = ezs::node_kind::parallel_fs;
-  CHECK(ezs::check_tree(parent, all.view()).empty());
+  const auto first_finishes = ezs::check_tree(parent, all.view());
+  REQUIRE(first_finishes.size() == 1);
+  CHECK(first_finishes[0].line == GraspAgainSomehow::alternatives_line);
+  CHECK(first_finishes[0].message == message);
+  drop_first.nodes[2].kind = ezs::node_kind::parallel_fs;
+  CHECK(ezs::check_tree(parent, drop_first.view()).empty());
+}
+
+TEST_CASE("the sibling rule: a nested sequence fails as its first child does, under a selector, parallel or retry") {
+  const ezs::skill_info& parent = ezs::trace_of<GraspAgainInSteps>();
+  const ezs::any_tree tree = ezs::tree_of<GraspAgainInSteps>();
+  REQUIRE(tree.nodes.size() == 7);  // sequence, grasp, selector, sequence, grasp, drop, grasp
+  const std::string message = "skill 'grasp_again_in_steps': child 'grasp' pre-condition 1 (on 'Gripper', line " +
+                              std::to_string(ezs::trace_of<Grasp>().sets[0][0].at.line) +
+                              ") contradicts post-condition 1 of the earlier sibling 'grasp' (line " +
+                              std::to_string(ezs::trace_of<Grasp>().sets[2][0].at.line) +
+                              ") [docs/troubleshooting.md#sibling-contradiction]";
+  // Every alternative fails as it starts: reported once, at the nested sequence's grasp.
+  const auto selector = ezs::check_tree(parent, tree.view());
+  REQUIRE(selector.size() == 1);
+  CHECK(selector[0].code == "sibling-contradiction");
+  CHECK(selector[0].line == GraspAgainInSteps::nested_grasp_line);
+  CHECK(selector[0].message == message);
+  // A nested sequence of a drop and a grasp may succeed: the selector is not reported.
+  ezs::any_tree drop_first = tree;
+  drop_first.nodes[4].skill = &ezs::trace_of<Drop>();
+  drop_first.nodes[5].skill = &ezs::trace_of<Grasp>();
+  CHECK(ezs::check_tree(parent, drop_first.view()).empty());
+  // A parallel_ff fails with the nested sequence; the grasp after it is compared with what the sequence may change.
+  ezs::any_tree parallel = tree;
+  parallel.nodes[2].kind = ezs::node_kind::parallel_ff;
+  const auto in_parallel = ezs::check_tree(parent, parallel.view());
+  REQUIRE(in_parallel.size() == 1);
+  CHECK(in_parallel[0].line == GraspAgainInSteps::nested_grasp_line);
+  CHECK(in_parallel[0].message == message);
+  // A retry_on_fail that starts the sequence again, with nothing else run in between, fails in the end.
+  ezs::any_tree retried = tree;
+  retried.nodes[2].kind = ezs::node_kind::retry_on_fail;
+  retried.nodes[2].retries = 2;
+  const auto in_retry = ezs::check_tree(parent, retried.view());
+  REQUIRE(in_retry.size() == 1);
+  CHECK(in_retry[0].line == GraspAgainInSteps::nested_grasp_line);
+  CHECK(in_retry[0].message == message);
+}
+
+TEST_CASE("the sibling rule: a retry beside a parallel sibling may start again in another world") {
+  const ezs::skill_info& beside = ezs::trace_of<RegraspBesideDrop>();
+  const ezs::any_tree tree = ezs::tree_of<RegraspBesideDrop>();
+  REQUIRE(tree.nodes.size() == 6);  // sequence, grasp, parallel_ff, retry_on_fail, grasp, drop
+  CHECK(ezs::check_tree(beside, tree.view()).empty());
+  // Without retries the grasp fails as it starts, and the parallel_ff with it.
+  ezs::any_tree once = tree;
+  once.nodes[3].retries = 0;
+  const auto no_retry = ezs::check_tree(beside, once.view());
+  REQUIRE(no_retry.size() == 1);
+  CHECK(no_retry[0].code == "sibling-contradiction");
+  CHECK(no_retry[0].line == RegraspBesideDrop::retried_grasp_line);
+  // A parallel_fs: the retry is its first child, and still not alone.
+  ezs::any_tree first_finishes = tree;
+  first_finishes.nodes[2].kind = ezs::node_kind::parallel_fs;
+  CHECK(ezs::check_tree(beside, first_finishes.view()).empty());
+  // A selector of the retried grasp and another grasp: nothing runs between the retries, so the grasp fails every
+  // time, and so does the other alternative.
+  ezs::any_tree selector = tree;
+  selector.nodes[2].kind = ezs::node_kind::selector;
+  selector.nodes[5].skill = &ezs::trace_of<Grasp>();
+  const auto alone = ezs::check_tree(beside, selector.view());
+  REQUIRE(alone.size() == 1);
+  CHECK(alone[0].line == RegraspBesideDrop::retried_grasp_line);
+
+  // In one branch of a parallel, the sequence's retry is not alone either; without retries it is reported.
+  const ezs::skill_info& branch = ezs::trace_of<RegraspInBranch>();
+  ezs::any_tree in_branch = ezs::tree_of<RegraspInBranch>();
+  REQUIRE(in_branch.nodes.size() == 6);  // parallel_ff, sequence, grasp, retry_on_fail, grasp, drop
+  CHECK(ezs::check_tree(branch, in_branch.view()).empty());
+  in_branch.nodes[3].retries = 0;
+  const auto branch_once = ezs::check_tree(branch, in_branch.view());
+  REQUIRE(branch_once.size() == 1);
+  CHECK(branch_once[0].line == RegraspInBranch::retried_grasp_line);
 }
 
 TEST_CASE("classes that meet below both can be bound to each other, classes that do not cannot") {

@@ -304,13 +304,44 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
   }
 }
 
+/// Whether a retry_on_fail starts its child again with nothing else run in between: no parallel above it has
+/// another child (`alone`), or it has no retries. Otherwise a sibling of that parallel may change the statement
+/// before the next start, and a child that fails as it starts may succeed when started again.
+constexpr bool restarts_alone(const node_record& retry, bool alone) {
+  return alone || retry.retries == 0;
+}
+
 /// The skill a sequence's child runs, with its pre- and post-conditions: the child itself, or the skill under its
-/// retry_on_fail (which starts it again, so it needs the same pre-conditions, and succeeds only when it does);
-/// -1 for anything else.
-constexpr int skill_run_by(const tree_view& t, int node) {
-  while (t.nodes[node].kind == node_kind::retry_on_fail && t.nodes[node].first_child >= 0)
+/// retry_on_fail when that restarts it alone (it needs the same pre-conditions every time, and succeeds only when
+/// the skill does); -1 for anything else.
+constexpr int skill_run_by(const tree_view& t, int node, bool alone) {
+  while (t.nodes[node].kind == node_kind::retry_on_fail && t.nodes[node].first_child >= 0) {
+    if (!restarts_alone(t.nodes[node], alone)) return -1;
     node = t.nodes[node].first_child;
+  }
   return t.nodes[node].kind == node_kind::skill ? node : -1;
+}
+
+/// The skill node whose failure as it starts makes `node` fail as it starts, within the same tick, or -1. A skill
+/// is its own. A sequence starts its first child and stops at its failure; a parallel starts its children in
+/// order and ends at a failing first child (a parallel_ff at any failing child, a parallel_fs at the first to
+/// finish); a retry_on_fail fails in the end when it restarts its child alone (restarts_alone). A selector tries
+/// its next child, a no_fail never fails, an unset never fails: -1. Below a parallel, the parallel's other children
+/// run between a retry's starts.
+constexpr int skill_failing_at_start(const tree_view& t, int node, bool alone) {
+  for (;;) {
+    const node_record& n = t.nodes[node];
+    if (n.kind == node_kind::skill) return node;
+    if (n.first_child < 0) return -1;
+    if (n.kind == node_kind::retry_on_fail) {
+      if (!restarts_alone(n, alone)) return -1;
+    } else if (n.kind == node_kind::parallel_ff || n.kind == node_kind::parallel_fs) {
+      alone = alone && t.nodes[n.first_child].next_sibling < 0;
+    } else if (!is_sequence(n.kind)) {
+      return -1;
+    }
+    node = n.first_child;
+  }
 }
 
 /// A post-condition of a sequence's child with its subject and object in the parent's terms (parent_terms), and
@@ -399,32 +430,37 @@ constexpr void list_may_change(const tree_view& t, const parent_terms& terms, in
 /// A child of a sequence that is neither a skill nor a sequence (its subtree ends before node `end`), compared with
 /// what the siblings before it posted; then what its skills post is listed as statements it may change. It
 /// guarantees none of them: a no_fail's skill may fail and report success, a selector's or a parallel's children
-/// may not all run.
-/// - A selector fails when all of its children fail: when every child is a skill (or one under retry_on_fail)
-///   with a contradicted pre-condition, the first child's is reported. A child that fails as it starts changes
-///   nothing, so each is compared with the same siblings.
+/// may not all run. A child "fails as it starts" through skill_failing_at_start: a skill, the first skill of a
+/// nested sequence or parallel, a retry_on_fail's that restarts alone (`alone`: no parallel above it has another
+/// child).
+/// - A selector fails when all of its children fail: when every child fails as it starts, the first child's
+///   contradicted skill is reported. A child that fails as it starts changes nothing, so each is compared with
+///   the same siblings.
 /// - A parallel_ff fails with its first failing child. Its children start in order within one tick, and one that
 ///   started may have changed what it mentions already: each is compared with the siblings before the parallel
 ///   and with what the children before it may change.
-/// - A parallel_fs ends with the status of whichever child finishes first, and a no_fail never fails: they are
-///   not compared.
+/// - A parallel_fs ends with the status of whichever child finishes first, and it ticks its first child first:
+///   only that child is compared. A retry_on_fail that restarts alone fails when its child fails as it starts.
+///   A no_fail never fails, and is not compared.
 template <class Reporter>
-constexpr void compare_processor(const tree_view& t, const parent_terms& terms, int node, int end, posted* posts,
-                                 std::size_t& count, Reporter& report) {
+constexpr void compare_processor(const tree_view& t, const parent_terms& terms, int node, int end, bool alone,
+                                 posted* posts, std::size_t& count, Reporter& report) {
   const node_kind kind = t.nodes[node].kind;
   if (kind == node_kind::parallel_ff) {
-    for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
-      if (const int child = skill_run_by(t, c); child >= 0)
+    const int first_child = t.nodes[node].first_child;
+    const bool single = alone && first_child >= 0 && t.nodes[first_child].next_sibling < 0;
+    for (int c = first_child; c >= 0; c = t.nodes[c].next_sibling) {
+      if (const int child = skill_failing_at_start(t, c, single); child >= 0)
         report_contradicted_pres(t, terms, child, posts, count, report);
       list_may_change(t, terms, c, t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : end, posts, count);
     }
     return;
   }
   if (kind == node_kind::selector || kind == node_kind::selector_star) {
-    int first = -1;  // the first child, while each child so far is contradicted
+    int first = -1;  // the first child's skill, while each child so far fails as it starts
     contradiction_found first_found{};
     for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
-      const int child = skill_run_by(t, c);
+      const int child = skill_failing_at_start(t, c, alone);
       const contradiction_found f =
           child >= 0 ? next_contradicted_pre(t, terms, child, posts, count, 0) : contradiction_found{};
       if (f.pre < 0) {  // this child may succeed
@@ -439,6 +475,8 @@ constexpr void compare_processor(const tree_view& t, const parent_terms& terms, 
     if (first >= 0)
       report.sibling_contradiction(first, t.nodes[first].skill->sets[0][first_found.pre].subject,
                                    posts[first_found.entry].node, first_found.pre, posts[first_found.entry].post);
+  } else if (const int child = skill_failing_at_start(t, node, alone); child >= 0) {  // parallel_fs, retry_on_fail
+    report_contradicted_pres(t, terms, child, posts, count, report);
   }
   list_may_change(t, terms, node + 1, end, posts, count);
 }
@@ -446,18 +484,18 @@ constexpr void compare_processor(const tree_view& t, const parent_terms& terms, 
 /// Compares the children of sequence `seq` (its subtree ends before node `seq_end`) in order, with `posts` holding
 /// what the siblings before them posted (check_sibling_contradictions). A nested sequence's children run in the
 /// same order as the enclosing one's, each only after the one before succeeded: they are compared as if written
-/// in its place.
+/// in its place. `alone`: no parallel above the sequence has another child (restarts_alone).
 template <class Reporter>
-constexpr void compare_children(const tree_view& t, const parent_terms& terms, int seq, int seq_end, posted* posts,
-                                std::size_t& count, Reporter& report) {
+constexpr void compare_children(const tree_view& t, const parent_terms& terms, int seq, int seq_end, bool alone,
+                                posted* posts, std::size_t& count, Reporter& report) {
   for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling) {
-    const int child = t.nodes[c].kind == node_kind::skill ? c : skill_run_by(t, c);
+    const int child = t.nodes[c].kind == node_kind::skill ? c : skill_run_by(t, c, alone);
     if (child < 0) {
       const int end = t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : seq_end;
       if (is_sequence(t.nodes[c].kind))
-        compare_children(t, terms, c, end, posts, count, report);
+        compare_children(t, terms, c, end, alone, posts, count, report);
       else
-        compare_processor(t, terms, c, end, posts, count, report);
+        compare_processor(t, terms, c, end, alone, posts, count, report);
       continue;
     }
     report_contradicted_pres(t, terms, child, posts, count, report);
@@ -467,12 +505,12 @@ constexpr void compare_children(const tree_view& t, const parent_terms& terms, i
 
 /// In a sequence, a child's pre-condition that the latest earlier sibling mentioning the same statement, about
 /// the same elements, guarantees false in its post-conditions: the sequence always fails there.
-/// - A child is a skill, or one under retry_on_fail (skill_run_by). The children of a nested sequence are
-///   compared as the enclosing sequence's (compare_children); tree() checks only the outermost of nested
-///   sequences. Any other child (a selector, a parallel, a no_fail whose skill may fail and report success)
-///   guarantees nothing, but what its skills' post-conditions mention it may change: a later pre-condition on
-///   that is not compared with the siblings before it. A selector or a parallel_ff that always fails as it
-///   starts is reported (compare_processor).
+/// - A child is a skill, or one under a retry_on_fail that restarts it alone (skill_run_by). The children of a
+///   nested sequence are compared as the enclosing sequence's (compare_children); tree() checks only the
+///   outermost of nested sequences. Any other child (a selector, a parallel, a no_fail whose skill may fail and
+///   report success) guarantees nothing, but what its skills' post-conditions mention it may change: a later
+///   pre-condition on that is not compared with the siblings before it. A selector, a parallel or a retry_on_fail
+///   that always fails as it starts is reported (compare_processor).
 /// - Top-level pre-conditions only: a disjunction requires none of its alternatives alone. A disjunction among
 ///   the post-conditions guarantees none of its alternatives and may change each.
 /// - Conditions are compared in the parent's terms. A subject is compared when the parent gives it: a parent
@@ -496,9 +534,17 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_nod
   for (int i = seq + 1; i < seq_end; ++i)
     if (t.nodes[i].kind == node_kind::skill) capacity += t.nodes[i].skill->set_sizes[2];
   if (capacity == 0) return;
+  // Under a parallel with other children, those run between a retry_on_fail's starts (restarts_alone).
+  bool alone = true;
+  for (int up = parents[seq]; up >= 0; up = parents[up]) {
+    const node_record& a = t.nodes[up];
+    if ((a.kind == node_kind::parallel_ff || a.kind == node_kind::parallel_fs) && a.first_child >= 0 &&
+        t.nodes[a.first_child].next_sibling >= 0)
+      alone = false;
+  }
   const transient_array<posted> owned(capacity);
   std::size_t count = 0;
-  compare_children(t, terms, seq, seq_end, owned.items, count, report);
+  compare_children(t, terms, seq, seq_end, alone, owned.items, count, report);
 }
 
 /// What a tree's builders cannot refuse as they build it, since a constant evaluation that fails there would
