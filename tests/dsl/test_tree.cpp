@@ -193,15 +193,16 @@ struct GraspAgainInSteps : ezs::Skill<GraspAgainInSteps> {
 };
 
 // A grasp retried beside a drop: the drop, running in parallel, empties the gripper between the retries, so the
-// grasp that fails as it first starts may succeed on a later start. It compiles.
+// grasp that fails as it first starts may succeed on a later start. It compiles, and runs so
+// (tests/runtime/test_executor.cpp).
 struct RegraspBesideDrop : ezs::Skill<RegraspBesideDrop> {
   static constexpr std::string_view name = "regrasp_beside_drop";
   EZS_REQUIRED(rparts::GripperEffector, Gripper);
   EZS_REQUIRED(skiros::Product, Object);
   constexpr void description() {}
   constexpr auto expand() const {
-    return ezs::sequence(ezs::child<Grasp>(),
-                         ezs::parallel_ff(ezs::retry_on_fail(3, ezs::child<Grasp>()), ezs::child<Drop>()));
+    return ezs::sequence_star(ezs::child<Grasp>(),
+                              ezs::parallel_ff(ezs::retry_on_fail(3, ezs::child<Grasp>()), ezs::child<Drop>()));
   }
   static constexpr unsigned retried_grasp_line = __LINE__ - 2;
 };
@@ -487,7 +488,7 @@ TEST_CASE("the sibling rule: a nested sequence fails as its first child does, un
 TEST_CASE("the sibling rule: a retry beside a parallel sibling may start again in another world") {
   const ezs::skill_info& beside = ezs::trace_of<RegraspBesideDrop>();
   const ezs::any_tree tree = ezs::tree_of<RegraspBesideDrop>();
-  REQUIRE(tree.nodes.size() == 6);  // sequence, grasp, parallel_ff, retry_on_fail, grasp, drop
+  REQUIRE(tree.nodes.size() == 6);  // sequence_star, grasp, parallel_ff, retry_on_fail, grasp, drop
   CHECK(ezs::check_tree(beside, tree.view()).empty());
   // Without retries the grasp fails as it starts, and the parallel_ff with it.
   ezs::any_tree once = tree;

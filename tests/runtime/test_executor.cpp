@@ -79,6 +79,55 @@ struct Loop : ezs::Skill<Loop> {
   ezs::any_tree expand(const ezs::LaunchConfig&) const { return ezs::sequence(ezs::child<Loop>()); }
 };
 
+// What the sibling rule lets through runs as the rule says (docs/troubleshooting.md#sibling-contradiction): the
+// second take fails as it first starts, since the first one holds the object; the release beside it, in the
+// parallel, empties the gripper before the retry starts it again.
+struct Take : ezs::Skill<Take> {
+  static constexpr std::string_view name = "take";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {
+    pre += ~Gripper.contain(Object);
+    post += Gripper.contain(Object);
+  }
+};
+struct Release : ezs::Skill<Release> {
+  static constexpr std::string_view name = "release";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {
+    pre += Gripper.contain(Object);
+    post += ~Gripper.contain(Object);
+  }
+};
+struct TakeAgainBesideRelease : ezs::Skill<TakeAgainBesideRelease> {
+  static constexpr std::string_view name = "take_again_beside_release";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() { post += Gripper.contain(Object); }
+  constexpr auto expand() const {
+    return ezs::sequence_star(ezs::child<Take>(),
+                              ezs::parallel_ff(ezs::retry_on_fail(3, ezs::child<Take>()), ezs::child<Release>()));
+  }
+};
+EZS_SKILL_CHECK(TakeAgainBesideRelease);
+
+const std::string kContain(ezs::iri_v<skiros::contain>);
+class TakeImpl : public ezs::runtime::PrimitiveOf<Take> {
+ public:
+  ezs::runtime::Status execute(ezs::runtime::PrimitiveContext& c) override {
+    c.relate(c[skill.Gripper], kContain, c[skill.Object]);
+    return ezs::runtime::Status::success;
+  }
+};
+class ReleaseImpl : public ezs::runtime::PrimitiveOf<Release> {
+ public:
+  ezs::runtime::Status execute(ezs::runtime::PrimitiveContext& c) override {
+    c.unrelate(c[skill.Gripper], kContain, c[skill.Object]);
+    return ezs::runtime::Status::success;
+  }
+};
+
 struct Tree : ezs::runtime::ExecutionObserver {
   std::vector<ezs::runtime::TreeEntry> nodes;
   std::vector<std::string> states;
@@ -258,4 +307,40 @@ TEST_CASE("a compound skill that contains itself is reported at launch and does 
   CHECK(report.problems[0].message ==
         "compound skill 'loop' has 'loop' as a descendant of itself ('loop' -> 'loop'): its tree would never end");
   CHECK_FALSE(trees.runnable);
+}
+
+TEST_CASE("a retry beside a parallel sibling, which the sibling rule lets through, succeeds when run") {
+  auto world = demo_world();
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Take>(true);
+  registry.add<Release>(true);
+  registry.add<TakeAgainBesideRelease>();
+  const ezs::runtime::Task task = ezs::runtime::read_task_text(
+      "<task name=\"t\">\n<skill type=\"take_again_beside_release\" Gripper=\"rparts:GripperEffector-5\" "
+      "Object=\"skiros:Product-9\"/>\n</task>\n",
+      "t.xml");
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
+  CHECK(report.problems.empty());
+  REQUIRE(trees.runnable);
+  const std::map<std::string, ezs::runtime::PrimitiveFactory> primitives{
+      {"take", [] { return std::make_unique<TakeImpl>(); }},
+      {"release", [] { return std::make_unique<ReleaseImpl>(); }}};
+  ezs_test::FakeEnvironment env;
+  Tree observer;
+  ezs::runtime::Executor executor(primitives, *world.scene, env, observer);
+  CHECK(executor.run(trees).status == ezs::runtime::Status::success);
+  // The retried take fails as it first starts, the release succeeds in the same tick, the retry then takes again.
+  const std::string root = "t/take_again_beside_release@2";
+  const std::string parallel = root + "/sequence_star#0/parallel_ff#2";
+  const std::string retried = parallel + "/retry_on_fail#3/take#4";
+  CHECK(observer.states ==
+        std::vector<std::string>{root + ":running", root + "/sequence_star#0:running",
+                                 root + "/sequence_star#0/take#1:running", root + "/sequence_star#0/take#1:success",
+                                 parallel + ":running", parallel + "/retry_on_fail#3:running", retried + ":running",
+                                 retried + ":failure", parallel + "/release#5:running", parallel + "/release#5:success",
+                                 retried + ":running", retried + ":success", parallel + "/retry_on_fail#3:success",
+                                 parallel + ":success", root + "/sequence_star#0:success", root + ":success"});
+  CHECK(world.scene->holds(world.scene->expand("rparts:GripperEffector-5"), kContain,
+                           world.scene->expand("skiros:Product-9")));
 }
