@@ -30,7 +30,7 @@ echo "# Benchmarks"
 echo
 echo "Produced by \`bench/run.sh\` on $(date -u +%Y-%m-%d): $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo),"
 echo "$(g++ --version | head -1), $(clang++ --version | head -1). Times are the median of $R runs with their range [min-max]; ratios are of the medians, measured"
-echo "side by side in this one run. Benchmarks are not part of the tests' pass/fail (a smoke test runs them)."
+echo "side by side in this one run, the runs of a ratio's two sides in turn (checked, unchecked, checked, ...). Benchmarks are not part of the tests' pass/fail (a smoke test runs them)."
 echo
 echo "## Compile time of the checks, against the ontology size N (K = 20 skills x M = 10 conditions)"
 echo
@@ -60,10 +60,12 @@ for N in 100 1000 10000; do
     else
       bench/compile/make_synthetic_skills.sh "$N" 20 10 "$P" > "$WORK/skills.cpp"
     fi
-    gc=$(best g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-    gu=$(best g++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
-    cc=$(best clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-    cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
+    g_runs=$(side_by_side ";-DEZS_NO_CHECKS" g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+    gc=$(nth "$g_runs" 1)
+    gu=$(nth "$g_runs" 2)
+    c_runs=$(side_by_side ";-DEZS_NO_CHECKS" clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+    cc=$(nth "$c_runs" 1)
+    cu=$(nth "$c_runs" 2)
     label=$N
     [ "$P" = worst ] && label="$N, worst case"
     echo "| $label | $(spread "$g") | $(spread "$h") | $(spread "$gc") | $(spread "$gu") | $(ratio "$(t "$gc")" "$(t "$gu")") | $(spread "$cc") | $(spread "$cu") | $(ratio "$(t "$cc")" "$(t "$cu")") | $(( $(mem "$gc") / 1024 )) |" >> "$OUT"
@@ -114,10 +116,12 @@ bench/compile/make_ontology.sh 1000 > "$WORK/syn.ttl"
 for KM in "10 10" "100 10" "1000 10"; do
   set -- $KM
   bench/compile/make_synthetic_skills.sh 1000 "$1" "$2" > "$WORK/skills.cpp"
-  gc=$(best g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-  gu=$(best g++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
-  cc=$(best clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-  cu=$(best clang++ -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$WORK/skills.cpp")
+  g_runs=$(side_by_side ";-DEZS_NO_CHECKS" g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+  gc=$(nth "$g_runs" 1)
+  gu=$(nth "$g_runs" 2)
+  c_runs=$(side_by_side ";-DEZS_NO_CHECKS" clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
+  cc=$(nth "$c_runs" 1)
+  cu=$(nth "$c_runs" 2)
   echo "| $(( $1 * $2 )) | $(spread "$gc") | $(spread "$gu") | $(ratio "$(t "$gc")" "$(t "$gu")") | $(spread "$cc") | $(spread "$cu") | $(ratio "$(t "$cc")" "$(t "$cu")") |" >> "$OUT"
   echo "$(( $1 * $2 )) $(t "$gc")" >> "$WORK/km_fit"
   echo "$(( $1 * $2 )) $(t "$cc")" >> "$WORK/km_fit_clang"

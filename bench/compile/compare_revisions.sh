@@ -30,8 +30,9 @@ for case in skill_library tree_50_children; do
       inc="-I$work/$rev/include -I$work/$rev/skills/library/include $onto"
       file=$work/tree.cpp
       [ "$case" = skill_library ] && file=$here/skill_library.cpp
-      c=$(best $cxx -std=c++20 -fsyntax-only $inc "$file")
-      b=$(best $cxx -std=c++20 -fsyntax-only -DEZS_NO_CHECKS $inc "$file")
+      r=$(side_by_side ";-DEZS_NO_CHECKS" $cxx -std=c++20 -fsyntax-only $inc "$file")
+      c=$(nth "$r" 1)
+      b=$(nth "$r" 2)
       set -- "$@" "$(t "$c")" "$(t "$b")"
     done
     printf "%-18s %-8s %-9s %-9s %-9s %-9s %-9s %-9s\n" "$case" "$cxx" "$1" "$3" "$2" "$4" \
