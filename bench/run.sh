@@ -23,6 +23,16 @@ slope() {  # least-squares slope of log(y) against log(x) over "x y" lines on st
        END { if (n < 2 || n * sxx - sx * sx == 0) print "n/a"; else printf "%.2f", (n * sxy - sx * sy) / (n * sxx - sx * sx) }'
 }
 inc="-Iinclude -I$WORK/inc"
+# both_compilers FILE: FILE with and without the checks, the two timed in turn, on g++ then clang++: sets gc, gu,
+# cc, cu (result lines of timing.sh).
+both_compilers() {
+  g_runs=$(side_by_side ";-DEZS_NO_CHECKS" g++ -std=c++20 -fsyntax-only $inc "$1")
+  gc=$(nth "$g_runs" 1)
+  gu=$(nth "$g_runs" 2)
+  c_runs=$(side_by_side ";-DEZS_NO_CHECKS" clang++ -std=c++20 -fsyntax-only $inc "$1")
+  cc=$(nth "$c_runs" 1)
+  cu=$(nth "$c_runs" 2)
+}
 mkdir -p "$WORK/inc/ezskiros/onto"
 
 {
@@ -60,12 +70,7 @@ for N in 100 1000 10000; do
     else
       bench/compile/make_synthetic_skills.sh "$N" 20 10 "$P" > "$WORK/skills.cpp"
     fi
-    g_runs=$(side_by_side ";-DEZS_NO_CHECKS" g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-    gc=$(nth "$g_runs" 1)
-    gu=$(nth "$g_runs" 2)
-    c_runs=$(side_by_side ";-DEZS_NO_CHECKS" clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-    cc=$(nth "$c_runs" 1)
-    cu=$(nth "$c_runs" 2)
+    both_compilers "$WORK/skills.cpp"
     label=$N
     [ "$P" = worst ] && label="$N, worst case"
     echo "| $label | $(spread "$g") | $(spread "$h") | $(spread "$gc") | $(spread "$gu") | $(ratio "$(t "$gc")" "$(t "$gu")") | $(spread "$cc") | $(spread "$cu") | $(ratio "$(t "$cc")" "$(t "$cu")") | $(( $(mem "$gc") / 1024 )) |" >> "$OUT"
@@ -116,12 +121,7 @@ bench/compile/make_ontology.sh 1000 > "$WORK/syn.ttl"
 for KM in "10 10" "100 10" "1000 10"; do
   set -- $KM
   bench/compile/make_synthetic_skills.sh 1000 "$1" "$2" > "$WORK/skills.cpp"
-  g_runs=$(side_by_side ";-DEZS_NO_CHECKS" g++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-  gc=$(nth "$g_runs" 1)
-  gu=$(nth "$g_runs" 2)
-  c_runs=$(side_by_side ";-DEZS_NO_CHECKS" clang++ -std=c++20 -fsyntax-only $inc "$WORK/skills.cpp")
-  cc=$(nth "$c_runs" 1)
-  cu=$(nth "$c_runs" 2)
+  both_compilers "$WORK/skills.cpp"
   echo "| $(( $1 * $2 )) | $(spread "$gc") | $(spread "$gu") | $(ratio "$(t "$gc")" "$(t "$gu")") | $(spread "$cc") | $(spread "$cu") | $(ratio "$(t "$cc")" "$(t "$cu")") |" >> "$OUT"
   echo "$(( $1 * $2 )) $(t "$gc")" >> "$WORK/km_fit"
   echo "$(( $1 * $2 )) $(t "$cc")" >> "$WORK/km_fit_clang"
