@@ -304,6 +304,12 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
   }
 }
 
+/// A parallel with more than one child: its children tick in turn, each between another's ticks.
+constexpr bool ticks_children_together(const tree_view& t, const node_record& n) {
+  return (n.kind == node_kind::parallel_ff || n.kind == node_kind::parallel_fs) && n.first_child >= 0 &&
+         t.nodes[n.first_child].next_sibling >= 0;
+}
+
 /// Whether a retry_on_fail starts its child again with nothing else run in between: no parallel above it has
 /// another child (`alone`), or it has no retries. Otherwise a sibling of that parallel may change the statement
 /// before the next start, and a child that fails as it starts may succeed when started again.
@@ -336,7 +342,7 @@ constexpr int skill_failing_at_start(const tree_view& t, int node, bool alone) {
     if (n.kind == node_kind::retry_on_fail) {
       if (!restarts_alone(n, alone)) return -1;
     } else if (n.kind == node_kind::parallel_ff || n.kind == node_kind::parallel_fs) {
-      alone = alone && t.nodes[n.first_child].next_sibling < 0;
+      alone = alone && !ticks_children_together(t, n);
     } else if (!is_sequence(n.kind)) {
       return -1;
     }
@@ -447,9 +453,8 @@ constexpr void compare_processor(const tree_view& t, const parent_terms& terms, 
                                  posted* posts, std::size_t& count, Reporter& report) {
   const node_kind kind = t.nodes[node].kind;
   if (kind == node_kind::parallel_ff) {
-    const int first_child = t.nodes[node].first_child;
-    const bool single = alone && first_child >= 0 && t.nodes[first_child].next_sibling < 0;
-    for (int c = first_child; c >= 0; c = t.nodes[c].next_sibling) {
+    const bool single = alone && !ticks_children_together(t, t.nodes[node]);
+    for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
       if (const int child = skill_failing_at_start(t, c, single); child >= 0)
         report_contradicted_pres(t, terms, child, posts, count, report);
       list_may_change(t, terms, c, t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : end, posts, count);
@@ -536,12 +541,8 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_nod
   if (capacity == 0) return;
   // Under a parallel with other children, those run between a retry_on_fail's starts (restarts_alone).
   bool alone = true;
-  for (int up = parents[seq]; up >= 0; up = parents[up]) {
-    const node_record& a = t.nodes[up];
-    if ((a.kind == node_kind::parallel_ff || a.kind == node_kind::parallel_fs) && a.first_child >= 0 &&
-        t.nodes[a.first_child].next_sibling >= 0)
-      alone = false;
-  }
+  for (int up = parents[seq]; up >= 0; up = parents[up])
+    if (ticks_children_together(t, t.nodes[up])) alone = false;
   const transient_array<posted> owned(capacity);
   std::size_t count = 0;
   compare_children(t, terms, seq, seq_end, alone, owned.items, count, report);
