@@ -51,13 +51,49 @@ struct Relocate : ezs::Skill<Relocate> {
     post += Home.contain(Start);
   }
   constexpr auto expand() const {
-    return ezs::sequence(ezs::child<Leave>(ezs::remap<"From">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Target)));
+    return ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)),
+                              ezs::child<Arrive>(ezs::remap<"To">(Target)));
   }
 };
 
-std::vector<std::string> warnings(const ezs::runtime::SkillRegistry& registry) {
+// In a reactive sequence, leave starts again on every tick arrive still runs, where the robot is no longer at
+// From: it fails (docs/processors.md#sequence). Under a retry as well. Not when it is the last child.
+constexpr unsigned kCommuteLine = __LINE__ + 8;  // the first child<Leave>
+struct Commute : ezs::Skill<Commute> {
+  static constexpr std::string_view name = "commute";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Leave>(ezs::remap<"From">(Start)),
+                         ezs::retry_on_fail(2, ezs::child<Leave>(ezs::remap<"From">(Start))),
+                         ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Target)));
+  }
+};
+// Nothing to warn about: a sequence_star does not start its finished children again; a retry under a parallel
+// with another child is not followed (the sibling may undo what leave did between the starts), nor is a nested
+// processor; arrive needs nothing.
+struct Wander : ezs::Skill<Wander> {
+  static constexpr std::string_view name = "wander";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(
+        ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Start))),
+        ezs::parallel_ff(ezs::sequence(ezs::retry_on_fail(1, ezs::child<Leave>(ezs::remap<"From">(Target))),
+                                       ezs::child<Arrive>(ezs::remap<"To">(Start))),
+                         ezs::child<Arrive>(ezs::remap<"To">(Target))),
+        ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Target)));
+  }
+};
+
+std::vector<std::string> warnings(const ezs::runtime::SkillRegistry& registry,
+                                  const ezs::runtime::Task* task = nullptr) {
   ezs::runtime::Report report;
-  const auto trees = ezs::runtime::build_launch_trees(nullptr, registry, {}, report);
+  const auto trees = ezs::runtime::build_launch_trees(task, registry, {}, report);
   REQUIRE(report.problems.empty());
   ezs::runtime::check_description_warnings(registry, trees, report);
   std::vector<std::string> out;
@@ -99,6 +135,30 @@ TEST_CASE("post-not-established: a compound's post-condition no child gives, thr
                                  ": compound skill 'relocate': no child of its tree establishes its post-condition "
                                  "Home.skiros:contain(Start) (no child's post-condition says so, and no child "
                                  "without post-conditions is given both its parameters)"});
+}
+
+TEST_CASE("sequence-restart: a child of a reactive sequence that needs the opposite of what it posts") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Leave>();
+  registry.add<Arrive>();
+  registry.add<Commute>();
+  registry.add<Wander>();
+  const std::string needs =
+      "' is started again on every tick a later child of its sequence still runs (a sequence "
+      "is reactive), and needs Robot.skiros:at(From) where its post-condition is "
+      "~Robot.skiros:at(From): started again, it fails. For one action after another, use "
+      "sequence_star";
+  // The task's own sequence, at the line of the task file's skill element.
+  const ezs::runtime::Task task = ezs::runtime::read_task_text(
+      "<task name=\"errand\">\n<sequence>\n<skill type=\"leave\" Robot=\"cora:Robot-1\" From=\"skiros:Location-2\"/>\n"
+      "<skill type=\"arrive\" Robot=\"cora:Robot-1\" To=\"skiros:Location-3\"/>\n</sequence>\n</task>\n",
+      "errand.xml");
+  CHECK(warnings(registry, &task) ==
+        std::vector<std::string>{"sequence-restart " + here + ":" + std::to_string(kCommuteLine) +
+                                     ": compound skill 'commute': 'leave" + needs,
+                                 "sequence-restart " + here + ":" + std::to_string(kCommuteLine + 1) +
+                                     ": compound skill 'commute': 'leave" + needs,
+                                 "sequence-restart errand.xml:3: task 'errand': 'leave" + needs});
 }
 
 TEST_CASE("the library's skills raise none of these warnings") {

@@ -1,5 +1,7 @@
 #include "ezskiros/runtime/description_warnings.hpp"
 
+#include <set>
+
 #include <ezskiros/dsl/condition_text.hpp>
 #include <ezskiros/dsl/description_rules.hpp>
 #include <ezskiros/dsl/tree_rules.hpp>
@@ -81,6 +83,49 @@ void unestablished_posts(const skill_info& s, const any_tree& tree, Report& repo
   });
 }
 
+/// Each pair of top-level conditions of skill `k` where it needs, as it starts, the opposite of what it posts:
+/// started again, it fails (sequence-restart, reported at `at`, the child's line, once: `said`).
+void contradicted_restart(const std::string& owner, const skill_info& k, source_line at, Report& report,
+                          std::set<std::string>& said) {
+  rules::for_each_top_level(k.sets[0], k.set_sizes[0], [&](std::size_t i) {
+    const condition_record& pre = k.sets[0][i];
+    rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
+      const condition_record& post = k.sets[2][j];
+      if (pre.from_option || post.from_option || !rules::same_statement(pre, post) ||
+          rules::polarity(pre) == rules::polarity(post))
+        return;
+      std::string message = owner + ": '" + std::string(k.name) +
+                            "' is started again on every tick a later child of its sequence still runs (a "
+                            "sequence is reactive), and needs " +
+                            text(k, pre) + " where its post-condition is " + text(k, post) +
+                            ": started again, it fails. For one action after another, use sequence_star";
+      if (said.insert(std::string(at.file) + ":" + std::to_string(at.line) + message).second)
+        report.warning("sequence-restart", std::string(at.file), static_cast<int>(at.line), std::move(message));
+    });
+  });
+}
+
+/// A reactive sequence starts its finished children again on every tick a later child still runs
+/// (docs/processors.md#sequence). A child skill that needs, as it starts, the opposite of what it posts fails when
+/// started again: each such pair of its top-level conditions is reported at the child, once however many trees
+/// (traces) show it. `alone`: no parallel above has another child, so a retry_on_fail under it restarts
+/// its skill with nothing run in between (rules::skill_run_by). A child that is itself a processor is not
+/// followed: its later children may undo what its first one posts.
+void restarted_children(const std::string& owner, const tree_view& t, int node, bool alone, Report& report,
+                        std::set<std::string>& said) {
+  const node_record& n = t.nodes[node];
+  for (int c = n.first_child; c >= 0; c = t.nodes[c].next_sibling) {
+    const int s = n.kind == node_kind::sequence && t.nodes[c].next_sibling >= 0 ? rules::skill_run_by(t, c, alone) : -1;
+    if (s >= 0) contradicted_restart(owner, *t.nodes[s].skill, t.nodes[s].at, report, said);
+    restarted_children(owner, t, c, alone && !rules::ticks_children_together(t, n), report, said);
+  }
+}
+
+void restarted_children(const std::string& owner, const any_tree& tree, Report& report, std::set<std::string>& said) {
+  const tree_view t = tree.view();
+  if (t.node_count != 0) restarted_children(owner, t, 0, true, report, said);
+}
+
 }  // namespace
 
 void check_description_warnings(const SkillRegistry& skills, const LaunchTrees& trees, Report& report) {
@@ -89,7 +134,12 @@ void check_description_warnings(const SkillRegistry& skills, const LaunchTrees& 
     duplicates_and_pre_post(*r->info, report);
     if (const any_tree* tree = trees.tree_of(r->info); r->compound && tree != nullptr)
       unestablished_posts(*r->info, *tree, report);
+    std::set<std::string> said;
+    for (const any_tree* tree : trees.trees_of(r->info))
+      restarted_children("compound skill '" + name + "'", *tree, report, said);
   }
+  std::set<std::string> said;
+  if (trees.task) restarted_children("task '" + trees.task->name + "'", trees.task->records, report, said);
 }
 
 }  // namespace ezs::runtime
