@@ -323,14 +323,15 @@ TEST_CASE("the planning example runs: the robot bound, the camera locked while L
   const auto r = run(kScene, kTask);
   INFO(ezs::runtime::format_text(r->checked.report));
   // Clean but for what upstream's locate_fake really lacks (it only waits, so nothing establishes what Locate
-  // promises: the object in the container, its position), and place_fake's Object, which the initial scene does
-  // not ground: the gripper holds it only after pick_fake.
+  // promises: the object in the container, its position), place_fake's Object, which the initial scene does
+  // not ground: the gripper holds it only after pick_fake, and pick_and_probe's reactive sequence: pick_fake
+  // would be started again, and fail, if probe ran for more than the tick it starts in (sequence-restart).
   std::vector<std::string> problems;
   for (const auto& p : r->checked.report.problems) problems.push_back(p.code + " " + std::to_string(p.line));
   const unsigned post_line = ezs::skill_info_v<pe::Locate>.sets[2][1].at.line;  // after the lock's own
   CHECK(problems == std::vector<std::string>{"post-not-established " + std::to_string(post_line),
                                              "post-not-established " + std::to_string(post_line + 1),
-                                             "no-grounding 7"});
+                                             "sequence-restart " + std::to_string(kLatchLine - 1), "no-grounding 7"});
   CHECK(r->result.status == Status::success);
   CHECK(r->result.failure.empty());
   const ezs::runtime::WorldModel& w = *r->loaded.scene;

@@ -60,17 +60,18 @@ constexpr unsigned kWeightLine = kModeLine + 5;
 
 // Two places of the parent's object, each with the gripper it lets go of from configuration: where the two keys
 // name one gripper, the second place needs what the first let go of.
-constexpr unsigned kPlaceTwiceLine = __LINE__ + 9;  // the second child<Place>
+constexpr unsigned kPlaceTwiceLine = __LINE__ + 10;  // the second child<Place>
 struct PlaceTwice : ezs::Skill<PlaceTwice> {
   static constexpr std::string_view name = "place_twice";
   EZS_REQUIRED(skiros::Product, Object);
   EZS_REQUIRED(skiros::Location, Spot);
   constexpr void description() {}
   ezs::any_tree expand(const ezs::LaunchConfig& c) const {
-    return ezs::sequence(ezs::child<Place>(ezs::remap<"PlacingLocation">(Spot),
-                                           ezs::specify<"Gripper">(c.get<rparts::GripperEffector>("twice.first"))),
-                         ezs::child<Place>(ezs::remap<"PlacingLocation">(Spot),
-                                           ezs::specify<"Gripper">(c.get<rparts::GripperEffector>("twice.second"))));
+    return ezs::sequence_star(
+        ezs::child<Place>(ezs::remap<"PlacingLocation">(Spot),
+                          ezs::specify<"Gripper">(c.get<rparts::GripperEffector>("twice.first"))),
+        ezs::child<Place>(ezs::remap<"PlacingLocation">(Spot),
+                          ezs::specify<"Gripper">(c.get<rparts::GripperEffector>("twice.second"))));
   }
 };
 

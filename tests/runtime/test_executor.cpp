@@ -7,6 +7,7 @@
 #include <ezskiros/onto/skiros.hpp>
 
 #include "ezskiros/runtime/check_command.hpp"
+#include "ezskiros/runtime/description_warnings.hpp"
 #include "ezskiros/runtime/executor.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "stub_nodes.hpp"
@@ -82,6 +83,7 @@ struct Loop : ezs::Skill<Loop> {
 // What the sibling rule lets through runs as the rule says (docs/troubleshooting.md#sibling-contradiction): the
 // second take fails as it first starts, since the first one holds the object; the release beside it, in the
 // parallel, empties the gripper before the retry starts it again.
+constexpr unsigned kTakePreLine = __LINE__ + 6;
 struct Take : ezs::Skill<Take> {
   static constexpr std::string_view name = "take";
   EZS_REQUIRED(rparts::GripperEffector, Gripper);
@@ -111,6 +113,17 @@ struct TakeAgainBesideRelease : ezs::Skill<TakeAgainBesideRelease> {
   }
 };
 EZS_SKILL_CHECK(TakeAgainBesideRelease);
+// What the sequence-restart warning says (docs/troubleshooting.md#sequence-restart): the reactive sequence starts
+// the take again on the tick after it succeeded, while wait still runs; the gripper holds the object by then.
+constexpr unsigned kRegraspTakeLine = __LINE__ + 6;
+struct Regrasp : ezs::Skill<Regrasp> {
+  static constexpr std::string_view name = "regrasp";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const { return ezs::sequence(ezs::child<Take>(), ezs::child<Wait>()); }
+};
+EZS_SKILL_CHECK(Regrasp);
 
 const std::string kContain(ezs::iri_v<skiros::contain>);
 class TakeImpl : public ezs::runtime::PrimitiveOf<Take> {
@@ -131,9 +144,11 @@ class ReleaseImpl : public ezs::runtime::PrimitiveOf<Release> {
 struct Tree : ezs::runtime::ExecutionObserver {
   std::vector<ezs::runtime::TreeEntry> nodes;
   std::vector<std::string> states;
+  std::vector<std::string> failures;  // path: why
   void on_tree(const std::vector<ezs::runtime::TreeEntry>& n) override { nodes = n; }
-  void on_state(double, const std::string& path, ezs::runtime::Status s, const std::string&) override {
+  void on_state(double, const std::string& path, ezs::runtime::Status s, const std::string& why) override {
     states.push_back(path + ":" + ezs::runtime::to_string(s));
+    if (s == ezs::runtime::Status::failure) failures.push_back(path + ": " + why);
   }
 };
 
@@ -343,4 +358,40 @@ TEST_CASE("a retry beside a parallel sibling, which the sibling rule lets throug
                                  parallel + ":success", root + "/sequence_star#0:success", root + ":success"});
   CHECK(world.scene->holds(world.scene->expand("rparts:GripperEffector-5"), kContain,
                            world.scene->expand("skiros:Product-9")));
+}
+
+TEST_CASE("sequence-restart: a take in a reactive sequence is started again while the next child runs, and fails") {
+  auto world = demo_world();
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Take>(true);
+  registry.add<Wait>(true);
+  registry.add<Regrasp>();
+  const ezs::runtime::Task task = ezs::runtime::read_task_text(
+      "<task name=\"t\">\n<skill type=\"regrasp\" Gripper=\"rparts:GripperEffector-5\" "
+      "Object=\"skiros:Product-9\"/>\n</task>\n",
+      "t.xml");
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
+  REQUIRE(report.problems.empty());
+  ezs::runtime::check_description_warnings(registry, trees, report);
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].code == "sequence-restart");
+  CHECK(report.problems[0].line == static_cast<int>(kRegraspTakeLine));
+  const std::map<std::string, ezs::runtime::PrimitiveFactory> primitives{
+      {"take", [] { return std::make_unique<TakeImpl>(); }}, {"wait", [] { return std::make_unique<WaitImpl>(); }}};
+  calls.clear();
+  ezs_test::FakeEnvironment env;
+  Tree observer;
+  ezs::runtime::Executor executor(primitives, *world.scene, env, observer);
+  CHECK(executor.run(trees).status == ezs::runtime::Status::failure);
+  // Tick 1: the take succeeds, the wait starts. Tick 2: the sequence starts the take again, which cannot.
+  const std::string seq = "t/regrasp@2/sequence#0";
+  CHECK(observer.states == std::vector<std::string>{"t/regrasp@2:running", seq + ":running", seq + "/take#1:running",
+                                                    seq + "/take#1:success", seq + "/wait#2:running",
+                                                    seq + "/take#1:running", seq + "/take#1:failure",
+                                                    seq + "/wait#2:failure", seq + ":failure", "t/regrasp@2:failure"});
+  CHECK(observer.failures.front() == seq +
+                                         "/take#1: cannot start: pre-condition ~Gripper.skiros:contain(Object) (line " +
+                                         std::to_string(kTakePreLine) + ") does not hold");
+  CHECK(calls == std::vector<std::string>{"on_start", "execute", "on_preempt", "on_end"});  // wait: one tick
 }
