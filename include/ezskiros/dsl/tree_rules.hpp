@@ -304,6 +304,17 @@ constexpr bool same_element(const tree_view& t, const node_record& a, int a_chil
   }
 }
 
+/// Whether condition `a` of skill node `na` and condition `b` of skill node `nb` say the same thing, polarity aside,
+/// about the same elements: their subjects and objects given in the parent's terms (parent_of, or
+/// parent_terms::element), a constant compared by what it names (same_element).
+constexpr bool same_statement_between(const tree_view& t, const node_record& na, const condition_record& a,
+                                      int a_subject, int a_object, const node_record& nb, const condition_record& b,
+                                      int b_subject, int b_object) {
+  return same_statement_as(a, a_subject, a_object, b, b_subject, b_object) &&
+         (a_subject != kConstant || same_element(t, na, a.subject, a_subject, nb, b.subject, b_subject)) &&
+         (a.kind != condition_kind::relation || same_element(t, na, a.object, a_object, nb, b.object, b_object));
+}
+
 /// A parallel with more than one child: its children tick in turn, each between another's ticks.
 constexpr bool ticks_children_together(const tree_view& t, const node_record& n) {
   return (n.kind == node_kind::parallel_ff || n.kind == node_kind::parallel_fs) && n.first_child >= 0 &&
@@ -405,10 +416,7 @@ constexpr contradiction_found next_contradicted_pre(const tree_view& t, const pa
       if (p.subject != subject) continue;
       const node_record& en = t.nodes[p.node];
       const condition_record& post = en.skill->sets[2][p.post];
-      if (!same_statement_as(pre, subject, object, post, subject, p.object) ||
-          (subject == kConstant && !same_element(t, n, pre.subject, subject, en, post.subject, p.subject)) ||
-          (pre.kind == condition_kind::relation && !same_element(t, n, pre.object, object, en, post.object, p.object)))
-        continue;
+      if (!same_statement_between(t, n, pre, subject, object, en, post, p.subject, p.object)) continue;
       if (p.guaranteed && polarity(post) != polarity(pre)) return {static_cast<int>(k), e};
       break;
     }

@@ -3,7 +3,7 @@
 // (duplicate-condition); one condition both a pre- and a post-condition (pre-and-post: it holds throughout, so it
 // is usually meant as a hold condition); a compound skill whose tree never establishes one of its own
 // post-conditions (post-not-established); a child of a reactive sequence, in a compound's tree or the task's, that
-// needs as it starts the opposite of what it posts, so that it fails when the sequence starts it again
+// needs as it starts the opposite of what it or a later child posts, so that it fails when the sequence starts it again
 // (sequence-restart). Warnings, not errors: each can be meant, and whether a later child runs for more than one
 // tick is known only when it runs.
 #pragma once
