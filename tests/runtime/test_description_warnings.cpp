@@ -114,6 +114,27 @@ struct Wander : ezs::Skill<Wander> {
   }
 };
 
+// A tree built at start: arrive only where Direct is true. Target containing Start, in neither trace.
+constexpr unsigned kDetourTargetLine = __LINE__ + 8;
+struct Detour : ezs::Skill<Detour> {
+  static constexpr std::string_view name = "detour";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  EZS_REQUIRED(ezs::xsd::boolean, Direct, true);
+  constexpr void description() {
+    post += Robot.at(Target);
+    post += ~Robot.at(Start);
+    post += Target.contain(Start);
+  }
+  ezs::any_tree expand(const ezs::StartValues& v) const {
+    if (v.flag(Direct))
+      return ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)),
+                                ezs::child<Arrive>(ezs::remap<"To">(Target)));
+    return ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)));
+  }
+};
+
 std::vector<std::string> warnings(const ezs::runtime::SkillRegistry& registry,
                                   const ezs::runtime::Task* task = nullptr) {
   ezs::runtime::Report report;
@@ -159,6 +180,23 @@ TEST_CASE("post-not-established: a compound's post-condition no child gives, thr
                                  ": compound skill 'relocate': no child of its tree establishes its post-condition "
                                  "Home.skiros:contain(Start) (no child's post-condition says so, and no child "
                                  "without post-conditions is given both its parameters)"});
+}
+
+TEST_CASE("post-not-established: a tree built at start, each launch trace") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Leave>();
+  registry.add<Arrive>();
+  registry.add<Detour>();
+  CHECK(
+      warnings(registry) ==
+      std::vector<std::string>{"post-not-established " + here + ":" + std::to_string(kDetourTargetLine) +
+                                   ": compound skill 'detour': no child of its tree establishes its post-condition "
+                                   "Robot.skiros:at(Target) (no child's post-condition says so, and no child without "
+                                   "post-conditions is given both its parameters) (traced at launch with Direct=false)",
+                               "post-not-established " + here + ":" + std::to_string(kDetourTargetLine + 2) +
+                                   ": compound skill 'detour': no child of its tree establishes its post-condition "
+                                   "Target.skiros:contain(Start) (no child's post-condition says so, and no child "
+                                   "without post-conditions is given both its parameters)"});
 }
 
 TEST_CASE("sequence-restart: a child of a reactive sequence that needs the opposite of what it posts") {

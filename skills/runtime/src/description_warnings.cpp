@@ -69,17 +69,34 @@ bool established(const skill_info& parent, const tree_view& t, const condition_r
   return false;
 }
 
-void unestablished_posts(const skill_info& s, const any_tree& tree, Report& report) {
-  const tree_view t = tree.view();
+/// A tree a compound skill may run, and what a finding in it says it was found with (StartTrace::traced_with).
+struct traced_tree {
+  const any_tree* tree;
+  std::string with;
+};
+
+/// Each of the compound's own post-conditions that one of its trees does not establish. Where only some traces
+/// of a tree built at start leave it unestablished, the message names the first of them.
+void unestablished_posts(const skill_info& s, const std::vector<traced_tree>& trees, Report& report) {
+  if (trees.empty()) return;
   rules::for_each_top_level(s.sets[2], s.set_sizes[2], [&](std::size_t i) {
     const condition_record& post = s.sets[2][i];
     // What a parameter option adds is established by the skill manager or the option's own child skill.
-    if (post.kind == condition_kind::any_of || post.subject < 0 || post.from_option || established(s, t, post)) return;
+    if (post.kind == condition_kind::any_of || post.subject < 0 || post.from_option) return;
+    const traced_tree* first = nullptr;
+    std::size_t missing = 0;
+    for (const traced_tree& t : trees)
+      if (!established(s, t.tree->view(), post)) {
+        if (first == nullptr) first = &t;
+        ++missing;
+      }
+    if (first == nullptr) return;
     report.warning("post-not-established", std::string(post.at.file), static_cast<int>(post.at.line),
                    "compound skill '" + std::string(s.name) +
                        "': no child of its tree establishes its post-condition " + text(s, post) +
                        " (no child's post-condition says so, and no child without post-conditions is given " +
-                       (post.object >= 0 ? "both its parameters" : "its parameter") + ")");
+                       (post.object >= 0 ? "both its parameters" : "its parameter") + ")" +
+                       (missing == trees.size() ? std::string() : first->with));
   });
 }
 
@@ -171,8 +188,12 @@ void check_description_warnings(const SkillRegistry& skills, const LaunchTrees& 
   for (const std::string& name : skills.names()) {
     const RegisteredSkill* r = skills.find(name);
     duplicates_and_pre_post(*r->info, report);
-    if (const any_tree* tree = trees.tree_of(r->info); r->compound && tree != nullptr)
-      unestablished_posts(*r->info, *tree, report);
+    std::vector<traced_tree> runs;  // its tree, or each launch trace of a tree built at start
+    if (const any_tree* tree = trees.tree_of(r->info); r->compound && tree != nullptr) runs.push_back({tree, ""});
+    if (const StartCompound* start = trees.start_of(r->info))
+      for (const StartTrace& t : start->traces)
+        if (t.failure.empty()) runs.push_back({&t.tree, t.traced_with()});
+    unestablished_posts(*r->info, runs, report);
     std::set<std::string> said;
     for (const any_tree* tree : trees.trees_of(r->info))
       restarted_children("compound skill '" + name + "'", r->info->view(), *tree, report, said);

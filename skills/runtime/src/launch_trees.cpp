@@ -243,6 +243,12 @@ StartCompound trace_at_launch(const RegisteredSkill& s, std::size_t bound) {
 
 }  // namespace
 
+std::string StartTrace::traced_with() const {
+  std::string out;
+  for (const auto& [k, v] : flags) out += (out.empty() ? "" : ", ") + k + "=" + (v ? "true" : "false");
+  return out.empty() ? out : " (traced at launch with " + out + ")";
+}
+
 std::set<const skill_info*> LaunchTrees::reached_from_task() const {
   std::set<const skill_info*> out;
   std::vector<const any_tree*> todo;

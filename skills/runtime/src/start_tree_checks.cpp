@@ -14,12 +14,6 @@ namespace ezs::runtime {
 
 namespace {
 
-std::string describe_flags(const std::map<std::string, bool>& flags) {
-  std::string out;
-  for (const auto& [k, v] : flags) out += (out.empty() ? "" : ", ") + k + "=" + (v ? "true" : "false");
-  return out;
-}
-
 /// Where a finding about the whole trace is reported: the skill's first parameter (expand() threw before it
 /// built anything to point at), as the file and line a Problem takes.
 std::pair<std::string, int> declared_at(const skill_info& s) {
@@ -43,7 +37,7 @@ void check_start_trees(const LaunchTrees& trees, Report& report) {
     std::set<std::string> flags;
     for (const StartTrace& t : start.traces) {
       for (const auto& [k, v] : t.flags) flags.insert(k);
-      const std::string with = t.flags.empty() ? "" : " (traced at launch with " + describe_flags(t.flags) + ")";
+      const std::string with = t.traced_with();
       Report found;
       if (!t.failure.empty()) {
         const auto [file, line] = declared_at(*info);

@@ -36,6 +36,10 @@ struct StartTrace {
   any_tree tree;
   std::string failure;
   std::vector<StartValues::element_read> element_reads;  // the parameters it read as lists of elements
+
+  /// What a finding of this trace's says it was found with: " (traced at launch with A=true, B=false)", or empty
+  /// for a trace that fixed no flag.
+  [[nodiscard]] std::string traced_with() const;
 };
 
 /// A compound skill whose tree is built when it starts: how to build it, and its launch traces (what the
