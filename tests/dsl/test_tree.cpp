@@ -192,6 +192,21 @@ struct GraspAgainInSteps : ezs::Skill<GraspAgainInSteps> {
   static constexpr unsigned nested_grasp_line = __LINE__ - 2;
 };
 
+// The same, the nested sequence starting with an unset: it succeeds in the tick it starts, and the grasp after it
+// starts in that tick. Not checked here either.
+struct GraspAgainAfterUnset : ezs::Skill<GraspAgainAfterUnset> {
+  static constexpr std::string_view name = "grasp_again_after_unset";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Grasp>(),
+                         ezs::selector(ezs::sequence(ezs::unset<"Object">(), ezs::child<Grasp>(), ezs::child<Drop>()),
+                                       ezs::child<Grasp>()));
+  }
+  static constexpr unsigned nested_grasp_line = __LINE__ - 3;
+};
+
 // A grasp retried beside a drop: the drop, running in parallel, empties the gripper between the retries, so the
 // grasp that fails as it first starts may succeed on a later start. It compiles, and runs so
 // (tests/runtime/test_executor.cpp).
@@ -483,6 +498,31 @@ TEST_CASE("the sibling rule: a nested sequence fails as its first child does, un
   REQUIRE(in_retry.size() == 1);
   CHECK(in_retry[0].line == GraspAgainInSteps::nested_grasp_line);
   CHECK(in_retry[0].message == message);
+}
+
+TEST_CASE("the sibling rule: an unset succeeds as it starts, and what follows it starts in the same tick") {
+  const ezs::skill_info& parent = ezs::trace_of<GraspAgainAfterUnset>();
+  const ezs::any_tree tree = ezs::tree_of<GraspAgainAfterUnset>();
+  REQUIRE(tree.nodes.size() == 8);  // sequence, grasp, selector, sequence, unset, grasp, drop, grasp
+  const std::string message = "skill 'grasp_again_after_unset': child 'grasp' pre-condition 1 (on 'Gripper', line " +
+                              std::to_string(ezs::trace_of<Grasp>().sets[0][0].at.line) +
+                              ") contradicts post-condition 1 of the earlier sibling 'grasp' (line " +
+                              std::to_string(ezs::trace_of<Grasp>().sets[2][0].at.line) +
+                              ") [docs/troubleshooting.md#sibling-contradiction]";
+  for (const ezs::node_kind kind : {ezs::node_kind::sequence, ezs::node_kind::sequence_star,
+                                    ezs::node_kind::parallel_ff, ezs::node_kind::retry_on_fail}) {
+    CAPTURE(static_cast<int>(kind));
+    ezs::any_tree nested = tree;
+    nested.nodes[3].kind = kind;
+    const auto found = ezs::check_tree(parent, nested.view());
+    REQUIRE(found.size() == 1);
+    CHECK(found[0].line == GraspAgainAfterUnset::nested_grasp_line);
+    CHECK(found[0].message == message);
+  }
+  // A parallel_fs ends with its first child to finish: the unset, with success.
+  ezs::any_tree first_stop = tree;
+  first_stop.nodes[3].kind = ezs::node_kind::parallel_fs;
+  CHECK(ezs::check_tree(parent, first_stop.view()).empty());
 }
 
 TEST_CASE("the sibling rule: a retry beside a parallel sibling may start again in another world") {

@@ -342,9 +342,10 @@ constexpr int skill_run_by(const tree_view& t, int node, bool alone) {
 /// The skill node whose failure as it starts makes `node` fail as it starts, within the same tick, or -1. A skill
 /// is its own. A sequence starts its first child and stops at its failure; a parallel starts its children in
 /// order and ends at a failing first child (a parallel_ff at any failing child, a parallel_fs at the first to
-/// finish); a retry_on_fail fails in the end when it restarts its child alone (restarts_alone). A selector tries
-/// its next child, a no_fail never fails, an unset never fails: -1. Below a parallel, the parallel's other children
-/// run between a retry's starts.
+/// finish); a retry_on_fail fails in the end when it restarts its child alone (restarts_alone). An unset succeeds
+/// in the tick it starts: a sequence, a parallel_ff and a retry go on to the child after it in the same tick, and a
+/// parallel_fs that starts with one succeeds. A selector tries its next child, a no_fail never fails: -1. Below a
+/// parallel, the parallel's other children run between a retry's starts.
 constexpr int skill_failing_at_start(const tree_view& t, int node, bool alone) {
   for (;;) {
     const node_record& n = t.nodes[node];
@@ -358,6 +359,9 @@ constexpr int skill_failing_at_start(const tree_view& t, int node, bool alone) {
       return -1;
     }
     node = n.first_child;
+    if (n.kind == node_kind::parallel_fs) continue;  // its first child: an unset there ends it (-1 below)
+    while (node >= 0 && t.nodes[node].kind == node_kind::unset) node = t.nodes[node].next_sibling;
+    if (node < 0) return -1;
   }
 }
 
