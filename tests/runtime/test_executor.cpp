@@ -169,6 +169,14 @@ std::map<std::string, ezs::runtime::PrimitiveFactory> implementations() {
   return {{"say", [] { return std::make_unique<SayImpl>(); }}};
 }
 
+/// A task of one skill of type `type`, given the demo workcell's gripper and one of its objects.
+ezs::runtime::Task gripper_task(const std::string& type) {
+  return ezs::runtime::read_task_text("<task name=\"t\">\n<skill type=\"" + type +
+                                          "\" Gripper=\"rparts:GripperEffector-5\" Object=\"skiros:Product-9\"/>\n"
+                                          "</task>\n",
+                                      "t.xml");
+}
+
 const ezs::runtime::Task announce_task = ezs::runtime::read_task_text(
     "<task name=\"t\">\n<sequence_star>\n<skill type=\"announce\"/>\n</sequence_star>\n</task>\n", "t.xml");
 
@@ -330,10 +338,7 @@ TEST_CASE("a retry beside a parallel sibling, which the sibling rule lets throug
   registry.add<Take>(true);
   registry.add<Release>(true);
   registry.add<TakeAgainBesideRelease>();
-  const ezs::runtime::Task task = ezs::runtime::read_task_text(
-      "<task name=\"t\">\n<skill type=\"take_again_beside_release\" Gripper=\"rparts:GripperEffector-5\" "
-      "Object=\"skiros:Product-9\"/>\n</task>\n",
-      "t.xml");
+  const ezs::runtime::Task task = gripper_task("take_again_beside_release");
   ezs::runtime::Report report;
   const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
   CHECK(report.problems.empty());
@@ -366,10 +371,7 @@ TEST_CASE("sequence-restart: a take in a reactive sequence is started again whil
   registry.add<Take>(true);
   registry.add<Wait>(true);
   registry.add<Regrasp>();
-  const ezs::runtime::Task task = ezs::runtime::read_task_text(
-      "<task name=\"t\">\n<skill type=\"regrasp\" Gripper=\"rparts:GripperEffector-5\" "
-      "Object=\"skiros:Product-9\"/>\n</task>\n",
-      "t.xml");
+  const ezs::runtime::Task task = gripper_task("regrasp");
   ezs::runtime::Report report;
   const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
   REQUIRE(report.problems.empty());
