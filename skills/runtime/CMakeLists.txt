@@ -13,6 +13,7 @@ add_library(ezskiros_runtime STATIC
   src/literals.cpp
   src/report.cpp
   src/description_warnings.cpp
+  src/sequence_restarts.cpp
   src/launch_checker.cpp
   src/drift_checks.cpp
   src/scene_checks.cpp

@@ -2,7 +2,7 @@ add_executable(test_runtime test_world_model.cpp test_task_reader.cpp test_groun
   test_config_checks.cpp
   test_scene_value_checks.cpp
   test_processors.cpp test_executor.cpp test_condition_kinds.cpp
-  test_description_warnings.cpp test_start_elements.cpp test_class_lattice.cpp)
+  test_description_warnings.cpp test_sequence_restarts.cpp test_start_elements.cpp test_class_lattice.cpp)
 target_link_libraries(test_runtime PRIVATE ezskiros_runtime ezskiros_library ezskiros_library_wm ezs_doctest_main)
 target_compile_definitions(test_runtime PRIVATE
   EZS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -7,9 +7,9 @@
 #include <ezskiros/onto/skiros.hpp>
 
 #include "ezskiros/runtime/check_command.hpp"
-#include "ezskiros/runtime/description_warnings.hpp"
 #include "ezskiros/runtime/executor.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
+#include "ezskiros/runtime/sequence_restarts.hpp"
 #include "stub_nodes.hpp"
 
 namespace {
@@ -375,7 +375,7 @@ TEST_CASE("sequence-restart: a take in a reactive sequence is started again whil
   ezs::runtime::Report report;
   const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
   REQUIRE(report.problems.empty());
-  ezs::runtime::check_description_warnings(registry, trees, report);
+  ezs::runtime::check_sequence_restarts(registry, trees, report);
   REQUIRE(report.problems.size() == 1);
   CHECK(report.problems[0].code == "sequence-restart");
   CHECK(report.problems[0].line == static_cast<int>(kRegraspTakeLine));

@@ -3,6 +3,7 @@
 #include <ezskiros/dsl/child_checks.hpp>
 
 #include "ezskiros/runtime/description_warnings.hpp"
+#include "ezskiros/runtime/sequence_restarts.hpp"
 
 namespace ezs::runtime {
 
@@ -32,6 +33,7 @@ CheckedLaunch check_launch_trees(const LaunchInputs& in) {
   if (in.skills != nullptr) {
     out.trees = build_launch_trees(in.task, *in.skills, in.config, report);
     check_description_warnings(*in.skills, out.trees, report);
+    check_sequence_restarts(*in.skills, out.trees, report);
   }
   check_configured_trees(in, out.trees, report);
   check_start_trees(out.trees, report);

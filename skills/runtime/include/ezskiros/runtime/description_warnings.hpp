@@ -2,10 +2,8 @@
 // skill (docs/troubleshooting.md has a section per code): the same condition twice in one set
 // (duplicate-condition); one condition both a pre- and a post-condition (pre-and-post: it holds throughout, so it
 // is usually meant as a hold condition); a compound skill whose tree never establishes one of its own
-// post-conditions (post-not-established); a child of a reactive sequence, in a compound's tree or the task's, that
-// needs as it starts the opposite of what it or a later child posts, so that it fails when the sequence starts it again
-// (sequence-restart). Warnings, not errors: each can be meant, and whether a later child runs for more than one
-// tick is known only when it runs.
+// post-conditions (post-not-established), in its one tree or in each launch trace of a tree built at start.
+// Warnings, not errors: each can be meant. What the processors' tick rules make fail is sequence_restarts.hpp's.
 #pragma once
 
 #include "ezskiros/runtime/launch_trees.hpp"

@@ -1,0 +1,129 @@
+// The sequence-restart warning (sequence_restarts.cpp): a child of a reactive sequence that fails when the
+// sequence starts it again. Exact messages, at the child's line; the run that shows it is test_executor.cpp's.
+#include <doctest/doctest.h>
+
+#include <ezskiros/ezskiros.hpp>
+#include <ezskiros/library/registry.hpp>
+#include <ezskiros/onto/skiros.hpp>
+
+#include "ezskiros/runtime/sequence_restarts.hpp"
+#include "travel_skills.hpp"
+
+namespace {
+
+using travel::Arrive;
+using travel::AwayFrom;
+using travel::Leave;
+
+// In a reactive sequence, leave starts again on every tick arrive still runs, where the robot is no longer at
+// From: it fails (docs/processors.md#sequence). Under a retry as well. Not when it is the last child.
+constexpr unsigned kCommuteLine = __LINE__ + 8;  // the first child<Leave>
+struct Commute : ezs::Skill<Commute> {
+  static constexpr std::string_view name = "commute";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<Leave>(ezs::remap<"From">(Start)),
+                         ezs::retry_on_fail(2, ezs::child<Leave>(ezs::remap<"From">(Start))),
+                         ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Target)));
+  }
+};
+// The check starts again while leave runs, after arrive put the robot at Target.
+constexpr unsigned kApproachLine = __LINE__ + 8;  // the child<AwayFrom>
+struct Approach : ezs::Skill<Approach> {
+  static constexpr std::string_view name = "approach";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<AwayFrom>(ezs::remap<"Place">(Target)),
+                         ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Start)));
+  }
+};
+// Nothing to warn about: a sequence_star does not start its finished children again; a retry under a parallel
+// with another child is not followed (the sibling may undo what leave did between the starts), nor is a nested
+// processor; arrive needs nothing; a later child's post-condition about another location, or the last child's,
+// contradicts no earlier child as it starts again.
+struct Wander : ezs::Skill<Wander> {
+  static constexpr std::string_view name = "wander";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(
+        ezs::sequence(ezs::child<AwayFrom>(ezs::remap<"Place">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Target)),
+                      ezs::child<Arrive>(ezs::remap<"To">(Start))),
+        ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Start))),
+        ezs::parallel_ff(ezs::sequence(ezs::retry_on_fail(1, ezs::child<Leave>(ezs::remap<"From">(Target))),
+                                       ezs::child<Arrive>(ezs::remap<"To">(Start))),
+                         ezs::child<Arrive>(ezs::remap<"To">(Target))),
+        ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Target)));
+  }
+};
+
+std::vector<std::string> warnings(const ezs::runtime::SkillRegistry& registry,
+                                  const ezs::runtime::Task* task = nullptr) {
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(task, registry, {}, report);
+  REQUIRE(report.problems.empty());
+  ezs::runtime::check_sequence_restarts(registry, trees, report);
+  std::vector<std::string> out;
+  for (const auto& p : report.problems) {
+    CHECK(p.severity == ezs::runtime::Severity::warning);
+    out.push_back(p.code + " " + p.file + ":" + std::to_string(p.line) + ": " + p.message);
+  }
+  return out;
+}
+
+const std::string here = __FILE__;
+
+}  // namespace
+
+TEST_CASE("sequence-restart: a child of a reactive sequence that needs the opposite of what it posts") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Leave>();
+  registry.add<Arrive>();
+  registry.add<AwayFrom>();
+  registry.add<Commute>();
+  registry.add<Approach>();
+  registry.add<Wander>();
+  const std::string needs =
+      "' is started again on every tick a later child of its sequence still runs (a sequence "
+      "is reactive), and needs Robot.skiros:at(From) where its post-condition is "
+      "~Robot.skiros:at(From): started again, it fails. For one action after another, use "
+      "sequence_star";
+  // Skills in name order, then the task. The task's own sequence, at the line of the task file's skill element,
+  // its elements compared as written: the away_from of line 5 is contradicted by the last child only.
+  const ezs::runtime::Task task = ezs::runtime::read_task_text(
+      "<task name=\"errand\">\n<sequence>\n<skill type=\"leave\" Robot=\"cora:Robot-1\" From=\"skiros:Location-2\"/>\n"
+      "<skill type=\"away_from\" Robot=\"cora:Robot-1\" Place=\"skiros:Location-3\"/>\n"
+      "<skill type=\"away_from\" Robot=\"cora:Robot-1\" Place=\"skiros:Location-4\"/>\n"
+      "<skill type=\"arrive\" Robot=\"cora:Robot-1\" To=\"skiros:Location-3\"/>\n"
+      "<skill type=\"arrive\" Robot=\"cora:Robot-1\" To=\"skiros:Location-4\"/>\n</sequence>\n</task>\n",
+      "errand.xml");
+  const std::string after_arrive =
+      "' is started again on every tick a later child of its sequence still runs (a "
+      "sequence is reactive), and needs ~Robot.skiros:at(Place) where the later child "
+      "'arrive' (line ";
+  const std::string posts =
+      ") posts Robot.skiros:at(To): started again, it fails. For one action after another, "
+      "use sequence_star";
+  CHECK(warnings(registry, &task) ==
+        std::vector<std::string>{
+            "sequence-restart " + here + ":" + std::to_string(kApproachLine) +
+                ": compound skill 'approach': 'away_from" + after_arrive + std::to_string(kApproachLine + 1) + posts,
+            "sequence-restart " + here + ":" + std::to_string(kCommuteLine) + ": compound skill 'commute': 'leave" +
+                needs,
+            "sequence-restart " + here + ":" + std::to_string(kCommuteLine + 1) + ": compound skill 'commute': 'leave" +
+                needs,
+            "sequence-restart errand.xml:3: task 'errand': 'leave" + needs,
+            "sequence-restart errand.xml:4: task 'errand': 'away_from" + after_arrive + "6" + posts});
+}
+
+TEST_CASE("sequence-restart: the library's skills raise none") {
+  CHECK(warnings(ezs::library::registry()).empty());
+}
