@@ -43,10 +43,25 @@ struct Approach : ezs::Skill<Approach> {
                          ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Start)));
   }
 };
+// The same with the moves in a sequence_star: arrive has put the robot at Target while leave runs.
+constexpr unsigned kInStepsLine = __LINE__ + 9;  // the child<AwayFrom>
+struct ApproachInSteps : ezs::Skill<ApproachInSteps> {
+  static constexpr std::string_view name = "approach_in_steps";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(
+        ezs::child<AwayFrom>(ezs::remap<"Place">(Target)),
+        ezs::sequence_star(ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Start))));
+  }
+};
 // Nothing to warn about: a sequence_star does not start its finished children again; a retry under a parallel
 // with another child is not followed (the sibling may undo what leave did between the starts), nor is a nested
 // processor; arrive needs nothing; a later child's post-condition about another location, or the last child's,
-// contradicts no earlier child as it starts again.
+// contradicts no earlier child as it starts again. Nor, as the rule stands, does a skill of a parallel that is the
+// last child (which of its children finishes last is known only when they run).
 struct Wander : ezs::Skill<Wander> {
   static constexpr std::string_view name = "wander";
   EZS_REQUIRED(cora::Robot, Robot);
@@ -57,6 +72,9 @@ struct Wander : ezs::Skill<Wander> {
     return ezs::sequence(
         ezs::sequence(ezs::child<AwayFrom>(ezs::remap<"Place">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Target)),
                       ezs::child<Arrive>(ezs::remap<"To">(Start))),
+        ezs::sequence(ezs::child<AwayFrom>(ezs::remap<"Place">(Target)),
+                      ezs::parallel_ff(ezs::child<Arrive>(ezs::remap<"To">(Target)),
+                                       ezs::child<Leave>(ezs::remap<"From">(Start)))),
         ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Start))),
         ezs::parallel_ff(ezs::sequence(ezs::retry_on_fail(1, ezs::child<Leave>(ezs::remap<"From">(Target))),
                                        ezs::child<Arrive>(ezs::remap<"To">(Start))),
@@ -90,6 +108,7 @@ TEST_CASE("sequence-restart: a child of a reactive sequence that needs the oppos
   registry.add<AwayFrom>();
   registry.add<Commute>();
   registry.add<Approach>();
+  registry.add<ApproachInSteps>();
   registry.add<Wander>();
   const std::string needs =
       "' is started again on every tick a later child of its sequence still runs (a sequence "
@@ -107,7 +126,7 @@ TEST_CASE("sequence-restart: a child of a reactive sequence that needs the oppos
       "errand.xml");
   const std::string after_arrive =
       "' is started again on every tick a later child of its sequence still runs (a "
-      "sequence is reactive), and needs ~Robot.skiros:at(Place) where the later child "
+      "sequence is reactive), and needs ~Robot.skiros:at(Place) where the later skill "
       "'arrive' (line ";
   const std::string posts =
       ") posts Robot.skiros:at(To): started again, it fails. For one action after another, "
@@ -116,6 +135,9 @@ TEST_CASE("sequence-restart: a child of a reactive sequence that needs the oppos
         std::vector<std::string>{
             "sequence-restart " + here + ":" + std::to_string(kApproachLine) +
                 ": compound skill 'approach': 'away_from" + after_arrive + std::to_string(kApproachLine + 1) + posts,
+            "sequence-restart " + here + ":" + std::to_string(kInStepsLine) +
+                ": compound skill 'approach_in_steps': 'away_from" + after_arrive + std::to_string(kInStepsLine + 1) +
+                posts,
             "sequence-restart " + here + ":" + std::to_string(kCommuteLine) + ": compound skill 'commute': 'leave" +
                 needs,
             "sequence-restart " + here + ":" + std::to_string(kCommuteLine + 1) + ": compound skill 'commute': 'leave" +

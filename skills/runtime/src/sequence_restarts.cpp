@@ -1,6 +1,7 @@
 #include "ezskiros/runtime/sequence_restarts.hpp"
 
 #include <set>
+#include <vector>
 
 #include <ezskiros/dsl/condition_text.hpp>
 #include <ezskiros/dsl/tree_rules.hpp>
@@ -39,19 +40,38 @@ int contradicting_post(const description_view& parent, const tree_view& t, int s
   return found;
 }
 
-/// Each top-level pre-condition of skill node `s`, the child `c` of a reactive sequence runs, that `s` itself or a
-/// later sibling but the last guarantees false: started again, `s` fails (sequence-restart, reported at its line
-/// with the first such post-condition, once however many trees show it: `said`).
+/// The skill nodes whose post-conditions may hold on a tick the sequence starts its child `c` again, in the order
+/// they run: the skill `s` that `c` runs; the skills of each later sibling that have run when it succeeds
+/// (rules::for_each_leaf_in); of the last sibling, whose success ends the sequence, only those that finish while
+/// another of its skills still runs: all but its last when it is a sequence or a sequence_star, else none (a
+/// parallel's children may finish in any order).
+std::vector<int> seen_by_restart(const tree_view& t, int c, int s) {
+  std::vector<int> out{s};
+  for (int later = t.nodes[c].next_sibling; later >= 0; later = t.nodes[later].next_sibling) {
+    const bool last = t.nodes[later].next_sibling < 0;
+    if (last && !rules::is_sequence(t.nodes[later].kind)) break;
+    const std::size_t before = out.size();
+    rules::for_each_leaf_in(t, later, [&](int leaf, bool ran) {
+      if (ran && t.nodes[leaf].kind == node_kind::skill) out.push_back(leaf);
+    });
+    if (last && out.size() > before) out.pop_back();
+  }
+  return out;
+}
+
+/// Each top-level pre-condition of skill node `s`, which the child `c` of a reactive sequence runs, that `s` itself
+/// or a skill after it (seen_by_restart) guarantees false: started again, `s` fails (sequence-restart, reported at
+/// its line with the first such post-condition, once however many trees show it: `said`).
 void contradicted_restart(const std::string& owner, const description_view& parent, const tree_view& t, int c, int s,
-                          bool alone, Report& report, std::set<std::string>& said) {
+                          Report& report, std::set<std::string>& said) {
   const node_record& ns = t.nodes[s];
   const skill_info& k = *ns.skill;
+  const std::vector<int> posters = seen_by_restart(t, c, s);
   rules::for_each_top_level(k.sets[0], k.set_sizes[0], [&](std::size_t i) {
     const condition_record& pre = k.sets[0][i];
     if (pre.from_option) return;
-    for (int later = c; t.nodes[later].next_sibling >= 0; later = t.nodes[later].next_sibling) {
-      const int by = rules::skill_run_by(t, later, alone);
-      const int post = by >= 0 ? contradicting_post(parent, t, s, pre, by) : -1;
+    for (const int by : posters) {
+      const int post = contradicting_post(parent, t, s, pre, by);
       if (post < 0) continue;
       const node_record& nb = t.nodes[by];
       std::string message = owner + ": '" + std::string(k.name) +
@@ -59,7 +79,7 @@ void contradicted_restart(const std::string& owner, const description_view& pare
                             "sequence is reactive), and needs " +
                             text(k, pre) +
                             (s == by ? " where its post-condition is "
-                                     : " where the later child '" + std::string(nb.skill->name) + "' (line " +
+                                     : " where the later skill '" + std::string(nb.skill->name) + "' (line " +
                                            std::to_string(nb.at.line) + ") posts ") +
                             text(*nb.skill, nb.skill->sets[2][post]) +
                             ": started again, it fails. For one action after another, use sequence_star";
@@ -72,18 +92,17 @@ void contradicted_restart(const std::string& owner, const description_view& pare
 
 /// A reactive sequence starts its finished children again on every tick a later child still runs
 /// (docs/processors.md#sequence). A child skill fails when started again where it needs, as it starts, the
-/// opposite of what it posts, or of what a later child that has succeeded posts (any but the last: when the last
-/// succeeds, so does the sequence). Reported once however many trees (traces) show it. `alone`: no parallel above
-/// has another child, so a retry_on_fail under it restarts its skill with nothing run in between
-/// (rules::skill_run_by). A child that is itself a processor is not followed: its later children may undo what
-/// its first one posts.
+/// opposite of what it posts, or of what a skill after it has posted by then (contradicted_restart). Reported once
+/// however many trees (traces) show it. `alone`: no parallel above has another child, so a retry_on_fail under it
+/// restarts its skill with nothing run in between (rules::skill_run_by). A child that is itself a processor is not
+/// followed as the one started again: its later children may undo what its first one posts.
 void restarted_children(const std::string& owner, const description_view& parent, const tree_view& t, int node,
                         bool alone, Report& report, std::set<std::string>& said) {
   const node_record& n = t.nodes[node];
   if (n.kind == node_kind::sequence)
     for (int c = n.first_child; c >= 0 && t.nodes[c].next_sibling >= 0; c = t.nodes[c].next_sibling) {
       if (const int s = rules::skill_run_by(t, c, alone); s >= 0)
-        contradicted_restart(owner, parent, t, c, s, alone, report, said);
+        contradicted_restart(owner, parent, t, c, s, report, said);
     }
   for (int c = n.first_child; c >= 0; c = t.nodes[c].next_sibling)
     restarted_children(owner, parent, t, c, alone && !rules::ticks_children_together(t, n), report, said);
