@@ -1,4 +1,5 @@
-// End to end: the demo in the simulated workcell, a task refused at launch, a disturbance that preempts place.
+// End to end: the demo in the simulated workcell, a task refused at launch, the demo in a reactive sequence (a
+// warning at launch, and the failure it names when run), a disturbance that preempts place.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -23,15 +24,20 @@ library::RunOptions demo(std::uint64_t seed) {
   return ezs_e2e::task(kScene, kTask, seed);
 }
 // The demo task with its Object renamed to one the scene lacks, written to dir/task.xml.
-std::string task_with_missing_object(const std::string& dir) {
+// The demo task with `from` replaced by `to` (every occurrence), written to dir/task.xml.
+std::string demo_task_with(const std::string& dir, const std::string& from, const std::string& to) {
   std::filesystem::create_directories(dir);
   std::ifstream in(kTask);
   std::stringstream s;
   s << in.rdbuf();
   std::string text = s.str();
-  text.replace(text.find("Object=\"skiros:Product-9\""), 25, "Object=\"skiros:Product-99\"");
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
   std::ofstream(dir + "/task.xml") << text;
   return dir + "/task.xml";
+}
+std::string task_with_missing_object(const std::string& dir) {
+  return demo_task_with(dir, "Object=\"skiros:Product-9\"", "Object=\"skiros:Product-99\"");
 }
 }  // namespace
 
@@ -67,6 +73,25 @@ TEST_CASE("a task whose Object does not exist is refused at launch: exit 1, noth
             "skill 'pick' parameter 'Object' is skiros:Product-99, which is not in the scene [missing-element]") !=
         std::string::npos);
   CHECK(out.str().find("ezskiros run: refused: problems found at launch; nothing moved") != std::string::npos);
+}
+
+TEST_CASE(
+    "the demo in a reactive sequence: the launch warns that pick fails when started again, and the run shows it") {
+  const std::string dir = std::filesystem::temp_directory_path() / "ezs_e2e_reactive";
+  auto o = demo(1);
+  o.launch.task = demo_task_with(dir, "sequence_star", "sequence");
+  std::ostringstream out, err;
+  const auto r = library::run_session(o, out, err);
+  REQUIRE(r.report.problems.size() == 1);
+  CHECK(r.report.problems[0].code == "sequence-restart");
+  CHECK(r.report.problems[0].line == 4);  // the pick
+  CHECK(r.report.problems[0].message.rfind("task 'demo': 'pick' is started again on every tick", 0) == 0);
+  // A warning: the run goes ahead. Place starts its motion; on the next tick the sequence starts pick again,
+  // with the cup in the gripper, and the task fails there.
+  CHECK(r.simulated);
+  CHECK(r.exit_code == 1);
+  CHECK(r.result.status == runtime::Status::failure);
+  CHECK(r.result.failure.rfind("demo/sequence@3/pick@4: cannot start: pre-condition", 0) == 0);
 }
 
 TEST_CASE("a refused run still writes its record: the launch report, no scene, no samples") {
