@@ -24,20 +24,21 @@ library::RunOptions demo(std::uint64_t seed) {
   return ezs_e2e::task(kScene, kTask, seed);
 }
 // The demo task with its Object renamed to one the scene lacks, written to dir/task.xml.
-// The demo task with `from` replaced by `to` (every occurrence), written to dir/task.xml.
-std::string demo_task_with(const std::string& dir, const std::string& from, const std::string& to) {
+// The demo task with its first `count` occurrences of `from` replaced by `to`, written to dir/task.xml.
+std::string demo_task_with(const std::string& dir, const std::string& from, const std::string& to, std::size_t count) {
   std::filesystem::create_directories(dir);
   std::ifstream in(kTask);
   std::stringstream s;
   s << in.rdbuf();
   std::string text = s.str();
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+  for (std::size_t at = text.find(from); at != std::string::npos && count-- > 0; at = text.find(from, at + to.size()))
     text.replace(at, from.size(), to);
   std::ofstream(dir + "/task.xml") << text;
   return dir + "/task.xml";
 }
+// The demo task with pick's Object renamed to one the scene lacks.
 std::string task_with_missing_object(const std::string& dir) {
-  return demo_task_with(dir, "Object=\"skiros:Product-9\"", "Object=\"skiros:Product-99\"");
+  return demo_task_with(dir, "Object=\"skiros:Product-9\"", "Object=\"skiros:Product-99\"", 1);
 }
 }  // namespace
 
@@ -79,7 +80,7 @@ TEST_CASE(
     "the demo in a reactive sequence: the launch warns that pick fails when started again, and the run shows it") {
   const std::string dir = std::filesystem::temp_directory_path() / "ezs_e2e_reactive";
   auto o = demo(1);
-  o.launch.task = demo_task_with(dir, "sequence_star", "sequence");
+  o.launch.task = demo_task_with(dir, "sequence_star", "sequence", std::string::npos);
   std::ostringstream out, err;
   const auto r = library::run_session(o, out, err);
   REQUIRE(r.report.problems.size() == 1);
