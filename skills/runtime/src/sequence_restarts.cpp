@@ -1,6 +1,10 @@
 #include "ezskiros/runtime/sequence_restarts.hpp"
 
+#include <cstdio>
 #include <set>
+#include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include <ezskiros/dsl/condition_text.hpp>
@@ -25,69 +29,149 @@ bool same_in_parent(const description_view& parent, const tree_view& t, const no
          rules::same_statement_between(t, a, ca, x.subject, x.object, b, cb, y.subject, y.object);
 }
 
-/// The first top-level post-condition of skill node `by` that guarantees pre-condition `pre` of skill node `s`
-/// false, or -1. The same node's conditions are compared as written; two nodes' in the parent's terms
-/// (same_in_parent).
-int contradicting_post(const description_view& parent, const tree_view& t, int s, const condition_record& pre, int by) {
-  const skill_info& poster = *t.nodes[by].skill;
+/// What an element compares by in same_element, as text: a parent parameter by its index; a constant by what it
+/// names (an element id or a term as written, a term's IRI), a literal never equal to another; a parameter the
+/// parent leaves unbound by its name (siblings share such a value by name).
+std::string element_key(const tree_view& t, int node, int child_param, int term) {
+  if (term >= 0 || child_param < 0) return std::to_string(term);
+  const node_record& n = t.nodes[node];
+  if (term == rules::kUnbound) return "u" + std::string(n.skill->params[child_param].name);
+  const binding_record* b = rules::binding_for(t, n, child_param);
+  if (b != nullptr && b->kind == binding_kind::specify_element) return "e" + std::string(b->element);
+  if (b != nullptr && b->kind == binding_kind::specify_term)
+    return b->term == nullptr ? "n" + std::string(b->element) : "t" + std::string(b->term->iri);
+  return "l" + std::to_string(node) + ":" + std::to_string(child_param);
+}
+
+/// A condition of skill node `node` as a key, with polarity `positive`: two conditions same_in_parent holds for
+/// have the same key (kind, property or class, subject and object as they are compared, a datum's comparison and
+/// value), so that looking up a key finds every candidate. Empty where the parent leaves the subject unbound, and
+/// for a disjunction.
+std::string statement_key(const description_view& parent, const tree_view& t, int node, const condition_record& c,
+                          bool positive) {
+  if (c.kind == condition_kind::any_of) return {};  // a disjunction requires, and guarantees, none alone
+  const condition_record x = rules::in_parent_terms(parent, t, t.nodes[node], c);
+  if (x.subject == rules::kUnbound) return {};
+  std::string key = std::to_string(static_cast<int>(c.kind)) + (positive ? "+" : "-");
+  if (c.kind == condition_kind::on_type) key += std::string(c.type->iri);
+  if (c.kind == condition_kind::relation || c.kind == condition_kind::abstract_relation ||
+      c.kind == condition_kind::data || c.kind == condition_kind::has_property)
+    key += std::string(c.property->iri);
+  key += "|" + element_key(t, node, c.subject, x.subject);
+  if (c.kind == condition_kind::relation) key += "|" + element_key(t, node, c.object, x.object);
+  if (c.kind == condition_kind::abstract_relation) key += "|" + std::to_string(x.object);
+  if (c.kind == condition_kind::data) {
+    char number[40];
+    std::snprintf(number, sizeof number, "%a", c.value.number);
+    key += "|" + std::to_string(static_cast<int>(rules::normalize(c).op)) + ":" +
+           std::to_string(static_cast<int>(c.value.kind)) + ":" + (c.value.boolean ? "1" : "0") + ":" + number + ":" +
+           std::string(std::string_view(c.value.text));
+  }
+  return key;
+}
+
+/// The post-conditions of the skills that run after a child of one reactive sequence, by statement_key, the
+/// nearest last in each list. Filled from the sequence's last child to its first, so that each child is compared
+/// with the children after it in one pass: time linear in the tree, however many children a task file gives.
+class LaterPosts {
+ public:
+  /// The post-conditions of skill node `node`, which runs before those added so far.
+  void add(const description_view& parent, const tree_view& t, int node) {
+    const skill_info& k = *t.nodes[node].skill;
+    rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
+      const condition_record& post = k.sets[2][j];
+      if (post.from_option) return;
+      if (std::string key = statement_key(parent, t, node, post, rules::polarity(post)); !key.empty())
+        by_key_[std::move(key)].push_back({node, static_cast<int>(j)});
+    });
+  }
+  /// The nearest post-condition that guarantees pre-condition `pre` of skill node `s` false, as {node, post
+  /// index}, or {-1, -1}.
+  [[nodiscard]] std::pair<int, int> contradicting(const description_view& parent, const tree_view& t, int s,
+                                                  const condition_record& pre) const {
+    const auto it = by_key_.find(statement_key(parent, t, s, pre, !rules::polarity(pre)));
+    if (it == by_key_.end()) return {-1, -1};
+    for (auto p = it->second.rbegin(); p != it->second.rend(); ++p)
+      if (same_in_parent(parent, t, t.nodes[s], pre, t.nodes[p->first], t.nodes[p->first].skill->sets[2][p->second]))
+        return *p;
+    return {-1, -1};
+  }
+
+ private:
+  std::unordered_map<std::string, std::vector<std::pair<int, int>>> by_key_;
+};
+
+/// The first top-level post-condition of skill node `s` that guarantees its own pre-condition `pre` false, or -1.
+int own_contradicting_post(const skill_info& k, const condition_record& pre) {
   int found = -1;
-  rules::for_each_top_level(poster.sets[2], poster.set_sizes[2], [&](std::size_t j) {
-    const condition_record& post = poster.sets[2][j];
-    if (found >= 0 || post.from_option || rules::polarity(pre) == rules::polarity(post)) return;
-    if (s == by ? rules::same_statement(pre, post) : same_in_parent(parent, t, t.nodes[s], pre, t.nodes[by], post))
+  rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
+    const condition_record& post = k.sets[2][j];
+    if (found < 0 && !post.from_option && rules::polarity(pre) != rules::polarity(post) &&
+        rules::same_statement(pre, post))
       found = static_cast<int>(j);
   });
   return found;
 }
 
-/// The skill nodes whose post-conditions may hold on a tick the sequence starts its child `c` again, in the order
-/// they run: the skill `s` that `c` runs; the skills of each later sibling that have run when it succeeds
-/// (rules::for_each_leaf_in); of the last sibling, whose success ends the sequence, only those that finish while
-/// another of its skills still runs: all but its last when it is a sequence or a sequence_star, else none (a
-/// parallel's children may finish in any order).
-std::vector<int> seen_by_restart(const tree_view& t, int c, int s) {
-  std::vector<int> out{s};
-  for (int later = t.nodes[c].next_sibling; later >= 0; later = t.nodes[later].next_sibling) {
-    const bool last = t.nodes[later].next_sibling < 0;
-    if (last && !rules::is_sequence(t.nodes[later].kind)) break;
-    const std::size_t before = out.size();
-    rules::for_each_leaf_in(t, later, [&](int leaf, bool ran) {
-      if (ran && t.nodes[leaf].kind == node_kind::skill) out.push_back(leaf);
-    });
-    if (last && out.size() > before) out.pop_back();
-  }
-  return out;
-}
-
-/// Each top-level pre-condition of skill node `s`, which the child `c` of a reactive sequence runs, that `s` itself
-/// or a skill after it (seen_by_restart) guarantees false: started again, `s` fails (sequence-restart, reported at
-/// its line with the first such post-condition, once however many trees show it: `said`).
-void contradicted_restart(const std::string& owner, const description_view& parent, const tree_view& t, int c, int s,
-                          Report& report, std::set<std::string>& said) {
+/// Each top-level pre-condition of skill node `s`, which a child of a reactive sequence runs, that `s` itself or a
+/// skill after it guarantees false (`later`): started again, `s` fails (sequence-restart, reported at its line
+/// with the first such post-condition, its own first: appended to `found_out`).
+void contradicted_restart(const std::string& owner, const description_view& parent, const tree_view& t, int s,
+                          const LaterPosts& later, std::vector<std::pair<source_line, std::string>>& found_out) {
   const node_record& ns = t.nodes[s];
   const skill_info& k = *ns.skill;
-  const std::vector<int> posters = seen_by_restart(t, c, s);
   rules::for_each_top_level(k.sets[0], k.set_sizes[0], [&](std::size_t i) {
     const condition_record& pre = k.sets[0][i];
     if (pre.from_option) return;
-    for (const int by : posters) {
-      const int post = contradicting_post(parent, t, s, pre, by);
-      if (post < 0) continue;
-      const node_record& nb = t.nodes[by];
-      std::string message = owner + ": '" + std::string(k.name) +
-                            "' is started again on every tick a later child of its sequence still runs (a "
-                            "sequence is reactive), and needs " +
-                            text(k, pre) +
-                            (s == by ? " where its post-condition is "
-                                     : " where the later skill '" + std::string(nb.skill->name) + "' (line " +
-                                           std::to_string(nb.at.line) + ") posts ") +
-                            text(*nb.skill, nb.skill->sets[2][post]) +
-                            ": started again, it fails. For one action after another, use sequence_star";
-      if (said.insert(std::string(ns.at.file) + ":" + std::to_string(ns.at.line) + message).second)
-        report.warning("sequence-restart", std::string(ns.at.file), static_cast<int>(ns.at.line), std::move(message));
-      return;
-    }
+    std::pair<int, int> found{s, own_contradicting_post(k, pre)};
+    if (found.second < 0) found = later.contradicting(parent, t, s, pre);
+    if (found.second < 0) return;
+    const node_record& nb = t.nodes[found.first];
+    std::string message = owner + ": '" + std::string(k.name) +
+                          "' is started again on every tick a later child of its sequence still runs (a sequence "
+                          "is reactive), and needs " +
+                          text(k, pre) +
+                          (found.first == s ? " where its post-condition is "
+                                            : " where the later skill '" + std::string(nb.skill->name) + "' (line " +
+                                                  std::to_string(nb.at.line) + ") posts ") +
+                          text(*nb.skill, nb.skill->sets[2][found.second]) +
+                          ": started again, it fails. For one action after another, use sequence_star";
+    found_out.emplace_back(ns.at, std::move(message));
   });
+}
+
+/// The children of reactive sequence `seq`, from the last to the first: each child skill (or one under a
+/// retry_on_fail that restarts it alone, `alone`) compared with what it and the skills after it post by a tick it
+/// is started again. Those are, of each later child, its skills that have run when it succeeds
+/// (rules::for_each_leaf_in); of the last child, whose success ends the sequence, only those that finish while
+/// another of its skills still runs: all but its last when it is a sequence or a sequence_star, else none (a
+/// parallel's children may finish in any order).
+void restarted_in(const std::string& owner, const description_view& parent, const tree_view& t, int seq, bool alone,
+                  Report& report, std::set<std::string>& said) {
+  std::vector<int> children;
+  for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling) children.push_back(c);
+  if (children.size() < 2) return;
+  LaterPosts later;
+  std::vector<std::vector<std::pair<source_line, std::string>>> found(children.size());  // by child
+  for (std::size_t i = children.size(); i-- > 0;) {
+    const int c = children[i];
+    if (i + 1 < children.size())
+      if (const int s = rules::skill_run_by(t, c, alone); s >= 0)
+        contradicted_restart(owner, parent, t, s, later, found[i]);
+    const bool last = i + 1 == children.size();
+    if (last && !rules::is_sequence(t.nodes[c].kind)) continue;
+    std::vector<int> skills;  // that have run when it succeeds, in order
+    rules::for_each_leaf_in(t, c, [&](int leaf, bool ran) {
+      if (ran && t.nodes[leaf].kind == node_kind::skill) skills.push_back(leaf);
+    });
+    if (last && !skills.empty()) skills.pop_back();
+    for (std::size_t k = skills.size(); k-- > 0;) later.add(parent, t, skills[k]);
+  }
+  // In the tree's order, once however many trees (traces) show a finding.
+  for (auto& of_child : found)
+    for (auto& [at, message] : of_child)
+      if (said.insert(std::string(at.file) + ":" + std::to_string(at.line) + message).second)
+        report.warning("sequence-restart", std::string(at.file), static_cast<int>(at.line), std::move(message));
 }
 
 /// A reactive sequence starts its finished children again on every tick a later child still runs
@@ -99,11 +183,7 @@ void contradicted_restart(const std::string& owner, const description_view& pare
 void restarted_children(const std::string& owner, const description_view& parent, const tree_view& t, int node,
                         bool alone, Report& report, std::set<std::string>& said) {
   const node_record& n = t.nodes[node];
-  if (n.kind == node_kind::sequence)
-    for (int c = n.first_child; c >= 0 && t.nodes[c].next_sibling >= 0; c = t.nodes[c].next_sibling) {
-      if (const int s = rules::skill_run_by(t, c, alone); s >= 0)
-        contradicted_restart(owner, parent, t, c, s, report, said);
-    }
+  if (n.kind == node_kind::sequence) restarted_in(owner, parent, t, node, alone, report, said);
   for (int c = n.first_child; c >= 0; c = t.nodes[c].next_sibling)
     restarted_children(owner, parent, t, c, alone && !rules::ticks_children_together(t, n), report, said);
 }
