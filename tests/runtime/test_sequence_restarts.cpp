@@ -7,7 +7,7 @@
 #include <ezskiros/onto/skiros.hpp>
 
 #include "ezskiros/runtime/sequence_restarts.hpp"
-#include "travel_skills.hpp"
+#include "tree_warning_fixtures.hpp"
 
 namespace {
 
@@ -85,16 +85,7 @@ struct Wander : ezs::Skill<Wander> {
 
 std::vector<std::string> warnings(const ezs::runtime::SkillRegistry& registry,
                                   const ezs::runtime::Task* task = nullptr) {
-  ezs::runtime::Report report;
-  const auto trees = ezs::runtime::build_launch_trees(task, registry, {}, report);
-  REQUIRE(report.problems.empty());
-  ezs::runtime::check_sequence_restarts(registry, trees, report);
-  std::vector<std::string> out;
-  for (const auto& p : report.problems) {
-    CHECK(p.severity == ezs::runtime::Severity::warning);
-    out.push_back(p.code + " " + p.file + ":" + std::to_string(p.line) + ": " + p.message);
-  }
-  return out;
+  return ezs_test::tree_warnings(registry, task, ezs::runtime::check_sequence_restarts);
 }
 
 const std::string here = __FILE__;
