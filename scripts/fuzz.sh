@@ -20,7 +20,9 @@ seed() {
     turtle) cp tests/ontology/data/*.ttl ontologies/*.ttl skills/app/demo/*.turtle "$d"/ ;;
     task) cp skills/app/demo/*.xml "$d"/ ;;
     config) cp skills/app/demo/*.yaml "$d"/ ;;
-    launch) { sed '/^@prefix/d' skills/app/demo/workcell.turtle; printf '\0'; cat skills/app/demo/pick_and_place.xml; } > "$d"/demo ;;
+    # The demo, and the demo in a reactive sequence (sequence-restart's path).
+    launch) { sed '/^@prefix/d' skills/app/demo/workcell.turtle; printf '\0'; cat skills/app/demo/pick_and_place.xml; } > "$d"/demo
+      { sed '/^@prefix/d' skills/app/demo/workcell.turtle; printf '\0'; sed 's/sequence_star/sequence/g' skills/app/demo/pick_and_place.xml; } > "$d"/reactive ;;
     record) cp tests/fuzz/seeds/record/*.json "$d"/ ;;
     # Appended to the demo workcell: elements and values that override or add to it.
     scene_sim) cp tests/fuzz/seeds/scene_sim/*.turtle "$d"/ ;;
