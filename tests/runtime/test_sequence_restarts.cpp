@@ -57,6 +57,26 @@ struct ApproachInSteps : ezs::Skill<ApproachInSteps> {
         ezs::sequence_star(ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Start))));
   }
 };
+// Data values compare as values: the later skill's -0.0 is the check's 0.0.
+struct AtOrigin : ezs::Skill<AtOrigin> {
+  static constexpr std::string_view name = "at_origin";
+  EZS_REQUIRED(cora::Robot, Robot);
+  constexpr void description() { pre += Robot.PositionX() == 0.0; }
+};
+struct Shift : ezs::Skill<Shift> {
+  static constexpr std::string_view name = "shift";
+  EZS_REQUIRED(cora::Robot, Robot);
+  constexpr void description() { post += Robot.PositionX() != -0.0; }
+};
+constexpr unsigned kShiftLine = __LINE__ + 6;  // the child<AtOrigin>
+struct ShiftAway : ezs::Skill<ShiftAway> {
+  static constexpr std::string_view name = "shift_away";
+  EZS_REQUIRED(cora::Robot, Robot);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::child<AtOrigin>(), ezs::child<Shift>(), ezs::child<AtOrigin>());
+  }
+};
 // Nothing to warn about: a sequence_star does not start its finished children again; a retry under a parallel
 // with another child is not followed (the sibling may undo what leave did between the starts), nor is a nested
 // processor; arrive needs nothing; a later child's post-condition about another location, or the last child's,
@@ -135,6 +155,21 @@ TEST_CASE("sequence-restart: a child of a reactive sequence that needs the oppos
                 needs,
             "sequence-restart errand.xml:3: task 'errand': 'leave" + needs,
             "sequence-restart errand.xml:4: task 'errand': 'away_from" + after_arrive + "6" + posts});
+}
+
+TEST_CASE("sequence-restart: a datum's value compares as a value, -0.0 as 0.0") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<AtOrigin>();
+  registry.add<Shift>();
+  registry.add<ShiftAway>();
+  CHECK(warnings(registry) ==
+        std::vector<std::string>{"sequence-restart " + here + ":" + std::to_string(kShiftLine) +
+                                 ": compound skill 'shift_away': 'at_origin' is started again on every tick a later "
+                                 "child of its sequence still runs (a sequence is reactive), and needs "
+                                 "Robot.skiros:PositionX() == 0 where the later skill 'shift' (line " +
+                                 std::to_string(kShiftLine) +
+                                 ") posts Robot.skiros:PositionX() != -0: started "
+                                 "again, it fails. For one action after another, use sequence_star"});
 }
 
 TEST_CASE("sequence-restart: the library's skills raise none") {

@@ -62,7 +62,8 @@ std::string statement_key(const description_view& parent, const tree_view& t, in
   if (c.kind == condition_kind::abstract_relation) key += "|" + std::to_string(x.object);
   if (c.kind == condition_kind::data) {
     char number[40];
-    std::snprintf(number, sizeof number, "%a", c.value.number);
+    // 0.0 and -0.0 are equal values (literal_value's ==), so they must make one key: + 0.0 turns -0.0 into 0.0.
+    std::snprintf(number, sizeof number, "%a", c.value.number + 0.0);
     key += "|" + std::to_string(static_cast<int>(rules::normalize(c).op)) + ":" +
            std::to_string(static_cast<int>(c.value.kind)) + ":" + (c.value.boolean ? "1" : "0") + ":" + number + ":" +
            std::string(std::string_view(c.value.text));
