@@ -14,21 +14,6 @@ namespace ezs::runtime {
 
 namespace {
 
-std::string text(const skill_info& s, const condition_record& c) {
-  return condition_text(c, s.params, s.param_count);
-}
-
-/// Whether condition `ca` of skill node `a` and `cb` of skill node `b` are one statement about the same elements,
-/// polarity aside, in the parent's terms, as the sibling rule compares them; never where the parent leaves the
-/// subject unbound (the sibling rule skips those as well).
-bool same_in_parent(const description_view& parent, const tree_view& t, const node_record& a,
-                    const condition_record& ca, const node_record& b, const condition_record& cb) {
-  const condition_record x = rules::in_parent_terms(parent, t, a, ca);
-  const condition_record y = rules::in_parent_terms(parent, t, b, cb);
-  return x.subject != rules::kUnbound &&
-         rules::same_statement_between(t, a, ca, x.subject, x.object, b, cb, y.subject, y.object);
-}
-
 /// What an element compares by in same_element, as text: a parent parameter by its index; a constant by what it
 /// names (an element id or a term as written, a term's IRI), a literal never equal to another; a parameter the
 /// parent leaves unbound by its name (siblings share such a value by name).
@@ -43,15 +28,13 @@ std::string element_key(const tree_view& t, int node, int child_param, int term)
   return "l" + std::to_string(node) + ":" + std::to_string(child_param);
 }
 
-/// A condition of skill node `node` as a key, with polarity `positive`: two conditions same_in_parent holds for
-/// have the same key (kind, property or class, subject and object as they are compared, a datum's comparison and
-/// value), so that looking up a key finds every candidate. Empty where the parent leaves the subject unbound, and
-/// for a disjunction.
-std::string statement_key(const description_view& parent, const tree_view& t, int node, const condition_record& c,
+/// A condition of skill node `node` as a key, with polarity `positive`, its subject and object `x` in the parent's
+/// terms (rules::in_parent_terms): two conditions rules::same_statement_between holds for have the same key (kind,
+/// property or class, subject and object as they are compared, a datum's comparison and value), so that looking
+/// up a key finds every candidate. Empty where the parent leaves the subject unbound, and for a disjunction.
+std::string statement_key(const tree_view& t, int node, const condition_record& c, const condition_record& x,
                           bool positive) {
-  if (c.kind == condition_kind::any_of) return {};  // a disjunction requires, and guarantees, none alone
-  const condition_record x = rules::in_parent_terms(parent, t, t.nodes[node], c);
-  if (x.subject == rules::kUnbound) return {};
+  if (c.kind == condition_kind::any_of || x.subject == rules::kUnbound) return {};
   std::string key = std::to_string(static_cast<int>(c.kind)) + (positive ? "+" : "-");
   if (c.kind == condition_kind::on_type) key += std::string(c.type->iri);
   if (c.kind == condition_kind::relation || c.kind == condition_kind::abstract_relation ||
@@ -82,24 +65,28 @@ class LaterPosts {
     rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
       const condition_record& post = k.sets[2][j];
       if (post.from_option) return;
-      if (std::string key = statement_key(parent, t, node, post, rules::polarity(post)); !key.empty())
-        by_key_[std::move(key)].push_back({node, static_cast<int>(j)});
+      const condition_record x = rules::in_parent_terms(parent, t, t.nodes[node], post);
+      if (std::string key = statement_key(t, node, post, x, rules::polarity(post)); !key.empty())
+        by_key_[std::move(key)].push_back({node, static_cast<int>(j), x.subject, x.object, true});
     });
   }
-  /// The nearest post-condition that guarantees pre-condition `pre` of skill node `s` false, as {node, post
-  /// index}, or {-1, -1}.
-  [[nodiscard]] std::pair<int, int> contradicting(const description_view& parent, const tree_view& t, int s,
-                                                  const condition_record& pre) const {
-    const auto it = by_key_.find(statement_key(parent, t, s, pre, !rules::polarity(pre)));
-    if (it == by_key_.end()) return {-1, -1};
-    for (auto p = it->second.rbegin(); p != it->second.rend(); ++p)
-      if (same_in_parent(parent, t, t.nodes[s], pre, t.nodes[p->first], t.nodes[p->first].skill->sets[2][p->second]))
-        return *p;
-    return {-1, -1};
+  /// The nearest post-condition that guarantees pre-condition `pre` of skill node `s` false, or null.
+  [[nodiscard]] const rules::posted* contradicting(const description_view& parent, const tree_view& t, int s,
+                                                   const condition_record& pre) const {
+    const condition_record x = rules::in_parent_terms(parent, t, t.nodes[s], pre);
+    const auto it = by_key_.find(statement_key(t, s, pre, x, !rules::polarity(pre)));
+    if (it == by_key_.end()) return nullptr;
+    for (auto p = it->second.rbegin(); p != it->second.rend(); ++p) {
+      const node_record& by = t.nodes[p->node];
+      if (rules::same_statement_between(t, t.nodes[s], pre, x.subject, x.object, by, by.skill->sets[2][p->post],
+                                        p->subject, p->object))
+        return &*p;
+    }
+    return nullptr;
   }
 
  private:
-  std::unordered_map<std::string, std::vector<std::pair<int, int>>> by_key_;
+  std::unordered_map<std::string, std::vector<rules::posted>> by_key_;
 };
 
 /// The first top-level post-condition of skill node `s` that guarantees its own pre-condition `pre` false, or -1.
@@ -124,18 +111,21 @@ void contradicted_restart(const std::string& owner, const description_view& pare
   rules::for_each_top_level(k.sets[0], k.set_sizes[0], [&](std::size_t i) {
     const condition_record& pre = k.sets[0][i];
     if (pre.from_option) return;
-    std::pair<int, int> found{s, own_contradicting_post(k, pre)};
-    if (found.second < 0) found = later.contradicting(parent, t, s, pre);
-    if (found.second < 0) return;
+    std::pair<int, int> found{s, own_contradicting_post(k, pre)};  // {skill node, post-condition}
+    if (found.second < 0) {
+      const rules::posted* p = later.contradicting(parent, t, s, pre);
+      if (p == nullptr) return;
+      found = {p->node, p->post};
+    }
     const node_record& nb = t.nodes[found.first];
     std::string message = owner + ": '" + std::string(k.name) +
                           "' is started again on every tick a later child of its sequence still runs (a sequence "
                           "is reactive), and needs " +
-                          text(k, pre) +
+                          condition_text(pre, k.params, k.param_count) +
                           (found.first == s ? " where its post-condition is "
                                             : " where the later skill '" + std::string(nb.skill->name) + "' (line " +
                                                   std::to_string(nb.at.line) + ") posts ") +
-                          text(*nb.skill, nb.skill->sets[2][found.second]) +
+                          condition_text(nb.skill->sets[2][found.second], nb.skill->params, nb.skill->param_count) +
                           ": started again, it fails. For one action after another, use sequence_star";
     found_out.emplace_back(ns.at, std::move(message));
   });
