@@ -77,13 +77,12 @@ struct ShiftAway : ezs::Skill<ShiftAway> {
     return ezs::sequence(ezs::child<AtOrigin>(), ezs::child<Shift>(), ezs::child<AtOrigin>());
   }
 };
-// Nothing to warn about: a sequence_star does not start its finished children again; a retry under a parallel
-// with another child is not followed (the sibling may undo what leave did between the starts), nor is a nested
-// processor; arrive needs nothing; a later child's post-condition about another location, or the last child's,
-// contradicts no earlier child as it starts again. Nor, as the rule stands, does a skill of a parallel that is the
-// last child (which of its children finishes last is known only when they run).
-struct Wander : ezs::Skill<Wander> {
-  static constexpr std::string_view name = "wander";
+// A nested processor started again starts with its first skill, which finds what the child left standing: the
+// check, after the child's last arrive; leave, whose own post-condition nothing after it in the sequence_star
+// undoes; the check again, after a parallel_ff's arrive.
+constexpr unsigned kRoundTripLine = __LINE__ + 9;  // the first child<AwayFrom>
+struct RoundTrip : ezs::Skill<RoundTrip> {
+  static constexpr std::string_view name = "round_trip";
   EZS_REQUIRED(cora::Robot, Robot);
   EZS_REQUIRED(skiros::Location, Start);
   EZS_REQUIRED(skiros::Location, Target);
@@ -92,14 +91,40 @@ struct Wander : ezs::Skill<Wander> {
     return ezs::sequence(
         ezs::sequence(ezs::child<AwayFrom>(ezs::remap<"Place">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Target)),
                       ezs::child<Arrive>(ezs::remap<"To">(Start))),
+        ezs::retry_on_fail(1, ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)),
+                                                 ezs::child<Arrive>(ezs::remap<"To">(Target)))),
         ezs::sequence(ezs::child<AwayFrom>(ezs::remap<"Place">(Target)),
                       ezs::parallel_ff(ezs::child<Arrive>(ezs::remap<"To">(Target)),
                                        ezs::child<Leave>(ezs::remap<"From">(Start)))),
+        ezs::child<Arrive>(ezs::remap<"To">(Start)));
+  }
+};
+// Nothing to warn about: a sequence_star does not start its finished children again; a retry under a parallel
+// with another child is not followed (the sibling may undo what leave did between the starts); a nested
+// processor whose later skill puts back what its first needs, or may have undone it (a selector's child); a selector,
+// which tries its next child; arrive needs nothing; a later child's post-condition about another location, or the
+// last child's, contradicts no earlier child as it starts again. Nor, as the rule stands, does a skill of a
+// parallel that is the last child (which of its children finishes last is known only when they run).
+struct Wander : ezs::Skill<Wander> {
+  static constexpr std::string_view name = "wander";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(
         ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Start))),
         ezs::parallel_ff(ezs::sequence(ezs::retry_on_fail(1, ezs::child<Leave>(ezs::remap<"From">(Target))),
                                        ezs::child<Arrive>(ezs::remap<"To">(Start))),
                          ezs::child<Arrive>(ezs::remap<"To">(Target))),
-        ezs::child<Arrive>(ezs::remap<"To">(Target)), ezs::child<Leave>(ezs::remap<"From">(Target)));
+        ezs::sequence_star(
+            ezs::child<AwayFrom>(ezs::remap<"Place">(Start)),
+            ezs::selector(ezs::child<Arrive>(ezs::remap<"To">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Target)))),
+        ezs::selector(ezs::child<Leave>(ezs::remap<"From">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Target))),
+        ezs::child<Arrive>(ezs::remap<"To">(Target)),
+        ezs::sequence(ezs::child<AwayFrom>(ezs::remap<"Place">(Target)),
+                      ezs::parallel_ff(ezs::child<Arrive>(ezs::remap<"To">(Target)),
+                                       ezs::child<Leave>(ezs::remap<"From">(Start)))));
   }
 };
 
@@ -120,6 +145,7 @@ TEST_CASE("sequence-restart: a child of a reactive sequence that needs the oppos
   registry.add<Commute>();
   registry.add<Approach>();
   registry.add<ApproachInSteps>();
+  registry.add<RoundTrip>();
   registry.add<Wander>();
   const std::string needs =
       "' is started again on every tick a later child of its sequence still runs (a sequence "
@@ -142,6 +168,13 @@ TEST_CASE("sequence-restart: a child of a reactive sequence that needs the oppos
   const std::string posts =
       ") posts Robot.skiros:at(To): started again, it fails. For one action after another, "
       "use sequence_star";
+  // A nested processor started again: the skill it starts with.
+  const auto begins = [](const std::string& kind) {
+    return "', with which a " + kind +
+           " child of a sequence begins, is started again with it on every tick a later child of the sequence still "
+           "runs (a sequence is reactive), and needs ";
+  };
+  const std::string fails = ": started again, it fails. For one action after another, use sequence_star";
   CHECK(warnings(registry, &task) ==
         std::vector<std::string>{
             "sequence-restart " + here + ":" + std::to_string(kApproachLine) +
@@ -153,6 +186,15 @@ TEST_CASE("sequence-restart: a child of a reactive sequence that needs the oppos
                 needs,
             "sequence-restart " + here + ":" + std::to_string(kCommuteLine + 1) + ": compound skill 'commute': 'leave" +
                 needs,
+            "sequence-restart " + here + ":" + std::to_string(kRoundTripLine) + ": compound skill 'round_trip': " +
+                "'away_from" + begins("sequence") + "~Robot.skiros:at(Place) where 'arrive' (line " +
+                std::to_string(kRoundTripLine + 1) + "), after it in the sequence, posts Robot.skiros:at(To)" + fails,
+            "sequence-restart " + here + ":" + std::to_string(kRoundTripLine + 2) +
+                ": compound skill 'round_trip': " + "'leave" + begins("retry_on_fail") +
+                "Robot.skiros:at(From) where its post-condition is " + "~Robot.skiros:at(From)" + fails,
+            "sequence-restart " + here + ":" + std::to_string(kRoundTripLine + 4) + ": compound skill 'round_trip': " +
+                "'away_from" + begins("sequence") + "~Robot.skiros:at(Place) where 'arrive' (line " +
+                std::to_string(kRoundTripLine + 5) + "), after it in the sequence, posts Robot.skiros:at(To)" + fails,
             "sequence-restart errand.xml:3: task 'errand': 'leave" + needs,
             "sequence-restart errand.xml:4: task 'errand': 'away_from" + after_arrive + "6" + posts});
 }
@@ -174,4 +216,27 @@ TEST_CASE("sequence-restart: a datum's value compares as a value, -0.0 as 0.0") 
 
 TEST_CASE("sequence-restart: the library's skills raise none") {
   CHECK(warnings(ezs::library::registry()).empty());
+}
+
+TEST_CASE("sequence-restart: an element the skill grounds again is compared only where no other can be found") {
+  // The library's pick infers ObjectLocation, the location that contains the object, each time it starts. Started
+  // again with the pick of a sequence_star, it finds none (the object is in the gripper) and fails; after place,
+  // it finds the placing location (place posts that it contains the object) and picks again (no warning here).
+  const std::string pick = "<skill type=\"pick\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>\n";
+  const std::string place =
+      "<skill type=\"place\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\" "
+      "PlacingLocation=\"skiros:TableSpot-7\"/>\n";
+  const auto task_warnings = [](const std::string& body) {
+    const ezs::runtime::Task task =
+        ezs::runtime::read_task_text("<task name=\"t\">\n<sequence>\n" + body + "</sequence>\n</task>\n", "t.xml");
+    return warnings(ezs::library::registry(), &task);
+  };
+  CHECK(task_warnings("<sequence_star>\n" + pick + "</sequence_star>\n" + place) ==
+        std::vector<std::string>{
+            "sequence-restart t.xml:4: task 't': 'pick', with which a sequence_star child of a sequence begins, is "
+            "started again with it on every tick a later child of the sequence still runs (a sequence is reactive), "
+            "and needs ObjectLocation.skiros:contain(Object) where its post-condition is "
+            "~ObjectLocation.skiros:contain(Object): started again, it fails. For one action after another, use "
+            "sequence_star"});
+  CHECK(task_warnings("<sequence_star>\n" + pick + place + "</sequence_star>\n" + pick).empty());
 }

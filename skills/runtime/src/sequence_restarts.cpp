@@ -4,11 +4,14 @@
 #include <set>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
 #include <ezskiros/dsl/condition_text.hpp>
 #include <ezskiros/dsl/tree_rules.hpp>
+
+#include "ezskiros/runtime/task.hpp"
 
 namespace ezs::runtime {
 
@@ -28,20 +31,26 @@ std::string element_key(const tree_view& t, int node, int child_param, int term)
   return "l" + std::to_string(node) + ":" + std::to_string(child_param);
 }
 
+/// Which element of a condition a key leaves out (statement_key): none, or the one a restarted skill grounds anew
+/// (regrounded), so that the key finds every post-condition about the same statement of any element there.
+enum class wildcard { none, subject, object };
+
 /// A condition of skill node `node` as a key, with polarity `positive`, its subject and object `x` in the parent's
 /// terms (rules::in_parent_terms): two conditions rules::same_statement_between holds for have the same key (kind,
 /// property or class, subject and object as they are compared, a datum's comparison and value), so that looking
-/// up a key finds every candidate. Empty where the parent leaves the subject unbound, and for a disjunction.
+/// up a key finds every candidate. `wild`: the element written as `*`. Empty where the parent leaves the subject
+/// unbound and it is not the wildcard, and for a disjunction.
 std::string statement_key(const tree_view& t, int node, const condition_record& c, const condition_record& x,
-                          bool positive) {
-  if (c.kind == condition_kind::any_of || x.subject == rules::kUnbound) return {};
+                          bool positive, wildcard wild = wildcard::none) {
+  if (c.kind == condition_kind::any_of || (x.subject == rules::kUnbound && wild != wildcard::subject)) return {};
   std::string key = std::to_string(static_cast<int>(c.kind)) + (positive ? "+" : "-");
   if (c.kind == condition_kind::on_type) key += std::string(c.type->iri);
   if (c.kind == condition_kind::relation || c.kind == condition_kind::abstract_relation ||
       c.kind == condition_kind::data || c.kind == condition_kind::has_property)
     key += std::string(c.property->iri);
-  key += "|" + element_key(t, node, c.subject, x.subject);
-  if (c.kind == condition_kind::relation) key += "|" + element_key(t, node, c.object, x.object);
+  key += "|" + (wild == wildcard::subject ? "*" : element_key(t, node, c.subject, x.subject));
+  if (c.kind == condition_kind::relation)
+    key += "|" + (wild == wildcard::object ? "*" : element_key(t, node, c.object, x.object));
   if (c.kind == condition_kind::abstract_relation) key += "|" + std::to_string(x.object);
   if (c.kind == condition_kind::data) {
     char number[40];
@@ -68,8 +77,14 @@ class LaterPosts {
       const condition_record x = rules::in_parent_terms(parent, t, t.nodes[node], post);
       if (std::string key = statement_key(t, node, post, x, rules::polarity(post)); !key.empty())
         by_key_[std::move(key)].push_back({node, static_cast<int>(j), x.subject, x.object, true});
+      for (const wildcard w : {wildcard::subject, wildcard::object})
+        if (w == wildcard::subject || post.kind == condition_kind::relation)
+          if (std::string key = statement_key(t, node, post, x, rules::polarity(post), w); !key.empty())
+            any_element_.insert(std::move(key));
     });
   }
+  /// Whether a post-condition added so far states what `key` (statement_key with a wildcard) says of some element.
+  [[nodiscard]] bool states_of_some_element(const std::string& key) const { return any_element_.count(key) != 0; }
   /// The nearest post-condition that guarantees pre-condition `pre` of skill node `s` false, or null.
   [[nodiscard]] const rules::posted* contradicting(const description_view& parent, const tree_view& t, int s,
                                                    const condition_record& pre) const {
@@ -87,45 +102,108 @@ class LaterPosts {
 
  private:
   std::unordered_map<std::string, std::vector<rules::posted>> by_key_;
+  std::unordered_set<std::string> any_element_;
 };
 
-/// The first top-level post-condition of skill node `s` that guarantees its own pre-condition `pre` false, or -1.
-int own_contradicting_post(const skill_info& k, const condition_record& pre) {
-  int found = -1;
-  rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
-    const condition_record& post = k.sets[2][j];
-    if (found < 0 && !post.from_option && rules::polarity(pre) != rules::polarity(post) &&
-        rules::same_statement(pre, post))
-      found = static_cast<int>(j);
+/// What a restarted child has posted itself when it finished: the top-level post-conditions of its skills in the
+/// order they ran (rules::for_each_leaf_in), each with its subject and object in the parent's terms, guaranteed
+/// where the skill has run when the child succeeds. A child skill's are its own.
+std::vector<rules::posted> own_posts(const description_view& parent, const tree_view& t, int child) {
+  std::vector<rules::posted> posts;
+  rules::for_each_leaf_in(t, child, [&](int leaf, bool ran) {
+    if (t.nodes[leaf].kind != node_kind::skill) return;
+    const skill_info& k = *t.nodes[leaf].skill;
+    rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
+      if (k.sets[2][j].from_option) return;
+      const condition_record x = rules::in_parent_terms(parent, t, t.nodes[leaf], k.sets[2][j]);
+      posts.push_back({leaf, static_cast<int>(j), x.subject, x.object, ran});
+    });
   });
-  return found;
+  return posts;
 }
 
-/// Each top-level pre-condition of skill node `s`, which a child of a reactive sequence runs, that `s` itself or a
-/// skill after it guarantees false (`later`): started again, `s` fails (sequence-restart, reported at its line
-/// with the first such post-condition, its own first: appended to `found_out`).
-void contradicted_restart(const std::string& owner, const description_view& parent, const tree_view& t, int s,
-                          const LaterPosts& later, std::vector<std::pair<source_line, std::string>>& found_out) {
+/// The post-condition the restarted child left standing that guarantees pre-condition `pre` of its skill node `s`
+/// false, or null: of its own skills' posts about the statement, the last one decides, as the sibling rule reads
+/// them.
+const rules::posted* own_contradicting(const description_view& parent, const tree_view& t, int s,
+                                       const condition_record& pre, const std::vector<rules::posted>& own) {
+  const condition_record x = rules::in_parent_terms(parent, t, t.nodes[s], pre);
+  for (auto p = own.rbegin(); p != own.rend(); ++p) {
+    const node_record& by = t.nodes[p->node];
+    const condition_record& post = by.skill->sets[2][p->post];
+    if (!rules::same_statement_between(t, t.nodes[s], pre, x.subject, x.object, by, post, p->subject, p->object))
+      continue;
+    return p->guaranteed && rules::polarity(post) != rules::polarity(pre) ? &*p : nullptr;
+  }
+  return nullptr;
+}
+
+/// The element of condition `c` of skill node `n` that the parent leaves unbound, if any: the skill grounds it
+/// again each time it starts (an inferred parameter is found in the world model anew), so a post-condition about
+/// the element it had before contradicts the pre-condition only where nothing posted after it says the same of
+/// another element, which the skill could find instead. In `sequence(sequence_star(pick, place), wait)` the pick
+/// started again finds the object where place put it (a location that contains it), and picks it again.
+wildcard regrounded(const description_view& parent, const tree_view& t, const node_record& n,
+                    const condition_record& c) {
+  const condition_record x = rules::in_parent_terms(parent, t, n, c);
+  if (x.subject == rules::kUnbound) return wildcard::subject;
+  return c.kind == condition_kind::relation && x.object == rules::kUnbound ? wildcard::object : wildcard::none;
+}
+
+/// Whether one of the restarted child's own posts after `after` (one that may have run is enough) states what
+/// `key`, a statement_key with wildcard `wild`, says of some element.
+bool states_of_some_element(const tree_view& t, const std::vector<rules::posted>& own, const rules::posted* after,
+                            const std::string& key, wildcard wild) {
+  for (const rules::posted* p = after + 1; p != own.data() + own.size(); ++p) {
+    const condition_record& post = t.nodes[p->node].skill->sets[2][p->post];
+    condition_record x = post;
+    x.subject = p->subject;
+    x.object = p->object;
+    if (statement_key(t, p->node, post, x, rules::polarity(post), wild) == key) return true;
+  }
+  return false;
+}
+
+/// Each top-level pre-condition of skill node `s`, which starts child `child` of a reactive sequence (the child
+/// itself, the skill a retry restarts alone, or the first skill of a nested processor: rules::skill_failing_at_start),
+/// that the child left false (own_contradicting) or a skill after it guarantees false (`later`): started again,
+/// `s` fails (sequence-restart, reported at its line with the first such post-condition, the child's own first:
+/// appended to `found_out`).
+void contradicted_restart(const std::string& owner, const description_view& parent, const tree_view& t, int child,
+                          int s, const LaterPosts& later, std::vector<std::pair<source_line, std::string>>& found_out) {
   const node_record& ns = t.nodes[s];
   const skill_info& k = *ns.skill;
+  const std::vector<rules::posted> own = own_posts(parent, t, child);
+  const node_kind kind = t.nodes[child].kind;
+  const std::string started =
+      rules::skill_run_by(t, child, true) == s
+          ? "' is started again on every tick a later child of its sequence still runs"
+          : "', with which a " + std::string(processor_name(kind)) +
+                " child of a sequence begins, is started again with it on every tick a later child of the sequence "
+                "still runs";
   rules::for_each_top_level(k.sets[0], k.set_sizes[0], [&](std::size_t i) {
     const condition_record& pre = k.sets[0][i];
     if (pre.from_option) return;
-    std::pair<int, int> found{s, own_contradicting_post(k, pre)};  // {skill node, post-condition}
-    if (found.second < 0) {
-      const rules::posted* p = later.contradicting(parent, t, s, pre);
-      if (p == nullptr) return;
-      found = {p->node, p->post};
+    const rules::posted* p = own_contradicting(parent, t, s, pre, own);
+    const bool by_child = p != nullptr;
+    if (!by_child) p = later.contradicting(parent, t, s, pre);
+    if (p == nullptr) return;
+    if (const wildcard wild = regrounded(parent, t, ns, pre); wild != wildcard::none) {
+      const std::string found_anew =
+          statement_key(t, s, pre, rules::in_parent_terms(parent, t, ns, pre), rules::polarity(pre), wild);
+      if (later.states_of_some_element(found_anew) || (by_child && states_of_some_element(t, own, p, found_anew, wild)))
+        return;
     }
-    const node_record& nb = t.nodes[found.first];
-    std::string message = owner + ": '" + std::string(k.name) +
-                          "' is started again on every tick a later child of its sequence still runs (a sequence "
-                          "is reactive), and needs " +
-                          condition_text(pre, k.params, k.param_count) +
-                          (found.first == s ? " where its post-condition is "
-                                            : " where the later skill '" + std::string(nb.skill->name) + "' (line " +
-                                                  std::to_string(nb.at.line) + ") posts ") +
-                          condition_text(nb.skill->sets[2][found.second], nb.skill->params, nb.skill->param_count) +
+    const node_record& nb = t.nodes[p->node];
+    const std::string by_whom = p->node == s ? " where its post-condition is "
+                                : by_child   ? " where '" + std::string(nb.skill->name) + "' (line " +
+                                                 std::to_string(nb.at.line) + "), after it in the " +
+                                                 processor_name(kind) + ", posts "
+                                           : " where the later skill '" + std::string(nb.skill->name) + "' (line " +
+                                                 std::to_string(nb.at.line) + ") posts ";
+    std::string message = owner + ": '" + std::string(k.name) + started + " (a sequence is reactive), and needs " +
+                          condition_text(pre, k.params, k.param_count) + by_whom +
+                          condition_text(nb.skill->sets[2][p->post], nb.skill->params, nb.skill->param_count) +
                           ": started again, it fails. For one action after another, use sequence_star";
     found_out.emplace_back(ns.at, std::move(message));
   });
@@ -147,8 +225,8 @@ void restarted_in(const std::string& owner, const description_view& parent, cons
   for (std::size_t i = children.size(); i-- > 0;) {
     const int c = children[i];
     if (i + 1 < children.size())
-      if (const int s = rules::skill_run_by(t, c, alone); s >= 0)
-        contradicted_restart(owner, parent, t, s, later, found[i]);
+      if (const int s = rules::skill_failing_at_start(t, c, alone); s >= 0)
+        contradicted_restart(owner, parent, t, c, s, later, found[i]);
     const bool last = i + 1 == children.size();
     if (last && !rules::is_sequence(t.nodes[c].kind)) continue;
     std::vector<int> skills;  // that have run when it succeeds, in order
@@ -166,11 +244,10 @@ void restarted_in(const std::string& owner, const description_view& parent, cons
 }
 
 /// A reactive sequence starts its finished children again on every tick a later child still runs
-/// (docs/processors.md#sequence). A child skill fails when started again where it needs, as it starts, the
-/// opposite of what it posts, or of what a skill after it has posted by then (contradicted_restart). Reported once
-/// however many trees (traces) show it. `alone`: no parallel above has another child, so a retry_on_fail under it
-/// restarts its skill with nothing run in between (rules::skill_run_by). A child that is itself a processor is not
-/// followed as the one started again: its later children may undo what its first one posts.
+/// (docs/processors.md#sequence). A child fails when started again where the skill it starts with needs the
+/// opposite of what the child left standing, or of what a skill after it has posted by then (contradicted_restart).
+/// Reported once however many trees (traces) show it. `alone`: no parallel above has another child, so a
+/// retry_on_fail under it restarts its child with nothing run in between (rules::skill_failing_at_start).
 void restarted_children(const std::string& owner, const description_view& parent, const tree_view& t, int node,
                         bool alone, Report& report, std::set<std::string>& said) {
   const node_record& n = t.nodes[node];
