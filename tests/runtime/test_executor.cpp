@@ -124,6 +124,19 @@ struct Regrasp : ezs::Skill<Regrasp> {
   constexpr auto expand() const { return ezs::sequence(ezs::child<Take>(), ezs::child<Wait>()); }
 };
 EZS_SKILL_CHECK(Regrasp);
+// What the sequence-rerun warning says (docs/troubleshooting.md#sequence-rerun): started again, the take finds the
+// gripper empty, since the release after it emptied it, and takes the object again; on every tick the wait runs.
+constexpr unsigned kReworkTakeLine = __LINE__ + 7;
+struct Rework : ezs::Skill<Rework> {
+  static constexpr std::string_view name = "rework";
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Product, Object);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(ezs::sequence_star(ezs::child<Take>(), ezs::child<Release>()), ezs::child<Wait>());
+  }
+};
+EZS_SKILL_CHECK(Rework);
 
 const std::string kContain(ezs::iri_v<skiros::contain>);
 class TakeImpl : public ezs::runtime::PrimitiveOf<Take> {
@@ -396,4 +409,42 @@ TEST_CASE("sequence-restart: a take in a reactive sequence is started again whil
                                          "/take#1: cannot start: pre-condition ~Gripper.skiros:contain(Object) (line " +
                                          std::to_string(kTakePreLine) + ") does not hold");
   CHECK(calls == std::vector<std::string>{"on_start", "execute", "on_preempt", "on_end"});  // wait: one tick
+}
+
+TEST_CASE("sequence-rerun: a take and release in a reactive sequence are done again on every tick the wait runs") {
+  auto world = demo_world();
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Take>(true);
+  registry.add<Release>(true);
+  registry.add<Wait>(true);
+  registry.add<Rework>();
+  const ezs::runtime::Task task = gripper_task("rework");
+  ezs::runtime::Report report;
+  const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
+  REQUIRE(report.problems.empty());
+  ezs::runtime::check_sequence_restarts(registry, trees, report);
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].code == "sequence-rerun");
+  CHECK(report.problems[0].line == static_cast<int>(kReworkTakeLine));
+  const std::map<std::string, ezs::runtime::PrimitiveFactory> primitives{
+      {"take", [] { return std::make_unique<TakeImpl>(); }},
+      {"release", [] { return std::make_unique<ReleaseImpl>(); }},
+      {"wait", [] { return std::make_unique<WaitImpl>(); }}};
+  calls.clear();
+  ezs_test::FakeEnvironment env;
+  Tree observer;
+  ezs::runtime::Executor executor(primitives, *world.scene, env, observer);
+  CHECK(executor.run(trees, 2).status == ezs::runtime::Status::failure);  // out of time: the wait never ends
+  const std::string seq = "t/rework@2/sequence#0";
+  const std::string star = seq + "/sequence_star#1";
+  const std::vector<std::string> take_and_release = {star + ":running",           star + "/take#2:running",
+                                                     star + "/take#2:success",    star + "/release#3:running",
+                                                     star + "/release#3:success", star + ":success"};
+  std::vector<std::string> expected = {"t/rework@2:running", seq + ":running"};
+  for (int tick = 0; tick < 3; ++tick) {  // the wait starts on the first
+    expected.insert(expected.end(), take_and_release.begin(), take_and_release.end());
+    if (tick == 0) expected.push_back(seq + "/wait#4:running");
+  }
+  expected.insert(expected.end(), {seq + "/wait#4:failure", seq + ":failure", "t/rework@2:failure"});
+  CHECK(observer.states == expected);  // three ticks: the take and the release in each, the wait preempted at last
 }

@@ -128,9 +128,31 @@ struct Wander : ezs::Skill<Wander> {
   }
 };
 
-std::vector<std::string> warnings(const ezs::runtime::SkillRegistry& registry,
-                                  const ezs::runtime::Task* task = nullptr) {
-  return ezs_test::tree_warnings(registry, task, ezs::runtime::check_sequence_restarts);
+// sequence-rerun: the arrive and the leave-and-come-back act, and nothing posted makes them fail when started
+// again: they do their work again. The guard does not act; the last child is not started again.
+constexpr unsigned kShuttleLine = __LINE__ + 10;  // the first child<Arrive>
+struct Shuttle : ezs::Skill<Shuttle> {
+  static constexpr std::string_view name = "shuttle";
+  EZS_REQUIRED(cora::Robot, Robot);
+  EZS_REQUIRED(skiros::Location, Start);
+  EZS_REQUIRED(skiros::Location, Target);
+  EZS_REQUIRED(skiros::Location, Elsewhere);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence(
+        ezs::child<Arrive>(ezs::remap<"To">(Target)),
+        ezs::sequence_star(ezs::child<Leave>(ezs::remap<"From">(Start)), ezs::child<Arrive>(ezs::remap<"To">(Start))),
+        ezs::child<AwayFrom>(ezs::remap<"Place">(Elsewhere)), ezs::child<Arrive>(ezs::remap<"To">(Target)));
+  }
+};
+
+/// The warnings of code `code` (each of them, with an empty code).
+std::vector<std::string> warnings(const ezs::runtime::SkillRegistry& registry, const ezs::runtime::Task* task = nullptr,
+                                  const std::string& code = "sequence-restart") {
+  std::vector<std::string> out;
+  for (std::string& w : ezs_test::tree_warnings(registry, task, ezs::runtime::check_sequence_restarts))
+    if (w.starts_with(code)) out.push_back(std::move(w));
+  return out;
 }
 
 const std::string here = __FILE__;
@@ -214,8 +236,8 @@ TEST_CASE("sequence-restart: a datum's value compares as a value, -0.0 as 0.0") 
                                  "again, it fails. For one action after another, use sequence_star"});
 }
 
-TEST_CASE("sequence-restart: the library's skills raise none") {
-  CHECK(warnings(ezs::library::registry()).empty());
+TEST_CASE("sequence-restart, sequence-rerun: the library's skills raise neither") {
+  CHECK(warnings(ezs::library::registry(), nullptr, "").empty());
 }
 
 TEST_CASE("sequence-restart: an element the skill grounds again is compared only where no other can be found") {
@@ -226,17 +248,52 @@ TEST_CASE("sequence-restart: an element the skill grounds again is compared only
   const std::string place =
       "<skill type=\"place\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\" "
       "PlacingLocation=\"skiros:TableSpot-7\"/>\n";
-  const auto task_warnings = [](const std::string& body) {
-    const ezs::runtime::Task task =
-        ezs::runtime::read_task_text("<task name=\"t\">\n<sequence>\n" + body + "</sequence>\n</task>\n", "t.xml");
-    return warnings(ezs::library::registry(), &task);
-  };
-  CHECK(task_warnings("<sequence_star>\n" + pick + "</sequence_star>\n" + place) ==
+  const ezs::runtime::Task task =
+      ezs::runtime::read_task_text("<task name=\"t\">\n<sequence>\n<sequence_star>\n" + pick + "</sequence_star>\n" +
+                                       place + "</sequence>\n</task>\n",
+                                   "t.xml");
+  CHECK(warnings(ezs::library::registry(), &task, "") ==
         std::vector<std::string>{
             "sequence-restart t.xml:4: task 't': 'pick', with which a sequence_star child of a sequence begins, is "
             "started again with it on every tick a later child of the sequence still runs (a sequence is reactive), "
             "and needs ObjectLocation.skiros:contain(Object) where its post-condition is "
             "~ObjectLocation.skiros:contain(Object): started again, it fails. For one action after another, use "
             "sequence_star"});
-  CHECK(task_warnings("<sequence_star>\n" + pick + place + "</sequence_star>\n" + pick).empty());
+  const auto picks_again = [&](const std::string& code) {
+    const ezs::runtime::Task task =
+        ezs::runtime::read_task_text("<task name=\"t\">\n<sequence>\n<sequence_star>\n" + pick + place +
+                                         "</sequence_star>\n" + pick + "</sequence>\n</task>\n",
+                                     "t.xml");
+    return warnings(ezs::library::registry(), &task, code);
+  };
+  CHECK(picks_again("sequence-restart").empty());
+  CHECK(picks_again("sequence-rerun") ==
+        std::vector<std::string>{
+            "sequence-rerun t.xml:4: task 't': 'pick', with which a sequence_star child of a sequence begins, is "
+            "started again with it on every tick a later child of the sequence still runs (a sequence is reactive), "
+            "and nothing posted makes it fail: the child does its work again each time ('pick' (line 4) posts "
+            "Gripper.skiros:contain(Object)); where that takes more than a tick, the later child is preempted. For "
+            "one action after another, use sequence_star"});
+}
+
+TEST_CASE("sequence-rerun: a child that acts, started again where nothing makes it fail, does its work again") {
+  ezs::runtime::SkillRegistry registry;
+  registry.add<Leave>();
+  registry.add<Arrive>();
+  registry.add<AwayFrom>();
+  registry.add<Shuttle>();
+  const std::string again = " still runs (a sequence is reactive), and nothing posted makes it fail: ";
+  const std::string preempted =
+      "; where that takes more than a tick, the later child is preempted. For one action after another, use "
+      "sequence_star";
+  CHECK(warnings(registry, nullptr, "") ==
+        std::vector<std::string>{
+            "sequence-rerun " + here + ":" + std::to_string(kShuttleLine) +
+                ": compound skill 'shuttle': 'arrive' is started again on every tick a later child of its sequence" +
+                again + "it does its work again each time (it posts Robot.skiros:at(To))" + preempted,
+            "sequence-rerun " + here + ":" + std::to_string(kShuttleLine + 1) +
+                ": compound skill 'shuttle': 'leave', with which a sequence_star child of a sequence begins, is "
+                "started again with it on every tick a later child of the sequence" +
+                again + "the child does its work again each time ('leave' (line " + std::to_string(kShuttleLine + 1) +
+                ") posts ~Robot.skiros:at(From))" + preempted});
 }

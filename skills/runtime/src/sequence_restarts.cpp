@@ -164,23 +164,37 @@ bool states_of_some_element(const tree_view& t, const std::vector<rules::posted>
   return false;
 }
 
+/// A warning about one child of a reactive sequence, before it is reported (in the tree's order, once).
+struct finding {
+  source_line at;
+  bool rerun;  // sequence-rerun, else sequence-restart
+  std::string message;
+};
+
+/// How a message names skill node `s`, started again as child `child` of a sequence begins: the child itself (or
+/// under a retry that restarts it alone), or the first skill of a nested processor.
+std::string started_again(const tree_view& t, int child, int s) {
+  const std::string name = "'" + std::string(t.nodes[s].skill->name);
+  if (rules::skill_run_by(t, child, true) == s)
+    return name + "' is started again on every tick a later child of its sequence still runs";
+  return name + "', with which a " + processor_name(t.nodes[child].kind) +
+         " child of a sequence begins, is started again with it on every tick a later child of the sequence still "
+         "runs";
+}
+
 /// Each top-level pre-condition of skill node `s`, which starts child `child` of a reactive sequence (the child
 /// itself, the skill a retry restarts alone, or the first skill of a nested processor: rules::skill_failing_at_start),
 /// that the child left false (own_contradicting) or a skill after it guarantees false (`later`): started again,
 /// `s` fails (sequence-restart, reported at its line with the first such post-condition, the child's own first:
 /// appended to `found_out`).
-void contradicted_restart(const std::string& owner, const description_view& parent, const tree_view& t, int child,
-                          int s, const LaterPosts& later, std::vector<std::pair<source_line, std::string>>& found_out) {
+bool contradicted_restart(const std::string& owner, const description_view& parent, const tree_view& t, int child,
+                          int s, const LaterPosts& later, std::vector<finding>& found_out) {
   const node_record& ns = t.nodes[s];
   const skill_info& k = *ns.skill;
   const std::vector<rules::posted> own = own_posts(parent, t, child);
-  const node_kind kind = t.nodes[child].kind;
-  const std::string started =
-      rules::skill_run_by(t, child, true) == s
-          ? "' is started again on every tick a later child of its sequence still runs"
-          : "', with which a " + std::string(processor_name(kind)) +
-                " child of a sequence begins, is started again with it on every tick a later child of the sequence "
-                "still runs";
+  const char* kind = processor_name(t.nodes[child].kind);
+  const std::string started = started_again(t, child, s);
+  bool contradicted = false;
   rules::for_each_top_level(k.sets[0], k.set_sizes[0], [&](std::size_t i) {
     const condition_record& pre = k.sets[0][i];
     if (pre.from_option) return;
@@ -197,16 +211,48 @@ void contradicted_restart(const std::string& owner, const description_view& pare
     const node_record& nb = t.nodes[p->node];
     const std::string by_whom = p->node == s ? " where its post-condition is "
                                 : by_child   ? " where '" + std::string(nb.skill->name) + "' (line " +
-                                                 std::to_string(nb.at.line) + "), after it in the " +
-                                                 processor_name(kind) + ", posts "
+                                                 std::to_string(nb.at.line) + "), after it in the " + kind + ", posts "
                                            : " where the later skill '" + std::string(nb.skill->name) + "' (line " +
                                                  std::to_string(nb.at.line) + ") posts ";
-    std::string message = owner + ": '" + std::string(k.name) + started + " (a sequence is reactive), and needs " +
+    std::string message = owner + ": " + started + " (a sequence is reactive), and needs " +
                           condition_text(pre, k.params, k.param_count) + by_whom +
                           condition_text(nb.skill->sets[2][p->post], nb.skill->params, nb.skill->param_count) +
                           ": started again, it fails. For one action after another, use sequence_star";
-    found_out.emplace_back(ns.at, std::move(message));
+    found_out.push_back({ns.at, false, std::move(message)});
+    contradicted = true;
   });
+  return contradicted;
+}
+
+/// A child of a reactive sequence that acts (a skill of it that has run when it succeeds has a post-condition),
+/// started again where nothing posted makes the skill it begins with (`s`) fail (contradicted_restart found
+/// none): it does its work again, on every tick a later child still runs (sequence-rerun, reported at `s`'s line
+/// with the first acting skill's first post-condition: appended to `found_out`). In `sequence(sequence_star(pick,
+/// place), home)` the robot picks and places the object again while home is preempted, tick after tick.
+void reran(const std::string& owner, const tree_view& t, int child, int s, std::vector<finding>& found_out) {
+  int acting = -1;
+  int post = -1;
+  rules::for_each_leaf_in(t, child, [&](int leaf, bool ran) {
+    if (acting >= 0 || !ran || t.nodes[leaf].kind != node_kind::skill) return;
+    const skill_info& k = *t.nodes[leaf].skill;
+    rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
+      if (post < 0 && !k.sets[2][j].from_option) post = static_cast<int>(j);
+    });
+    if (post >= 0) acting = leaf;
+  });
+  if (acting < 0) return;
+  const node_record& na = t.nodes[acting];
+  const bool alone = rules::skill_run_by(t, child, true) == s;  // the child is the skill (or its retry)
+  const std::string doer =
+      alone ? std::string("it posts ")
+            : "'" + std::string(na.skill->name) + "' (line " + std::to_string(na.at.line) + ") posts ";
+  found_out.push_back(
+      {t.nodes[s].at, true,
+       owner + ": " + started_again(t, child, s) + " (a sequence is reactive), and nothing posted makes it fail: " +
+           (alone ? "it" : "the child") + " does its work again each time (" + doer +
+           condition_text(na.skill->sets[2][post], na.skill->params, na.skill->param_count) +
+           "); where that takes more than a tick, the later child is preempted. For one action after another, use "
+           "sequence_star"});
 }
 
 /// The children of reactive sequence `seq`, from the last to the first: each child skill (or one under a
@@ -221,12 +267,12 @@ void restarted_in(const std::string& owner, const description_view& parent, cons
   for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling) children.push_back(c);
   if (children.size() < 2) return;
   LaterPosts later;
-  std::vector<std::vector<std::pair<source_line, std::string>>> found(children.size());  // by child
+  std::vector<std::vector<finding>> found(children.size());  // by child
   for (std::size_t i = children.size(); i-- > 0;) {
     const int c = children[i];
     if (i + 1 < children.size())
       if (const int s = rules::skill_failing_at_start(t, c, alone); s >= 0)
-        contradicted_restart(owner, parent, t, c, s, later, found[i]);
+        if (!contradicted_restart(owner, parent, t, c, s, later, found[i])) reran(owner, t, c, s, found[i]);
     const bool last = i + 1 == children.size();
     if (last && !rules::is_sequence(t.nodes[c].kind)) continue;
     std::vector<int> skills;  // that have run when it succeeds, in order
@@ -238,16 +284,23 @@ void restarted_in(const std::string& owner, const description_view& parent, cons
   }
   // In the tree's order, once however many trees (traces) show a finding.
   for (auto& of_child : found)
-    for (auto& [at, message] : of_child)
-      if (said.insert(std::string(at.file) + ":" + std::to_string(at.line) + message).second)
-        report.warning("sequence-restart", std::string(at.file), static_cast<int>(at.line), std::move(message));
+    for (finding& f : of_child)
+      if (said.insert(std::string(f.at.file) + ":" + std::to_string(f.at.line) + f.message).second) {
+        // Each code written out where it is reported: tests/docs/CheckDiagnosticCodes.cmake finds it there.
+        const std::string file(f.at.file);
+        if (f.rerun)
+          report.warning("sequence-rerun", file, static_cast<int>(f.at.line), std::move(f.message));
+        else
+          report.warning("sequence-restart", file, static_cast<int>(f.at.line), std::move(f.message));
+      }
 }
 
 /// A reactive sequence starts its finished children again on every tick a later child still runs
 /// (docs/processors.md#sequence). A child fails when started again where the skill it starts with needs the
-/// opposite of what the child left standing, or of what a skill after it has posted by then (contradicted_restart).
-/// Reported once however many trees (traces) show it. `alone`: no parallel above has another child, so a
-/// retry_on_fail under it restarts its child with nothing run in between (rules::skill_failing_at_start).
+/// opposite of what the child left standing, or of what a skill after it has posted by then (contradicted_restart);
+/// else, where it acts, it does its work again (reran). Reported once however many trees (traces) show it. `alone`: no
+/// parallel above has another child, so a retry_on_fail under it restarts its child with nothing run in between
+/// (rules::skill_failing_at_start).
 void restarted_children(const std::string& owner, const description_view& parent, const tree_view& t, int node,
                         bool alone, Report& report, std::set<std::string>& said) {
   const node_record& n = t.nodes[node];
