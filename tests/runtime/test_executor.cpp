@@ -190,6 +190,27 @@ ezs::runtime::Task gripper_task(const std::string& type) {
                                       "t.xml");
 }
 
+/// The launch trees of `task`, which the reactive-sequence warnings (check_sequence_restarts) find one thing in: a
+/// warning of code `code` at line `line`.
+ezs::runtime::LaunchTrees warned_once(const ezs::runtime::SkillRegistry& registry, const ezs::runtime::Task& task,
+                                      const std::string& code, unsigned line) {
+  ezs::runtime::Report report;
+  auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
+  REQUIRE(report.problems.empty());
+  ezs::runtime::check_sequence_restarts(registry, trees, report);
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].code == code);
+  CHECK(report.problems[0].line == static_cast<int>(line));
+  return trees;
+}
+
+/// The gripper skills' primitives: take, release, and a wait that runs until preempted.
+std::map<std::string, ezs::runtime::PrimitiveFactory> gripper_primitives() {
+  return {{"take", [] { return std::make_unique<TakeImpl>(); }},
+          {"release", [] { return std::make_unique<ReleaseImpl>(); }},
+          {"wait", [] { return std::make_unique<WaitImpl>(); }}};
+}
+
 const ezs::runtime::Task announce_task = ezs::runtime::read_task_text(
     "<task name=\"t\">\n<sequence_star>\n<skill type=\"announce\"/>\n</sequence_star>\n</task>\n", "t.xml");
 
@@ -356,9 +377,7 @@ TEST_CASE("a retry beside a parallel sibling, which the sibling rule lets throug
   const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
   CHECK(report.problems.empty());
   REQUIRE(trees.runnable);
-  const std::map<std::string, ezs::runtime::PrimitiveFactory> primitives{
-      {"take", [] { return std::make_unique<TakeImpl>(); }},
-      {"release", [] { return std::make_unique<ReleaseImpl>(); }}};
+  const auto primitives = gripper_primitives();
   ezs_test::FakeEnvironment env;
   Tree observer;
   ezs::runtime::Executor executor(primitives, *world.scene, env, observer);
@@ -385,15 +404,8 @@ TEST_CASE("sequence-restart: a take in a reactive sequence is started again whil
   registry.add<Wait>(true);
   registry.add<Regrasp>();
   const ezs::runtime::Task task = gripper_task("regrasp");
-  ezs::runtime::Report report;
-  const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
-  REQUIRE(report.problems.empty());
-  ezs::runtime::check_sequence_restarts(registry, trees, report);
-  REQUIRE(report.problems.size() == 1);
-  CHECK(report.problems[0].code == "sequence-restart");
-  CHECK(report.problems[0].line == static_cast<int>(kRegraspTakeLine));
-  const std::map<std::string, ezs::runtime::PrimitiveFactory> primitives{
-      {"take", [] { return std::make_unique<TakeImpl>(); }}, {"wait", [] { return std::make_unique<WaitImpl>(); }}};
+  const auto trees = warned_once(registry, task, "sequence-restart", kRegraspTakeLine);
+  const auto primitives = gripper_primitives();
   calls.clear();
   ezs_test::FakeEnvironment env;
   Tree observer;
@@ -419,17 +431,8 @@ TEST_CASE("sequence-rerun: a take and release in a reactive sequence are done ag
   registry.add<Wait>(true);
   registry.add<Rework>();
   const ezs::runtime::Task task = gripper_task("rework");
-  ezs::runtime::Report report;
-  const auto trees = ezs::runtime::build_launch_trees(&task, registry, {}, report);
-  REQUIRE(report.problems.empty());
-  ezs::runtime::check_sequence_restarts(registry, trees, report);
-  REQUIRE(report.problems.size() == 1);
-  CHECK(report.problems[0].code == "sequence-rerun");
-  CHECK(report.problems[0].line == static_cast<int>(kReworkTakeLine));
-  const std::map<std::string, ezs::runtime::PrimitiveFactory> primitives{
-      {"take", [] { return std::make_unique<TakeImpl>(); }},
-      {"release", [] { return std::make_unique<ReleaseImpl>(); }},
-      {"wait", [] { return std::make_unique<WaitImpl>(); }}};
+  const auto trees = warned_once(registry, task, "sequence-rerun", kReworkTakeLine);
+  const auto primitives = gripper_primitives();
   calls.clear();
   ezs_test::FakeEnvironment env;
   Tree observer;
