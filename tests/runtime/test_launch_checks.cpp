@@ -259,6 +259,18 @@ TEST_CASE("task: the sibling rule compares the children of a nested sequence wit
   check_place_after_place(nested, 7);
 }
 
+TEST_CASE("task: a tree of more than 512 nodes is compared as a small one: a nested sequence once") {
+  // 300 picks and places of the cup, a pick, then a sequence_star of two places (node 603 on): the second place
+  // comes after the first. The rules once knew the parents of the first 512 nodes only, took that sequence_star
+  // for an outermost sequence, compared it again and reported its problem twice.
+  const std::string pick = "<skill type=\"pick\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>";
+  std::string children;
+  for (int i = 0; i < 300; ++i) children += pick + "\n    " + place("skiros:Product-9") + "\n    ";
+  children += pick + "\n    <sequence_star>\n      " + place("skiros:Product-9") + "\n      " +
+              place("skiros:Product-9") + "\n    </sequence_star>";
+  check_place_after_place(run_checks(demo_scene(), with_third_child(children), "sibling_large"), 609);
+}
+
 TEST_CASE("task: a selector whose every alternative an earlier sibling contradicts always fails") {
   // Two places of the cup just placed (libxml2 numbers the first line 7): neither can start, reported once.
   const auto both = run_checks(demo_scene(),

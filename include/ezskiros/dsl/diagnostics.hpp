@@ -58,7 +58,6 @@ inline void two_skills_share_a_name__see_troubleshooting_md_duplicate_skill() {}
 inline void retry_count_is_outside_0_to_1000__see_troubleshooting_md_retry_count() {}
 inline void latch_needs_a_skill_after_a_skill_in_a_sequence__see_troubleshooting_md_latch() {}
 inline void unset_names_a_key_no_earlier_child_has__see_troubleshooting_md_unset_key() {}
-inline void too_many_nodes_in_one_tree__see_troubleshooting_md_capacity() {}
 inline void too_many_parameters_in_one_skill__see_troubleshooting_md_capacity() {}
 inline void too_many_conditions_in_one_set__see_troubleshooting_md_capacity() {}
 inline void too_many_term_relations_in_one_skill__see_troubleshooting_md_capacity() {}

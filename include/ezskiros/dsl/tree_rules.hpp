@@ -44,20 +44,35 @@ constexpr bool is_sequence(node_kind k) {
   return k == node_kind::sequence || k == node_kind::sequence_star;
 }
 
-/// The parent node of each node (-1 for the root), computed once per tree.
-struct parent_nodes {
-  static constexpr std::size_t capacity = 512;
-  int of[capacity]{};
-  constexpr explicit parent_nodes(const tree_view& t) {
-    for (std::size_t i = 0; i < t.node_count && i < capacity; ++i) of[i] = -1;
-    for (std::size_t i = 0; i < t.node_count && i < capacity; ++i)
-      for (int c = t.nodes[i].first_child; c >= 0; c = t.nodes[c].next_sibling)
-        if (static_cast<std::size_t>(c) < capacity) of[c] = static_cast<int>(i);
+/// An array allocated for one evaluation of the rules and freed when it goes out of scope, also when a launch-time
+/// reporter throws (constant evaluation must free what it allocates before it ends).
+template <class T>
+struct transient_array {
+  T* items;
+  constexpr explicit transient_array(std::size_t n) : items(new T[n]) {}
+  transient_array(const transient_array&) = delete;
+  transient_array& operator=(const transient_array&) = delete;
+  constexpr ~transient_array() { delete[] items; }
+};
+
+/// Each node's parent (-1 for the root), computed once per tree: the rules walk up from a node to the sequences
+/// around it. Sized to the tree: a tree has no bound on its nodes (a task file's, built at launch, but the file's
+/// size), and a sequence whose parent were unknown would be taken for an outermost one.
+class parent_nodes {
+ public:
+  constexpr explicit parent_nodes(const tree_view& t)
+      : of_(t.node_count == 0 ? 1 : t.node_count), count_(t.node_count) {
+    for (std::size_t i = 0; i < t.node_count; ++i) of_.items[i] = -1;
+    for (std::size_t i = 0; i < t.node_count; ++i)
+      for (int c = t.nodes[i].first_child; c >= 0; c = t.nodes[c].next_sibling) of_.items[c] = static_cast<int>(i);
   }
-  /// Beyond the capacity a node's parent is unknown (-1): a tree that large is reported (capacity) by its builder.
   [[nodiscard]] constexpr int operator[](int node) const {
-    return node >= 0 && static_cast<std::size_t>(node) < capacity ? of[node] : -1;
+    return node >= 0 && static_cast<std::size_t>(node) < count_ ? of_.items[node] : -1;
   }
+
+ private:
+  transient_array<int> of_;
+  std::size_t count_;
 };
 
 /// Whether every child of a node of kind `k` has run when the node succeeds: a sequence's and a parallel_ff's
@@ -154,17 +169,6 @@ constexpr condition_record in_parent_terms(const description_view& parent, const
   out.object = c.object >= 0 ? parent_of(parent, t, n, c.object) : c.object;
   return out;
 }
-
-/// An array allocated for one evaluation of the rules and freed when it goes out of scope, also when a launch-time
-/// reporter throws (constant evaluation must free what it allocates before it ends).
-template <class T>
-struct transient_array {
-  T* items;
-  constexpr explicit transient_array(std::size_t n) : items(new T[n]) {}
-  transient_array(const transient_array&) = delete;
-  transient_array& operator=(const transient_array&) = delete;
-  constexpr ~transient_array() { delete[] items; }
-};
 
 /// Every skill node's parameters in the parent's terms (parent_of), computed once per tree: the sibling rule
 /// asks for them pairwise, and parent_of compares names, which constant evaluation pays for each time. The
