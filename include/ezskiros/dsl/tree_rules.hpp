@@ -379,11 +379,91 @@ struct posted {
   bool guaranteed;
 };
 
+/// Whether condition kind `k` names a property (relation, abstract_relation, data, has_property).
+constexpr bool about_a_property(condition_kind k) {
+  return k == condition_kind::relation || k == condition_kind::abstract_relation || k == condition_kind::data ||
+         k == condition_kind::has_property;
+}
+
+/// Whether conditions `a` and `b` are of one shape: one kind, about one property or class. same_statement_as
+/// holds only for conditions of one shape.
+constexpr bool same_shape(const condition_record& a, const condition_record& b) {
+  if (a.kind != b.kind) return false;
+  if (about_a_property(a.kind)) return same_entity(a.property, b.property);
+  return a.kind != condition_kind::on_type || same_entity(a.type, b.type);
+}
+
+/// A hash of a condition's shape (same_shape), its subject and, for a relation, its object in the parent's terms:
+/// FNV-1a over the property's or class's IRI. By kind, not by a null test of the pointers (see same_entity).
+constexpr std::uint32_t statement_hash(const condition_record& c, int subject, int object) {
+  std::uint32_t h = 2166136261u ^ static_cast<std::uint32_t>(c.kind);
+  const auto mix = [&h](std::uint32_t v) { h = (h ^ v) * 16777619u; };
+  if (about_a_property(c.kind) || c.kind == condition_kind::on_type)
+    for (const char ch : c.kind == condition_kind::on_type ? c.type->iri : c.property->iri)
+      mix(static_cast<unsigned char>(ch));
+  mix(static_cast<std::uint32_t>(subject));
+  if (c.kind == condition_kind::relation || c.kind == condition_kind::abstract_relation)
+    mix(static_cast<std::uint32_t>(object));
+  return h;
+}
+
+/// The post-conditions listed so far for one sequence's children (list_posts appends), in order, each linked to
+/// the latest entry before it about the same subject (and object, for a relation) of the same shape. A
+/// pre-condition reads only the entries it could match, newest first (latest, previous), not every earlier post:
+/// linear in a task file's sequence of any length, where a scan of every entry per pre-condition was quadratic.
+class posted_list {
+ public:
+  constexpr posted_list(const tree_view& t, std::size_t capacity)
+      : t_(t), items_(capacity), previous_(capacity), slots_(slot_count(capacity)), mask_(slot_count(capacity) - 1) {
+    for (std::size_t i = 0; i <= mask_; ++i) slots_.items[i] = -1;
+  }
+  constexpr void append(const posted& p) {
+    const std::size_t slot = slot_of(post_of(p), p.subject, p.object);
+    previous_.items[count_] = slots_.items[slot];
+    slots_.items[slot] = static_cast<int>(count_);
+    items_.items[count_++] = p;
+  }
+  /// The latest entry about `subject` (and `object`) of the shape of condition `c`, or -1.
+  [[nodiscard]] constexpr int latest(const condition_record& c, int subject, int object) const {
+    return slots_.items[slot_of(c, subject, object)];
+  }
+  /// The entry before entry `e` about the same subject and object, of the same shape, or -1.
+  [[nodiscard]] constexpr int previous(int e) const { return previous_.items[e]; }
+  [[nodiscard]] constexpr const posted& operator[](std::size_t e) const { return items_.items[e]; }
+
+ private:
+  /// The slot of the key (open addressing, linear probing): the one holding its latest entry, else an empty one.
+  [[nodiscard]] constexpr std::size_t slot_of(const condition_record& c, int subject, int object) const {
+    const bool has_object = c.kind == condition_kind::relation || c.kind == condition_kind::abstract_relation;
+    for (std::size_t i = statement_hash(c, subject, object) & mask_;; i = (i + 1) & mask_) {
+      const int e = slots_.items[i];
+      if (e < 0) return i;
+      const posted& q = items_.items[e];
+      if (q.subject == subject && (!has_object || q.object == object) && same_shape(post_of(q), c)) return i;
+    }
+  }
+  [[nodiscard]] constexpr const condition_record& post_of(const posted& q) const {
+    return t_.nodes[q.node].skill->sets[2][q.post];
+  }
+  /// Twice the entries at most, a power of two.
+  static constexpr std::size_t slot_count(std::size_t capacity) {
+    std::size_t n = 2;
+    while (n < 2 * capacity) n *= 2;
+    return n;
+  }
+
+  const tree_view& t_;
+  transient_array<posted> items_;
+  transient_array<int> previous_;
+  transient_array<int> slots_;
+  std::size_t mask_;
+  std::size_t count_ = 0;
+};
+
 /// Lists the post-conditions of skill node `s` whose subject the parent gives (parent_terms): its top-level ones
 /// as guaranteed when `guaranteed`, the alternatives of a disjunction (which guarantees none of them) and every
 /// one of a skill that may not have run as statements it may change.
-constexpr void list_posts(const tree_view& t, const parent_terms& terms, int s, bool guaranteed, posted* posts,
-                          std::size_t& count) {
+constexpr void list_posts(const tree_view& t, const parent_terms& terms, int s, bool guaranteed, posted_list& posts) {
   const skill_info& k = *t.nodes[s].skill;
   std::size_t alternatives_end = 0;  // past the alternatives of the latest disjunction
   for (std::size_t q = 0; q < k.set_sizes[2]; ++q) {
@@ -393,8 +473,8 @@ constexpr void list_posts(const tree_view& t, const parent_terms& terms, int s, 
       continue;
     }
     if (const int subject = terms.element(s, post.subject); subject != kUnbound)
-      posts[count++] = {s, static_cast<int>(q), subject, terms.element(s, post.object),
-                        guaranteed && q >= alternatives_end};
+      posts.append(
+          {s, static_cast<int>(q), subject, terms.element(s, post.object), guaranteed && q >= alternatives_end});
   }
 }
 
@@ -406,9 +486,9 @@ struct contradiction_found {
 };
 
 /// The first top-level pre-condition of skill node `child`, from index `from` on, that the post-conditions listed
-/// so far (posts, `count` of them) contradict.
+/// so far (posts) contradict.
 constexpr contradiction_found next_contradicted_pre(const tree_view& t, const parent_terms& terms, int child,
-                                                    const posted* posts, std::size_t count, std::size_t from) {
+                                                    const posted_list& posts, std::size_t from) {
   const node_record& n = t.nodes[child];
   for (std::size_t k = from; k < n.skill->set_sizes[0]; ++k) {
     const condition_record& pre = n.skill->sets[0][k];
@@ -419,13 +499,12 @@ constexpr contradiction_found next_contradicted_pre(const tree_view& t, const pa
     const int subject = terms.element(child, pre.subject);
     if (subject == kUnbound) continue;
     const int object = terms.element(child, pre.object);
-    for (std::size_t e = count; e-- > 0;) {
-      const posted& p = posts[e];
-      if (p.subject != subject) continue;
+    for (int e = posts.latest(pre, subject, object); e >= 0; e = posts.previous(e)) {
+      const posted& p = posts[static_cast<std::size_t>(e)];
       const node_record& en = t.nodes[p.node];
       const condition_record& post = en.skill->sets[2][p.post];
       if (!same_statement_between(t, n, pre, subject, object, en, post, p.subject, p.object)) continue;
-      if (p.guaranteed && polarity(post) != polarity(pre)) return {static_cast<int>(k), e};
+      if (p.guaranteed && polarity(post) != polarity(pre)) return {static_cast<int>(k), static_cast<std::size_t>(e)};
       break;
     }
   }
@@ -434,19 +513,18 @@ constexpr contradiction_found next_contradicted_pre(const tree_view& t, const pa
 
 /// Reports each pre-condition of skill node `child` that the post-conditions listed so far contradict.
 template <class Reporter>
-constexpr void report_contradicted_pres(const tree_view& t, const parent_terms& terms, int child, const posted* posts,
-                                        std::size_t count, Reporter& report) {
-  for (contradiction_found f = next_contradicted_pre(t, terms, child, posts, count, 0); f.pre >= 0;
-       f = next_contradicted_pre(t, terms, child, posts, count, static_cast<std::size_t>(f.pre) + 1))
+constexpr void report_contradicted_pres(const tree_view& t, const parent_terms& terms, int child,
+                                        const posted_list& posts, Reporter& report) {
+  for (contradiction_found f = next_contradicted_pre(t, terms, child, posts, 0); f.pre >= 0;
+       f = next_contradicted_pre(t, terms, child, posts, static_cast<std::size_t>(f.pre) + 1))
     report.sibling_contradiction(child, t.nodes[child].skill->sets[0][f.pre].subject, posts[f.entry].node, f.pre,
                                  posts[f.entry].post);
 }
 
 /// Lists the post-conditions of the skill nodes in [from, end) as statements they may change (list_posts).
-constexpr void list_may_change(const tree_view& t, const parent_terms& terms, int from, int end, posted* posts,
-                               std::size_t& count) {
+constexpr void list_may_change(const tree_view& t, const parent_terms& terms, int from, int end, posted_list& posts) {
   for (int s = from; s < end; ++s)
-    if (t.nodes[s].kind == node_kind::skill) list_posts(t, terms, s, false, posts, count);
+    if (t.nodes[s].kind == node_kind::skill) list_posts(t, terms, s, false, posts);
 }
 
 /// A child of a sequence that is neither a skill nor a sequence (its subtree ends before node `end`), compared with
@@ -466,14 +544,14 @@ constexpr void list_may_change(const tree_view& t, const parent_terms& terms, in
 ///   A no_fail never fails, and is not compared.
 template <class Reporter>
 constexpr void compare_processor(const tree_view& t, const parent_terms& terms, int node, int end, bool alone,
-                                 posted* posts, std::size_t& count, Reporter& report) {
+                                 posted_list& posts, Reporter& report) {
   const node_kind kind = t.nodes[node].kind;
   if (kind == node_kind::parallel_ff) {
     const bool single = alone && !ticks_children_together(t, t.nodes[node]);
     for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
       if (const int child = skill_failing_at_start(t, c, single); child >= 0)
-        report_contradicted_pres(t, terms, child, posts, count, report);
-      list_may_change(t, terms, c, t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : end, posts, count);
+        report_contradicted_pres(t, terms, child, posts, report);
+      list_may_change(t, terms, c, t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : end, posts);
     }
     return;
   }
@@ -483,7 +561,7 @@ constexpr void compare_processor(const tree_view& t, const parent_terms& terms, 
     for (int c = t.nodes[node].first_child; c >= 0; c = t.nodes[c].next_sibling) {
       const int child = skill_failing_at_start(t, c, alone);
       const contradiction_found f =
-          child >= 0 ? next_contradicted_pre(t, terms, child, posts, count, 0) : contradiction_found{};
+          child >= 0 ? next_contradicted_pre(t, terms, child, posts, 0) : contradiction_found{};
       if (f.pre < 0) {  // this child may succeed
         first = -1;
         break;
@@ -497,9 +575,9 @@ constexpr void compare_processor(const tree_view& t, const parent_terms& terms, 
       report.sibling_contradiction(first, t.nodes[first].skill->sets[0][first_found.pre].subject,
                                    posts[first_found.entry].node, first_found.pre, posts[first_found.entry].post);
   } else if (const int child = skill_failing_at_start(t, node, alone); child >= 0) {  // parallel_fs, retry_on_fail
-    report_contradicted_pres(t, terms, child, posts, count, report);
+    report_contradicted_pres(t, terms, child, posts, report);
   }
-  list_may_change(t, terms, node + 1, end, posts, count);
+  list_may_change(t, terms, node + 1, end, posts);
 }
 
 /// Compares the children of sequence `seq` (its subtree ends before node `seq_end`) in order, with `posts` holding
@@ -508,19 +586,19 @@ constexpr void compare_processor(const tree_view& t, const parent_terms& terms, 
 /// in its place. `alone`: no parallel above the sequence has another child (restarts_alone).
 template <class Reporter>
 constexpr void compare_children(const tree_view& t, const parent_terms& terms, int seq, int seq_end, bool alone,
-                                posted* posts, std::size_t& count, Reporter& report) {
+                                posted_list& posts, Reporter& report) {
   for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling) {
     const int child = t.nodes[c].kind == node_kind::skill ? c : skill_run_by(t, c, alone);
     if (child < 0) {
       const int end = t.nodes[c].next_sibling >= 0 ? t.nodes[c].next_sibling : seq_end;
       if (is_sequence(t.nodes[c].kind))
-        compare_children(t, terms, c, end, alone, posts, count, report);
+        compare_children(t, terms, c, end, alone, posts, report);
       else
-        compare_processor(t, terms, c, end, alone, posts, count, report);
+        compare_processor(t, terms, c, end, alone, posts, report);
       continue;
     }
-    report_contradicted_pres(t, terms, child, posts, count, report);
-    list_posts(t, terms, child, true, posts, count);
+    report_contradicted_pres(t, terms, child, posts, report);
+    list_posts(t, terms, child, true, posts);
   }
 }
 
@@ -539,8 +617,8 @@ constexpr void compare_children(const tree_view& t, const parent_terms& terms, i
 ///   unbound is skipped. At launch a task file's arguments are compared by the element they name
 ///   (parent_terms::element).
 /// One pass over the children in order lists each post-condition about such a subject once, with its terms; each
-/// pre-condition reads that list from its end and stops at the latest match, instead of walking every earlier
-/// sibling's post-conditions.
+/// pre-condition reads the entries of its own statement's shape in that list from the latest (posted_list) and
+/// stops at the latest match, instead of walking every earlier sibling's post-conditions.
 template <class Reporter>
 constexpr void check_sibling_contradictions(const tree_view& t, const parent_nodes& parents, const parent_terms& terms,
                                             int seq, Reporter& report) {
@@ -559,9 +637,8 @@ constexpr void check_sibling_contradictions(const tree_view& t, const parent_nod
   bool alone = true;
   for (int up = parents[seq]; up >= 0; up = parents[up])
     if (ticks_children_together(t, t.nodes[up])) alone = false;
-  const transient_array<posted> owned(capacity);
-  std::size_t count = 0;
-  compare_children(t, terms, seq, seq_end, alone, owned.items, count, report);
+  posted_list posts(t, capacity);
+  compare_children(t, terms, seq, seq_end, alone, posts, report);
 }
 
 /// What a tree's builders cannot refuse as they build it, since a constant evaluation that fails there would
