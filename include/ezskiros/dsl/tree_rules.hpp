@@ -407,31 +407,49 @@ constexpr std::uint32_t statement_hash(const condition_record& c, int subject, i
   return h;
 }
 
-/// The post-conditions listed so far for one sequence's children (list_posts appends), in order, each linked to
-/// the latest entry before it about the same subject (and object, for a relation) of the same shape. A
-/// pre-condition reads only the entries it could match, newest first (latest, previous), not every earlier post:
-/// linear in a task file's sequence of any length, where a scan of every entry per pre-condition was quadratic.
+/// The post-conditions listed so far for one sequence's children (list_posts appends), in order. A pre-condition
+/// reads the entries about its subject newest first (latest, previous) and stops at the first of its statement.
+/// At launch each entry is also linked to the latest one before it about the same subject (and object, for a
+/// relation) of the same shape, found by a hash of the two, so that a pre-condition reads only the entries it
+/// could match: a task file's sequence may hold 100,000 skills, where reading every earlier entry for each
+/// pre-condition was quadratic. A compound skill's tree, checked by the compiler, is small: there hashing the
+/// IRIs costs more than the scan it saves (bench/compile/instruction_counts.sh), so the compiler scans.
 class posted_list {
  public:
   constexpr posted_list(const tree_view& t, std::size_t capacity)
-      : t_(t), items_(capacity), previous_(capacity), slots_(slot_count(capacity)), mask_(slot_count(capacity) - 1) {
-    for (std::size_t i = 0; i <= mask_; ++i) slots_.items[i] = -1;
+      : indexed_(!__builtin_is_constant_evaluated()),
+        t_(t),
+        items_(capacity),
+        previous_(indexed_ ? capacity : 1),
+        slots_(indexed_ ? slot_count(capacity) : 1),
+        mask_(indexed_ ? slot_count(capacity) - 1 : 0) {
+    for (std::size_t i = 0; indexed_ && i <= mask_; ++i) slots_.items[i] = -1;
   }
   constexpr void append(const posted& p) {
-    const std::size_t slot = slot_of(post_of(p), p.subject, p.object);
-    previous_.items[count_] = slots_.items[slot];
-    slots_.items[slot] = static_cast<int>(count_);
+    if (indexed_) {
+      const std::size_t slot = slot_of(post_of(p), p.subject, p.object);
+      previous_.items[count_] = slots_.items[slot];
+      slots_.items[slot] = static_cast<int>(count_);
+    }
     items_.items[count_++] = p;
   }
-  /// The latest entry about `subject` (and `object`) of the shape of condition `c`, or -1.
+  /// The latest entry about `subject` (and `object`) that may be of the statement of condition `c`, or -1.
   [[nodiscard]] constexpr int latest(const condition_record& c, int subject, int object) const {
-    return slots_.items[slot_of(c, subject, object)];
+    return indexed_ ? slots_.items[slot_of(c, subject, object)] : before(static_cast<int>(count_), subject);
   }
-  /// The entry before entry `e` about the same subject and object, of the same shape, or -1.
-  [[nodiscard]] constexpr int previous(int e) const { return previous_.items[e]; }
+  /// The entry before entry `e` that may be of the same statement (about `subject`), or -1.
+  [[nodiscard]] constexpr int previous(int e, int subject) const {
+    return indexed_ ? previous_.items[e] : before(e, subject);
+  }
   [[nodiscard]] constexpr const posted& operator[](std::size_t e) const { return items_.items[e]; }
 
  private:
+  /// The latest entry before entry `e` about `subject`, or -1 (the compiler's scan).
+  [[nodiscard]] constexpr int before(int e, int subject) const {
+    while (--e >= 0 && items_.items[e].subject != subject) {
+    }
+    return e;
+  }
   /// The slot of the key (open addressing, linear probing): the one holding its latest entry, else an empty one.
   [[nodiscard]] constexpr std::size_t slot_of(const condition_record& c, int subject, int object) const {
     const bool has_object = c.kind == condition_kind::relation || c.kind == condition_kind::abstract_relation;
@@ -452,6 +470,7 @@ class posted_list {
     return n;
   }
 
+  bool indexed_;  // at launch (the class comment)
   const tree_view& t_;
   transient_array<posted> items_;
   transient_array<int> previous_;
@@ -499,7 +518,7 @@ constexpr contradiction_found next_contradicted_pre(const tree_view& t, const pa
     const int subject = terms.element(child, pre.subject);
     if (subject == kUnbound) continue;
     const int object = terms.element(child, pre.object);
-    for (int e = posts.latest(pre, subject, object); e >= 0; e = posts.previous(e)) {
+    for (int e = posts.latest(pre, subject, object); e >= 0; e = posts.previous(e, subject)) {
       const posted& p = posts[static_cast<std::size_t>(e)];
       const node_record& en = t.nodes[p.node];
       const condition_record& post = en.skill->sets[2][p.post];
