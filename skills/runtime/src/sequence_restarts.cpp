@@ -85,10 +85,10 @@ class LaterPosts {
   }
   /// Whether a post-condition added so far states what `key` (statement_key with a wildcard) says of some element.
   [[nodiscard]] bool states_of_some_element(const std::string& key) const { return any_element_.count(key) != 0; }
-  /// The nearest post-condition that guarantees pre-condition `pre` of skill node `s` false, or null.
-  [[nodiscard]] const rules::posted* contradicting(const description_view& parent, const tree_view& t, int s,
-                                                   const condition_record& pre) const {
-    const condition_record x = rules::in_parent_terms(parent, t, t.nodes[s], pre);
+  /// The nearest post-condition that guarantees pre-condition `pre` of skill node `s` false, or null. `x`: `pre` in
+  /// the parent's terms (rules::in_parent_terms).
+  [[nodiscard]] const rules::posted* contradicting(const tree_view& t, int s, const condition_record& pre,
+                                                   const condition_record& x) const {
     const auto it = by_key_.find(statement_key(t, s, pre, x, !rules::polarity(pre)));
     if (it == by_key_.end()) return nullptr;
     for (auto p = it->second.rbegin(); p != it->second.rend(); ++p) {
@@ -123,11 +123,10 @@ std::vector<rules::posted> own_posts(const description_view& parent, const tree_
 }
 
 /// The post-condition the restarted child left standing that guarantees pre-condition `pre` of its skill node `s`
-/// false, or null: of its own skills' posts about the statement, the last one decides, as the sibling rule reads
-/// them.
-const rules::posted* own_contradicting(const description_view& parent, const tree_view& t, int s,
-                                       const condition_record& pre, const std::vector<rules::posted>& own) {
-  const condition_record x = rules::in_parent_terms(parent, t, t.nodes[s], pre);
+/// (`x` in the parent's terms) false, or null: of its own skills' posts about the statement, the last one decides,
+/// as the sibling rule reads them.
+const rules::posted* own_contradicting(const tree_view& t, int s, const condition_record& pre,
+                                       const condition_record& x, const std::vector<rules::posted>& own) {
   for (auto p = own.rbegin(); p != own.rend(); ++p) {
     const node_record& by = t.nodes[p->node];
     const condition_record& post = by.skill->sets[2][p->post];
@@ -138,16 +137,14 @@ const rules::posted* own_contradicting(const description_view& parent, const tre
   return nullptr;
 }
 
-/// The element of condition `c` of skill node `n` that the parent leaves unbound, if any: the skill grounds it
+/// The element of a condition (`x`, in the parent's terms) that the parent leaves unbound, if any: the skill grounds it
 /// again each time it starts (an inferred parameter is found in the world model anew), so a post-condition about
 /// the element it had before contradicts the pre-condition only where nothing posted after it says the same of
 /// another element, which the skill could find instead. In `sequence(sequence_star(pick, place), wait)` the pick
 /// started again finds the object where place put it (a location that contains it), and picks it again.
-wildcard regrounded(const description_view& parent, const tree_view& t, const node_record& n,
-                    const condition_record& c) {
-  const condition_record x = rules::in_parent_terms(parent, t, n, c);
+wildcard regrounded(const condition_record& x) {
   if (x.subject == rules::kUnbound) return wildcard::subject;
-  return c.kind == condition_kind::relation && x.object == rules::kUnbound ? wildcard::object : wildcard::none;
+  return x.kind == condition_kind::relation && x.object == rules::kUnbound ? wildcard::object : wildcard::none;
 }
 
 /// Whether one of the restarted child's own posts after `after` (one that may have run is enough) states what
@@ -171,12 +168,16 @@ struct finding {
   std::string message;
 };
 
-/// How a message names skill node `s`, started again as child `child` of a sequence begins: the child itself (or
-/// under a retry that restarts it alone), or the first skill of a nested processor.
-std::string started_again(const tree_view& t, int child, int s) {
+/// Whether child `child` of a sequence runs skill node `s` itself: it is `s`, or a retry that restarts `s` alone;
+/// else `s` is the first skill of a nested processor.
+bool runs_itself(const tree_view& t, int child, int s) {
+  return rules::skill_run_by(t, child, true) == s;
+}
+
+/// How a message names skill node `s`, started again as child `child` of a sequence begins (`itself`: runs_itself).
+std::string started_again(const tree_view& t, int child, int s, bool itself) {
   const std::string name = "'" + std::string(t.nodes[s].skill->name);
-  if (rules::skill_run_by(t, child, true) == s)
-    return name + "' is started again on every tick a later child of its sequence still runs";
+  if (itself) return name + "' is started again on every tick a later child of its sequence still runs";
   return name + "', with which a " + processor_name(t.nodes[child].kind) +
          " child of a sequence begins, is started again with it on every tick a later child of the sequence still "
          "runs";
@@ -188,23 +189,23 @@ std::string started_again(const tree_view& t, int child, int s) {
 /// `s` fails (sequence-restart, reported at its line with the first such post-condition, the child's own first:
 /// appended to `found_out`).
 bool contradicted_restart(const std::string& owner, const description_view& parent, const tree_view& t, int child,
-                          int s, const LaterPosts& later, std::vector<finding>& found_out) {
+                          int s, bool itself, const LaterPosts& later, std::vector<finding>& found_out) {
   const node_record& ns = t.nodes[s];
   const skill_info& k = *ns.skill;
   const std::vector<rules::posted> own = own_posts(parent, t, child);
   const char* kind = processor_name(t.nodes[child].kind);
-  const std::string started = started_again(t, child, s);
+  const std::string started = started_again(t, child, s, itself);
   bool contradicted = false;
   rules::for_each_top_level(k.sets[0], k.set_sizes[0], [&](std::size_t i) {
     const condition_record& pre = k.sets[0][i];
     if (pre.from_option) return;
-    const rules::posted* p = own_contradicting(parent, t, s, pre, own);
+    const condition_record x = rules::in_parent_terms(parent, t, ns, pre);
+    const rules::posted* p = own_contradicting(t, s, pre, x, own);
     const bool by_child = p != nullptr;
-    if (!by_child) p = later.contradicting(parent, t, s, pre);
+    if (!by_child) p = later.contradicting(t, s, pre, x);
     if (p == nullptr) return;
-    if (const wildcard wild = regrounded(parent, t, ns, pre); wild != wildcard::none) {
-      const std::string found_anew =
-          statement_key(t, s, pre, rules::in_parent_terms(parent, t, ns, pre), rules::polarity(pre), wild);
+    if (const wildcard wild = regrounded(x); wild != wildcard::none) {
+      const std::string found_anew = statement_key(t, s, pre, x, rules::polarity(pre), wild);
       if (later.states_of_some_element(found_anew) || (by_child && states_of_some_element(t, own, p, found_anew, wild)))
         return;
     }
@@ -229,7 +230,8 @@ bool contradicted_restart(const std::string& owner, const description_view& pare
 /// none): it does its work again, on every tick a later child still runs (sequence-rerun, reported at `s`'s line
 /// with the first acting skill's first post-condition: appended to `found_out`). In `sequence(sequence_star(pick,
 /// place), home)` the robot picks and places the object again while home is preempted, tick after tick.
-void reran(const std::string& owner, const tree_view& t, int child, int s, std::vector<finding>& found_out) {
+void reran(const std::string& owner, const tree_view& t, int child, int s, bool itself,
+           std::vector<finding>& found_out) {
   int acting = -1;
   int post = -1;
   rules::for_each_leaf_in(t, child, [&](int leaf, bool ran) {
@@ -242,14 +244,14 @@ void reran(const std::string& owner, const tree_view& t, int child, int s, std::
   });
   if (acting < 0) return;
   const node_record& na = t.nodes[acting];
-  const bool alone = rules::skill_run_by(t, child, true) == s;  // the child is the skill (or its retry)
   const std::string doer =
-      alone ? std::string("it posts ")
-            : "'" + std::string(na.skill->name) + "' (line " + std::to_string(na.at.line) + ") posts ";
+      itself ? std::string("it posts ")
+             : "'" + std::string(na.skill->name) + "' (line " + std::to_string(na.at.line) + ") posts ";
   found_out.push_back(
       {t.nodes[s].at, true,
-       owner + ": " + started_again(t, child, s) + " (a sequence is reactive), and nothing posted makes it fail: " +
-           (alone ? "it" : "the child") + " does its work again each time (" + doer +
+       owner + ": " + started_again(t, child, s, itself) +
+           " (a sequence is reactive), and nothing posted makes it fail: " + (itself ? "it" : "the child") +
+           " does its work again each time (" + doer +
            condition_text(na.skill->sets[2][post], na.skill->params, na.skill->param_count) +
            "); where that takes more than a tick, the later child is preempted. For one action after another, use "
            "sequence_star"});
@@ -271,8 +273,11 @@ void restarted_in(const std::string& owner, const description_view& parent, cons
   for (std::size_t i = children.size(); i-- > 0;) {
     const int c = children[i];
     if (i + 1 < children.size())
-      if (const int s = rules::skill_failing_at_start(t, c, alone); s >= 0)
-        if (!contradicted_restart(owner, parent, t, c, s, later, found[i])) reran(owner, t, c, s, found[i]);
+      if (const int s = rules::skill_failing_at_start(t, c, alone); s >= 0) {
+        const bool itself = runs_itself(t, c, s);
+        if (!contradicted_restart(owner, parent, t, c, s, itself, later, found[i]))
+          reran(owner, t, c, s, itself, found[i]);
+      }
     const bool last = i + 1 == children.size();
     if (last && !rules::is_sequence(t.nodes[c].kind)) continue;
     std::vector<int> skills;  // that have run when it succeeds, in order
