@@ -63,33 +63,96 @@ std::string statement_key(const tree_view& t, int node, const condition_record& 
   return key;
 }
 
-/// The post-conditions of the skills that run after a child of one reactive sequence, by statement_key, the
+/// The statement keys of a tree's post-conditions as small numbers, each built once per skill node: a sequence
+/// nested in another's last child is compared with the same later skills as the one around it, and building the
+/// keys again for each sequence above a skill made a task of sequences nested 63 deep (the task's limit) cost as
+/// many times its skills (bench/limits/run.sh).
+class StatementKeys {
+ public:
+  /// A top-level post-condition (not one an option added) of a skill node, with its keys: the statement
+  /// (statement_key) and what it says of any subject, of any object (a relation's); -1 where a key is empty.
+  struct Post {
+    rules::posted entry;
+    int statement;
+    int any_subject;
+    int any_object;
+  };
+
+  StatementKeys(const description_view& parent, const tree_view& t)
+      : parent_(parent), t_(t), ranges_(t.node_count, {-1, 0}) {}
+
+  /// The post-conditions of skill node `node`.
+  const Post* posts_of(int node, std::size_t& count) {
+    auto& [first, n] = ranges_[static_cast<std::size_t>(node)];
+    if (first < 0) {
+      first = static_cast<int>(posts_.size());
+      const skill_info& k = *t_.nodes[node].skill;
+      rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
+        const condition_record& post = k.sets[2][j];
+        if (post.from_option) return;
+        const condition_record x = rules::in_parent_terms(parent_, t_, t_.nodes[node], post);
+        const bool positive = rules::polarity(post);
+        const int any_object = post.kind == condition_kind::relation
+                                   ? id_of(statement_key(t_, node, post, x, positive, wildcard::object))
+                                   : -1;
+        posts_.push_back({{node, static_cast<int>(j), x.subject, x.object, true},
+                          id_of(statement_key(t_, node, post, x, positive)),
+                          id_of(statement_key(t_, node, post, x, positive, wildcard::subject)),
+                          any_object});
+      });
+      n = static_cast<int>(posts_.size()) - first;
+    }
+    count = static_cast<std::size_t>(n);
+    return posts_.data() + first;
+  }
+  /// The number of `key`, or -1 where no post-condition has it.
+  [[nodiscard]] int find(const std::string& key) const {
+    const auto it = ids_.find(key);
+    return it == ids_.end() ? -1 : it->second;
+  }
+
+ private:
+  int id_of(std::string key) {
+    if (key.empty()) return -1;
+    return ids_.try_emplace(std::move(key), static_cast<int>(ids_.size())).first->second;
+  }
+
+  const description_view& parent_;
+  const tree_view& t_;
+  std::vector<std::pair<int, int>> ranges_;  // by node: the first of its posts_, and how many
+  std::vector<Post> posts_;
+  std::unordered_map<std::string, int> ids_;
+};
+
+/// The post-conditions of the skills that run after a child of one reactive sequence, by statement key, the
 /// nearest last in each list. Filled from the sequence's last child to its first, so that each child is compared
 /// with the children after it in one pass: time linear in the tree, however many children a task file gives.
 class LaterPosts {
  public:
+  explicit LaterPosts(StatementKeys& keys) : keys_(keys) {}
+
   /// The post-conditions of skill node `node`, which runs before those added so far.
-  void add(const description_view& parent, const tree_view& t, int node) {
-    const skill_info& k = *t.nodes[node].skill;
-    rules::for_each_top_level(k.sets[2], k.set_sizes[2], [&](std::size_t j) {
-      const condition_record& post = k.sets[2][j];
-      if (post.from_option) return;
-      const condition_record x = rules::in_parent_terms(parent, t, t.nodes[node], post);
-      if (std::string key = statement_key(t, node, post, x, rules::polarity(post)); !key.empty())
-        by_key_[std::move(key)].push_back({node, static_cast<int>(j), x.subject, x.object, true});
-      for (const wildcard w : {wildcard::subject, wildcard::object})
-        if (w == wildcard::subject || post.kind == condition_kind::relation)
-          if (std::string key = statement_key(t, node, post, x, rules::polarity(post), w); !key.empty())
-            any_element_.insert(std::move(key));
-    });
+  void add(int node) {
+    std::size_t n = 0;
+    const StatementKeys::Post* posts = keys_.posts_of(node, n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const StatementKeys::Post& p = posts[i];
+      if (p.statement >= 0) by_key_[p.statement].push_back(p.entry);
+      for (const int any : {p.any_subject, p.any_object})
+        if (any >= 0) any_element_.insert(any);
+    }
   }
   /// Whether a post-condition added so far states what `key` (statement_key with a wildcard) says of some element.
-  [[nodiscard]] bool states_of_some_element(const std::string& key) const { return any_element_.count(key) != 0; }
+  [[nodiscard]] bool states_of_some_element(const std::string& key) const {
+    const int id = keys_.find(key);
+    return id >= 0 && any_element_.count(id) != 0;
+  }
   /// The nearest post-condition that guarantees pre-condition `pre` of skill node `s` false, or null. `x`: `pre` in
   /// the parent's terms (rules::in_parent_terms).
   [[nodiscard]] const rules::posted* contradicting(const tree_view& t, int s, const condition_record& pre,
                                                    const condition_record& x) const {
-    const auto it = by_key_.find(statement_key(t, s, pre, x, !rules::polarity(pre)));
+    const int id = keys_.find(statement_key(t, s, pre, x, !rules::polarity(pre)));
+    const auto it = id < 0 ? by_key_.end() : by_key_.find(id);
     if (it == by_key_.end()) return nullptr;
     for (auto p = it->second.rbegin(); p != it->second.rend(); ++p) {
       const node_record& by = t.nodes[p->node];
@@ -101,8 +164,9 @@ class LaterPosts {
   }
 
  private:
-  std::unordered_map<std::string, std::vector<rules::posted>> by_key_;
-  std::unordered_set<std::string> any_element_;
+  StatementKeys& keys_;
+  std::unordered_map<int, std::vector<rules::posted>> by_key_;
+  std::unordered_set<int> any_element_;
 };
 
 /// What a restarted child has posted itself when it finished: the top-level post-conditions of its skills in the
@@ -264,11 +328,11 @@ void reran(const std::string& owner, const tree_view& t, int child, int s, bool 
 /// another of its skills still runs: all but its last when it is a sequence or a sequence_star, else none (a
 /// parallel's children may finish in any order).
 void restarted_in(const std::string& owner, const description_view& parent, const tree_view& t, int seq, bool alone,
-                  Report& report, std::set<std::string>& said) {
+                  StatementKeys& keys, Report& report, std::set<std::string>& said) {
   std::vector<int> children;
   for (int c = t.nodes[seq].first_child; c >= 0; c = t.nodes[c].next_sibling) children.push_back(c);
   if (children.size() < 2) return;
-  LaterPosts later;
+  LaterPosts later(keys);
   std::vector<std::vector<finding>> found(children.size());  // by child
   for (std::size_t i = children.size(); i-- > 0;) {
     const int c = children[i];
@@ -285,7 +349,7 @@ void restarted_in(const std::string& owner, const description_view& parent, cons
       if (ran && t.nodes[leaf].kind == node_kind::skill) skills.push_back(leaf);
     });
     if (last && !skills.empty()) skills.pop_back();
-    for (std::size_t k = skills.size(); k-- > 0;) later.add(parent, t, skills[k]);
+    for (std::size_t k = skills.size(); k-- > 0;) later.add(skills[k]);
   }
   // In the tree's order, once however many trees (traces) show a finding.
   for (auto& of_child : found)
@@ -307,17 +371,19 @@ void restarted_in(const std::string& owner, const description_view& parent, cons
 /// parallel above has another child, so a retry_on_fail under it restarts its child with nothing run in between
 /// (rules::skill_failing_at_start).
 void restarted_children(const std::string& owner, const description_view& parent, const tree_view& t, int node,
-                        bool alone, Report& report, std::set<std::string>& said) {
+                        bool alone, StatementKeys& keys, Report& report, std::set<std::string>& said) {
   const node_record& n = t.nodes[node];
-  if (n.kind == node_kind::sequence) restarted_in(owner, parent, t, node, alone, report, said);
+  if (n.kind == node_kind::sequence) restarted_in(owner, parent, t, node, alone, keys, report, said);
   for (int c = n.first_child; c >= 0; c = t.nodes[c].next_sibling)
-    restarted_children(owner, parent, t, c, alone && !rules::ticks_children_together(t, n), report, said);
+    restarted_children(owner, parent, t, c, alone && !rules::ticks_children_together(t, n), keys, report, said);
 }
 
 void restarted_children(const std::string& owner, const description_view& parent, const any_tree& tree, Report& report,
                         std::set<std::string>& said) {
   const tree_view t = tree.view();
-  if (t.node_count != 0) restarted_children(owner, parent, t, 0, true, report, said);
+  if (t.node_count == 0) return;
+  StatementKeys keys(parent, t);
+  restarted_children(owner, parent, t, 0, true, keys, report, said);
 }
 
 }  // namespace
