@@ -17,6 +17,7 @@ add_library(ezskiros_ontology STATIC
   src/rdf_format.cpp
   src/rdf_xml_reader.cpp
   src/turtle_reader.cpp
+  src/xml_lines.cpp
   src/ontology_model.cpp
   src/ontology_builder.cpp
   src/ontology_loader.cpp

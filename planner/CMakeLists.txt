@@ -12,5 +12,5 @@ add_library(ezskiros::planner ALIAS ezskiros_planner)
 target_include_directories(ezskiros_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # OMPL 1.5's package gives variables, not targets.
 target_include_directories(ezskiros_planner SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(ezskiros_planner PUBLIC Eigen3::Eigen PRIVATE ${OMPL_LIBRARIES} urdfdom::urdfdom_model LibXml2::LibXml2 assimp::assimp Qhull::qhull_r Boost::serialization Boost::filesystem Boost::system)
+target_link_libraries(ezskiros_planner PUBLIC Eigen3::Eigen PRIVATE ezskiros_ontology ${OMPL_LIBRARIES} urdfdom::urdfdom_model LibXml2::LibXml2 assimp::assimp Qhull::qhull_r Boost::serialization Boost::filesystem Boost::system)
 ezskiros_warnings(ezskiros_planner)

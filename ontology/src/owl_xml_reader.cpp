@@ -6,6 +6,7 @@
 #include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/ontology/utf8.hpp"
+#include "ezskiros/ontology/xml_lines.hpp"
 #include "owl_structure.hpp"
 
 namespace ezs::ontology {
@@ -60,13 +61,13 @@ class Converter {
   std::map<std::string, std::string> prefixes_;  // Prefix name (no colon) -> IRI
 
   [[noreturn]] void fail(const xmlNode* n, const std::string& msg) const {
-    throw InputError({file_, static_cast<int>(xmlGetLineNo(n))}, "not valid OWL/XML: " + msg);
+    throw InputError({file_, xml_line(n)}, "not valid OWL/XML: " + msg);
   }
 
   static OwlNode node(const std::string& construct, const xmlNode* at) {
     OwlNode n;
     n.construct = construct;
-    n.line = static_cast<int>(xmlGetLineNo(at));
+    n.line = xml_line(at);
     return n;
   }
 
@@ -99,7 +100,7 @@ class Converter {
       fail(at, "an IRI of " + std::to_string(iri.size()) + " bytes; " + limits::limit_text(limits::iri_bytes));
     if (first_invalid_utf8(iri) != std::string::npos) fail(at, "an IRI that is not well-formed UTF-8");
     OwlNode n;
-    n.line = static_cast<int>(xmlGetLineNo(at));
+    n.line = xml_line(at);
     n.term = {Term::Kind::iri, std::move(iri), {}, {}};
     return n;
   }
@@ -130,7 +131,7 @@ class Converter {
     std::string dt = attribute(e, "datatypeIRI");
     if (dt == std::string(vocab::rdf) + "PlainLiteral") dt.clear();
     OwlNode n;
-    n.line = static_cast<int>(xmlGetLineNo(e));
+    n.line = xml_line(e);
     n.term = {Term::Kind::literal, value, dt, dt.empty() ? attribute(e, "lang", vocab::xml) : std::string()};
     return n;
   }
@@ -153,7 +154,7 @@ class Converter {
     if (name == "Literal") return literal(e);
     if (name == "AnonymousIndividual") {
       OwlNode n;
-      n.line = static_cast<int>(xmlGetLineNo(e));
+      n.line = xml_line(e);
       n.term = {Term::Kind::blank, "_:" + file_ + "#" + attribute(e, "nodeID"), {}, {}};
       return n;
     }

@@ -25,6 +25,7 @@
 #include "ezskiros/ontology/input_file.hpp"
 #include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/ontology/utf8.hpp"
+#include "ezskiros/ontology/xml_lines.hpp"
 #include "owl_xml_reader.hpp"
 
 namespace ezs::ontology {
@@ -222,7 +223,7 @@ class Walker {
   std::set<std::string> ids_;  // rdf:ID IRIs given so far: each may be given once
 
   [[noreturn]] void fail(const xmlNode* n, const std::string& msg) const {
-    throw InputError({name_, static_cast<int>(xmlGetLineNo(n))}, "not valid RDF/XML: " + msg);
+    throw InputError({name_, xml_line(n)}, "not valid RDF/XML: " + msg);
   }
 
   static bool is_text(const xmlNode* c) {
@@ -244,7 +245,7 @@ class Walker {
   }
 
   void emit(const Term& s, const std::string& p, const Term& o, const xmlNode* at) {
-    graph_.triples.push_back({s, iri(p), o, static_cast<int>(xmlGetLineNo(at))});
+    graph_.triples.push_back({s, iri(p), o, xml_line(at)});
   }
 
   /// The statement s p o, reified as `reify` when the property element has an rdf:ID.
@@ -528,7 +529,7 @@ bool is_owl_xml(const xmlNode* root) {
 /// XML that is not RDF: say what it looks like rather than fail on its first element.
 void refuse_other_xml(const xmlNode* root, const std::string& name) {
   const std::string local = str(root->name), ns = ns_of(root);
-  const int line = static_cast<int>(xmlGetLineNo(root));
+  const int line = xml_line(root);
   if (!ns.empty()) return;
   std::string what;
   if (local == "robot")
@@ -557,7 +558,7 @@ RdfGraph parse(const std::string& text, const std::string& name, const std::stri
   if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     errors.message = "file too large";
   } else {
-    doc = xmlReadMemory(text.data(), static_cast<int>(text.size()), name.c_str(), nullptr, options);
+    doc = read_xml_memory(text, name, options);
   }
   xmlSetExternalEntityLoader(previous_loader);
   xmlSetStructuredErrorFunc(nullptr, nullptr);

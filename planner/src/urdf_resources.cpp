@@ -8,6 +8,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "ezskiros/ontology/xml_lines.hpp"
+
 namespace ezs::planner {
 
 namespace {
@@ -31,8 +33,7 @@ void collect(const xmlNode* n, const std::string& link, bool collision, std::vec
     if (named(c, "link")) here = attribute(c, "name");
     if (named(c, "collision")) in_collision = true;
     if (named(c, "visual")) in_collision = false;
-    if (named(c, "mesh"))
-      out.push_back({here, attribute(c, "filename"), static_cast<int>(xmlGetLineNo(c)), in_collision});
+    if (named(c, "mesh")) out.push_back({here, attribute(c, "filename"), ezs::ontology::xml_line(c), in_collision});
     collect(c->children, here, in_collision, out);
   }
 }
@@ -47,7 +48,7 @@ bool is_file(const std::filesystem::path& p) {
 std::vector<UrdfMesh> urdf_meshes(const std::string& path) {
   // No network, no entity expansion: a URDF is a plain file (docs/hardening.md).
   std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
-      xmlReadFile(path.c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING), &xmlFreeDoc);
+      ezs::ontology::read_xml_file(path, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING), &xmlFreeDoc);
   if (!doc) throw std::runtime_error(path + ": not a valid URDF robot description (not XML)");
   std::vector<UrdfMesh> out;
   collect(xmlDocGetRootElement(doc.get()), "", false, out);

@@ -35,6 +35,34 @@ TEST_CASE("RDF/XML: triples carry the line of their element") {
   CHECK(it->line == 15);
 }
 
+TEST_CASE("RDF/XML: lines past 65,535 are the lines written (libxml2 keeps 16 bits of a line in its nodes)") {
+  std::string text = "<?xml version=\"1.0\"?>\n";
+  for (int i = 0; i < 70000; ++i) text += "<!-- a comment -->\n";
+  text +=
+      "<rdf:RDF xmlns:rdf=\"http://www.w3.org/1999/02/22-rdf-syntax-ns#\" xmlns:ex=\"http://e/#\">\n"
+      "  <rdf:Description rdf:about=\"http://e/#a\">\n    <ex:p rdf:resource=\"http://e/#b\"/>\n"
+      "  </rdf:Description>\n  <rdf:Description rdf:about=\"http://e/#c\"><ex:q>1</ex:q></rdf:Description>\n"
+      "</rdf:RDF>\n";
+  const RdfGraph g = read_rdf_xml_text(text, "long.owl");
+  const auto line_of = [&](const std::string& p) {
+    const auto it =
+        std::find_if(g.triples.begin(), g.triples.end(), [&](const Triple& t) { return t.predicate.value == p; });
+    return it == g.triples.end() ? -1 : it->line;
+  };
+  CHECK(line_of("http://e/#p") == 70004);
+  CHECK(line_of("http://e/#q") == 70006);
+  std::string owl = "<?xml version=\"1.0\"?>\n";
+  for (int i = 0; i < 70000; ++i) owl += "<!-- a comment -->\n";
+  owl += "<Ontology xmlns=\"http://www.w3.org/2002/07/owl#\">\n  <x:Thing xmlns:x=\"http://ex.org/x\"/>\n</Ontology>\n";
+  try {
+    (void)read_rdf_xml_text(owl, "long.owx");
+    FAIL("no error");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) ==
+          "long.owx:70003: error: not valid OWL/XML: element <Thing> is not in the OWL namespace");
+  }
+}
+
 TEST_CASE("RDF/XML: a literal keeps its datatype, parseType Collection becomes an rdf:List") {
   const std::string text = R"(<?xml version="1.0"?>
 <rdf:RDF xmlns:rdf="http://www.w3.org/1999/02/22-rdf-syntax-ns#" xmlns:ex="http://e/#">

@@ -61,3 +61,30 @@ TEST_CASE("bad task files: an error with file and line, never a crash") {
   for (int i = 0; i < 100; ++i) deep += "</sequence>";
   CHECK(error(deep + "</task>") == "t.xml:1: error: the tree is nested more than 64 levels deep");
 }
+
+TEST_CASE("lines past 65,535 are the lines written (libxml2 keeps 16 bits of a line in its nodes)") {
+  // The same task after 10 and after 70,010 comment lines: every node 70,000 lines later, as written.
+  const auto task_after = [](int comment_lines) {
+    std::string text = "<task name=\"t\">\n";
+    for (int i = 0; i < comment_lines; ++i) text += "<!-- a comment -->\n";
+    return text +
+           "<sequence>\n  <skill type=\"a\"/>\n  <skill type=\"b\"\n    Object=\"x\"/><skill type=\"c\"/>\n"
+           "  <sequence><skill type=\"d\"/></sequence>\n</sequence>\n</task>\n";
+  };
+  const Task near = read_task_text(task_after(10), "t.xml");
+  const Task far = read_task_text(task_after(70010), "t.xml");
+  CHECK(near.root.line == 12);
+  CHECK(far.root.line == 70012);
+  REQUIRE(far.root.children.size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) CHECK(far.root.children[i].line == near.root.children[i].line + 70000);
+  CHECK(far.root.children[0].line == 70013);
+  CHECK(far.root.children[3].children[0].line == near.root.children[3].children[0].line + 70000);
+  try {
+    std::string bad = task_after(70010);
+    bad.replace(bad.find("<skill type=\"c\"/>"), 17, "<loop/>");
+    (void)read_task_text(bad, "t.xml");
+    FAIL("no error");
+  } catch (const ezs::ontology::InputError& e) {
+    CHECK(std::string(e.what()).rfind("t.xml:70015: error: unknown element <loop>", 0) == 0);
+  }
+}

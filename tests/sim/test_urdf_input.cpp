@@ -111,6 +111,25 @@ TEST_CASE("a collision mesh not on the package path is an error with the URDF's 
   CHECK(ezs::planner::ros_package_path().empty());
 }
 
+TEST_CASE("a URDF's lines past 65,535 are the lines written (libxml2 keeps 16 bits of a line in its nodes)") {
+  if (!have_robots()) return;
+  std::ifstream in(kUr5);
+  std::string declaration;
+  std::getline(in, declaration);
+  std::ostringstream rest;
+  rest << in.rdbuf();
+  std::string text = declaration + "\n";
+  for (int i = 0; i < 70000; ++i) text += "<!-- a comment -->\n";
+  const std::string path = (std::filesystem::temp_directory_path() / "ezs_ur5_long.urdf").string();
+  std::ofstream(path) << text << rest.str();
+  const std::string error = load_error(path, {});
+  std::filesystem::remove(path);
+  CHECK(error == path +
+                     ":70052: link 'base_link': collision mesh "
+                     "'package://example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl' not found (on "
+                     "the package path: --package-path DIR, ROS_PACKAGE_PATH)");
+}
+
 TEST_CASE("resources: package://, file:// and relative paths, no climbing out of a package") {
   if (!have_robots()) return;
   const std::string stl = "example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl";

@@ -11,6 +11,7 @@
 #include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/ontology/input_file.hpp"
 #include "ezskiros/ontology/limits.hpp"
+#include "ezskiros/ontology/xml_lines.hpp"
 #include "ezskiros/runtime/task.hpp"
 
 namespace ezs::runtime {
@@ -81,7 +82,7 @@ class Reader {
   [[noreturn]] void fail(const xmlNode* n, const std::string& message) const {
     throw ontology::InputError({file_, line(n)}, message);
   }
-  static int line(const xmlNode* n) { return static_cast<int>(xmlGetLineNo(n)); }
+  static int line(const xmlNode* n) { return ontology::xml_line(n); }
   static std::string attr(xmlNode* n, const char* name) {
     xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
     std::string s = str(v);
@@ -169,8 +170,7 @@ Task read_task_text(const std::string& text, const std::string& name) {
   xmlSetExternalEntityLoader(no_external);
   xmlDocPtr doc = nullptr;
   if (text.size() < static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    doc = xmlReadMemory(text.data(), static_cast<int>(text.size()), name.c_str(), nullptr,
-                        XML_PARSE_NONET | XML_PARSE_NOWARNING);
+    doc = ontology::read_xml_memory(text, name, XML_PARSE_NONET | XML_PARSE_NOWARNING);
   xmlSetExternalEntityLoader(previous);
   xmlSetStructuredErrorFunc(nullptr, nullptr);
   if (doc == nullptr || !errors.message.empty()) {
