@@ -42,6 +42,24 @@ repeat() {  # repeat TEXT COUNT: TEXT, COUNT times, no newline
 # A task file of 16 MiB (the task limit): the demo task with a 16 MB comment.
 { printf '<!-- '; head -c $((16 * 1024 * 1024 - 200 - $(wc -c < $TASK))) /dev/zero | tr '\0' 'x'; printf ' -->\n'
   sed '1{/^<?xml/d}' $TASK; } > "$WORK/big_task.xml"
+# A task file of 16 MiB of skills: the demo's pick and place lines, one after another in one sequence_star, as
+# many as fit (the launch checks read every skill; the comment above, none).
+PICK='<skill type="pick" Object="skiros:Product-9" Gripper="rparts:GripperEffector-5"/>'
+PLACE='<skill type="place" Object="skiros:Product-9" Gripper="rparts:GripperEffector-5" PlacingLocation="skiros:TableSpot-7"/>'
+pair=$(( ${#PICK} + ${#PLACE} + 2 ))
+pairs=$(( (16 * 1024 * 1024 - 200) / pair ))
+{ printf '<task name="many">\n<sequence_star>\n'
+  awk -v n="$pairs" -v a="$PICK" -v b="$PLACE" 'BEGIN { for (i = 0; i < n; i++) printf "%s\n%s\n", a, b }'
+  printf '</sequence_star>\n</task>\n'; } > "$WORK/many_skills.xml"
+# The same, nested 64 deep (the task's nesting limit): at each level a sequence of a sequence_star of an equal
+# share of the pairs and the next level.
+levels=31  # two elements a level, under <task>: 63 deep
+per_level=$(( (16 * 1024 * 1024 - 4096) / pair / levels ))  # the tags of the levels take under 4 KB
+{ printf '<task name="nested">\n'
+  awk -v n="$per_level" -v l="$levels" -v a="$PICK" -v b="$PLACE" 'BEGIN {
+    for (d = 0; d < l; d++) { printf "<sequence>\n<sequence_star>\n"; for (i = 0; i < n; i++) printf "%s\n%s\n", a, b; printf "</sequence_star>\n" }
+    for (d = 0; d < l; d++) printf "</sequence>\n" }'
+  printf '</task>\n'; } > "$WORK/nested_skills.xml"
 # An ontology of 20,000 classes (the header limit), and a subclass chain 100 deep.
 { printf '@prefix owl: <http://www.w3.org/2002/07/owl#> .\n@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .\n'
   printf '@prefix e: <http://example.org/limits#> .\n<http://example.org/limits> a owl:Ontology .\n'
@@ -84,8 +102,12 @@ rows=$(
     "$APP" check --scene "$WORK/many.turtle" --task $TASK
   measure "Turtle nested 128 deep, \`ezskiros check\`" "128 levels" \
     "$APP" check --scene "$WORK/deep.turtle" --task $TASK
-  measure "task file of 16 MiB, \`ezskiros check\`" "16 MiB" \
+  measure "task file of 16 MiB (one 16 MB comment), \`ezskiros check\`" "16 MiB" \
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/big_task.xml"
+  measure "task file of 16 MiB, $((pairs * 2)) skills in one sequence_star, \`ezskiros check\`" "16 MiB" \
+    "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/many_skills.xml"
+  measure "task file of 16 MiB, $((per_level * levels * 2)) skills in sequences nested $((levels * 2 + 1)) deep, \`ezskiros check\`" "16 MiB, 64 levels" \
+    "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/nested_skills.xml"
   measure "ontology of 20,000 classes, \`ezskiros gen\`" "20,000 classes and properties" \
     "$APP" gen --owl "$WORK/classes.ttl" --out "$WORK/gen" --name classes --quiet
   measure "its header, \`g++ -fsyntax-only\`" "20,000 classes and properties" \
