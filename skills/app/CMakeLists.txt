@@ -5,7 +5,7 @@ find_package(CLI11 REQUIRED CONFIG)
 
 add_library(ezskiros_command_line STATIC src/command_line.cpp)
 target_include_directories(ezskiros_command_line PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ezskiros_command_line PUBLIC CLI11::CLI11)
+target_link_libraries(ezskiros_command_line PUBLIC CLI11::CLI11 PRIVATE ezskiros_ontology)
 ezskiros_warnings(ezskiros_command_line)
 
 add_library(ezskiros_gen_command STATIC src/gen_command.cpp)

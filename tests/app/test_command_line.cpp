@@ -27,6 +27,11 @@ TEST_CASE("no command, an unknown command: usage errors") {
   CHECK(unknown.code == ezs::app::exit_code::usage);
   CHECK(unknown.err.find("tool: ") == 0);
   CHECK(unknown.err.ends_with("Run 'tool --help' for its options.\n"));
+  // The argument is quoted back on the line of the error, its line break shown: no line of its own.
+  const auto broken = run(kTool, {"gen", "--owl", "x", "--out", "y", "--frob\nerror: nicate"});
+  CHECK(broken.err ==
+        "tool gen: The following argument was not expected: --frob<U+000A>error: nicate\nRun 'tool gen --help' for its "
+        "options.\n");
 }
 
 TEST_CASE("--help: the program's commands, or one command's options, exit 0") {

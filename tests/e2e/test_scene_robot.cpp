@@ -88,3 +88,31 @@ TEST_CASE("the scene's skiros:TipLink names the tool centre point of the URDF it
   CHECK(err.str() ==
         "error: " + (d.dir / "arm" / "ezs_arm7.urdf").string() + ": no link 'flange' (the tool centre point)\n");
 }
+
+TEST_CASE("names from the files and the command line reach the terminal on one line each: a line break is shown") {
+  // A task named with a line break, run with progress: no line of the output is one the name began.
+  const SceneDir d("one_line", "");
+  std::ifstream in(std::string(EZS_DEMO_DIR) + "/pick_and_place.xml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string task_text = text.str();
+  const std::string named = "<task name=\"demo\">";
+  task_text.replace(task_text.find(named), named.size(), "<task name=\"demo&#10;error: fake\">");
+  const std::string task_file = (d.dir / "task.xml").string();
+  std::ofstream(task_file) << task_text;
+  library::RunOptions o = task(d.scene, task_file, 1);
+  o.quiet = false;
+  std::ostringstream out, err;
+  const auto r = library::run_session(o, out, err);
+  REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));
+  CHECK(out.str().find("] demo<U+000A>error: fake/sequence_star@3: success\n") != std::string::npos);
+  CHECK(out.str().find("\ntask 'demo<U+000A>error: fake' succeeded after ") != std::string::npos);
+  CHECK(out.str().find("\nerror: fake") == std::string::npos);
+  // A tool centre point named with a line break: the error that names it is one line.
+  library::RunOptions tip = demo_in(d);
+  tip.robot.tip = "none\nerror: fake";
+  std::ostringstream tip_out, tip_err;
+  CHECK(library::run_session(tip, tip_out, tip_err).exit_code != 0);
+  CHECK(tip_err.str() ==
+        "error: " + library::demo_arm_urdf() + ": no link 'none<U+000A>error: fake' (the tool centre point)\n");
+}

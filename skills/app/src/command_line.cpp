@@ -4,6 +4,8 @@
 
 #include <ostream>
 
+#include "ezskiros/ontology/diagnostics.hpp"
+
 namespace ezs::app {
 
 std::vector<std::string> arguments(int argc, char** argv) {
@@ -37,7 +39,8 @@ int run(const Program& program, const std::vector<std::string>& given, std::ostr
     const CLI::App* failed = &app;
     for (const CLI::App* s : app.get_subcommands()) failed = s;
     const std::string who = failed == &app ? program.name : program.name + " " + failed->get_name();
-    err << who << ": " << e.what() << "\nRun '" << who << " --help' for its options.\n";
+    // One line: CLI11 quotes the arguments it refuses, and an argument may hold a line break.
+    err << who << ": " << ontology::one_line(e.what()) << "\nRun '" << who << " --help' for its options.\n";
     return exit_code::usage;
   }
   return *code;

@@ -20,7 +20,7 @@ int guarded(const std::string& record, std::ostream& err, F&& f) {
   } catch (const ontology::InputError& e) {
     err << e.what() << "\n";
   } catch (const nlohmann::json::exception& e) {  // a shape the record check missed: still an error, not a crash
-    err << record << ": error: not a usable run record: " << e.what() << "\n";
+    err << ontology::one_line(record + ": error: not a usable run record: " + e.what()) << "\n";
   }
   return exit_code::unusable_input;
 }

@@ -40,17 +40,18 @@ void Recorder::on_subtree(const std::vector<runtime::TreeEntry>& nodes) {
 void Recorder::on_state(double time, const std::string& path, runtime::Status s, const std::string& detail) {
   events_.push_back({time, path, runtime::to_string(s), detail});
   if (s == runtime::Status::running) last_started_ = path;  // a plan is made by the node that just started
-  if (!quiet_ && progress_ != nullptr)
-    *progress_ << stamp(time) << path << ": " << runtime::to_string(s) << (detail.empty() ? "" : " (" + detail + ")")
-               << std::endl;  // line by line: a pipe or a log sees progress as it happens
+  if (!quiet_ && progress_ != nullptr)                      // line by line: a pipe or a log sees progress as it happens
+    *progress_ << stamp(time)
+               << ontology::one_line(path + ": " + runtime::to_string(s) + (detail.empty() ? "" : " (" + detail + ")"))
+               << std::endl;
 }
 void Recorder::on_world_change(double time, const std::string& what) {
   changes_.push_back({time, what});
-  if (!quiet_ && progress_ != nullptr) *progress_ << stamp(time) << "world: " << what << std::endl;
+  if (!quiet_ && progress_ != nullptr) *progress_ << stamp(time) << "world: " << ontology::one_line(what) << std::endl;
 }
 void Recorder::on_message(double time, const std::string& path, const std::string& text) {
   messages_.emplace_back(time, path + ": " + text);
-  if (!quiet_ && progress_ != nullptr) *progress_ << stamp(time) << path << ": " << text << std::endl;
+  if (!quiet_ && progress_ != nullptr) *progress_ << stamp(time) << ontology::one_line(path + ": " + text) << std::endl;
 }
 void Recorder::describe(const planner::ArmModel& arm, const sim::SceneSpec& scene) {
   arm_ = &arm;

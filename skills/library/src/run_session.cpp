@@ -11,6 +11,7 @@
 #include "ezskiros/library/compiled_ontology.hpp"
 #include "ezskiros/library/recorder.hpp"
 #include "ezskiros/library/stop_on_signal.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/planner/urdf_resources.hpp"
 
 namespace ezs::library {
@@ -22,7 +23,7 @@ void save_record(const Recorder& recorder, const RunOptions& options, const std:
   if (options.record.empty()) return;
   try {
     recorder.save(options.record, options.seed, outcome);
-    out << "record written to " << options.record << "\n";
+    out << "record written to " << ontology::one_line(options.record) << "\n";
     if (options.on_record) options.on_record(options.record);
   } catch (const ontology::InputError& e) {
     err << e.what() << "\n";
@@ -51,7 +52,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   try {
     arm = load_robot(l.scene ? with_scene_robot(options.robot, *l.scene, l.scene_file) : options.robot, err);
   } catch (const std::runtime_error& e) {
-    err << "error: " << e.what() << "\n";
+    err << "error: " << ontology::one_line(e.what()) << "\n";
     return outcome;
   }
   // The trees are built once, here: the checks read them and the executor runs them.
@@ -72,7 +73,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   // The arm the task drives: the scene's arm device.
   const auto arms = l.scene->of_class("http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice");
   if (arms.empty()) {
-    err << l.scene_file << ": error: the scene has no rparts:ArmDevice to drive\n";
+    err << ontology::one_line(l.scene_file) << ": error: the scene has no rparts:ArmDevice to drive\n";
     return outcome;
   }
   outcome.environment = std::make_unique<SimEnvironment>(*l.scene, arms.front()->id, options.seed, std::move(*arm));
@@ -99,19 +100,21 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   if (outcome.result.status != runtime::Status::success) env.settle(*l.scene, recorder);
   recorder.sample(env.sim());
   if (outcome.result.preempted) {
-    out << "task '" << l.task->name << "' preempted by signal " << signal << " after " << outcome.result.time
-        << " s simulated; every running skill was preempted\n";
+    out << "task '" << ontology::one_line(l.task->name) << "' preempted by signal " << signal << " after "
+        << outcome.result.time << " s simulated; every running skill was preempted\n";
     save_record(recorder, options, "preempted", out, err);
     out.flush();
     outcome.exit_code = 128 + (signal != 0 ? signal : SIGINT);
     return outcome;
   }
   const bool ok = outcome.result.status == runtime::Status::success;
-  char summary[256];
-  std::snprintf(summary, sizeof summary, "task '%s' %s after %.2f s simulated (%d plans, seed %llu)",
-                l.task->name.c_str(), ok ? "succeeded" : "failed", outcome.result.time, env.plans(),
-                static_cast<unsigned long long>(options.seed));
-  out << summary << (ok ? "" : ": " + outcome.result.failure) << "\n";
+  // The task's name whole (a fixed buffer cut long ones), on one line like every line `run` prints.
+  char figures[128];
+  std::snprintf(figures, sizeof figures, " after %.2f s simulated (%d plans, seed %llu)", outcome.result.time,
+                env.plans(), static_cast<unsigned long long>(options.seed));
+  out << ontology::one_line("task '" + l.task->name + "' " + (ok ? "succeeded" : "failed") + figures +
+                            (ok ? "" : ": " + outcome.result.failure))
+      << "\n";
   save_record(recorder, options, ok ? "success" : "failure: " + outcome.result.failure, out, err);
   outcome.exit_code = ok ? 0 : 1;
   return outcome;
@@ -125,12 +128,13 @@ planner::ArmModel load_robot(const RobotOptions& robot, std::ostream& err) {
   const std::vector<std::string> paths = package_search_path(robot);
   const std::string urdf = robot.urdf.empty() ? demo_arm_urdf() : robot.urdf;
   planner::ArmModel arm = planner::ArmModel::from_urdf(urdf, robot.tip, paths);
-  for (const auto& w : arm.warnings()) err << "warning: " << w << "\n";
+  for (const auto& w : arm.warnings()) err << "warning: " << ontology::one_line(w) << "\n";
   if (robot.convex_hulls) arm.use_convex_hulls();
   if (arm.finger_limits().empty()) {
-    err << "note: " << urdf << ": no finger joints hang off the chain to '"
-        << arm.links()[static_cast<std::size_t>(arm.tip_link())].name
-        << "': mounted ezskiros's parallel gripper there (docs/sim-planner.md)\n";
+    err << "note: "
+        << ontology::one_line(urdf + ": no finger joints hang off the chain to '" +
+                              arm.links()[static_cast<std::size_t>(arm.tip_link())].name + "'")
+        << ": mounted ezskiros's parallel gripper there (docs/sim-planner.md)\n";
     arm.mount_parallel_gripper();
   }
   return arm;
