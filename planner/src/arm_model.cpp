@@ -1,5 +1,6 @@
 #include "ezskiros/planner/arm_model.hpp"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include "ezskiros/planner/convex_hull.hpp"
@@ -115,6 +116,34 @@ std::string longest_chain_tip(const urdf::ModelInterface& model, const std::stri
   return leaves.front().second;
 }
 
+/// What urdfdom says while it parses, kept instead of printed: it logs through console_bridge to the terminal,
+/// which left "Error:   link 'world' is not unique. at line 178 in ./urdf_parser/src/model.cpp" there and the
+/// refusal itself without its reason. Installed for one parse; the handler before it is put back.
+class UrdfParserLog final : public console_bridge::OutputHandler {
+ public:
+  UrdfParserLog() : previous_(console_bridge::getOutputHandler()) { console_bridge::useOutputHandler(this); }
+  ~UrdfParserLog() override { console_bridge::useOutputHandler(previous_); }
+  UrdfParserLog(const UrdfParserLog&) = delete;
+  UrdfParserLog& operator=(const UrdfParserLog&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/, int /*line*/) override {
+    std::string message = text;
+    while (!message.empty() && (message.back() == '.' || message.back() == ' ' || message.back() == '\n'))
+      message.pop_back();
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
+      if (first_error.empty()) first_error = message;
+    } else if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
+      warnings.push_back(message);
+    }
+  }
+
+  std::string first_error;            // the first error: why the description was refused
+  std::vector<std::string> warnings;  // what urdfdom accepted with a warning
+
+ private:
+  console_bridge::OutputHandler* previous_;
+};
+
 /// Every mesh the URDF names must be found (a collision mesh that is not is an error, a visual one a warning).
 void check_meshes(const std::string& path, const std::vector<std::string>& package_paths,
                   std::vector<std::string>& warnings) {
@@ -138,10 +167,14 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
   if (!in) throw std::runtime_error(path + ": cannot open the robot description");
   std::ostringstream text;
   text << in.rdbuf();
+  UrdfParserLog parser_log;
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) throw std::runtime_error(path + ": not a valid URDF robot description");
+  if (!model)
+    throw std::runtime_error(path + ": not a valid URDF robot description" +
+                             (parser_log.first_error.empty() ? "" : ": " + parser_log.first_error));
   ArmModel arm;
   arm.source_ = path;
+  for (const std::string& w : parser_log.warnings) arm.warnings_.push_back(path + ": " + w);
   const std::string tip = tip_name.empty() ? longest_chain_tip(*model, path, arm.warnings_) : tip_name;
   urdf::LinkConstSharedPtr tip_link = model->getLink(tip);
   if (!tip_link) throw std::runtime_error(path + ": no link '" + tip + "' (the tool centre point)");

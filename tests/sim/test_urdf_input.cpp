@@ -1,5 +1,6 @@
 // The robot as an input: a URDF's tip, its meshes on the package path, and what it lacks, said with the file and
 // the line (the real UR5 of ../shared/robots, example-robot-data; skipped without it).
+#include <console_bridge/console.h>
 #include <doctest/doctest.h>
 
 #include <cstdio>
@@ -128,6 +129,24 @@ TEST_CASE("a URDF's lines past 65,535 are the lines written (libxml2 keeps 16 bi
                      ":70052: link 'base_link': collision mesh "
                      "'package://example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl' not found (on "
                      "the package path: --package-path DIR, ROS_PACKAGE_PATH)");
+}
+
+TEST_CASE("a URDF urdfdom refuses: the error says why, and urdfdom's log goes back to whoever had it") {
+  const auto refusal = [](const std::string& name, const std::string& text) {
+    const std::string path = (std::filesystem::temp_directory_path() / name).string();
+    std::ofstream(path) << text;
+    const std::string error = load_error(path, {});
+    std::filesystem::remove(path);
+    return error.substr(error.find(':') + 2);
+  };
+  console_bridge::OutputHandler* const before = console_bridge::getOutputHandler();
+  CHECK(refusal("ezs_two_links.urdf", "<robot name=\"r\"><link name=\"a\"/><link name=\"a\"/></robot>") ==
+        "not a valid URDF robot description: link 'a' is not unique");
+  CHECK(refusal("ezs_no_limits.urdf",
+                "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"revolute\">"
+                "<parent link=\"a\"/><child link=\"b\"/></joint></robot>") ==
+        "not a valid URDF robot description: Joint [j] is of type REVOLUTE but it does not specify limits");
+  CHECK(console_bridge::getOutputHandler() == before);
 }
 
 TEST_CASE("resources: package://, file:// and relative paths, no climbing out of a package") {
