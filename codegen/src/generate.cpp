@@ -12,6 +12,7 @@
 #include "ezskiros/codegen/cpp_text.hpp"
 #include "ezskiros/codegen/header_writer.hpp"
 #include "ezskiros/ontology/atomic_file.hpp"
+#include "ezskiros/ontology/diagnostics.hpp"
 #include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/ontology/ontology_loader.hpp"
 
@@ -21,6 +22,7 @@ using ontology::Diagnostics;
 using ontology::InputError;
 using ontology::load_ontology;
 using ontology::LoadOptions;
+using ontology::one_line;
 using ontology::OntologyModel;
 using ontology::PendingWrite;
 namespace limits = ontology::limits;
@@ -171,12 +173,12 @@ int generate(const GenOptions& o, std::ostream& out, std::ostream& err) {
     try {
       digest_file.commit();
     } catch (const InputError& e) {
-      err << e.what() << "\nezskiros gen: " << target.string()
+      err << e.what() << "\nezskiros gen: " << one_line(target.string())
           << " was replaced but its digest was not: regenerate before building\n";
       return 3;  // app::exit_code::partly_written
     }
     if (!quiet)
-      out << "ezskiros gen: wrote " << target.string() << " (" << model.classes.size() << " classes, "
+      out << "ezskiros gen: wrote " << one_line(target.string()) << " (" << model.classes.size() << " classes, "
           << model.properties.size() << " properties)\n";
     return 0;
   } catch (const InputError& e) {
@@ -184,7 +186,7 @@ int generate(const GenOptions& o, std::ostream& out, std::ostream& err) {
     err << e.what() << "\n";
     return 2;
   } catch (const fs::filesystem_error& e) {
-    err << "ezskiros gen: " << e.what() << "\n";
+    err << "ezskiros gen: " << one_line(e.what()) << "\n";
     return 2;
   }
 }

@@ -63,6 +63,12 @@ TEST_CASE("ezskiros view writes the page, and a bad record exits 2 naming file a
   CHECK(ok.code == 0);
   CHECK(ok.out == "viewer written to " + html + " (open it in a browser; it needs no network)\n");
   CHECK(count(slurp(html), "\"format\": \"ezskiros-record/2\"") == 1);
+  // A page named with a line break: written, and said on one line.
+  const std::string broken = std::string(EZS_VIEWER_TEST_DIR) + "/view\nerror: out.html";
+  const auto said = ezs_test::run_command(ezs::app::view_command(), {record, "--out", broken});
+  CHECK(said.out == "viewer written to " + std::string(EZS_VIEWER_TEST_DIR) +
+                        "/view<U+000A>error: out.html (open it in a browser; it needs no network)\n");
+  std::filesystem::remove(broken);
   for (const auto& e : std::filesystem::directory_iterator(EZS_VIEWER_TEST_DIR))  // no temporary left beside it
     CHECK(e.path().filename().string().rfind(".view-out.html.tmp-", 0) != 0);
 

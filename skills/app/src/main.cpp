@@ -19,7 +19,7 @@ void write_page(const std::string& record) {
   const std::string html = ezs::viewer::default_html_path(record);
   try {
     ezs::viewer::write_view(record, html);
-    std::cout << "viewer written to " << html << " (open it in a browser)\n";
+    std::cout << "viewer written to " << ezs::ontology::one_line(html) << " (open it in a browser)\n";
   } catch (const ezs::ontology::InputError& e) {
     std::cerr << e.what() << "\n";
   }

@@ -38,7 +38,8 @@ Subcommand view_command() {
               if (html->empty()) *html = viewer::default_html_path(*record);
               *code = guarded(*record, io.err, [&] { viewer::write_view(*record, *html); });
               if (*code == exit_code::ok)
-                io.out << "viewer written to " << *html << " (open it in a browser; it needs no network)\n";
+                io.out << "viewer written to " << ontology::one_line(*html)
+                       << " (open it in a browser; it needs no network)\n";
             });
           }};
 }
@@ -57,7 +58,7 @@ Subcommand plot_command() {
               if (dir->empty()) *dir = path.has_parent_path() ? path.parent_path().string() : ".";
               *code = guarded(*record, io.err, [&] {
                 for (const auto& file : viewer::write_record_plots(*record, *dir, path.stem().string()))
-                  io.out << "plot written to " << file << "\n";
+                  io.out << "plot written to " << ontology::one_line(file) << "\n";
               });
             });
           }};
