@@ -45,9 +45,7 @@ std::string statement_key(const tree_view& t, int node, const condition_record& 
   if (c.kind == condition_kind::any_of || (x.subject == rules::kUnbound && wild != wildcard::subject)) return {};
   std::string key = std::to_string(static_cast<int>(c.kind)) + (positive ? "+" : "-");
   if (c.kind == condition_kind::on_type) key += std::string(c.type->iri);
-  if (c.kind == condition_kind::relation || c.kind == condition_kind::abstract_relation ||
-      c.kind == condition_kind::data || c.kind == condition_kind::has_property)
-    key += std::string(c.property->iri);
+  if (rules::about_a_property(c.kind)) key += std::string(c.property->iri);
   key += "|" + (wild == wildcard::subject ? "*" : element_key(t, node, c.subject, x.subject));
   if (c.kind == condition_kind::relation)
     key += "|" + (wild == wildcard::object ? "*" : element_key(t, node, c.object, x.object));
