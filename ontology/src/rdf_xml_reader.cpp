@@ -36,25 +36,6 @@ const std::string kRdf = vocab::rdf;
 const std::string kXml = vocab::xml;
 
 // libxml2 reports through a global callback: collect the first error of the parse in progress.
-struct ErrorCollector {
-  std::string message;
-  int line = 0;
-};
-
-extern "C" void collect_xml_error(void* ctx, xmlErrorPtr error) {
-  auto* collector = static_cast<ErrorCollector*>(ctx);
-  if (error == nullptr || error->level < XML_ERR_ERROR || !collector->message.empty()) return;
-  std::string msg = error->message != nullptr ? error->message : "malformed XML";
-  while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
-  collector->message = msg;
-  collector->line = error->line;
-}
-
-// External entities and DTDs are never loaded: a file on a robot must not reach the network or other files.
-extern "C" xmlParserInputPtr refuse_external_entity(const char*, const char*, xmlParserCtxtPtr) {
-  return nullptr;  // libxml2 then reports "failed to load external entity", which fails the parse
-}
-
 std::string str(const xmlChar* s) {
   return s == nullptr ? std::string() : reinterpret_cast<const char*>(s);
 }
@@ -548,42 +529,18 @@ void refuse_other_xml(const xmlNode* root, const std::string& name) {
 
 RdfGraph parse(const std::string& text, const std::string& name, const std::string& base_iri) {
   xmlInitParser();
-  ErrorCollector errors;
-  xmlSetStructuredErrorFunc(&errors, collect_xml_error);
-  const xmlExternalEntityLoader previous_loader = xmlGetExternalEntityLoader();
-  xmlSetExternalEntityLoader(refuse_external_entity);
-  // NOENT expands the internal DTD entities; NONET refuses the network. No DTDLOAD: no external DTD.
-  const int options = XML_PARSE_NOENT | XML_PARSE_NONET | XML_PARSE_NOWARNING;
-  xmlDocPtr doc = nullptr;
-  if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    errors.message = "file too large";
-  } else {
-    doc = read_xml_memory(text, name, options);
-  }
-  xmlSetExternalEntityLoader(previous_loader);
-  xmlSetStructuredErrorFunc(nullptr, nullptr);
-
-  if (doc == nullptr || !errors.message.empty()) {
-    if (doc != nullptr) xmlFreeDoc(doc);
-    throw InputError({name, errors.line},
-                     "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
-  }
+  // NOENT expands the internal DTD's entities (read_xml loads no external one).
+  const XmlDocument doc = read_xml(text, name, XML_PARSE_NOENT);
+  refuse_external_entities(doc.get(), text, name);
+  xmlNode* root = xmlDocGetRootElement(doc.get());
+  if (root == nullptr) throw InputError({name, 0}, "not RDF/XML: no root element");
+  refuse_other_xml(root, name);
+  const std::string base = base_iri.empty() ? file_base_iri(name) : base_iri;
   RdfGraph graph{name, {}};
-  try {
-    refuse_external_entities(doc, text, name);
-    xmlNode* root = xmlDocGetRootElement(doc);
-    if (root == nullptr) throw InputError({name, 0}, "not RDF/XML: no root element");
-    refuse_other_xml(root, name);
-    const std::string base = base_iri.empty() ? file_base_iri(name) : base_iri;
-    if (is_owl_xml(root))
-      graph = read_owl_xml_document(root, name, base);
-    else
-      Walker(graph, name).document(root, base);
-  } catch (...) {
-    xmlFreeDoc(doc);
-    throw;
-  }
-  xmlFreeDoc(doc);
+  if (is_owl_xml(root))
+    graph = read_owl_xml_document(root, name, base);
+  else
+    Walker(graph, name).document(root, base);
   return graph;
 }
 

@@ -1,6 +1,9 @@
 #include "ezskiros/ontology/xml_lines.hpp"
 
 #include <libxml/SAX2.h>
+#include <libxml/xmlerror.h>
+
+#include "ezskiros/ontology/diagnostics.hpp"
 
 #include <cstdint>
 #include <limits>
@@ -31,22 +34,47 @@ xmlParserCtxtPtr line_noting_context() {
   return ctxt;
 }
 
-}  // namespace
-
-xmlDocPtr read_xml_memory(const std::string& text, const std::string& name, int options) {
-  if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) return nullptr;
-  xmlParserCtxtPtr ctxt = line_noting_context();
-  if (ctxt == nullptr) return nullptr;
-  xmlDocPtr doc = xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), name.c_str(), nullptr, options);
-  xmlFreeParserCtxt(ctxt);
-  return doc;
+/// libxml2's first error while read_xml parses, kept for its InputError.
+struct ParseErrors {
+  std::string message;
+  int line = 0;
+};
+extern "C" void keep_first_error(void* ctx, xmlErrorPtr e) {
+  auto* errors = static_cast<ParseErrors*>(ctx);
+  if (e == nullptr || e->level < XML_ERR_ERROR || !errors->message.empty()) return;
+  errors->message = e->message != nullptr ? e->message : "malformed XML";
+  while (!errors->message.empty() && (errors->message.back() == '\n' || errors->message.back() == ' '))
+    errors->message.pop_back();
+  errors->line = e->line;
 }
 
-xmlDocPtr read_xml_file(const std::string& path, int options) {
-  xmlParserCtxtPtr ctxt = line_noting_context();
-  if (ctxt == nullptr) return nullptr;
-  xmlDocPtr doc = xmlCtxtReadFile(ctxt, path.c_str(), nullptr, options);
-  xmlFreeParserCtxt(ctxt);
+/// External entities and DTDs are never loaded: a file on a robot must not reach the network or other files.
+/// libxml2 then reports "failed to load external entity", which fails the parse.
+extern "C" xmlParserInputPtr refuse_external_entity(const char* /*url*/, const char* /*id*/,
+                                                    xmlParserCtxtPtr /*ctxt*/) {
+  return nullptr;
+}
+
+}  // namespace
+
+XmlDocument read_xml(const std::string& text, const std::string& name, int options) {
+  ParseErrors errors;
+  xmlSetStructuredErrorFunc(&errors, keep_first_error);
+  const xmlExternalEntityLoader previous_loader = xmlGetExternalEntityLoader();
+  xmlSetExternalEntityLoader(refuse_external_entity);
+  XmlDocument doc;
+  if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    errors.message = "file too large";
+  } else if (xmlParserCtxtPtr ctxt = line_noting_context(); ctxt != nullptr) {
+    doc.reset(xmlCtxtReadMemory(ctxt, text.data(), static_cast<int>(text.size()), name.c_str(), nullptr,
+                                options | XML_PARSE_NONET | XML_PARSE_NOWARNING));
+    xmlFreeParserCtxt(ctxt);
+  }
+  xmlSetExternalEntityLoader(previous_loader);
+  xmlSetStructuredErrorFunc(nullptr, nullptr);
+  if (!doc || !errors.message.empty())
+    throw InputError({name, errors.line},
+                     "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
   return doc;
 }
 

@@ -3,18 +3,21 @@
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/ontology/input_file.hpp"
+#include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/planner/convex_hull.hpp"
 #include "ezskiros/planner/mesh_loader.hpp"
+#include "ezskiros/planner/urdf_lines.hpp"
 #include "ezskiros/planner/urdf_resources.hpp"
 #include "number_text.hpp"
+#include "urdf_values.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <tuple>
 
@@ -29,14 +32,18 @@ Eigen::Isometry3d to_eigen(const urdf::Pose& p) {
   return t;
 }
 
+using ontology::InputError;
+
 /// Where a URDF's meshes are, and each mesh file read once (a URDF may name one mesh for several links).
 struct MeshFiles {
+  std::string urdf;  // the URDF's path, for the errors
   std::string urdf_dir;
   const std::vector<std::string>* package_paths;
   std::map<std::string, std::shared_ptr<const TriangleMesh>> loaded;
 };
 
-std::optional<Shape> to_shape(const urdf::Collision& c, MeshFiles& files) {
+/// `link` and `line` (its shape element's) for the error about a mesh too large.
+std::optional<Shape> to_shape(const urdf::Collision& c, MeshFiles& files, const std::string& link, int line) {
   Shape s;
   s.origin = to_eigen(c.origin);
   if (!c.geometry) return std::nullopt;
@@ -71,6 +78,7 @@ std::optional<Shape> to_shape(const urdf::Collision& c, MeshFiles& files) {
       s.kind = Shape::Kind::mesh;
       s.mesh = mesh;
       s.size = mesh->max - mesh->min;
+      check_mesh_extent(s.size.maxCoeff(), link, me.filename, line, files.urdf);
       return s;
     }
     default:
@@ -86,7 +94,7 @@ struct ChainScore {
 /// The leaf whose chain from the root has the most revolute joints, then the fewest prismatic ones (a finger is
 /// no tip), then the most links. Several equally long chains: tool0, else the first by name, and a warning
 /// naming them.
-std::string longest_chain_tip(const urdf::ModelInterface& model, const std::string& path,
+std::string longest_chain_tip(const urdf::ModelInterface& model, const std::string& path, int robot_line,
                               std::vector<std::string>& warnings) {
   std::vector<std::pair<ChainScore, std::string>> leaves;
   for (const auto& [name, link] : model.links_) {
@@ -100,7 +108,7 @@ std::string longest_chain_tip(const urdf::ModelInterface& model, const std::stri
     }
     leaves.emplace_back(s, name);
   }
-  if (leaves.empty()) throw std::runtime_error(path + ": no links");
+  if (leaves.empty()) throw InputError({path, robot_line}, "no links");
   // Ties: ROS-Industrial's flange frame tool0 first (z out of the flange, where a gripper mounts), then by name.
   std::sort(leaves.begin(), leaves.end(), [](const auto& a, const auto& b) {
     if (a.first.key() != b.first.key()) return a.first.key() > b.first.key();
@@ -131,13 +139,13 @@ class UrdfParserLog final : public console_bridge::OutputHandler {
     while (!message.empty() && (message.back() == '.' || message.back() == ' ' || message.back() == '\n'))
       message.pop_back();
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) {
-      if (first_error.empty()) first_error = message;
+      errors.push_back(message);
     } else if (level == console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
       warnings.push_back(message);
     }
   }
 
-  std::string first_error;            // the first error: why the description was refused
+  std::vector<std::string> errors;    // the first says why the description was refused, the next where
   std::vector<std::string> warnings;  // what urdfdom accepted with a warning
 
  private:
@@ -145,17 +153,16 @@ class UrdfParserLog final : public console_bridge::OutputHandler {
 };
 
 /// Every mesh the URDF names must be found (a collision mesh that is not is an error, a visual one a warning).
-void check_meshes(const std::string& path, const std::vector<std::string>& package_paths,
+void check_meshes(const std::string& path, const UrdfLines& lines, const std::vector<std::string>& package_paths,
                   std::vector<std::string>& warnings) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  for (const UrdfMesh& m : urdf_meshes(path)) {
+  for (const UrdfMesh& m : lines.meshes) {
     if (resolve_resource(m.filename, dir, package_paths)) continue;
     const std::string what =
-        path + ":" + std::to_string(m.line) + ": link '" + m.link + "': " + (m.collision ? "collision" : "visual") +
-        " mesh '" + m.filename + "' not found" +
+        "link '" + m.link + "': " + (m.collision ? "collision" : "visual") + " mesh '" + m.filename + "' not found" +
         (m.filename.rfind("package://", 0) == 0 ? " (on the package path: --package-path DIR, ROS_PACKAGE_PATH)" : "");
-    if (m.collision) throw std::runtime_error(what);
-    warnings.push_back(what + "; the link is drawn without it");
+    if (m.collision) throw InputError({path, m.line}, what);
+    warnings.push_back(path + ":" + std::to_string(m.line) + ": " + what + "; the link is drawn without it");
   }
 }
 
@@ -163,23 +170,30 @@ void check_meshes(const std::string& path, const std::vector<std::string>& packa
 
 ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_name,
                              const std::vector<std::string>& package_paths) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the robot description");
-  std::ostringstream text;
-  text << in.rdbuf();
+  // Read once: libxml2 reads it for the lines (and refuses text that is not XML with its line), urdfdom for
+  // the model.
+  const std::string text = ontology::read_input_file(path, ontology::limits::urdf_bytes);
+  const UrdfLines lines = read_urdf_lines(text, path);
   UrdfParserLog parser_log;
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model)
-    throw std::runtime_error(path + ": not a valid URDF robot description" +
-                             (parser_log.first_error.empty() ? "" : ": " + parser_log.first_error));
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
+  if (!model) {
+    int line = 0;
+    for (const std::string& e : parser_log.errors)
+      if ((line = lines.named_in(e)) > 0) break;
+    throw InputError({path, line}, "not a valid URDF robot description" +
+                                       (parser_log.errors.empty() ? "" : ": " + parser_log.errors.front()));
+  }
+  if (model->links_.size() > ontology::limits::urdf_links)
+    throw InputError({path, lines.robot}, "a robot description of " + std::to_string(model->links_.size()) +
+                                              " links; " + ontology::limits::limit_text(ontology::limits::urdf_links));
   ArmModel arm;
   arm.source_ = path;
   for (const std::string& w : parser_log.warnings) arm.warnings_.push_back(path + ": " + w);
-  const std::string tip = tip_name.empty() ? longest_chain_tip(*model, path, arm.warnings_) : tip_name;
+  const std::string tip = tip_name.empty() ? longest_chain_tip(*model, path, lines.robot, arm.warnings_) : tip_name;
   urdf::LinkConstSharedPtr tip_link = model->getLink(tip);
-  if (!tip_link) throw std::runtime_error(path + ": no link '" + tip + "' (the tool centre point)");
-  check_meshes(path, package_paths, arm.warnings_);
-  MeshFiles files{std::filesystem::path(path).parent_path().string(), &package_paths, {}};
+  if (!tip_link) throw InputError({path, 0}, "no link '" + tip + "' (the tool centre point)");
+  check_meshes(path, lines, package_paths, arm.warnings_);
+  MeshFiles files{path, std::filesystem::path(path).parent_path().string(), &package_paths, {}};
 
   // The chain base -> tip, then every other link hanging off it (the fingers).
   std::vector<urdf::LinkConstSharedPtr> chain;
@@ -190,10 +204,14 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
   auto add_link = [&](const urdf::LinkConstSharedPtr& l, bool on_chain) {
     Link link;
     link.name = l->name;
-    for (const auto& c : l->collision_array)
-      if (auto s = to_shape(*c, files)) link.shapes.push_back(*s);
+    const UrdfLinkLines link_lines = lines.link(l->name);
+    check_link_values(*l, link_lines, path);
+    for (std::size_t i = 0; i < l->collision_array.size(); ++i)
+      if (auto s = to_shape(*l->collision_array[i], files, l->name,
+                            i < link_lines.collisions.size() ? link_lines.collisions[i].shape : link_lines.link))
+        link.shapes.push_back(*s);
     if (l->collision && l->collision_array.empty())
-      if (auto s = to_shape(*l->collision, files)) link.shapes.push_back(*s);
+      if (auto s = to_shape(*l->collision, files, l->name, link_lines.link)) link.shapes.push_back(*s);
     if (l->inertial) {
       link.mass = l->inertial->mass;
       link.com = to_eigen(l->inertial->origin).translation();
@@ -201,17 +219,20 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
           l->inertial->iyz, l->inertial->ixz, l->inertial->iyz, l->inertial->izz;
     }
     if (const urdf::JointConstSharedPtr j = l->parent_joint) {
+      const bool turns = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;
+      const bool slides = j->type == urdf::Joint::PRISMATIC;
+      // A joint of the chain moves, and so does a sliding one off it (a finger); the others are held fixed.
+      check_joint_values(*j, (on_chain && turns) || slides, lines.joint(j->name), path);
       link.parent = index.at(j->parent_link_name);
       link.origin = to_eigen(j->parent_to_joint_origin_transform);
-      link.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      // The URDF asks for a unit axis; one that is not is read as its direction, as ROS's KDL parser does.
+      link.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z).stableNormalized();
       JointLimits lim{j->name,
                       j->limits ? j->limits->lower : 0,
                       j->limits ? j->limits->upper : 0,
                       j->limits ? j->limits->velocity : 0,
                       kDefaultAcceleration,
                       j->limits ? j->limits->effort : 0};
-      const bool turns = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;
-      const bool slides = j->type == urdf::Joint::PRISMATIC;
       if (on_chain && (turns || slides)) {
         link.arm_joint = static_cast<int>(arm.limits_.size());
         link.prismatic = slides;
@@ -243,12 +264,13 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
           if (!index.count(grandchild->name)) add_link(grandchild, false);
       }
   const int sliding = arm.dof() - revolute;
+  const int tip_line = lines.link(tip).link;
   if (revolute != 6 && revolute != 7)
-    throw std::runtime_error(path + ": the chain to '" + tip + "' has " + std::to_string(revolute) +
-                             " revolute joints; ezskiros plans for 6 or 7");
+    throw InputError({path, tip_line}, "the chain to '" + tip + "' has " + std::to_string(revolute) +
+                                           " revolute joints; ezskiros plans for 6 or 7");
   if (sliding > 1)
-    throw std::runtime_error(path + ": the chain to '" + tip + "' has " + std::to_string(sliding) +
-                             " prismatic joints; ezskiros plans for at most one (a linear axis)");
+    throw InputError({path, tip_line}, "the chain to '" + tip + "' has " + std::to_string(sliding) +
+                                           " prismatic joints; ezskiros plans for at most one (a linear axis)");
   return arm;
 }
 

@@ -1,42 +1,11 @@
 #include "ezskiros/planner/urdf_resources.hpp"
 
-#include <libxml/parser.h>
-#include <libxml/tree.h>
-
 #include <cstdlib>
 #include <filesystem>
-#include <memory>
-#include <stdexcept>
-
-#include "ezskiros/ontology/xml_lines.hpp"
 
 namespace ezs::planner {
 
 namespace {
-
-std::string attribute(const xmlNode* n, const char* name) {
-  xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
-  if (v == nullptr) return {};
-  std::string out(reinterpret_cast<const char*>(v));
-  xmlFree(v);
-  return out;
-}
-bool named(const xmlNode* n, const char* name) {
-  return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, reinterpret_cast<const xmlChar*>(name)) == 0;
-}
-
-void collect(const xmlNode* n, const std::string& link, bool collision, std::vector<UrdfMesh>& out) {
-  for (const xmlNode* c = n; c != nullptr; c = c->next) {
-    if (c->type != XML_ELEMENT_NODE) continue;
-    std::string here = link;
-    bool in_collision = collision;
-    if (named(c, "link")) here = attribute(c, "name");
-    if (named(c, "collision")) in_collision = true;
-    if (named(c, "visual")) in_collision = false;
-    if (named(c, "mesh")) out.push_back({here, attribute(c, "filename"), ezs::ontology::xml_line(c), in_collision});
-    collect(c->children, here, in_collision, out);
-  }
-}
 
 bool is_file(const std::filesystem::path& p) {
   std::error_code ec;
@@ -44,16 +13,6 @@ bool is_file(const std::filesystem::path& p) {
 }
 
 }  // namespace
-
-std::vector<UrdfMesh> urdf_meshes(const std::string& path) {
-  // No network, no entity expansion: a URDF is a plain file (docs/hardening.md).
-  std::unique_ptr<xmlDoc, decltype(&xmlFreeDoc)> doc(
-      ezs::ontology::read_xml_file(path, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING), &xmlFreeDoc);
-  if (!doc) throw std::runtime_error(path + ": not a valid URDF robot description (not XML)");
-  std::vector<UrdfMesh> out;
-  collect(xmlDocGetRootElement(doc.get()), "", false, out);
-  return out;
-}
 
 std::optional<std::string> resolve_resource(const std::string& uri, const std::string& urdf_dir,
                                             const std::vector<std::string>& package_paths) {

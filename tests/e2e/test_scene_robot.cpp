@@ -86,7 +86,7 @@ TEST_CASE("the scene's skiros:TipLink names the tool centre point of the URDF it
   const auto r = library::run_session(demo_in(d), out, err);
   CHECK(r.exit_code == 2);
   CHECK(err.str() ==
-        "error: " + (d.dir / "arm" / "ezs_arm7.urdf").string() + ": no link 'flange' (the tool centre point)\n");
+        (d.dir / "arm" / "ezs_arm7.urdf").string() + ": error: no link 'flange' (the tool centre point)\n");
 }
 
 TEST_CASE("names from the files and the command line reach the terminal on one line each: a line break is shown") {
@@ -114,5 +114,5 @@ TEST_CASE("names from the files and the command line reach the terminal on one l
   std::ostringstream tip_out, tip_err;
   CHECK(library::run_session(tip, tip_out, tip_err).exit_code != 0);
   CHECK(tip_err.str() ==
-        "error: " + library::demo_arm_urdf() + ": no link 'none<U+000A>error: fake' (the tool centre point)\n");
+        library::demo_arm_urdf() + ": error: no link 'none<U+000A>error: fake' (the tool centre point)\n");
 }

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "edited_arm.hpp"
 #include "ezskiros/planner/arm_model.hpp"
 #include "ezskiros/planner/motion_planner.hpp"
 #include "ezskiros/sim/ode_collision_checker.hpp"
@@ -17,6 +18,9 @@
 
 using ezs::planner::ArmModel;
 using ezs::planner::Joints;
+using ezs_test::EditedArm;
+using ezs_test::load_error;
+using ezs_test::replace;
 
 namespace {
 const std::string kArm7 = EZS_ARM7_URDF;
@@ -39,34 +43,6 @@ double off_middle(const ArmModel& arm, const Joints& q) {
   return sum;
 }
 
-std::string text_of(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// The demo arm's URDF edited by `edit`, written to a temporary file.
-struct EditedArm {
-  std::string path;
-  template <class Edit>
-  EditedArm(const std::string& name, Edit edit)
-      : path((std::filesystem::temp_directory_path() / ("ezs_" + name + ".urdf")).string()) {
-    std::string urdf = text_of(EZS_ARM_URDF);
-    edit(urdf);
-    std::ofstream(path) << urdf;
-  }
-  ~EditedArm() { std::filesystem::remove(path); }
-  EditedArm(const EditedArm&) = delete;
-  EditedArm& operator=(const EditedArm&) = delete;
-};
-
-void replace(std::string& text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-}
-
 /// The demo arm on a 1 m rail along x: a world link, and a prismatic joint to the arm's base.
 void put_on_rail(std::string& urdf) {
   replace(urdf, "<link name=\"base_link\">",
@@ -75,14 +51,6 @@ void put_on_rail(std::string& urdf) {
           "<limit lower=\"-0.5\" upper=\"0.5\" effort=\"500\" velocity=\"0.5\"/></joint>\n<link name=\"base_link\">");
 }
 
-std::string load_error(const std::string& path) {
-  try {
-    (void)ArmModel::from_urdf(path);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
 }  // namespace
 
 TEST_CASE("a 7-joint arm: seven joints planned, and with the roll joint at 0 its links are the demo arm's") {
@@ -193,11 +161,12 @@ TEST_CASE("a prismatic joint along the chain is a linear axis: planned, in the J
   CHECK((world.tcp_pose().translation() - arm.fk(there).translation()).norm() < 0.01);
 }
 
-TEST_CASE("chains ezskiros does not plan for are refused, naming the URDF, the tip and the count") {
+TEST_CASE("chains ezskiros does not plan for are refused, naming the URDF, the tip's line and the count") {
   const EditedArm five("five_joints", [](std::string& urdf) {
     replace(urdf, "<joint name=\"wrist_3_joint\" type=\"revolute\">", "<joint name=\"wrist_3_joint\" type=\"fixed\">");
   });
-  CHECK(load_error(five.path) == five.path + ": the chain to 'tcp' has 5 revolute joints; ezskiros plans for 6 or 7");
+  CHECK(load_error(five.path) ==
+        five.path + ":94: error: the chain to 'tcp' has 5 revolute joints; ezskiros plans for 6 or 7");
   const EditedArm two_rails("two_rails", [](std::string& urdf) {
     put_on_rail(urdf);
     replace(urdf, "<link name=\"rail\"/>",
@@ -206,7 +175,8 @@ TEST_CASE("chains ezskiros does not plan for are refused, naming the URDF, the t
             "velocity=\"0.5\"/></joint>\n<link name=\"rail\"/>");
   });
   CHECK(load_error(two_rails.path) ==
-        two_rails.path + ": the chain to 'tcp' has 2 prismatic joints; ezskiros plans for at most one (a linear axis)");
+        two_rails.path +
+            ":98: error: the chain to 'tcp' has 2 prismatic joints; ezskiros plans for at most one (a linear axis)");
 }
 
 TEST_CASE("a turning joint off the chain to the tip named (a finger that rotates) is held fixed, with a warning") {

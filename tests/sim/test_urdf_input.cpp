@@ -10,11 +10,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "edited_arm.hpp"
 #include "ezskiros/planner/arm_model.hpp"
 #include "ezskiros/planner/urdf_resources.hpp"
 #include "ezskiros/sim/ode_collision_checker.hpp"
 
 using ezs::planner::ArmModel;
+using ezs_test::load_error;
 
 namespace {
 const std::string kRobots = EZS_ROBOTS_DIR;
@@ -24,14 +26,6 @@ bool have_robots() {
   if (std::filesystem::exists(kUr5)) return true;
   MESSAGE("../shared/robots is absent: skipped");
   return false;
-}
-std::string load_error(const std::string& path, const std::vector<std::string>& package_paths) {
-  try {
-    (void)ArmModel::from_urdf(path, "", package_paths);
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
 }
 }  // namespace
 
@@ -103,7 +97,7 @@ TEST_CASE("a collision mesh not on the package path is an error with the URDF's 
   if (!have_robots()) return;
   CHECK(load_error(kUr5, {}) ==
         kUr5 +
-            ":52: link 'base_link': collision mesh "
+            ":52: error: link 'base_link': collision mesh "
             "'package://example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl' not found (on the "
             "package path: --package-path DIR, ROS_PACKAGE_PATH)");
   ::setenv("ROS_PACKAGE_PATH", ("/nonexistent::" + kRobots + ":").c_str(), 1);
@@ -126,26 +120,33 @@ TEST_CASE("a URDF's lines past 65,535 are the lines written (libxml2 keeps 16 bi
   const std::string error = load_error(path, {});
   std::filesystem::remove(path);
   CHECK(error == path +
-                     ":70052: link 'base_link': collision mesh "
+                     ":70052: error: link 'base_link': collision mesh "
                      "'package://example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl' not found (on "
                      "the package path: --package-path DIR, ROS_PACKAGE_PATH)");
 }
 
-TEST_CASE("a URDF urdfdom refuses: the error says why, and urdfdom's log goes back to whoever had it") {
+TEST_CASE("a URDF urdfdom refuses: the error says why and where, and urdfdom's log goes back to whoever had it") {
   const auto refusal = [](const std::string& name, const std::string& text) {
     const std::string path = (std::filesystem::temp_directory_path() / name).string();
     std::ofstream(path) << text;
     const std::string error = load_error(path, {});
     std::filesystem::remove(path);
-    return error.substr(error.find(':') + 2);
+    return error.substr(path.size());
   };
   console_bridge::OutputHandler* const before = console_bridge::getOutputHandler();
-  CHECK(refusal("ezs_two_links.urdf", "<robot name=\"r\"><link name=\"a\"/><link name=\"a\"/></robot>") ==
-        "not a valid URDF robot description: link 'a' is not unique");
+  // urdfdom keeps no lines: the line is that of the element its message names (the second of one name).
+  CHECK(refusal("ezs_two_links.urdf", "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"a\"/>\n</robot>") ==
+        ":3: error: not a valid URDF robot description: link 'a' is not unique");
   CHECK(refusal("ezs_no_limits.urdf",
-                "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/><joint name=\"j\" type=\"revolute\">"
-                "<parent link=\"a\"/><child link=\"b\"/></joint></robot>") ==
-        "not a valid URDF robot description: Joint [j] is of type REVOLUTE but it does not specify limits");
+                "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"j\" type=\"revolute\">"
+                "<parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>") ==
+        ":4: error: not a valid URDF robot description: Joint [j] is of type REVOLUTE but it does not specify limits");
+  // A message that names no element of the file: the file alone.
+  CHECK(refusal("ezs_no_name.urdf", "<robot>\n<link name=\"a\"/>\n</robot>") ==
+        ": error: not a valid URDF robot description: No name given for the robot");
+  // Not XML: libxml2's line and reason, before urdfdom reads it.
+  CHECK(refusal("ezs_not_xml.urdf", "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\" <\n</robot>") ==
+        ":3: error: not well-formed XML: error parsing attribute name");
   CHECK(console_bridge::getOutputHandler() == before);
 }
 

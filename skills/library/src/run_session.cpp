@@ -51,7 +51,10 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   std::optional<planner::ArmModel> arm;
   try {
     arm = load_robot(l.scene ? with_scene_robot(options.robot, *l.scene, l.scene_file) : options.robot, err);
-  } catch (const std::runtime_error& e) {
+  } catch (const ontology::InputError& e) {  // the URDF's errors: "FILE:LINE: error: ...", on one line already
+    err << e.what() << "\n";
+    return outcome;
+  } catch (const std::runtime_error& e) {  // a mesh file's
     err << "error: " << ontology::one_line(e.what()) << "\n";
     return outcome;
   }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 
+#include "ezskiros/ontology/workcell_ranges.hpp"
 #include "ezskiros/runtime/frames.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/literals.hpp"
@@ -19,10 +20,11 @@ namespace {
 const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
 const std::string R = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#";
 
-// What the simulated workcell can hold (docs/troubleshooting.md#size-out-of-range and the sections after it).
-constexpr double kMinSize = 1e-4, kMaxSize = 100;      // metres: 0.1 mm to 100 m
-constexpr double kMinWeight = 1e-4, kMaxWeight = 1e4;  // kilograms: 0.1 g to 10 t
-constexpr double kMaxPosition = 1e4;                   // metres from the origin
+// What the simulated workcell can hold (docs/troubleshooting.md#size-out-of-range and the sections after it),
+// the same ranges as a URDF's.
+constexpr double kMinSize = ontology::workcell::min_size, kMaxSize = ontology::workcell::max_size;
+constexpr double kMinWeight = ontology::workcell::min_weight, kMaxWeight = ontology::workcell::max_weight;
+constexpr double kMaxPosition = ontology::workcell::max_position;
 
 /// A number as the simulation reads it (strtod), or nothing when the value is no number at all (that is
 /// literal-datatype's to report).

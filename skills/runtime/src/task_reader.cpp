@@ -18,22 +18,6 @@ namespace ezs::runtime {
 
 namespace {
 
-struct Errors {
-  std::string message;
-  int line = 0;
-};
-extern "C" void collect(void* ctx, xmlErrorPtr e) {
-  auto* errors = static_cast<Errors*>(ctx);
-  if (e == nullptr || e->level < XML_ERR_ERROR || !errors->message.empty()) return;
-  errors->message = e->message != nullptr ? e->message : "malformed XML";
-  while (!errors->message.empty() && (errors->message.back() == '\n' || errors->message.back() == ' '))
-    errors->message.pop_back();
-  errors->line = e->line;
-}
-extern "C" xmlParserInputPtr no_external(const char*, const char*, xmlParserCtxtPtr) {
-  return nullptr;
-}
-
 std::string str(const xmlChar* s) {
   return s == nullptr ? std::string() : reinterpret_cast<const char*>(s);
 }
@@ -164,30 +148,10 @@ Task read_task_text(const std::string& text, const std::string& name) {
   if (const auto at = text.find("<!ENTITY"); at != std::string::npos)
     throw ontology::InputError({name, line_at(text, at)},
                                "task files take no entity declarations (<!ENTITY ...>): write the values out");
-  Errors errors;
-  xmlSetStructuredErrorFunc(&errors, collect);
-  const xmlExternalEntityLoader previous = xmlGetExternalEntityLoader();
-  xmlSetExternalEntityLoader(no_external);
-  xmlDocPtr doc = nullptr;
-  if (text.size() < static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    doc = ontology::read_xml_memory(text, name, XML_PARSE_NONET | XML_PARSE_NOWARNING);
-  xmlSetExternalEntityLoader(previous);
-  xmlSetStructuredErrorFunc(nullptr, nullptr);
-  if (doc == nullptr || !errors.message.empty()) {
-    if (doc != nullptr) xmlFreeDoc(doc);
-    throw ontology::InputError({name, errors.line},
-                               "not well-formed XML: " + (errors.message.empty() ? "empty document" : errors.message));
-  }
-  try {
-    xmlNode* root = xmlDocGetRootElement(doc);
-    if (root == nullptr) throw ontology::InputError({name, 0}, "no root element");
-    Task t = Reader(name).task(root);
-    xmlFreeDoc(doc);
-    return t;
-  } catch (...) {
-    xmlFreeDoc(doc);
-    throw;
-  }
+  const ontology::XmlDocument doc = ontology::read_xml(text, name);
+  xmlNode* root = xmlDocGetRootElement(doc.get());
+  if (root == nullptr) throw ontology::InputError({name, 0}, "no root element");
+  return Reader(name).task(root);
 }
 
 Task read_task(const std::string& path) {

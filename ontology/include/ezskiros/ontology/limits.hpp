@@ -12,6 +12,12 @@ namespace ezs::ontology::limits {
 inline constexpr std::size_t input_bytes = std::size_t{64} << 20;
 /// A task file: a small tree of skills.
 inline constexpr std::size_t task_bytes = std::size_t{16} << 20;
+/// A robot description (URDF): the largest real ones, expanded from xacro, are a few hundred KB; meshes are files
+/// of their own.
+inline constexpr std::size_t urdf_bytes = std::size_t{16} << 20;
+/// Links in one robot description (real robots have tens to hundreds): each is in every forward kinematics the
+/// planner computes, and 140,000 links fixed to a base took a minute to plan the demo.
+inline constexpr std::size_t urdf_links = 10000;
 /// A run record read by `view` and `plot` (long runs are tens of MB).
 inline constexpr std::size_t record_bytes = std::size_t{256} << 20;
 /// An IRI: it names nothing a person wrote, and would become a megabyte-long C++ identifier.

@@ -8,19 +8,26 @@
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 
+#include <memory>
 #include <string>
 
 namespace ezs::ontology {
 
-/// Parses `text` as XML named `name` (libxml2's xmlReadMemory with `options`), noting each element's line where
-/// libxml2 cannot (xml_line). Null where libxml2 returns no document; its errors go where xmlReadMemory's go.
-xmlDocPtr read_xml_memory(const std::string& text, const std::string& name, int options);
+/// Frees a document read_xml returned.
+struct XmlDocFree {
+  void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
+};
+using XmlDocument = std::unique_ptr<xmlDoc, XmlDocFree>;
 
-/// The same for the file at `path` (xmlReadFile).
-xmlDocPtr read_xml_file(const std::string& path, int options);
+/// `text`, named `name`, as every XML reader of the project reads it (docs/hardening.md): libxml2 with
+/// XML_PARSE_NONET | XML_PARSE_NOWARNING and `options`, no external entity or DTD ever loaded (the entity
+/// loader refuses them all while it parses), each element's line noted where libxml2 cannot keep it (xml_line).
+/// Text that is not well-formed is an InputError with libxml2's first error and its line: "not well-formed XML:
+/// ...". Never null.
+XmlDocument read_xml(const std::string& text, const std::string& name, int options = 0);
 
-/// The line of element `n` of a document read_xml_memory or read_xml_file parsed: xmlGetLineNo's where it is
-/// exact, the one noted at parse time past line 65,534.
+/// The line of element `n` of a document read_xml parsed: xmlGetLineNo's where it is exact, the one noted at
+/// parse time past line 65,534.
 int xml_line(const xmlNode* n);
 
 }  // namespace ezs::ontology

@@ -73,10 +73,13 @@ class ArmModel {
 
   /// Reads the URDF `path`: the serial chain from its root to `tip` (empty: the tip of its longest serial chain,
   /// the most revolute joints, finger joints last), and the links hanging off that chain (the gripper's fingers).
-  /// Mesh files resolve on `package_paths` (urdf_resources.hpp). Throws std::runtime_error naming the file (and
-  /// the line, for a collision mesh that is not found) when it is not a serial arm of 6 or 7 revolute joints
-  /// (a prismatic joint along the chain is planned as one more joint); what is usable but incomplete (a visual
-  /// mesh not found, a turning finger joint held fixed) is in warnings().
+  /// Mesh files resolve on `package_paths` (urdf_resources.hpp). Throws ontology::InputError naming the file and
+  /// the line (urdf_lines.hpp) when the URDF is not XML or not one urdfdom reads, when a value of what the model
+  /// uses is outside what the planner and the simulation can take (urdf_values.hpp), when a collision mesh is not
+  /// found, or when it is not a serial arm of 6 or 7 revolute joints (a prismatic joint along the chain is
+  /// planned as one more joint); std::runtime_error naming a mesh file that cannot be read. What is usable but
+  /// incomplete (a visual mesh not found, a turning finger joint held fixed) is in warnings(). A joint axis that
+  /// is not of unit length is read as its direction.
   static ArmModel from_urdf(const std::string& path, const std::string& tip = "",
                             const std::vector<std::string>& package_paths = {});
 

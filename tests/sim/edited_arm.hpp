@@ -1,0 +1,56 @@
+// The demo arm's URDF (sim/data/ezs_ur5.urdf) edited one way for a test, and the error a URDF is refused with.
+#pragma once
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ezskiros/planner/arm_model.hpp"
+
+namespace ezs_test {
+
+inline std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// `text` with its first `from` replaced by `to` (a test whose edit finds nothing fails).
+inline void replace(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+}
+
+/// The demo arm's URDF edited by `edit`, written to a temporary file.
+struct EditedArm {
+  std::string path;
+  template <class Edit>
+  EditedArm(const std::string& name, Edit edit)
+      : path((std::filesystem::temp_directory_path() / ("ezs_" + name + ".urdf")).string()) {
+    std::string urdf = text_of(EZS_ARM_URDF);
+    edit(urdf);
+    std::ofstream(path) << urdf;
+  }
+  ~EditedArm() { std::filesystem::remove(path); }
+  EditedArm(const EditedArm&) = delete;
+  EditedArm& operator=(const EditedArm&) = delete;
+};
+
+/// What ArmModel::from_urdf refuses `path` with; empty when it reads it.
+inline std::string load_error(const std::string& path, const std::vector<std::string>& package_paths = {}) {
+  try {
+    (void)ezs::planner::ArmModel::from_urdf(path, "", package_paths);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace ezs_test
