@@ -2,6 +2,9 @@
 // hang or allocate without bound (the sanitizer run of the suite runs these too).
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -9,6 +12,7 @@
 #include "../command_runner.hpp"
 #include "../test_support.hpp"
 #include "ezskiros/app/gen_command.hpp"
+#include "ezskiros/ontology/input_file.hpp"
 #include "ezskiros/ontology/ontology_loader.hpp"
 
 #include <sstream>
@@ -122,6 +126,34 @@ TEST_CASE("a task file with entity declarations is refused before any expansion"
                         ":3: error: task files take no entity declarations (<!ENTITY ...>): write the values out")
                            .c_str(),
                        InputError);
+}
+
+TEST_CASE("inputs that are not files: a stream without end is read to its limit, a directory or a FIFO at once") {
+  // /dev/zero was read whole into memory (for ever); now it is read one byte past the limit, then refused.
+  CHECK_THROWS_WITH_AS((void)ezs::runtime::read_task("/dev/zero"),
+                       "/dev/zero: error: a file of more than 16777216 bytes; the limit is 16777216 "
+                       "(docs/hardening.md, \"Limits\")",
+                       InputError);
+  CHECK_THROWS_WITH_AS((void)read_input_file("/dev/urandom", 1000),
+                       "/dev/urandom: error: a file of more than 1000 bytes; the limit is 1000 (docs/hardening.md, "
+                       "\"Limits\")",
+                       InputError);
+  ezs_test::TempDir dir("not_files");
+  CHECK_THROWS_WITH_AS((void)ezs::runtime::read_task(dir.path.string()),
+                       (dir.path.string() + ": error: a directory, not a file").c_str(), InputError);
+  // A FIFO nothing writes to: opening it waited for a writer; now it reads as empty.
+  const std::string fifo = dir.file("fifo.xml");
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH_AS((void)ezs::runtime::read_task(fifo),
+                       (fifo + ":1: error: not well-formed XML: Document is empty").c_str(), InputError);
+  // A pipe with a writer is read as a file is (a shell's <(...)).
+  int ends[2];
+  REQUIRE(::pipe(ends) == 0);
+  const std::string task = "<task name=\"t\"><skill type=\"pick\"/></task>";
+  REQUIRE(::write(ends[1], task.data(), task.size()) == static_cast<ssize_t>(task.size()));
+  ::close(ends[1]);
+  CHECK(read_input_file("/dev/fd/" + std::to_string(ends[0]), 1000) == task);
+  ::close(ends[0]);
 }
 
 TEST_CASE("limits: files, scenes and headers past their documented size are refused, naming the limit") {
