@@ -74,7 +74,15 @@ std::optional<Shape> to_shape(const urdf::Collision& c, MeshFiles& files, const 
       const std::string key =
           *path + " " + std::to_string(scale.x()) + " " + std::to_string(scale.y()) + " " + std::to_string(scale.z());
       auto& mesh = files.loaded[key];
-      if (!mesh) mesh = std::make_shared<const TriangleMesh>(load_mesh(*path, scale));
+      // A mesh file's error names the file; the URDF's line says which link's reference it is.
+      if (!mesh) {
+        try {
+          mesh = std::make_shared<const TriangleMesh>(load_mesh(*path, scale));
+        } catch (const std::runtime_error& e) {
+          throw InputError({files.urdf, line},
+                           "link '" + link + "': collision mesh '" + me.filename + "': " + e.what());
+        }
+      }
       s.kind = Shape::Kind::mesh;
       s.mesh = mesh;
       s.size = mesh->max - mesh->min;
@@ -90,6 +98,27 @@ struct ChainScore {
   int revolute = 0, prismatic = 0, links = 0;
   [[nodiscard]] auto key() const { return std::tuple(revolute, -prismatic, links); }
 };
+
+/// urdfdom builds the tree from the joints without asking whether it is one: a joint whose parent is its own
+/// child, or joints round a loop, made every walk towards the root go round for ever (fuzz_urdf found it within
+/// seconds: tests/bad_inputs/fuzz/urdf_joint_child_of_itself.urdf). Each link is walked once: a walk stops at a
+/// link known to reach the root.
+void refuse_cycles(const urdf::ModelInterface& model, const UrdfLines& lines, const std::string& path) {
+  std::set<const urdf::Link*> rooted;
+  for (const auto& [name, link] : model.links_) {
+    std::vector<const urdf::Link*> walk;
+    std::set<const urdf::Link*> on_walk;
+    for (urdf::LinkConstSharedPtr l = link; l && !rooted.count(l.get()); l = l->getParent()) {
+      if (!on_walk.insert(l.get()).second) {
+        const std::string& joint = l->parent_joint->name;  // the joint that closes the loop
+        throw InputError({path, lines.joint(joint).joint}, "joint '" + joint + "': link '" + l->name +
+                                                               "' is its own ancestor (a URDF's joints form a tree)");
+      }
+      walk.push_back(l.get());
+    }
+    rooted.insert(walk.begin(), walk.end());
+  }
+}
 
 /// The leaf whose chain from the root has the most revolute joints, then the fewest prismatic ones (a finger is
 /// no tip), then the most links. Several equally long chains: tool0, else the first by name, and a warning
@@ -186,6 +215,7 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
   if (model->links_.size() > ontology::limits::urdf_links)
     throw InputError({path, lines.robot}, "a robot description of " + std::to_string(model->links_.size()) +
                                               " links; " + ontology::limits::limit_text(ontology::limits::urdf_links));
+  refuse_cycles(*model, lines, path);
   ArmModel arm;
   arm.source_ = path;
   for (const std::string& w : parser_log.warnings) arm.warnings_.push_back(path + ": " + w);

@@ -67,11 +67,13 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
   link_body_.assign(arm.links().size(), nullptr);
   for (std::size_t l = 0; l < arm.links().size(); ++l) {
     const planner::Link& link = arm.links()[l];
-    if (link.mass <= 0 && link.shapes.empty()) continue;
+    // A frame (no mass, no shapes) needs no body, unless a joint moves it: a hinge or a slider joins two bodies
+    // (a massless link between two revolute joints had none, and reading its joint made ODE abort).
+    if (link.mass <= 0 && link.shapes.empty() && link.arm_joint < 0 && link.finger < 0) continue;
     dBodyID b = dBodyCreate(world_);
     dMass m;
-    // A URDF may give a link with geometry no mass or a zero inertia (UR5's ee_link): ODE needs a positive
-    // definite one, so such a link gets that of a small solid.
+    // A URDF may give a link no mass or a zero inertia (UR5's ee_link, a massless link between two joints): ODE
+    // needs a positive definite one, so such a link gets that of a small solid.
     const double mass = std::max(link.mass, 0.01);
     const Eigen::Matrix3d inertia =
         Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(link.inertia).eigenvalues().minCoeff() > 1e-9

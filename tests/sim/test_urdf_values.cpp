@@ -10,6 +10,8 @@
 
 #include "edited_arm.hpp"
 #include "ezskiros/planner/arm_model.hpp"
+#include "ezskiros/planner/trajectory.hpp"
+#include "ezskiros/sim/sim_world.hpp"
 #include "workcell.hpp"
 
 using ezs::planner::ArmModel;
@@ -126,7 +128,7 @@ TEST_CASE("a joint axis not of unit length is read as its direction, as ROS's KD
   CHECK((scaled.fk(q).matrix() - unit.fk(q).matrix()).norm() < 1e-12);
 }
 
-TEST_CASE("collision meshes: a scale of 0, and a mesh over 100 m across as scaled, refused with the mesh's line") {
+TEST_CASE("collision meshes: a scale of 0, a mesh over 100 m across as scaled or one not usable, at the mesh's line") {
   const auto dir = std::filesystem::temp_directory_path();
   std::ofstream(dir / "ezs_triangle.stl") << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
                                              "vertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
@@ -137,7 +139,13 @@ TEST_CASE("collision meshes: a scale of 0, and a mesh over 100 m across as scale
   CHECK(refusal(cylinder, R"(<mesh filename="ezs_triangle.stl" scale="150 1 1"/>)") ==
         ":8: error: link 'base_link': collision mesh 'ezs_triangle.stl' is 150 m across as scaled: sizes are up to "
         "100 m (what the simulation holds)");
+  // A mesh file that cannot be used: its own error, at the line of the URDF's reference to it.
+  std::ofstream(dir / "ezs_nan.obj") << "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n";
+  CHECK(refusal(cylinder, R"(<mesh filename="ezs_nan.obj"/>)") ==
+        ":8: error: link 'base_link': collision mesh 'ezs_nan.obj': " + (dir / "ezs_nan.obj").string() +
+            ": vertex 1 of mesh 0 is not a finite point");
   std::filesystem::remove(dir / "ezs_triangle.stl");
+  std::filesystem::remove(dir / "ezs_nan.obj");
 }
 
 TEST_CASE("a robot description of more than 10,000 links is refused at its root element") {
@@ -157,4 +165,51 @@ TEST_CASE("a robot description of more than 10,000 links is refused at its root 
   CHECK(load_error(over.path) == over.path +
                                      ":5: error: a robot description of 10001 links; the limit is 10000 "
                                      "(docs/hardening.md, \"Limits\")");
+}
+
+TEST_CASE("joints that are no tree (a joint whose parent is its child, a loop) are refused at the joint closing it") {
+  // Every walk towards the root went round for ever (fuzz_urdf found it in seconds).
+  CHECK(refusal(R"(<parent link="wrist_1_link"/><child link="wrist_2_link"/>)",
+                R"(<parent link="wrist_2_link"/><child link="wrist_2_link"/>)") ==
+        ":46: error: joint 'wrist_2_joint': link 'wrist_2_link' is its own ancestor (a URDF's joints form a tree)");
+  const std::string found = EZS_BAD_INPUTS "/fuzz/urdf_joint_child_of_itself.urdf";
+  CHECK(load_error(found) ==
+        found +
+            ":55: error: joint 'wrist_2_joint': link 'wrist_2_link' is its own ancestor (a URDF's joints form a "
+            "tree)");
+  // Two links each the other's parent, away from the root: urdfdom reads them.
+  const EditedArm loop("loop", [](std::string& urdf) {
+    replace(urdf, "</robot>",
+            "<link name=\"a\"/><link name=\"b\"/>\n<joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/>"
+            "<child link=\"b\"/></joint>\n<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child "
+            "link=\"a\"/></joint>\n</robot>");
+  });
+  // The links are walked in name order: from a, whose parent b has a as its parent through ba.
+  CHECK(load_error(loop.path) ==
+        loop.path + ":97: error: joint 'ba': link 'a' is its own ancestor (a URDF's joints form a tree)");
+}
+
+TEST_CASE("a link a joint moves, without mass or shapes (between two joints), gets a body: the joint is simulated") {
+  // The simulation made bodies only for links with mass or shapes, so this joint had no ODE joint, and reading
+  // its angle made ODE abort (fuzz_urdf: tests/bad_inputs/fuzz/urdf_moving_link_without_body.urdf).
+  const auto drive = [](const std::string& path) {
+    const ArmModel arm = ArmModel::from_urdf(path);
+    const auto start = ezs_test::home();
+    auto there = start;
+    there[3] += 0.2;
+    ezs::sim::SimWorld world(arm, {}, start);
+    world.follow(ezs::planner::Trajectory({start, there}, arm.limits()));
+    world.run_until_idle(5.0);
+    return world.joints();
+  };
+  const EditedArm bare("bare_wrist", [](std::string& urdf) {
+    replace(
+        urdf,
+        R"(<inertial><mass value="1.219"/><inertia ixx="0.0026" iyy="0.0026" izz="0.0022" ixy="0" ixz="0" iyz="0"/></inertial>
+    <collision><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.035" length="0.05"/></geometry></collision>)",
+        "");
+  });
+  const auto q = drive(bare.path);
+  CHECK(std::abs(q[3] - (ezs_test::home()[3] + 0.2)) < 0.01);
+  (void)drive(EZS_BAD_INPUTS "/fuzz/urdf_moving_link_without_body.urdf");
 }
