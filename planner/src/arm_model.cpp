@@ -351,8 +351,29 @@ Jacobian ArmModel::jacobian(const Joints& q) const {
   return jac;
 }
 
+Eigen::Matrix3d ArmModel::flange_mounting() const {
+  // The last revolute joint towards the tip turns the flange about its normal, on every serial arm ezskiros
+  // plans for; out of the arm is the side of that joint the tip is on.
+  int joint = tip_;
+  while (joint >= 0 && !(links_[static_cast<std::size_t>(joint)].arm_joint >= 0 &&
+                         !links_[static_cast<std::size_t>(joint)].prismatic))
+    joint = links_[static_cast<std::size_t>(joint)].parent;
+  if (joint < 0) return Eigen::Matrix3d::Identity();
+  const auto frames = link_frames(zero());
+  const Eigen::Isometry3d& tip = frames[static_cast<std::size_t>(tip_)];
+  const Eigen::Isometry3d& at = frames[static_cast<std::size_t>(joint)];
+  Eigen::Vector3d out = tip.linear().transpose() * (at.linear() * links_[static_cast<std::size_t>(joint)].axis);
+  if ((at.linear() * links_[static_cast<std::size_t>(joint)].axis).dot(tip.translation() - at.translation()) < 0)
+    out = -out;
+  // Along one of the tip frame's axes (tool0's z, ee_link's x): that axis exactly, so tool0 mounts unturned.
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(std::abs(out[i]) - 1) < 1e-6) out = Eigen::Vector3d::Unit(i) * (out[i] > 0 ? 1 : -1);
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), out).toRotationMatrix();
+}
+
 void ArmModel::mount_parallel_gripper() {
   const int mount = tip_;
+  const Eigen::Matrix3d mounting = flange_mounting();
   auto box = [](double x, double y, double z, const Eigen::Vector3d& at) {
     Shape s;
     s.kind = Shape::Kind::box;
@@ -371,6 +392,7 @@ void ArmModel::mount_parallel_gripper() {
     return links_.back();
   };
   Link& palm = add("ezs_gripper_palm", Eigen::Vector3d::Zero(), 0.3);
+  palm.origin.linear() = mounting;
   palm.com = {0, 0, 0.02};
   palm.shapes.push_back(box(0.10, 0.04, 0.04, {0, 0, 0.02}));
   const int palm_index = static_cast<int>(links_.size()) - 1;

@@ -93,6 +93,25 @@ TEST_CASE("the UR5's meshes are what the planner's checker collides: a box insid
   CHECK_FALSE(miss.in_collision(q));
 }
 
+TEST_CASE("the gripper mounts out of the flange on any tip frame: ee_link (x out) as tool0 (z out)") {
+  if (!have_robots()) return;
+  ArmModel on_tool0 = ArmModel::from_urdf(kUr5, "tool0", {kRobots});
+  ArmModel on_ee_link = ArmModel::from_urdf(kUr5, "ee_link", {kRobots});
+  CHECK(on_tool0.flange_mounting() == Eigen::Matrix3d::Identity());  // z out of the flange: unturned
+  CHECK(on_ee_link.flange_mounting().col(2).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
+  on_tool0.mount_parallel_gripper();
+  on_ee_link.mount_parallel_gripper();
+  ezs::planner::Joints q(6);
+  q << 0.3, -1.2, 1.4, -1.8, -1.57, 0.2;
+  // The two frames are one point of the flange: the tool centre point is where it is on tool0, 8 cm out, and
+  // the gripper approaches along the same axis.
+  CHECK((on_ee_link.fk(q).translation() - on_tool0.fk(q).translation()).norm() < 1e-9);
+  CHECK((on_ee_link.fk(q).linear().col(2) - on_tool0.fk(q).linear().col(2)).norm() < 1e-9);
+  // Along ee_link's z the fingers pointed sideways, into the wrist: "ezs_finger_right touches wrist_2_link".
+  const ezs::sim::OdeCollisionChecker checker(on_ee_link, {});
+  CHECK_FALSE(checker.in_collision(q));
+}
+
 TEST_CASE("a collision mesh not on the package path is an error with the URDF's line, ROS_PACKAGE_PATH is read") {
   if (!have_robots()) return;
   CHECK(load_error(kUr5, {}) ==

@@ -91,10 +91,15 @@ class ArmModel {
   [[nodiscard]] int dof() const { return static_cast<int>(limits_.size()); }
   /// All joints at 0.
   [[nodiscard]] Joints zero() const { return Joints::Zero(dof()); }
-  /// For an arm without finger joints: mounts the demo arm's parallel gripper at the tip, along the tip frame's z
-  /// axis (ROS-Industrial's tool0 convention: z out of the flange). A 10 x 4 x 4 cm palm; two 1 x 2 x 5 cm
-  /// fingers 6.5 cm out, each opening 0 to 4 cm; the tool centre point 8 cm out, which becomes the tip.
+  /// For an arm without finger joints: mounts the demo arm's parallel gripper at the tip, pointing out of the
+  /// flange (flange_mounting). A 10 x 4 x 4 cm palm; two 1 x 2 x 5 cm fingers 6.5 cm out, each opening 0 to 4 cm;
+  /// the tool centre point 8 cm out, which becomes the tip.
   void mount_parallel_gripper();
+  /// How a tool mounts on the tip: the rotation from the tip frame to one whose z is out of the flange, the axis
+  /// of the chain's last revolute joint on the side the tip is. ROS-Industrial's tool0 has z out of the flange
+  /// (the identity), its ee_link x (a quarter turn): a gripper mounted along the tip's z on ee_link pointed
+  /// sideways and started in collision with the wrist.
+  [[nodiscard]] Eigen::Matrix3d flange_mounting() const;
   /// Every collision mesh becomes its convex hull (each distinct mesh hulled once): fewer, larger contacts and
   /// faster checks, at the price of filling concave parts (docs/sim-planner.md measures both).
   void use_convex_hulls();
