@@ -203,6 +203,10 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
   // the model.
   const std::string text = ontology::read_input_file(path, ontology::limits::urdf_bytes);
   const UrdfLines lines = read_urdf_lines(text, path);
+  if (!lines.xacro.empty())
+    throw InputError({path, lines.xacro_line},
+                     "a xacro file (" + lines.xacro + "), not a URDF yet: expand it first (xacro " +
+                         std::filesystem::path(path).filename().string() + " > robot.urdf, ROS's xacro package)");
   UrdfParserLog parser_log;
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   if (!model) {

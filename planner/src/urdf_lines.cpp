@@ -40,6 +40,29 @@ void collect_meshes(const xmlNode* n, const std::string& link, bool collision, s
   }
 }
 
+/// The first of xacro's elements or expressions under `n`, in document order.
+void find_xacro(const xmlNode* n, UrdfLines& lines) {
+  for (const xmlNode* c = n; c != nullptr && lines.xacro.empty(); c = c->next) {
+    if (c->type != XML_ELEMENT_NODE) continue;
+    const std::string name = reinterpret_cast<const char*>(c->name);
+    if (c->ns != nullptr && ((c->ns->href != nullptr && xmlStrstr(c->ns->href, BAD_CAST "wiki/xacro") != nullptr) ||
+                             (c->ns->prefix != nullptr && xmlStrcmp(c->ns->prefix, BAD_CAST "xacro") == 0))) {
+      lines.xacro = "<xacro:" + name + ">";
+      lines.xacro_line = xml_line(c);
+      return;
+    }
+    for (const xmlAttr* a = c->properties; a != nullptr; a = a->next) {
+      const std::string value = attribute(c, reinterpret_cast<const char*>(a->name));
+      if (value.find("${") != std::string::npos || value.find("$(") != std::string::npos) {
+        lines.xacro = name + " " + reinterpret_cast<const char*>(a->name) + "=\"" + value + "\"";
+        lines.xacro_line = xml_line(c);
+        return;
+      }
+    }
+    find_xacro(c->children, lines);
+  }
+}
+
 UrdfLinkLines link_lines(const xmlNode* link) {
   UrdfLinkLines l;
   l.link = l.mass = l.inertia = l.inertial_origin = xml_line(link);
@@ -117,6 +140,7 @@ UrdfLines read_urdf_lines(const std::string& text, const std::string& path) {
     if (named(c, "joint")) lines.joints[attribute(c, "name")] = joint_lines(c);
   }
   collect_meshes(root, "", false, lines.meshes);
+  find_xacro(root, lines);
   return lines;
 }
 

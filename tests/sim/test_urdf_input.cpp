@@ -169,6 +169,25 @@ TEST_CASE("a URDF urdfdom refuses: the error says why and where, and urdfdom's l
   CHECK(console_bridge::getOutputHandler() == before);
 }
 
+TEST_CASE("a xacro file is named as one, at its first element or expression of xacro's, with how to expand it") {
+  const auto refusal = [](const std::string& text) {
+    const std::string path = (std::filesystem::temp_directory_path() / "ezs_arm.urdf.xacro").string();
+    std::ofstream(path) << text;
+    const std::string error = load_error(path);
+    std::filesystem::remove(path);
+    return error.substr(path.size());
+  };
+  // urdfdom read it as a URDF and said "child link [${prefix}base_link] of joint [world_joint] not found".
+  CHECK(refusal("<robot xmlns:xacro=\"http://www.ros.org/wiki/xacro\" name=\"ur5\">\n<link name=\"world\"/>\n"
+                "<xacro:include filename=\"$(find ur_description)/urdf/ur5.urdf.xacro\"/>\n</robot>") ==
+        ":3: error: a xacro file (<xacro:include>), not a URDF yet: expand it first (xacro ezs_arm.urdf.xacro > "
+        "robot.urdf, ROS's xacro package)");
+  CHECK(refusal("<robot name=\"r\">\n<link name=\"a\"/>\n<joint name=\"j\" type=\"fixed\">\n"
+                "<origin rpy=\"0 ${pi/2} 0\"/><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>") ==
+        ":4: error: a xacro file (origin rpy=\"0 ${pi/2} 0\"), not a URDF yet: expand it first (xacro "
+        "ezs_arm.urdf.xacro > robot.urdf, ROS's xacro package)");
+}
+
 TEST_CASE("resources: package://, file:// and relative paths, no climbing out of a package") {
   if (!have_robots()) return;
   const std::string stl = "example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl";

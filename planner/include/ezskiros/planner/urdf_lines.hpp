@@ -39,6 +39,10 @@ struct UrdfLines {
   std::map<std::string, UrdfLinkLines> links;
   std::map<std::string, UrdfJointLines> joints;
   std::vector<UrdfMesh> meshes;  // every mesh reference, collision and visual, in the order written
+  /// The first thing of xacro's (an element in its namespace, a ${...} or $(...) in an attribute), and its line:
+  /// a xacro file is what a ROS package holds, and it is a URDF only once expanded.
+  std::string xacro;
+  int xacro_line = 0;
 
   /// The lines of the link or joint `name`; the robot's line for a name not written.
   [[nodiscard]] UrdfLinkLines link(const std::string& name) const;
