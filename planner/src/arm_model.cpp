@@ -103,15 +103,19 @@ struct ChainScore {
 /// child, or joints round a loop, made every walk towards the root go round for ever (fuzz_urdf found it within
 /// seconds: tests/bad_inputs/fuzz/urdf_joint_child_of_itself.urdf). Each link is walked once: a walk stops at a
 /// link known to reach the root.
-void refuse_cycles(const urdf::ModelInterface& model, const UrdfLines& lines, const std::string& path) {
+/// urdfdom's links own their children (shared_ptr) and see their parent weakly, so the links of a loop own each
+/// other: before the refusal, every link lets go of its children, or the model would leak (LeakSanitizer).
+void refuse_cycles(urdf::ModelInterface& model, const UrdfLines& lines, const std::string& path) {
   std::set<const urdf::Link*> rooted;
   for (const auto& [name, link] : model.links_) {
     std::vector<const urdf::Link*> walk;
     std::set<const urdf::Link*> on_walk;
     for (urdf::LinkConstSharedPtr l = link; l && !rooted.count(l.get()); l = l->getParent()) {
       if (!on_walk.insert(l.get()).second) {
-        const std::string& joint = l->parent_joint->name;  // the joint that closes the loop
-        throw InputError({path, lines.joint(joint).joint}, "joint '" + joint + "': link '" + l->name +
+        const std::string joint = l->parent_joint->name;  // the joint that closes the loop
+        const std::string ancestor = l->name;
+        for (const auto& [other, owner] : model.links_) owner->child_links.clear();
+        throw InputError({path, lines.joint(joint).joint}, "joint '" + joint + "': link '" + ancestor +
                                                                "' is its own ancestor (a URDF's joints form a tree)");
       }
       walk.push_back(l.get());
