@@ -90,9 +90,21 @@ UrdfLinkLines link_lines(const xmlNode* link) {
   return l;
 }
 
+/// The `link` attribute of `n`'s first child element called `name`.
+std::string child_link(const xmlNode* n, const char* name) {
+  for (const xmlNode* c = n->children; c != nullptr; c = c->next)
+    if (named(c, name)) return attribute(c, "link");
+  return {};
+}
+
 UrdfJointLines joint_lines(const xmlNode* joint) {
   const int at = xml_line(joint);
-  return {at, child_line(joint, "origin", at), child_line(joint, "axis", at), child_line(joint, "limit", at)};
+  return {at,
+          child_line(joint, "origin", at),
+          child_line(joint, "axis", at),
+          child_line(joint, "limit", at),
+          child_link(joint, "parent"),
+          child_link(joint, "child")};
 }
 
 /// The names quoted in `message`, in order: 'a' and [a], as urdfdom writes them.
@@ -118,7 +130,7 @@ UrdfLinkLines UrdfLines::link(const std::string& name) const {
 
 UrdfJointLines UrdfLines::joint(const std::string& name) const {
   if (const auto it = joints.find(name); it != joints.end()) return it->second;
-  return {robot, robot, robot, robot};
+  return {robot, robot, robot, robot, {}, {}};
 }
 
 int UrdfLines::named_in(const std::string& message) const {

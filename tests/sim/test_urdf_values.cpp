@@ -184,6 +184,15 @@ TEST_CASE("joints that are no tree (a joint whose parent is its child, a loop) a
             "<child link=\"b\"/></joint>\n<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child "
             "link=\"a\"/></joint>\n</robot>");
   });
+  // A link the child of two joints: refused before urdfdom builds anything.
+  const EditedArm two_parents("two_parents", [](std::string& urdf) {
+    replace(urdf, "</robot>",
+            "<joint name=\"extra\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"wrist_3_link\"/>"
+            "</joint>\n</robot>");
+  });
+  CHECK(load_error(two_parents.path) == two_parents.path +
+                                            ":95: error: link 'wrist_3_link' is the child of joints 'wrist_3_joint' "
+                                            "and 'extra' (a link has one parent joint)");
   // The links are walked in name order: from a, whose parent b has a as its parent through ba.
   CHECK(load_error(loop.path) ==
         loop.path + ":97: error: joint 'ba': link 'a' is its own ancestor (a URDF's joints form a tree)");
@@ -192,9 +201,10 @@ TEST_CASE("joints that are no tree (a joint whose parent is its child, a loop) a
 TEST_CASE("a link a joint moves, without mass or shapes (between two joints), gets a body: the joint is simulated") {
   // The simulation made bodies only for links with mass or shapes, so this joint had no ODE joint, and reading
   // its angle made ODE abort (fuzz_urdf: tests/bad_inputs/fuzz/urdf_moving_link_without_body.urdf).
-  const auto drive = [](const std::string& path) {
+  // From `start` (all joints at 0 where it is empty), wrist 1 turned by 0.2 rad.
+  const auto drive = [](const std::string& path, ezs::planner::Joints start) {
     const ArmModel arm = ArmModel::from_urdf(path);
-    const auto start = ezs_test::home();
+    if (start.size() == 0) start = arm.zero();
     auto there = start;
     there[3] += 0.2;
     ezs::sim::SimWorld world(arm, {}, start);
@@ -209,7 +219,7 @@ TEST_CASE("a link a joint moves, without mass or shapes (between two joints), ge
     <collision><origin xyz="0 0 0.05"/><geometry><cylinder radius="0.035" length="0.05"/></geometry></collision>)",
         "");
   });
-  const auto q = drive(bare.path);
+  const auto q = drive(bare.path, ezs_test::home());
   CHECK(std::abs(q[3] - (ezs_test::home()[3] + 0.2)) < 0.01);
-  (void)drive(EZS_BAD_INPUTS "/fuzz/urdf_moving_link_without_body.urdf");
+  CHECK(drive(EZS_BAD_INPUTS "/fuzz/urdf_moving_link_without_body.urdf", {}).size() == 7);
 }
