@@ -94,6 +94,10 @@ ARM=sim/data/ezs_ur5.urdf
   awk -v n="$(( 10000 - $(grep -c '<link ' $ARM) ))" 'BEGIN { for (i = 0; i < n; i++)
     printf "<link name=\"x%d\"/><joint name=\"xj%d\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"x%d\"/></joint>\n", i, i, i }'
   printf '</robot>\n'; } > "$WORK/links.urdf"
+# One of 500 collision shapes (the shape limit): the demo arm with its base's cylinder replaced by small boxes.
+{ awk -v n="$(( 500 - $(grep -c '<collision>' $ARM) + 1 ))" '!done && /<collision>/ { for (i = 0; i < n; i++)
+      printf "    <collision><origin xyz=\"%g 0 -0.2\"/><geometry><box size=\"0.01 0.01 0.01\"/></geometry></collision>\n", (i % 100) * 0.001
+    done = 1; next } { print }' $ARM; } > "$WORK/shapes.urdf"
 mkdir -p "$WORK/gen"
 "$APP" gen --owl "$WORK/classes.ttl" --out "$WORK/gen" --name classes --quiet
 "$APP" gen --owl "$WORK/chain.ttl" --out "$WORK/gen" --name chain --quiet
@@ -121,6 +125,8 @@ rows=$(
     "$APP" run --quiet --scene $DEMO/workcell.turtle --task $TASK --robot "$WORK/big.urdf"
   measure "URDF of 10,000 links (the demo arm and links fixed to its base), the demo's \`ezskiros run\`" "10,000 links" \
     "$APP" run --quiet --scene $DEMO/workcell.turtle --task $TASK --robot "$WORK/links.urdf"
+  measure "URDF of 500 collision shapes (the demo arm's base as small boxes), the demo's \`ezskiros run\`" "500 shapes" \
+    "$APP" run --quiet --scene $DEMO/workcell.turtle --task $TASK --robot "$WORK/shapes.urdf"
   measure "ontology of 20,000 classes, \`ezskiros gen\`" "20,000 classes and properties" \
     "$APP" gen --owl "$WORK/classes.ttl" --out "$WORK/gen" --name classes --quiet
   measure "its header, \`g++ -fsyntax-only\`" "20,000 classes and properties" \

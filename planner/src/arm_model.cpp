@@ -223,6 +223,11 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
                      "a xacro file (" + lines.xacro + "), not a URDF yet: expand it first (xacro " +
                          std::filesystem::path(path).filename().string() + " > robot.urdf, ROS's xacro package)");
   refuse_no_tree(lines, path);
+  std::size_t shapes = 0;
+  for (const auto& [name, link] : lines.links) shapes += link.collisions.size();
+  if (shapes > ontology::limits::urdf_collision_shapes)
+    throw InputError({path, lines.robot}, "a robot description of " + std::to_string(shapes) + " collision shapes; " +
+                                              ontology::limits::limit_text(ontology::limits::urdf_collision_shapes));
   UrdfParserLog parser_log;
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   if (!model) {

@@ -223,3 +223,24 @@ TEST_CASE("a link a joint moves, without mass or shapes (between two joints), ge
   CHECK(std::abs(q[3] - (ezs_test::home()[3] + 0.2)) < 0.01);
   CHECK(drive(EZS_BAD_INPUTS "/fuzz/urdf_moving_link_without_body.urdf", {}).size() == 7);
 }
+
+TEST_CASE("a robot description of more than 500 collision shapes is refused at its root element") {
+  // The demo arm has 10; its base's cylinder becomes `boxes` boxes.
+  const auto with_boxes = [](int boxes) {
+    return [boxes](std::string& urdf) {
+      std::string collisions;
+      for (int i = 0; i < boxes; ++i)
+        collisions += R"(<collision><geometry><box size="0.01 0.01 0.01"/></geometry></collision>)";
+      replace(
+          urdf,
+          R"(<collision><origin xyz="0 0 0.04"/><geometry><cylinder radius="0.075" length="0.08"/></geometry></collision>)",
+          collisions);
+    };
+  };
+  const EditedArm at_limit("shapes_at_limit", with_boxes(491));
+  CHECK(load_error(at_limit.path).empty());
+  const EditedArm over("shapes_over_limit", with_boxes(492));
+  CHECK(load_error(over.path) == over.path +
+                                     ":5: error: a robot description of 501 collision shapes; the limit is 500 "
+                                     "(docs/hardening.md, \"Limits\")");
+}

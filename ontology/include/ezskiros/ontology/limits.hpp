@@ -18,6 +18,9 @@ inline constexpr std::size_t urdf_bytes = std::size_t{16} << 20;
 /// Links in one robot description (real robots have tens to hundreds): each is in every forward kinematics the
 /// planner computes, and 140,000 links fixed to a base took a minute to plan the demo.
 inline constexpr std::size_t urdf_links = 10000;
+/// Collision shapes in one robot description (an arm has one to a few per link): the simulation tests every
+/// pair of them each step, and 3,000 boxes on one link took the demo 72 s (1,000: 21 s).
+inline constexpr std::size_t urdf_collision_shapes = 500;
 /// A run record read by `view` and `plot` (long runs are tens of MB).
 inline constexpr std::size_t record_bytes = std::size_t{256} << 20;
 /// An IRI: it names nothing a person wrote, and would become a megabyte-long C++ identifier.
