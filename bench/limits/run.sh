@@ -85,11 +85,14 @@ per_level=$(( (16 * 1024 * 1024 - 4096) / pair / levels ))  # the tags of the le
       printf "e:F%d a owl:Class ; rdfs:subClassOf e:R0", k
       for (i = 1; i < 1000; i++) printf ", e:R%d", i
       printf " .\n" } }'; } > "$WORK/fan.ttl"
-# A URDF of 16 MiB (the file limit): the demo arm and one 16 MB comment; and one of 10,000 links (the link limit):
+# A URDF of 16 MiB (the file limit): the demo arm and 16 MB of comments; and one of 10,000 links (the link limit):
 # the demo arm and links fixed to its base, each in every forward kinematics the planner computes.
 ARM=sim/data/ezs_ur5.urdf
-{ sed '$d' $ARM; printf '<!-- '
-  head -c $((16 * 1024 * 1024 - 100 - $(wc -c < $ARM))) /dev/zero | tr '\0' 'x'; printf ' -->\n</robot>\n'; } > "$WORK/big.urdf"
+# (Comments of 1 KB: libxml2 refuses a single comment over 10 MB.)
+{ sed '$d' $ARM
+  awk -v n="$(( (16 * 1024 * 1024 - 100 - $(wc -c < $ARM)) / 1024 ))" 'BEGIN { c = sprintf("%1014s", ""); gsub(/ /, "x", c)
+    for (i = 0; i < n; i++) printf "<!-- %s -->\n", c }'
+  printf '</robot>\n'; } > "$WORK/big.urdf"
 { sed '$d' $ARM
   awk -v n="$(( 10000 - $(grep -c '<link ' $ARM) ))" 'BEGIN { for (i = 0; i < n; i++)
     printf "<link name=\"x%d\"/><joint name=\"xj%d\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"x%d\"/></joint>\n", i, i, i }'
@@ -121,7 +124,7 @@ rows=$(
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/many_skills.xml"
   measure "task file of 16 MiB, $((per_level * levels * 2)) skills in sequences nested $((levels * 2 + 1)) deep, \`ezskiros check\`" "16 MiB, 64 levels" \
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/nested_skills.xml"
-  measure "URDF of 16 MiB (the demo arm and one 16 MB comment), the demo's \`ezskiros run\`" "16 MiB" \
+  measure "URDF of 16 MiB (the demo arm and 16 MB of comments), the demo's \`ezskiros run\`" "16 MiB" \
     "$APP" run --quiet --scene $DEMO/workcell.turtle --task $TASK --robot "$WORK/big.urdf"
   measure "URDF of 10,000 links (the demo arm and links fixed to its base), the demo's \`ezskiros run\`" "10,000 links" \
     "$APP" run --quiet --scene $DEMO/workcell.turtle --task $TASK --robot "$WORK/links.urdf"
