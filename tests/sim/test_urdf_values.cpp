@@ -28,6 +28,15 @@ std::string refusal(const std::string& from, const std::string& to) {
   return error.rfind(arm.path, 0) == 0 ? error.substr(arm.path.size()) : error;
 }
 
+/// The demo arm edited by `at_limit` is read; edited by `past_limit`, refused with `refusal` after its file's name.
+template <class Edit>
+void check_limit(const std::string& name, const Edit& at_limit, const Edit& past_limit, const std::string& refusal) {
+  const EditedArm at(name + "_at_limit", at_limit);
+  CHECK(load_error(at.path).empty());
+  const EditedArm past(name + "_past_limit", past_limit);
+  CHECK(load_error(past.path) == past.path + refusal);
+}
+
 const std::string kPanLimit = R"(<limit lower="-3.14159" upper="3.14159" effort="150" velocity="3.15"/>)";
 
 }  // namespace
@@ -159,12 +168,8 @@ TEST_CASE("a robot description of more than 10,000 links is refused at its root 
     };
   };
   // The demo arm has 11 links: 9,989 more are at the limit, and read.
-  const EditedArm at_limit("links_at_limit", with_links(9989));
-  CHECK(load_error(at_limit.path).empty());
-  const EditedArm over("links_over_limit", with_links(9990));
-  CHECK(load_error(over.path) == over.path +
-                                     ":5: error: a robot description of 10001 links; the limit is 10000 "
-                                     "(docs/hardening.md, \"Limits\")");
+  check_limit("links", with_links(9989), with_links(9990),
+              ":5: error: a robot description of 10001 links; the limit is 10000 (docs/hardening.md, \"Limits\")");
 }
 
 TEST_CASE("joints that are no tree (a joint whose parent is its child, a loop) are refused at the joint closing it") {
@@ -237,10 +242,7 @@ TEST_CASE("a robot description of more than 500 collision shapes is refused at i
           collisions);
     };
   };
-  const EditedArm at_limit("shapes_at_limit", with_boxes(491));
-  CHECK(load_error(at_limit.path).empty());
-  const EditedArm over("shapes_over_limit", with_boxes(492));
-  CHECK(load_error(over.path) == over.path +
-                                     ":5: error: a robot description of 501 collision shapes; the limit is 500 "
-                                     "(docs/hardening.md, \"Limits\")");
+  check_limit("shapes", with_boxes(491), with_boxes(492),
+              ":5: error: a robot description of 501 collision shapes; the limit is 500 (docs/hardening.md, "
+              "\"Limits\")");
 }

@@ -31,7 +31,7 @@ struct UrdfLinkLines {
 /// The lines of one <joint>'s parts; each is the joint's own line where the part is not written.
 struct UrdfJointLines {
   int joint = 0, origin = 0, axis = 0, limit = 0;
-  /// The links it joins, as written: the tree is checked before urdfdom builds it (arm_model.cpp).
+  /// The links it joins, as written: the tree is checked before urdfdom builds it (urdf_as_written.cpp).
   std::string parent, child;
 };
 
