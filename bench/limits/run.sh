@@ -39,9 +39,13 @@ repeat() {  # repeat TEXT COUNT: TEXT, COUNT times, no newline
 # Turtle nested 128 deep (the nesting limit).
 { cat $DEMO/workcell.turtle; printf 'skiros:Product-9 skiros:hasA '
   repeat '[ skiros:hasA ' 127; printf '[]'; repeat ' ]' 127; printf ' .\n'; } > "$WORK/deep.turtle"
-# A task file of 16 MiB (the task limit): the demo task with a 16 MB comment.
-{ printf '<!-- '; head -c $((16 * 1024 * 1024 - 200 - $(wc -c < $TASK))) /dev/zero | tr '\0' 'x'; printf ' -->\n'
-  sed '1{/^<?xml/d}' $TASK; } > "$WORK/big_task.xml"
+# comments WIDTH COUNT: COUNT comment lines of WIDTH + 10 bytes each (libxml2 refuses one comment over 10 MB, so
+# a file is made large with many).
+comments() {
+  awk -v w="$1" -v n="$2" 'BEGIN { c = sprintf("%" w "s", ""); gsub(/ /, "x", c); for (i = 0; i < n; i++) printf "<!-- %s -->\n", c }'
+}
+# A task file of 16 MiB (the task limit): the demo task after 16 MB of comments.
+{ comments 1014 $(( (16 * 1024 * 1024 - 200 - $(wc -c < $TASK)) / 1024 )); sed '1{/^<?xml/d}' $TASK; } > "$WORK/big_task.xml"
 # A task file of 16 MiB of skills: the demo's pick and place lines, one after another in one sequence_star, as
 # many as fit (the launch checks read every skill; the comment above, none).
 PICK='<skill type="pick" Object="skiros:Product-9" Gripper="rparts:GripperEffector-5"/>'
@@ -88,11 +92,8 @@ per_level=$(( (16 * 1024 * 1024 - 4096) / pair / levels ))  # the tags of the le
 # A URDF of 16 MiB (the file limit): the demo arm and 16 MB of comments; and one of 10,000 links (the link limit):
 # the demo arm and links fixed to its base, each in every forward kinematics the planner computes.
 ARM=sim/data/ezs_ur5.urdf
-# (Comments of 1 KB: libxml2 refuses a single comment over 10 MB.)
-{ sed '$d' $ARM
-  awk -v n="$(( (16 * 1024 * 1024 - 100 - $(wc -c < $ARM)) / 1024 ))" 'BEGIN { c = sprintf("%1014s", ""); gsub(/ /, "x", c)
-    for (i = 0; i < n; i++) printf "<!-- %s -->\n", c }'
-  printf '</robot>\n'; } > "$WORK/big.urdf"
+{ sed '$d' $ARM; comments 1014 $(( (16 * 1024 * 1024 - 100 - $(wc -c < $ARM)) / 1024 )); printf '</robot>\n'; } \
+  > "$WORK/big.urdf"
 { sed '$d' $ARM
   awk -v n="$(( 10000 - $(grep -c '<link ' $ARM) ))" 'BEGIN { for (i = 0; i < n; i++)
     printf "<link name=\"x%d\"/><joint name=\"xj%d\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"x%d\"/></joint>\n", i, i, i }'
@@ -118,7 +119,7 @@ rows=$(
     "$APP" check --scene "$WORK/many.turtle" --task $TASK
   measure "Turtle nested 128 deep, \`ezskiros check\`" "128 levels" \
     "$APP" check --scene "$WORK/deep.turtle" --task $TASK
-  measure "task file of 16 MiB (one 16 MB comment), \`ezskiros check\`" "16 MiB" \
+  measure "task file of 16 MiB (16 MB of comments), \`ezskiros check\`" "16 MiB" \
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/big_task.xml"
   measure "task file of 16 MiB, $((pairs * 2)) skills in one sequence_star, \`ezskiros check\`" "16 MiB" \
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/many_skills.xml"
