@@ -2,6 +2,7 @@
 #pragma once
 
 #include <doctest/doctest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -28,12 +29,14 @@ inline void replace(std::string& text, const std::string& from, const std::strin
   text.replace(at, from.size(), to);
 }
 
-/// The demo arm's URDF edited by `edit`, written to a temporary file.
+/// The demo arm's URDF edited by `edit`, written to a temporary file of its own: the name and the process's id
+/// (ctest runs test cases in parallel processes, and two that wrote one file read each other's).
 struct EditedArm {
   std::string path;
   template <class Edit>
   EditedArm(const std::string& name, Edit edit)
-      : path((std::filesystem::temp_directory_path() / ("ezs_" + name + ".urdf")).string()) {
+      : path((std::filesystem::temp_directory_path() / ("ezs_" + name + "_" + std::to_string(::getpid()) + ".urdf"))
+                 .string()) {
     std::string urdf = text_of(EZS_ARM_URDF);
     edit(urdf);
     std::ofstream(path) << urdf;
