@@ -85,4 +85,12 @@ int xml_line(const xmlNode* n) {
   return static_cast<int>(line);
 }
 
+std::string xml_attribute(const xmlNode* n, const char* name) {
+  xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
+  if (v == nullptr) return {};
+  std::string out(reinterpret_cast<const char*>(v));
+  xmlFree(v);
+  return out;
+}
+
 }  // namespace ezs::ontology

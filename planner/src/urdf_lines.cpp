@@ -8,15 +8,9 @@ namespace ezs::planner {
 
 namespace {
 
+using ontology::xml_attribute;
 using ontology::xml_line;
 
-std::string attribute(const xmlNode* n, const char* name) {
-  xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
-  if (v == nullptr) return {};
-  std::string out(reinterpret_cast<const char*>(v));
-  xmlFree(v);
-  return out;
-}
 bool named(const xmlNode* n, const char* name) {
   return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, reinterpret_cast<const xmlChar*>(name)) == 0;
 }
@@ -32,10 +26,10 @@ void collect_meshes(const xmlNode* n, const std::string& link, bool collision, s
     if (c->type != XML_ELEMENT_NODE) continue;
     std::string here = link;
     bool in_collision = collision;
-    if (named(c, "link")) here = attribute(c, "name");
+    if (named(c, "link")) here = xml_attribute(c, "name");
     if (named(c, "collision")) in_collision = true;
     if (named(c, "visual")) in_collision = false;
-    if (named(c, "mesh")) out.push_back({here, attribute(c, "filename"), xml_line(c), in_collision});
+    if (named(c, "mesh")) out.push_back({here, xml_attribute(c, "filename"), xml_line(c), in_collision});
     collect_meshes(c->children, here, in_collision, out);
   }
 }
@@ -52,7 +46,7 @@ void find_xacro(const xmlNode* n, UrdfLines& lines) {
       return;
     }
     for (const xmlAttr* a = c->properties; a != nullptr; a = a->next) {
-      const std::string value = attribute(c, reinterpret_cast<const char*>(a->name));
+      const std::string value = xml_attribute(c, reinterpret_cast<const char*>(a->name));
       if (value.find("${") != std::string::npos || value.find("$(") != std::string::npos) {
         lines.xacro = name + " " + reinterpret_cast<const char*>(a->name) + "=\"" + value + "\"";
         lines.xacro_line = xml_line(c);
@@ -93,7 +87,7 @@ UrdfLinkLines link_lines(const xmlNode* link) {
 /// The `link` attribute of `n`'s first child element called `name`.
 std::string child_link(const xmlNode* n, const char* name) {
   for (const xmlNode* c = n->children; c != nullptr; c = c->next)
-    if (named(c, name)) return attribute(c, "link");
+    if (named(c, name)) return xml_attribute(c, "link");
   return {};
 }
 
@@ -148,8 +142,8 @@ UrdfLines read_urdf_lines(const std::string& text, const std::string& path) {
   if (root == nullptr) return lines;
   lines.robot = xml_line(root);
   for (const xmlNode* c = root->children; c != nullptr; c = c->next) {
-    if (named(c, "link")) lines.links[attribute(c, "name")] = link_lines(c);
-    if (named(c, "joint")) lines.joints[attribute(c, "name")] = joint_lines(c);
+    if (named(c, "link")) lines.links[xml_attribute(c, "name")] = link_lines(c);
+    if (named(c, "joint")) lines.joints[xml_attribute(c, "name")] = joint_lines(c);
   }
   collect_meshes(root, "", false, lines.meshes);
   find_xacro(root, lines);

@@ -18,6 +18,8 @@ namespace ezs::runtime {
 
 namespace {
 
+using ontology::xml_attribute;
+
 std::string str(const xmlChar* s) {
   return s == nullptr ? std::string() : reinterpret_cast<const char*>(s);
 }
@@ -40,13 +42,13 @@ class Reader {
     t.file = file_;
     t.line = line(root);
     if (str(root->name) != "task") fail(root, "the root element is <" + str(root->name) + ">, not <task>");
-    t.name = attr(root, "name");
+    t.name = xml_attribute(root, "name");
     if (t.name.empty()) fail(root, "<task> needs a name attribute");
     std::vector<xmlNode*> body;
     for (xmlNode* c = root->children; c != nullptr; c = c->next) {
       if (c->type != XML_ELEMENT_NODE) continue;
       if (str(c->name) == "param") {
-        TaskParam p{attr(c, "name"), attr(c, "type"), attr(c, "value"), line(c)};
+        TaskParam p{xml_attribute(c, "name"), xml_attribute(c, "type"), xml_attribute(c, "value"), line(c)};
         if (p.name.empty() || p.value.empty()) fail(c, "<param> needs name and value attributes");
         t.params.push_back(p);
       } else {
@@ -67,12 +69,6 @@ class Reader {
     throw ontology::InputError({file_, line(n)}, message);
   }
   static int line(const xmlNode* n) { return ontology::xml_line(n); }
-  static std::string attr(xmlNode* n, const char* name) {
-    xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
-    std::string s = str(v);
-    xmlFree(v);
-    return s;
-  }
 
   TaskNode node(xmlNode* n, int depth) {
     if (depth > 64) fail(n, "the tree is nested more than 64 levels deep");
@@ -103,7 +99,7 @@ class Reader {
     }
     out.kind = it->second;
     if (out.kind == node_kind::retry_on_fail) {
-      const std::string count = attr(n, "n");
+      const std::string count = xml_attribute(n, "n");
       char* end = nullptr;
       const long v = std::strtol(count.c_str(), &end, 10);
       if (count.empty() || *end != '\0' || v < 0 || v > max_retries)

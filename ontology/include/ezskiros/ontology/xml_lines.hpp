@@ -30,4 +30,8 @@ XmlDocument read_xml(const std::string& text, const std::string& name, int optio
 /// parse time past line 65,534.
 int xml_line(const xmlNode* n);
 
+/// The value of attribute `name` of element `n`, entities expanded, whatever its namespace (xmlGetProp); empty
+/// when `n` has none. The task reader and the URDF reader read their attributes through it.
+std::string xml_attribute(const xmlNode* n, const char* name);
+
 }  // namespace ezs::ontology
