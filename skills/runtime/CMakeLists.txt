@@ -37,6 +37,7 @@ add_library(ezskiros_runtime STATIC
   src/processors/retry_on_fail.cpp
   src/processors/no_fail.cpp
   src/processors/make_processor.cpp
+  src/child_binding.cpp
   src/skill_node.cpp
   src/executor.cpp)
 add_library(ezskiros::runtime ALIAS ezskiros_runtime)

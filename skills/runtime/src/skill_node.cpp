@@ -3,8 +3,8 @@
 #include <ezskiros/dsl/condition_text.hpp>
 #include <ezskiros/dsl/param_options.hpp>
 
+#include "ezskiros/runtime/child_binding.hpp"
 #include "ezskiros/runtime/condition_eval.hpp"
-#include "ezskiros/runtime/literals.hpp"
 #include "ezskiros/runtime/primitive.hpp"
 
 namespace ezs::runtime {
@@ -30,45 +30,8 @@ SkillNode::~SkillNode() {
 }
 
 Binding SkillNode::from_parent() const {
-  Binding b(skill_.param_count);
-  const Binding& values = *parent_.values;
-  auto value_of = [&](int parent_param) -> std::string {
-    return parent_param >= 0 && static_cast<std::size_t>(parent_param) < values.size()
-               ? values[static_cast<std::size_t>(parent_param)]
-               : std::string();
-  };
-  for (std::size_t p = 0; p < skill_.param_count; ++p) {
-    const std::string_view name = skill_.params[p].name;
-    const binding_record* rec = nullptr;
-    for (int i = 0; i < binding_count_; ++i)
-      if (bindings_[i].child_param == name) rec = &bindings_[i];
-    if (rec != nullptr) {
-      switch (rec->kind) {
-        case binding_kind::remap:
-        case binding_kind::specify_param:
-          b[p] = value_of(rec->parent_param);
-          break;
-        case binding_kind::specify_element:
-          b[p] = world_.expand(std::string(rec->element));
-          break;
-        case binding_kind::specify_term:
-          b[p] = rec->term != nullptr ? std::string(rec->term->iri) : world_.expand(std::string(rec->element));
-          break;
-        case binding_kind::specify_literal:
-          b[p] = rec->element.empty() ? literal_text(rec->value) : std::string(rec->element);
-          break;
-      }
-      continue;
-    }
-    for (std::size_t q = 0; q < parent_.param_count; ++q)
-      if (parent_.params[q].name == name && !value_of(static_cast<int>(q)).empty())
-        b[p] = value_of(static_cast<int>(q));
-    // What an earlier sibling grounded, except for an inferred parameter: the node grounds that from its own
-    // pre-conditions (pick's ApproachPose is the cup's; place's, in the same tree, is the target's).
-    if (!b[p].empty() || parent_.shared == nullptr || skill_.params[p].kind == param_kind::inferred) continue;
-    if (auto it = parent_.shared->find(std::string(name)); it != parent_.shared->end()) b[p] = it->second;
-  }
-  return b;
+  return bind_from_parent(skill_, bindings_, binding_count_,
+                          {parent_.params, parent_.param_count, parent_.values, parent_.shared}, world_);
 }
 
 int SkillNode::first_false(int k) const {
