@@ -19,6 +19,7 @@ add_library(ezskiros_runtime STATIC
   src/scene_checks.cpp
   src/scene_value_checks.cpp
   src/task_checks.cpp
+  src/task_state_checks.cpp
   src/element_tree_reporter.cpp
   src/term_relation_checks.cpp
   src/config_checks.cpp

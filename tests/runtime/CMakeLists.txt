@@ -1,4 +1,4 @@
-add_executable(test_runtime test_world_model.cpp test_task_reader.cpp test_grounding.cpp test_launch_checks.cpp
+add_executable(test_runtime test_world_model.cpp test_task_reader.cpp test_grounding.cpp test_launch_checks.cpp test_task_state.cpp
   test_config_checks.cpp
   test_scene_value_checks.cpp
   test_processors.cpp test_executor.cpp test_condition_kinds.cpp

@@ -241,14 +241,18 @@ TEST_CASE("task: the sibling rule compares named elements by id, and the latest 
   const std::string plate = "\nskiros:Product-20 a skiros:Product, owl:NamedIndividual ;\n    rdfs:label \"plate\" .\n";
   const auto other_object =
       run_checks(demo_scene() + plate, with_third_child(place("skiros:Product-20")), "sibling_object");
-  CHECK(ezs::runtime::format_text(other_object.report) == "0 error(s), 0 warning(s)\n");
+  // No contradiction; but no skill held the plate (test_task_state.cpp).
+  CHECK(other_object.only("unmet-pre-condition").line == 6);
+  CHECK(other_object.report.problems.size() == 1);
   const std::string spare =
       "\nrparts:GripperEffector-21 a rparts:GripperEffector, owl:NamedIndividual ;\n    rdfs:label \"spare\" ;\n"
       "    sumo:part rparts:ArmDevice-3 ;\n    skiros:ContainerState \"Empty\"^^xsd:string .\n";
   const auto other_subject =
       run_checks(demo_scene() + spare, with_third_child(place("skiros:Product-9", "rparts:GripperEffector-21")),
                  "sibling_subject");
-  CHECK(ezs::runtime::format_text(other_subject.report) == "0 error(s), 0 warning(s)\n");
+  // No contradiction; but the spare gripper never held the cup.
+  CHECK(other_subject.only("unmet-pre-condition").line == 6);
+  CHECK(other_subject.report.problems.size() == 1);
 }
 
 TEST_CASE("task: the sibling rule compares the children of a nested sequence with the siblings before it") {
@@ -290,13 +294,14 @@ TEST_CASE("task: a selector whose every alternative an earlier sibling contradic
 
 TEST_CASE("task: the sibling rule takes a task parameter, its value and the value's IRI for one element") {
   // The gripper of the second place written three ways: as the element id, as another task parameter with
-  // the same value, as the id's IRI. Each is the gripper the first place (given $Hand) left empty, at line 6.
+  // the same value, as the id's IRI. Each is the gripper the first place (given $Hand, after a pick on its line)
+  // left empty, at line 6.
   const auto task = [](const std::string& second) {
     return "<task name=\"demo\">\n"
            "  <param name=\"Hand\" type=\"rparts:GripperEffector\" value=\"rparts:GripperEffector-5\"/>\n"
            "  <param name=\"Also\" type=\"rparts:GripperEffector\" value=\"rparts:GripperEffector-5\"/>\n"
            "  <sequence_star>\n"
-           "    " +
+           "    <skill type=\"pick\" Object=\"skiros:Product-9\" Gripper=\"$Hand\"/>" +
            place("skiros:Product-9", "$Hand") + "\n    " + second +
            "\n  </sequence_star>\n"
            "</task>\n";
@@ -315,7 +320,9 @@ TEST_CASE("task: the sibling rule takes a task parameter, its value and the valu
       replaced(task(place("skiros:Product-9", "$Also")), "value=\"rparts:GripperEffector-5\"/>\n  <sequence_star>",
                "value=\"rparts:GripperEffector-21\"/>\n  <sequence_star>"),
       "sibling_other_value");
-  CHECK(ezs::runtime::format_text(other.report) == "0 error(s), 0 warning(s)\n");
+  // No contradiction; but the spare gripper never held the cup.
+  CHECK(other.only("unmet-pre-condition").line == 6);
+  CHECK(other.report.problems.size() == 1);
 }
 
 TEST_CASE("task: a task parameter of an incompatible class") {

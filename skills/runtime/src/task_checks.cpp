@@ -1,8 +1,10 @@
 // Task files: every skill known, every argument naming a parameter of its skill and fitting it (an element
 // of the right class that exists, a literal of its datatype, a known term), the compound-skill tree rules
-// applied to the task tree, and a warning for inferred parameters the scene cannot ground.
+// applied to the task tree, a warning for inferred parameters the scene cannot ground, and the task's state
+// followed from the scene (task_state_checks.cpp).
 
 #include <functional>
+#include <optional>
 #include <set>
 
 #include "ezskiros/ontology/limits.hpp"
@@ -11,6 +13,7 @@
 #include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/literals.hpp"
+#include "ezskiros/runtime/task_state_checks.hpp"
 #include "ezskiros/runtime/term_relation_checks.hpp"
 
 namespace ezs::runtime {
@@ -35,8 +38,12 @@ class TaskChecker {
     ElementTreeReporter rules_report(task_.name, parent, view, "task", param_values_, world());
     rules::tree(parent, view, rules_report);
     for (const auto& p : rules_report.problems()) report_.error(p.code, file_, static_cast<int>(p.line), p.message);
-    for (const auto& n : tree_.records.nodes)
-      if (n.kind == node_kind::skill && n.skill != nullptr) arguments(n);
+    std::vector<std::optional<Binding>> bindings(tree_.records.nodes.size());
+    for (std::size_t i = 0; i < tree_.records.nodes.size(); ++i) {
+      const node_record& n = tree_.records.nodes[i];
+      if (n.kind == node_kind::skill && n.skill != nullptr) bindings[i] = arguments(n);
+    }
+    check_task_state(in_, trees_, bindings, report_);
   }
 
  private:
@@ -107,8 +114,9 @@ class TaskChecker {
     }
   }
 
-  /// The values of a skill node's arguments, and the grounding of its inferred parameters.
-  void arguments(const node_record& n) {
+  /// The values of a skill node's arguments, and the grounding of its inferred parameters. Returns the values
+  /// where every argument is usable.
+  std::optional<Binding> arguments(const node_record& n) {
     const skill_info& s = *n.skill;
     Binding binding(s.param_count);
     bool usable = true;
@@ -167,17 +175,18 @@ class TaskChecker {
         }
       }
     }
-    if (!usable) return;
+    if (!usable) return std::nullopt;
     check_term_relations(s, binding, *in_.loaded, world(),
                          {"skill '" + std::string(s.name) + "': ", {}, file_, static_cast<int>(n.at.line)}, report_);
     bool grounded = false;  // by the skill manager: inferred parameters, and the robot
     for (std::size_t i = 0; i < s.param_count; ++i)
       grounded |= s.params[i].kind == param_kind::inferred || s.params[i].kind == param_kind::robot;
-    if (!grounded) return;
+    if (!grounded) return binding;
     const GroundingResult g = ground(s, world(), binding, /*state_conditions=*/false);
     if (!g.ok)
       report_.warning("no-grounding", file_, static_cast<int>(n.at.line),
                       "skill '" + std::string(s.name) + "': " + g.message);
+    return binding;
   }
 };
 

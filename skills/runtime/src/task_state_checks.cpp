@@ -1,0 +1,208 @@
+// The task's state followed from the scene: each skill of the task, where it first starts, against what the
+// scene holds and what the skills the task runs before it can have changed (task_state_checks.hpp).
+//
+// What a skill can change is read as SkiROS2's descriptions model a skill: it acts on the elements its
+// parameters are bound to, and a compound's tree on the elements of its skills' parameters. A parameter the task
+// binds is that element; one without a value yet (inferred, grounded as the skill starts) is any element of its
+// class. A relation between two elements can then only have been made or broken by a skill that acts on both,
+// and a data value only by one that acts on its element. What the skill's post-conditions say is part of this:
+// they are over its parameters. A skill that nothing runs before is certain to fail (an error); after other skills
+// it fails as far as their parameters tell (a warning). Only what fails the task is reported: a skill whose failure
+// fails every processor above it (sequence, sequence_star, parallel_ff, retry_on_fail), not one a selector, a
+// parallel_fs or a no_fail may recover from or skip.
+
+#include "ezskiros/runtime/task_state_checks.hpp"
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <unordered_set>
+
+#include <ezskiros/dsl/condition_text.hpp>
+
+#include "ezskiros/runtime/child_binding.hpp"
+
+namespace ezs::runtime {
+
+namespace {
+
+constexpr int kMaxDepth = 64;  // compound skills within compound skills; a cycle is refused before (compound-cycle)
+
+/// The elements the skills added so far may have acted on: each an element IRI, or "?" and a class IRI for any
+/// element of that class.
+class ActedOn {
+ public:
+  ActedOn(const LaunchTrees& trees, const WorldModel& world) : trees_(trees), world_(world) {}
+
+  [[nodiscard]] bool empty() const { return !anything_ && elements_.empty(); }
+  /// A skill that may act on anything: one of unknown name, or a compound whose tree is not known at launch.
+  void anything() { anything_ = true; }
+
+  /// A skill node of the task, with the values the task binds its parameters to.
+  void add(const skill_info& skill, const Binding& values) {
+    std::string key(reinterpret_cast<const char*>(&skill), sizeof &skill);
+    for (const std::string& v : values) key += '\0' + v;
+    if (!seen_.insert(key).second) return;  // the same skill on the same elements: nothing new
+    std::vector<std::string> items;
+    collect(skill, values, 0, items);
+    std::sort(items.begin(), items.end());
+    items.erase(std::unique(items.begin(), items.end()), items.end());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      elements_.insert(items[i]);
+      if (items[i][0] == '?') classes_.insert(items[i].substr(1));
+      for (std::size_t j = i; j < items.size(); ++j) pairs_.insert(items[i] + '\0' + items[j]);
+    }
+  }
+
+  /// Whether one skill may have acted on both `a` and `b` (element IRIs).
+  [[nodiscard]] bool both(const std::string& a, const std::string& b) const {
+    if (anything_) return true;
+    for (const std::string& x : as_items(a))
+      for (const std::string& y : as_items(b))
+        if (pairs_.count(x < y ? x + '\0' + y : y + '\0' + x) != 0) return true;
+    return false;
+  }
+  /// Whether a skill may have acted on `a`.
+  [[nodiscard]] bool one(const std::string& a) const {
+    if (anything_) return true;
+    for (const std::string& x : as_items(a))
+      if (elements_.count(x) != 0) return true;
+    return false;
+  }
+
+ private:
+  const LaunchTrees& trees_;
+  const WorldModel& world_;
+  bool anything_ = false;
+  std::unordered_set<std::string> seen_;
+  std::unordered_set<std::string> elements_;
+  std::unordered_set<std::string> pairs_;  // two items, the lesser first, NUL between
+  std::set<std::string> classes_;          // the classes of the "?" items
+
+  /// `values`: an element IRI, or "?" and a class IRI for a value not known at launch. A child bound to such a
+  /// value (by a remap, or by name) gets it as it is: the parent grounds it, as an element of the parent's class.
+  void collect(const skill_info& skill, Binding values, int depth, std::vector<std::string>& items) {
+    values.resize(skill.param_count);
+    for (std::size_t p = 0; p < skill.param_count; ++p) {
+      const param_record& param = skill.params[p];
+      if (param.type != param_type::element) continue;
+      if (values[p].empty()) values[p] = "?" + (param.cls != nullptr ? std::string(param.cls->iri) : std::string());
+      items.push_back(values[p]);
+    }
+    const StartCompound* start = trees_.start_of(&skill);
+    if (start != nullptr && (start->cut || std::any_of(start->traces.begin(), start->traces.end(),
+                                                       [](const StartTrace& t) { return !t.failure.empty(); })))
+      anything_ = true;  // a tree the launch did not see whole
+    const std::vector<const any_tree*> subtrees = trees_.trees_of(&skill);
+    if (!subtrees.empty() && depth >= kMaxDepth) anything_ = true;
+    if (depth >= kMaxDepth) return;
+    const ParentValues parent{skill.params, skill.param_count, &values, nullptr};
+    for (const any_tree* t : subtrees)
+      for (const node_record& n : t->nodes) {
+        if (n.kind != node_kind::skill) continue;
+        if (n.skill == nullptr) {
+          anything_ = true;
+          continue;
+        }
+        const binding_record* b =
+            n.binding_count > 0 ? &t->bindings[static_cast<std::size_t>(n.first_binding)] : nullptr;
+        collect(*n.skill, bind_from_parent(*n.skill, b, n.binding_count, parent, world_), depth + 1, items);
+      }
+  }
+
+  /// `iri` as the items that may stand for it: itself, and "?" and each class of the items it is an element of.
+  [[nodiscard]] std::vector<std::string> as_items(const std::string& iri) const {
+    std::vector<std::string> out{iri};
+    const Element* e = world_.find(iri);
+    for (const std::string& c : classes_)
+      if (c.empty() || (e != nullptr && world_.is_a(*e, c))) out.push_back("?" + c);
+    return out;
+  }
+};
+
+bool fails_its_parent(node_kind k) {
+  return k == node_kind::sequence || k == node_kind::sequence_star || k == node_kind::parallel_ff ||
+         k == node_kind::retry_on_fail;
+}
+
+class StateWalk {
+ public:
+  StateWalk(const LaunchInputs& in, const LaunchTrees& trees, const std::vector<std::optional<Binding>>& bindings,
+            Report& report)
+      : world_(*in.scene),
+        nodes_(trees.task->records.nodes),
+        file_(trees.task->file),
+        bindings_(bindings),
+        report_(report),
+        acted_(trees, world_) {}
+
+  /// Node `i` and what is below it, in the order the task first starts them; `certain`: a failure as it starts
+  /// fails the task.
+  void visit(int i, bool certain) {
+    const node_record& n = nodes_[static_cast<std::size_t>(i)];
+    if (n.kind == node_kind::skill) {
+      const std::optional<Binding>& values = bindings_[static_cast<std::size_t>(i)];
+      if (certain && n.skill != nullptr && values) check(n, *values);
+      if (n.skill == nullptr)
+        acted_.anything();
+      else
+        acted_.add(*n.skill, values ? *values : Binding(n.skill->param_count));
+      return;
+    }
+    for (int c = n.first_child; c >= 0; c = nodes_[static_cast<std::size_t>(c)].next_sibling)
+      visit(c, certain && fails_its_parent(n.kind));
+  }
+
+ private:
+  const WorldModel& world_;
+  const std::vector<node_record>& nodes_;
+  const std::string& file_;
+  const std::vector<std::optional<Binding>>& bindings_;
+  Report& report_;
+  ActedOn acted_;
+
+  void check(const node_record& n, const Binding& values) {
+    const skill_info& s = *n.skill;
+    const condition_record* pre = s.sets[0];
+    for (std::size_t i = 0; i < s.set_sizes[0]; ++i) {
+      const condition_record& c = pre[i];
+      if (c.kind == condition_kind::any_of) {
+        i += c.alternatives;
+        continue;  // a choice: what an earlier skill did to any alternative may make it hold
+      }
+      const bool relation = c.kind == condition_kind::relation;
+      if (!relation && c.kind != condition_kind::data && c.kind != condition_kind::has_property) continue;
+      if (evaluate(world_, pre, i, values) != Truth::no) continue;
+      const std::string& subject = values[static_cast<std::size_t>(c.subject)];
+      const bool first = acted_.empty();
+      if (relation ? acted_.both(subject, values[static_cast<std::size_t>(c.object)]) : acted_.one(subject)) continue;
+      std::string message = "skill '" + std::string(s.name) + "': pre-condition " +
+                            condition_text(c, s.params, s.param_count) + " (line " + std::to_string(c.at.line) +
+                            ") does not hold in the scene (" + std::string(s.params[c.subject].name) + " is " +
+                            world_.curie(subject);
+      if (relation)
+        message += ", " + std::string(s.params[c.object].name) + " is " +
+                   world_.curie(values[static_cast<std::size_t>(c.object)]);
+      message += ")";
+      // Nothing ran before it: the world is the scene. Otherwise a skill's implementation may do more than its
+      // parameters say (a perception that adds what it saw), which the launch cannot see: a warning.
+      if (first)
+        report_.error("unmet-pre-condition", file_, static_cast<int>(n.at.line),
+                      message + ", and no skill starts before it: the task fails as it starts");
+      else
+        report_.warning("unmet-pre-condition", file_, static_cast<int>(n.at.line),
+                        message + ", and no skill the task runs before it acts on " +
+                            (relation ? "both" : "that element") + ": it would fail as it starts");
+    }
+  }
+};
+
+}  // namespace
+
+void check_task_state(const LaunchInputs& in, const LaunchTrees& trees,
+                      const std::vector<std::optional<Binding>>& bindings, Report& report) {
+  if (in.scene == nullptr || !trees.task || !trees.runnable || trees.task->records.nodes.empty()) return;
+  StateWalk(in, trees, bindings, report).visit(0, true);
+}
+
+}  // namespace ezs::runtime

@@ -1,0 +1,186 @@
+// The task's state followed from the scene (task_state_checks.cpp): a skill whose pre-condition over the elements
+// the task binds does not hold in the scene, and that nothing the task runs before it can have made true.
+#include <doctest/doctest.h>
+
+#include "launch_fixture.hpp"
+
+using ezs::runtime::Severity;
+using ezs_test::demo_scene;
+using ezs_test::replaced;
+using ezs_test::run_checks;
+
+namespace {
+
+std::string pick(const std::string& object, const std::string& gripper = "rparts:GripperEffector-5") {
+  return "<skill type=\"pick\" Object=\"" + object + "\" Gripper=\"" + gripper + "\"/>";
+}
+std::string place(const std::string& object, const std::string& gripper = "rparts:GripperEffector-5") {
+  return "<skill type=\"place\" Object=\"" + object + "\" Gripper=\"" + gripper +
+         "\" PlacingLocation=\"skiros:TableSpot-7\"/>";
+}
+/// A task of one processor over `children`, each on a line of its own: the first child is on line 3.
+std::string task(const std::string& processor, const std::vector<std::string>& children) {
+  std::string t = "<task name=\"t\">\n<" + processor + ">\n";
+  for (const auto& c : children) t += c + "\n";
+  return t + "</" + processor + ">\n</task>\n";
+}
+
+// A second cup on spot_a, with the poses a pick grounds.
+const std::string kSecondCup =
+    "\nskiros:TableSpot-6 skiros:contain skiros:Product-20 .\n"
+    "skiros:Product-20 a skiros:Product, owl:NamedIndividual ;\n    rdfs:label \"cup2\" ;\n"
+    "    skiros:Shape \"cylinder\" ; skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"^^xsd:float ;\n"
+    "    skiros:SizeZ \"0.1\"^^xsd:float ; skiros:Weight \"0.2\"^^xsd:float ;\n"
+    "    skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.2\"^^xsd:float ; skiros:PositionZ "
+    "\"0.05\"^^xsd:float ;\n"
+    "    skiros:hasA skiros:GraspingPose-21, skiros:ApproachPose-22 .\n"
+    "skiros:GraspingPose-21 a skiros:GraspingPose, owl:NamedIndividual ;\n"
+    "    skiros:BaseFrameId \"skiros:Product-20\"^^xsd:string ; skiros:PositionZ \"0.02\"^^xsd:float .\n"
+    "skiros:ApproachPose-22 a skiros:ApproachPose, owl:NamedIndividual ;\n"
+    "    skiros:BaseFrameId \"skiros:Product-20\"^^xsd:string ; skiros:PositionZ \"0.2\"^^xsd:float .\n";
+
+const std::string kPlaceHolding =
+    "skill 'place': pre-condition Gripper.skiros:contain(Object) (line 63) does not hold in the scene (Gripper is "
+    "rparts:GripperEffector-5, Object is ";
+
+std::size_t count(const ezs_test::LaunchRun& r, const std::string& code) {
+  std::size_t n = 0;
+  for (const auto& p : r.report.problems) n += p.code == code ? 1 : 0;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("task state: a place that nothing before it gave the cup to the gripper: an error, at its line") {
+  const auto r = run_checks(demo_scene(), task("sequence_star", {place("skiros:Product-9"), pick("skiros:Product-9")}),
+                            "place_first");
+  const auto& p = r.only("unmet-pre-condition");
+  CHECK(p.severity == Severity::error);
+  CHECK(p.file == r.task_file);
+  CHECK(p.line == 3);
+  CHECK(p.message == kPlaceHolding + "skiros:Product-9), and no skill starts before it: the task fails as it starts");
+  CHECK(r.report.problems.size() == 1);
+}
+
+TEST_CASE("task state: a place of a cup no earlier skill acted on: a warning") {
+  // Pick the first cup, place the second: the pick acts on the gripper and the first cup only.
+  const auto r = run_checks(demo_scene() + kSecondCup,
+                            task("sequence_star", {pick("skiros:Product-9"), place("skiros:Product-20")}), "other_cup");
+  const auto& p = r.only("unmet-pre-condition");
+  CHECK(p.severity == Severity::warning);
+  CHECK(p.line == 4);
+  CHECK(p.message == kPlaceHolding +
+                         "skiros:Product-20), and no skill the task runs before it acts on both: it would fail as it "
+                         "starts");
+  CHECK(r.report.problems.size() == 1);
+  // The same, after the first cup's place: the second cup was still never picked.
+  const auto later = run_checks(
+      demo_scene() + kSecondCup,
+      task("sequence_star", {pick("skiros:Product-9"), place("skiros:Product-9"), place("skiros:Product-20")}),
+      "other_cup_later");
+  CHECK(later.only("unmet-pre-condition").line == 5);
+}
+
+TEST_CASE("task state: each cup picked before it is placed is clean") {
+  const auto r = run_checks(demo_scene() + kSecondCup,
+                            task("sequence_star", {pick("skiros:Product-9"), place("skiros:Product-9"),
+                                                   pick("skiros:Product-20"), place("skiros:Product-20")}),
+                            "both_cups");
+  CHECK(ezs::runtime::format_text(r.report) == "0 error(s), 0 warning(s)\n");
+}
+
+TEST_CASE("task state: a task parameter is the element it names") {
+  const std::string t =
+      "<task name=\"t\">\n<param name=\"Cup\" type=\"skiros:Product\" value=\"skiros:Product-9\"/>\n<sequence>\n" +
+      place("$Cup") + "\n</sequence>\n</task>\n";
+  const auto r = run_checks(demo_scene(), t, "param");
+  CHECK(r.only("unmet-pre-condition").message ==
+        kPlaceHolding + "skiros:Product-9), and no skill starts before it: the task fails as it starts");
+  CHECK(r.only("unmet-pre-condition").line == 4);
+}
+
+TEST_CASE("task state: under processors whose failure fails the task, and not under the others") {
+  // Failing as it starts fails a sequence, a parallel_ff and a retry_on_fail (every attempt the same way).
+  for (const std::string processor : {"sequence", "parallel_ff", "retry_on_fail n=\"2\""}) {
+    CAPTURE(processor);
+    std::string t = task(processor, {place("skiros:Product-9")});
+    if (processor.rfind("retry", 0) == 0) t = replaced(t, "</retry_on_fail n=\"2\">", "</retry_on_fail>");
+    const auto r = run_checks(demo_scene(), t, "fails");
+    CHECK(r.only("unmet-pre-condition").severity == Severity::error);
+  }
+  // A selector tries its next alternative, a no_fail goes on, a parallel_fs may end with another child: a
+  // pre-condition there is a choice the task makes at run time.
+  for (const std::string processor : {"selector", "selector_star", "parallel_fs"}) {
+    CAPTURE(processor);
+    const auto r =
+        run_checks(demo_scene(), task(processor, {place("skiros:Product-9"), pick("skiros:Product-9")}), "recovers");
+    CHECK(count(r, "unmet-pre-condition") == 0);
+  }
+  const auto no_fail = run_checks(demo_scene(), task("no_fail", {place("skiros:Product-9")}), "no_fail");
+  CHECK(count(no_fail, "unmet-pre-condition") == 0);
+  // Nor below such a processor, in a sequence of its own.
+  const auto nested = run_checks(
+      demo_scene(),
+      task("selector",
+           {"<sequence_star>\n" + place("skiros:Product-9") + "\n</sequence_star>", pick("skiros:Product-9")}),
+      "nested");
+  CHECK(count(nested, "unmet-pre-condition") == 0);
+}
+
+TEST_CASE("task state: a skill in a processor that cannot recover, after a selector, knows what the selector ran") {
+  // The selector's pick may have run: the place after it is clean.
+  const auto r = run_checks(
+      demo_scene(),
+      task("sequence_star", {"<selector>\n" + pick("skiros:Product-9") + "\n</selector>", place("skiros:Product-9")}),
+      "after_selector");
+  CHECK(count(r, "unmet-pre-condition") == 0);
+}
+
+TEST_CASE("task state: a data value, and a skill that acts on its element") {
+  // The gripper is full in this scene: gripper_close needs it empty.
+  const std::string full = replaced(demo_scene(), "skiros:ContainerState \"Empty\"", "skiros:ContainerState \"Full\"");
+  const std::string close =
+      "<skill type=\"gripper_close\" Gripper=\"rparts:GripperEffector-5\" Object=\"skiros:Product-9\"/>";
+  const auto r = run_checks(full, task("sequence_star", {close}), "close_full");
+  const auto& p = r.only("unmet-pre-condition");
+  CHECK(p.message ==
+        "skill 'gripper_close': pre-condition Gripper.skiros:ContainerState() == \"Empty\" (line 31) does not hold in "
+        "the scene (Gripper is rparts:GripperEffector-5), and no skill starts before it: the task fails as it starts");
+  // gripper_open first acts on the gripper (its post-condition empties it).
+  const auto opened = run_checks(
+      full, task("sequence_star", {"<skill type=\"gripper_open\" Gripper=\"rparts:GripperEffector-5\"/>", close}),
+      "close_after_open");
+  CHECK(count(opened, "unmet-pre-condition") == 0);
+}
+
+TEST_CASE("task state: a primitive without post-conditions acts on its parameters") {
+  // wm_move_object, a primitive with no post-condition, moves the cup into the gripper: the place after it is
+  // clean, because it acts on both.
+  const std::string move =
+      "<skill type=\"wm_move_object\" StartLocation=\"skiros:TableSpot-6\" TargetLocation=\"rparts:GripperEffector-5\" "
+      "Object=\"skiros:Product-9\"/>";
+  const auto r = run_checks(demo_scene(), task("sequence_star", {move, place("skiros:Product-9")}), "moved");
+  CHECK(count(r, "unmet-pre-condition") == 0);
+  // Moving the other cup does not give this one to the gripper.
+  const auto other = run_checks(
+      demo_scene() + kSecondCup,
+      task("sequence_star", {replaced(move, "Product-9", "Product-20"), place("skiros:Product-9")}), "moved_other");
+  CHECK(other.only("unmet-pre-condition").severity == Severity::warning);
+}
+
+TEST_CASE("task state: a compound's tree acts on what its children are bound to, by name or remap") {
+  // pick_and_place's pick and place take the Object and Gripper by name: the cup it moved is the one it names.
+  const auto both = [](const std::string& cup) {
+    return "<skill type=\"pick_and_place\" Object=\"" + cup +
+           "\" Gripper=\"rparts:GripperEffector-5\" Target=\"skiros:TableSpot-7\"/>";
+  };
+  const auto same =
+      run_checks(demo_scene(), task("sequence_star", {both("skiros:Product-9"), pick("skiros:Product-9")}), "pp_same");
+  CHECK(count(same, "unmet-pre-condition") == 0);
+  const auto other =
+      run_checks(demo_scene() + kSecondCup,
+                 task("sequence_star", {both("skiros:Product-20"), place("skiros:Product-9")}), "pp_other");
+  CHECK(other.only("unmet-pre-condition").message ==
+        kPlaceHolding +
+            "skiros:Product-9), and no skill the task runs before it acts on both: it would fail as it starts");
+}
