@@ -55,6 +55,15 @@ pairs=$(( (16 * 1024 * 1024 - 200) / pair ))
 { printf '<task name="many">\n<sequence_star>\n'
   awk -v n="$pairs" -v a="$PICK" -v b="$PLACE" 'BEGIN { for (i = 0; i < n; i++) printf "%s\n%s\n", a, b }'
   printf '</sequence_star>\n</task>\n'; } > "$WORK/many_skills.xml"
+# The pick and place of a cup of its own, for as many of the 200,000-element scene's cups as fit in 16 MiB: every
+# skill of the task acts on other elements, so following the task's state reaches its limit of pairs.
+own_pair=$(( pair + 10 ))  # each line names skiros:Product-NNNNNN, 5 bytes longer than skiros:Product-9
+own_pairs=$(( (16 * 1024 * 1024 - 200) / own_pair ))
+{ printf '<task name="own">\n<sequence_star>\n'
+  awk -v n="$own_pairs" 'BEGIN { for (i = 0; i < n; i++) {
+    printf "<skill type=\"pick\" Object=\"skiros:Product-%d\" Gripper=\"rparts:GripperEffector-5\"/>\n", 100000 + i
+    printf "<skill type=\"place\" Object=\"skiros:Product-%d\" Gripper=\"rparts:GripperEffector-5\" PlacingLocation=\"skiros:TableSpot-7\"/>\n", 100000 + i } }'
+  printf '</sequence_star>\n</task>\n'; } > "$WORK/own_cups.xml"
 # The same, nested 64 deep (the task's nesting limit): at each level a sequence of a sequence_star of an equal
 # share of the pairs and the next level.
 levels=31  # two elements a level, under <task>: 63 deep
@@ -123,6 +132,8 @@ rows=$(
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/big_task.xml"
   measure "task file of 16 MiB, $((pairs * 2)) skills in one sequence_star, \`ezskiros check\`" "16 MiB" \
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/many_skills.xml"
+  measure "task file of 16 MiB, $((own_pairs * 2)) picks and places each of its own cup of the scene of 200,000 elements, \`ezskiros check\`" "16 MiB; 1,000,000 pairs" \
+    "$APP" check --scene "$WORK/many.turtle" --task "$WORK/own_cups.xml"
   measure "task file of 16 MiB, $((per_level * levels * 2)) skills in sequences nested $((levels * 2 + 1)) deep, \`ezskiros check\`" "16 MiB, 64 levels" \
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/nested_skills.xml"
   measure "URDF of 16 MiB (the demo arm and 16 MB of comments), the demo's \`ezskiros run\`" "16 MiB" \

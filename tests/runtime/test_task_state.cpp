@@ -184,3 +184,33 @@ TEST_CASE("task state: a compound's tree acts on what its children are bound to,
         kPlaceHolding +
             "skiros:Product-9), and no skill the task runs before it acts on both: it would fail as it starts");
 }
+
+TEST_CASE("task state: past the limit of pairs, the later skills are not followed, and a note says from where") {
+  // 25,000 picks, each of a cup of its own (45 pairs each: over 1,000,000), then a place of a cup none picked.
+  std::string scene = demo_scene(), children;
+  for (int i = 0; i < 25000; ++i) {
+    const std::string cup = "skiros:Product-" + std::to_string(1000 + i);
+    scene += cup + " a skiros:Product .\n";
+    children += pick(cup) + "\n";
+  }
+  const std::string t =
+      "<task name=\"t\">\n<sequence_star>\n" + children + place("skiros:Product-9") + "\n</sequence_star>\n</task>\n";
+  const auto r = run_checks(scene, t, "cut");
+  CHECK(count(r, "unmet-pre-condition") == 0);
+  REQUIRE(r.report.notes.size() == 1);
+  const std::string& note = r.report.notes[0];
+  const std::string head = "the task's state is followed up to " + r.task_file + ":";
+  CHECK(note.rfind(head, 0) == 0);
+  CHECK(note.substr(note.find(": its skills")) ==
+        ": its skills act on more than 1000000 pairs of elements; those from there on are not checked for "
+        "unmet-pre-condition (the limit is 1000000 (docs/hardening.md, \"Limits\"))");
+  // The line is a pick's: the first whose pairs do not fit (each of the 22,222 before counts 45).
+  CHECK(std::stoi(note.substr(head.size())) == 3 + 22222);
+  // Fewer picks: the place is followed, and warned about.
+  const auto fewer = run_checks(demo_scene() + "skiros:Product-1000 a skiros:Product .\n",
+                                "<task name=\"t\">\n<sequence_star>\n" + pick("skiros:Product-1000") + "\n" +
+                                    place("skiros:Product-9") + "\n</sequence_star>\n</task>\n",
+                                "not_cut");
+  CHECK(fewer.only("unmet-pre-condition").severity == Severity::warning);
+  CHECK(fewer.report.notes.empty());
+}

@@ -14,11 +14,15 @@
 #include "ezskiros/runtime/task_state_checks.hpp"
 
 #include <algorithm>
-#include <set>
+#include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 #include <ezskiros/dsl/condition_text.hpp>
+
+#include "ezskiros/ontology/limits.hpp"
 
 #include "ezskiros/runtime/child_binding.hpp"
 
@@ -29,7 +33,7 @@ namespace {
 constexpr int kMaxDepth = 64;  // compound skills within compound skills; a cycle is refused before (compound-cycle)
 
 /// The elements the skills added so far may have acted on: each an element IRI, or "?" and a class IRI for any
-/// element of that class.
+/// element of that class, numbered as they are first seen.
 class ActedOn {
  public:
   ActedOn(const LaunchTrees& trees, const WorldModel& world) : trees_(trees), world_(world) {}
@@ -37,35 +41,49 @@ class ActedOn {
   [[nodiscard]] bool empty() const { return !anything_ && elements_.empty(); }
   /// A skill that may act on anything: one of unknown name, or a compound whose tree is not known at launch.
   void anything() { anything_ = true; }
+  /// Whether the pairs reached ontology::limits::task_state_pairs: the skills after were taken to act on anything.
+  [[nodiscard]] bool cut() const { return cut_; }
 
   /// A skill node of the task, with the values the task binds its parameters to.
   void add(const skill_info& skill, const Binding& values) {
+    if (anything_) return;
     std::string key(reinterpret_cast<const char*>(&skill), sizeof &skill);
     for (const std::string& v : values) key += '\0' + v;
     if (!seen_.insert(key).second) return;  // the same skill on the same elements: nothing new
-    std::vector<std::string> items;
-    collect(skill, values, 0, items);
+    std::vector<std::string> names;
+    collect(skill, values, 0, names);
+    std::vector<std::uint32_t> items;
+    items.reserve(names.size());
+    for (const std::string& n : names) items.push_back(id(n));
     std::sort(items.begin(), items.end());
     items.erase(std::unique(items.begin(), items.end()), items.end());
+    // Each pair is work (a relation between them is one a skill may have set): bounded, so that a task of many
+    // skills over many elements cannot make the launch slow.
+    const std::size_t work = items.size() * (items.size() + 1) / 2;
+    if (work > ontology::limits::task_state_pairs - pairs_seen_) {
+      cut_ = anything_ = true;
+      return;
+    }
+    pairs_seen_ += work;
     for (std::size_t i = 0; i < items.size(); ++i) {
       elements_.insert(items[i]);
-      if (items[i][0] == '?') classes_.insert(items[i].substr(1));
-      for (std::size_t j = i; j < items.size(); ++j) pairs_.insert(items[i] + '\0' + items[j]);
+      for (std::size_t j = i; j < items.size(); ++j) pairs_.insert(pair_key(items[i], items[j]));
     }
   }
 
   /// Whether one skill may have acted on both `a` and `b` (element IRIs).
   [[nodiscard]] bool both(const std::string& a, const std::string& b) const {
     if (anything_) return true;
-    for (const std::string& x : as_items(a))
-      for (const std::string& y : as_items(b))
-        if (pairs_.count(x < y ? x + '\0' + y : y + '\0' + x) != 0) return true;
+    const std::vector<std::uint32_t> as = as_items(a), bs = as_items(b);
+    for (const std::uint32_t x : as)
+      for (const std::uint32_t y : bs)
+        if (pairs_.count(x < y ? pair_key(x, y) : pair_key(y, x)) != 0) return true;
     return false;
   }
   /// Whether a skill may have acted on `a`.
   [[nodiscard]] bool one(const std::string& a) const {
     if (anything_) return true;
-    for (const std::string& x : as_items(a))
+    for (const std::uint32_t x : as_items(a))
       if (elements_.count(x) != 0) return true;
     return false;
   }
@@ -74,10 +92,22 @@ class ActedOn {
   const LaunchTrees& trees_;
   const WorldModel& world_;
   bool anything_ = false;
+  bool cut_ = false;
+  std::size_t pairs_seen_ = 0;
   std::unordered_set<std::string> seen_;
-  std::unordered_set<std::string> elements_;
-  std::unordered_set<std::string> pairs_;  // two items, the lesser first, NUL between
-  std::set<std::string> classes_;          // the classes of the "?" items
+  std::unordered_map<std::string, std::uint32_t> ids_;
+  std::vector<std::pair<std::uint32_t, std::string>> classes_;  // the "?" items: their number and class IRI
+  std::unordered_set<std::uint32_t> elements_;
+  std::unordered_set<std::uint64_t> pairs_;  // two numbers, the lesser in the high half
+
+  static std::uint64_t pair_key(std::uint32_t lesser, std::uint32_t greater) {
+    return (std::uint64_t{lesser} << 32) | greater;
+  }
+  std::uint32_t id(const std::string& name) {
+    const auto [it, added] = ids_.emplace(name, static_cast<std::uint32_t>(ids_.size()));
+    if (added && name[0] == '?') classes_.emplace_back(it->second, name.substr(1));
+    return it->second;
+  }
 
   /// `values`: an element IRI, or "?" and a class IRI for a value not known at launch. A child bound to such a
   /// value (by a remap, or by name) gets it as it is: the parent grounds it, as an element of the parent's class.
@@ -110,12 +140,13 @@ class ActedOn {
       }
   }
 
-  /// `iri` as the items that may stand for it: itself, and "?" and each class of the items it is an element of.
-  [[nodiscard]] std::vector<std::string> as_items(const std::string& iri) const {
-    std::vector<std::string> out{iri};
+  /// `iri` as the items that may stand for it: itself, and each "?" item of a class it is an element of.
+  [[nodiscard]] std::vector<std::uint32_t> as_items(const std::string& iri) const {
+    std::vector<std::uint32_t> out;
+    if (const auto it = ids_.find(iri); it != ids_.end()) out.push_back(it->second);
     const Element* e = world_.find(iri);
-    for (const std::string& c : classes_)
-      if (c.empty() || (e != nullptr && world_.is_a(*e, c))) out.push_back("?" + c);
+    for (const auto& [number, cls] : classes_)
+      if (cls.empty() || (e != nullptr && world_.is_a(*e, cls))) out.push_back(number);
     return out;
   }
 };
@@ -138,6 +169,15 @@ class StateWalk {
 
   /// Node `i` and what is below it, in the order the task first starts them; `certain`: a failure as it starts
   /// fails the task.
+  /// Where the skills' pairs reached their limit, a note: the skills from there on were not followed.
+  void note_cut() {
+    if (cut_line_ == 0) return;
+    report_.notes.push_back("the task's state is followed up to " + file_ + ":" + std::to_string(cut_line_) +
+                            ": its skills act on more than " + std::to_string(ontology::limits::task_state_pairs) +
+                            " pairs of elements; those from there on are not checked for unmet-pre-condition (" +
+                            ontology::limits::limit_text(ontology::limits::task_state_pairs) + ")");
+  }
+
   void visit(int i, bool certain) {
     const node_record& n = nodes_[static_cast<std::size_t>(i)];
     if (n.kind == node_kind::skill) {
@@ -147,6 +187,7 @@ class StateWalk {
         acted_.anything();
       else
         acted_.add(*n.skill, values ? *values : Binding(n.skill->param_count));
+      if (acted_.cut() && cut_line_ == 0) cut_line_ = static_cast<int>(n.at.line);
       return;
     }
     for (int c = n.first_child; c >= 0; c = nodes_[static_cast<std::size_t>(c)].next_sibling)
@@ -160,6 +201,7 @@ class StateWalk {
   const std::vector<std::optional<Binding>>& bindings_;
   Report& report_;
   ActedOn acted_;
+  int cut_line_ = 0;
 
   void check(const node_record& n, const Binding& values) {
     const skill_info& s = *n.skill;
@@ -202,7 +244,9 @@ class StateWalk {
 void check_task_state(const LaunchInputs& in, const LaunchTrees& trees,
                       const std::vector<std::optional<Binding>>& bindings, Report& report) {
   if (in.scene == nullptr || !trees.task || !trees.runnable || trees.task->records.nodes.empty()) return;
-  StateWalk(in, trees, bindings, report).visit(0, true);
+  StateWalk walk(in, trees, bindings, report);
+  walk.visit(0, true);
+  walk.note_cut();
 }
 
 }  // namespace ezs::runtime
