@@ -132,7 +132,7 @@ rows=$(
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/big_task.xml"
   measure "task file of 16 MiB, $((pairs * 2)) skills in one sequence_star, \`ezskiros check\`" "16 MiB" \
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/many_skills.xml"
-  measure "task file of 16 MiB, $((own_pairs * 2)) picks and places each of its own cup of the scene of 200,000 elements, \`ezskiros check\`" "16 MiB; 1,000,000 pairs" \
+  measure "task file of 16 MiB, $((own_pairs * 2)) picks and places each of its own cup of the scene of 200,000 elements, \`ezskiros check\`" "16 MiB; 200,000 pairs" \
     "$APP" check --scene "$WORK/many.turtle" --task "$WORK/own_cups.xml"
   measure "task file of 16 MiB, $((per_level * levels * 2)) skills in sequences nested $((levels * 2 + 1)) deep, \`ezskiros check\`" "16 MiB, 64 levels" \
     "$APP" check --scene $DEMO/workcell.turtle --task "$WORK/nested_skills.xml"

@@ -52,8 +52,9 @@ struct LaunchRun {
   [[nodiscard]] const ezs::runtime::Problem& only(const std::string& code) const { return only_problem(report, code); }
 };
 
+/// `skills`: the skills the launch knows (the library's without it).
 inline LaunchRun run_checks(const std::string& scene, const std::string& task, const std::string& tag,
-                            ezs::LaunchConfig config = {}) {
+                            ezs::LaunchConfig config = {}, const ezs::runtime::SkillRegistry* skills = nullptr) {
   static int counter = 0;
   const std::string dir = std::filesystem::temp_directory_path() / ("ezs_launch_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -67,9 +68,9 @@ inline LaunchRun run_checks(const std::string& scene, const std::string& task, c
   o.task = r.task_file;
   o.config = config;
   auto loaded = ezs::runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
-  static const ezs::runtime::SkillRegistry skills = ezs::library::registry();
+  static const ezs::runtime::SkillRegistry library = ezs::library::registry();
   ezs::runtime::LaunchInputs in;
-  in.skills = &skills;
+  in.skills = skills != nullptr ? skills : &library;
   in.compiled = compiled();
   in.loaded = loaded.ontology.get();
   in.scene = loaded.scene.get();

@@ -281,7 +281,9 @@ TEST_CASE("the sibling rule takes configured element ids for elements, not for t
     const auto& p = c.only("sibling-contradiction");
     CHECK(p.line == static_cast<int>(kPlaceTwiceLine));
     CHECK(p.message == contradiction);
-    CHECK(c.report.problems.size() == 1);
+    // And the first place is of a cup the gripper does not hold (test_task_state.cpp).
+    CHECK(c.only("unmet-pre-condition").severity == ezs::runtime::Severity::error);
+    CHECK(c.report.problems.size() == 2);
   }
   SUBCASE("one gripper, as a CURIE twice") {
     CHECK(check<PlaceTwice>(dir, "twice:\n  first: rparts:GripperEffector-5\n  second: rparts:GripperEffector-5\n")
@@ -291,8 +293,9 @@ TEST_CASE("the sibling rule takes configured element ids for elements, not for t
   SUBCASE("two grippers: no contradiction (the second is not in the scene)") {
     const Checked c =
         check<PlaceTwice>(dir, "twice:\n  first: rparts:GripperEffector-5\n  second: rparts:GripperEffector-6\n");
-    REQUIRE(c.report.problems.size() == 1);
-    CHECK(c.report.problems[0].code == "configured-value");
+    CHECK(c.only("configured-value").line == 3);
+    CHECK(c.only("unmet-pre-condition").severity == ezs::runtime::Severity::error);  // the first place, as above
+    CHECK(c.report.problems.size() == 2);
   }
 }
 

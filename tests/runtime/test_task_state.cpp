@@ -2,6 +2,8 @@
 // the task binds does not hold in the scene, and that nothing the task runs before it can have made true.
 #include <doctest/doctest.h>
 
+#include <ezskiros/library/pick_place.hpp>
+
 #include "launch_fixture.hpp"
 
 using ezs::runtime::Severity;
@@ -48,6 +50,20 @@ std::size_t count(const ezs_test::LaunchRun& r, const std::string& code) {
   for (const auto& p : r.report.problems) n += p.code == code ? 1 : 0;
   return n;
 }
+
+/// A compound whose children are in the wrong order: it places before it picks.
+struct PlaceThenPick : ezs::Skill<PlaceThenPick> {
+  static constexpr std::string_view name = "place_then_pick";
+  EZS_REQUIRED(skiros::Product, Object);
+  EZS_REQUIRED(rparts::GripperEffector, Gripper);
+  EZS_REQUIRED(skiros::Location, Target);
+  constexpr void description() {}
+  constexpr auto expand() const {
+    return ezs::sequence_star(ezs::child<ezs::library::Place>(ezs::remap<"PlacingLocation">(Target)),
+                              ezs::child<ezs::library::Pick>());
+  }
+};
+EZS_SKILL_CHECK(PlaceThenPick);
 
 }  // namespace
 
@@ -186,7 +202,7 @@ TEST_CASE("task state: a compound's tree acts on what its children are bound to,
 }
 
 TEST_CASE("task state: past the limit of pairs, the later skills are not followed, and a note says from where") {
-  // 25,000 picks, each of a cup of its own (45 pairs each: over 1,000,000), then a place of a cup none picked.
+  // 25,000 picks, each of a cup of its own (9 new pairs each: over 200,000), then a place of a cup none picked.
   std::string scene = demo_scene(), children;
   for (int i = 0; i < 25000; ++i) {
     const std::string cup = "skiros:Product-" + std::to_string(1000 + i);
@@ -202,10 +218,11 @@ TEST_CASE("task state: past the limit of pairs, the later skills are not followe
   const std::string head = "the task's state is followed up to " + r.task_file + ":";
   CHECK(note.rfind(head, 0) == 0);
   CHECK(note.substr(note.find(": its skills")) ==
-        ": its skills act on more than 1000000 pairs of elements; those from there on are not checked for "
-        "unmet-pre-condition (the limit is 1000000 (docs/hardening.md, \"Limits\"))");
-  // The line is a pick's: the first whose pairs do not fit (each of the 22,222 before counts 45).
-  CHECK(std::stoi(note.substr(head.size())) == 3 + 22222);
+        ": its skills act on more than 200000 pairs of elements; those from there on are not checked for "
+        "unmet-pre-condition (the limit is 200000 (docs/hardening.md, \"Limits\"))");
+  // The line is a pick's: the first whose pairs do not fit. The first pick counts 16 (its gripper_open and its
+  // moves too, which the later picks repeat), each later one 9: 16 + 9 x 22,220 fit, the 22,222nd does not.
+  CHECK(std::stoi(note.substr(head.size())) == 3 + 22221);
   // Fewer picks: the place is followed, and warned about.
   const auto fewer = run_checks(demo_scene() + "skiros:Product-1000 a skiros:Product .\n",
                                 "<task name=\"t\">\n<sequence_star>\n" + pick("skiros:Product-1000") + "\n" +
@@ -213,4 +230,27 @@ TEST_CASE("task state: past the limit of pairs, the later skills are not followe
                                 "not_cut");
   CHECK(fewer.only("unmet-pre-condition").severity == Severity::warning);
   CHECK(fewer.report.notes.empty());
+}
+
+TEST_CASE("task state: a compound's tree is followed child by child, each reported at the task's line") {
+  ezs::runtime::SkillRegistry skills = ezs::library::registry();
+  skills.add<PlaceThenPick>();
+  const std::string call =
+      "<skill type=\"place_then_pick\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\" "
+      "Target=\"skiros:TableSpot-7\"/>";
+  const auto r = run_checks(demo_scene(), task("sequence_star", {call}), "place_then_pick", {}, &skills);
+  const auto& p = r.only("unmet-pre-condition");
+  CHECK(p.severity == Severity::error);
+  CHECK(p.line == 3);
+  const std::string head = "skill 'place_then_pick', its child 'place' (line ";
+  REQUIRE(p.message.rfind(head, 0) == 0);
+  CHECK(std::stoi(p.message.substr(head.size())) > 0);
+  CHECK(p.message.substr(p.message.find("): pre-condition")) ==
+        "): pre-condition Gripper.skiros:contain(Object) (line 63) does not hold in the scene (Gripper is "
+        "rparts:GripperEffector-5, Object is skiros:Product-9), and no skill starts before it: the task fails as it "
+        "starts");
+  // After a pick of the same cup, its place is clean.
+  const auto after = run_checks(demo_scene(), task("sequence_star", {pick("skiros:Product-9"), call}),
+                                "pick_place_then_pick", {}, &skills);
+  CHECK(count(after, "unmet-pre-condition") == 0);
 }

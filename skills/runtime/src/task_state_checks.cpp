@@ -32,6 +32,19 @@ namespace {
 
 constexpr int kMaxDepth = 64;  // compound skills within compound skills; a cycle is refused before (compound-cycle)
 
+/// `values` with "?" and the parameter's class IRI for each element parameter without a value: what the skill
+/// acts on, as far as the launch knows. A child bound to such a value (by a remap, or by name) gets it as it is:
+/// the parent grounds it, as an element of the parent's class.
+Binding acting_values(const skill_info& skill, Binding values) {
+  values.resize(skill.param_count);
+  for (std::size_t p = 0; p < skill.param_count; ++p) {
+    const param_record& param = skill.params[p];
+    if (param.type == param_type::element && values[p].empty())
+      values[p] = "?" + (param.cls != nullptr ? std::string(param.cls->iri) : std::string());
+  }
+  return values;
+}
+
 /// The elements the skills added so far may have acted on: each an element IRI, or "?" and a class IRI for any
 /// element of that class, numbered as they are first seen.
 class ActedOn {
@@ -44,14 +57,16 @@ class ActedOn {
   /// Whether the pairs reached ontology::limits::task_state_pairs: the skills after were taken to act on anything.
   [[nodiscard]] bool cut() const { return cut_; }
 
-  /// A skill node of the task, with the values the task binds its parameters to.
-  void add(const skill_info& skill, const Binding& values) {
+  /// A skill as it runs, with acting_values; `with_tree`: and the skills of its tree, as one (a compound whose
+  /// tree is not followed child by child).
+  void add(const skill_info& skill, const Binding& values, bool with_tree) {
     if (anything_) return;
     std::string key(reinterpret_cast<const char*>(&skill), sizeof &skill);
+    key += with_tree ? 't' : 'o';
     for (const std::string& v : values) key += '\0' + v;
     if (!seen_.insert(key).second) return;  // the same skill on the same elements: nothing new
     std::vector<std::string> names;
-    collect(skill, values, 0, names);
+    collect(skill, values, with_tree ? 0 : kMaxDepth, names);
     std::vector<std::uint32_t> items;
     items.reserve(names.size());
     for (const std::string& n : names) items.push_back(id(n));
@@ -109,23 +124,18 @@ class ActedOn {
     return it->second;
   }
 
-  /// `values`: an element IRI, or "?" and a class IRI for a value not known at launch. A child bound to such a
-  /// value (by a remap, or by name) gets it as it is: the parent grounds it, as an element of the parent's class.
-  void collect(const skill_info& skill, Binding values, int depth, std::vector<std::string>& items) {
-    values.resize(skill.param_count);
-    for (std::size_t p = 0; p < skill.param_count; ++p) {
-      const param_record& param = skill.params[p];
-      if (param.type != param_type::element) continue;
-      if (values[p].empty()) values[p] = "?" + (param.cls != nullptr ? std::string(param.cls->iri) : std::string());
-      items.push_back(values[p]);
-    }
+  /// `values`: acting_values. `depth` kMaxDepth: the skill's own parameters only.
+  void collect(const skill_info& skill, const Binding& given, int depth, std::vector<std::string>& items) {
+    const Binding values = acting_values(skill, given);
+    for (std::size_t p = 0; p < skill.param_count; ++p)
+      if (skill.params[p].type == param_type::element) items.push_back(values[p]);
+    if (depth >= kMaxDepth) return;
     const StartCompound* start = trees_.start_of(&skill);
     if (start != nullptr && (start->cut || std::any_of(start->traces.begin(), start->traces.end(),
                                                        [](const StartTrace& t) { return !t.failure.empty(); })))
       anything_ = true;  // a tree the launch did not see whole
     const std::vector<const any_tree*> subtrees = trees_.trees_of(&skill);
-    if (!subtrees.empty() && depth >= kMaxDepth) anything_ = true;
-    if (depth >= kMaxDepth) return;
+    if (!subtrees.empty() && depth + 1 >= kMaxDepth) anything_ = true;
     const ParentValues parent{skill.params, skill.param_count, &values, nullptr};
     for (const any_tree* t : subtrees)
       for (const node_record& n : t->nodes) {
@@ -161,14 +171,33 @@ class StateWalk {
   StateWalk(const LaunchInputs& in, const LaunchTrees& trees, const std::vector<std::optional<Binding>>& bindings,
             Report& report)
       : world_(*in.scene),
+        trees_(trees),
         nodes_(trees.task->records.nodes),
         file_(trees.task->file),
         bindings_(bindings),
         report_(report),
         acted_(trees, world_) {}
 
-  /// Node `i` and what is below it, in the order the task first starts them; `certain`: a failure as it starts
-  /// fails the task.
+  /// Task node `i` and what is below it, in the order the task first starts them; `certain`: a failure as it
+  /// starts fails the task.
+  void visit(int i, bool certain) {
+    const node_record& n = nodes_[static_cast<std::size_t>(i)];
+    if (n.kind == node_kind::skill) {
+      if (n.skill == nullptr) {
+        acted_.anything();
+        return;
+      }
+      const std::optional<Binding>& values = bindings_[static_cast<std::size_t>(i)];
+      const Binding known = values ? *values : Binding(n.skill->param_count);
+      line_ = static_cast<int>(n.at.line);
+      follow(*n.skill, known, acting_values(*n.skill, known), certain && values.has_value(),
+             "skill '" + std::string(n.skill->name) + "'", 0);
+      return;
+    }
+    for (int c = n.first_child; c >= 0; c = nodes_[static_cast<std::size_t>(c)].next_sibling)
+      visit(c, certain && fails_its_parent(n.kind));
+  }
+
   /// Where the skills' pairs reached their limit, a note: the skills from there on were not followed.
   void note_cut() {
     if (cut_line_ == 0) return;
@@ -178,33 +207,62 @@ class StateWalk {
                             ontology::limits::limit_text(ontology::limits::task_state_pairs) + ")");
   }
 
-  void visit(int i, bool certain) {
-    const node_record& n = nodes_[static_cast<std::size_t>(i)];
-    if (n.kind == node_kind::skill) {
-      const std::optional<Binding>& values = bindings_[static_cast<std::size_t>(i)];
-      if (certain && n.skill != nullptr && values) check(n, *values);
-      if (n.skill == nullptr)
-        acted_.anything();
-      else
-        acted_.add(*n.skill, values ? *values : Binding(n.skill->param_count));
-      if (acted_.cut() && cut_line_ == 0) cut_line_ = static_cast<int>(n.at.line);
-      return;
-    }
-    for (int c = n.first_child; c >= 0; c = nodes_[static_cast<std::size_t>(c)].next_sibling)
-      visit(c, certain && fails_its_parent(n.kind));
-  }
-
  private:
   const WorldModel& world_;
+  const LaunchTrees& trees_;
   const std::vector<node_record>& nodes_;
   const std::string& file_;
   const std::vector<std::optional<Binding>>& bindings_;
   Report& report_;
   ActedOn acted_;
+  int line_ = 0;  // the task node being followed: every finding below it is reported at its line
   int cut_line_ = 0;
 
-  void check(const node_record& n, const Binding& values) {
-    const skill_info& s = *n.skill;
+  /// Skill `s` as it starts with `known` (the values the launch knows, "" for the others) and `acting`
+  /// (acting_values), then, where the launch knows the one tree it runs (expand(), or expand(config) with the
+  /// launch's configuration), that tree's skills one by one: a compound acts only through them.
+  void follow(const skill_info& s, const Binding& known, const Binding& acting, bool certain, const std::string& who,
+              int depth) {
+    if (certain) check(s, known, who);
+    const any_tree* tree = trees_.tree_of(&s);
+    if (tree == nullptr || tree->nodes.empty() || depth + 1 >= kMaxDepth) {
+      acted_.add(s, acting, /*with_tree=*/true);  // a primitive, or a tree built at start: as one
+    } else {
+      // ParamOptions.Lock writes on the compound's own parameters as it starts.
+      for (std::size_t p = 0; p < s.param_count; ++p)
+        if ((s.params[p].options & option_lock) != 0) {
+          acted_.add(s, acting, /*with_tree=*/false);
+          break;
+        }
+      walk_tree(s, *tree, 0, known, acting, certain, who, depth);
+    }
+    if (acted_.cut() && cut_line_ == 0) cut_line_ = line_;
+  }
+
+  void walk_tree(const skill_info& s, const any_tree& t, int i, const Binding& known, const Binding& acting,
+                 bool certain, const std::string& who, int depth) {
+    const node_record& n = t.nodes[static_cast<std::size_t>(i)];
+    if (n.kind == node_kind::skill) {
+      if (n.skill == nullptr) {
+        acted_.anything();
+        return;
+      }
+      const binding_record* b = n.binding_count > 0 ? &t.bindings[static_cast<std::size_t>(n.first_binding)] : nullptr;
+      const Binding child_known =
+          bind_from_parent(*n.skill, b, n.binding_count, {s.params, s.param_count, &known, nullptr}, world_);
+      const Binding child_acting = acting_values(
+          *n.skill,
+          bind_from_parent(*n.skill, b, n.binding_count, {s.params, s.param_count, &acting, nullptr}, world_));
+      follow(*n.skill, child_known, child_acting, certain,
+             who + ", its child '" + std::string(n.skill->name) + "' (line " + std::to_string(n.at.line) + ")",
+             depth + 1);
+      return;
+    }
+    for (int c = n.first_child; c >= 0; c = t.nodes[static_cast<std::size_t>(c)].next_sibling)
+      walk_tree(s, t, c, known, acting, certain && fails_its_parent(n.kind), who, depth);
+  }
+
+  void check(const skill_info& s, const Binding& values, const std::string& who) {
     const condition_record* pre = s.sets[0];
     for (std::size_t i = 0; i < s.set_sizes[0]; ++i) {
       const condition_record& c = pre[i];
@@ -216,12 +274,15 @@ class StateWalk {
       if (!relation && c.kind != condition_kind::data && c.kind != condition_kind::has_property) continue;
       if (evaluate(world_, pre, i, values) != Truth::no) continue;
       const std::string& subject = values[static_cast<std::size_t>(c.subject)];
+      // An element the scene does not have is reported where it is named (missing-element, configured-value).
+      if (world_.find(subject) == nullptr ||
+          (relation && world_.find(values[static_cast<std::size_t>(c.object)]) == nullptr))
+        continue;
       const bool first = acted_.empty();
       if (relation ? acted_.both(subject, values[static_cast<std::size_t>(c.object)]) : acted_.one(subject)) continue;
-      std::string message = "skill '" + std::string(s.name) + "': pre-condition " +
-                            condition_text(c, s.params, s.param_count) + " (line " + std::to_string(c.at.line) +
-                            ") does not hold in the scene (" + std::string(s.params[c.subject].name) + " is " +
-                            world_.curie(subject);
+      std::string message = who + ": pre-condition " + condition_text(c, s.params, s.param_count) + " (line " +
+                            std::to_string(c.at.line) + ") does not hold in the scene (" +
+                            std::string(s.params[c.subject].name) + " is " + world_.curie(subject);
       if (relation)
         message += ", " + std::string(s.params[c.object].name) + " is " +
                    world_.curie(values[static_cast<std::size_t>(c.object)]);
@@ -229,10 +290,10 @@ class StateWalk {
       // Nothing ran before it: the world is the scene. Otherwise a skill's implementation may do more than its
       // parameters say (a perception that adds what it saw), which the launch cannot see: a warning.
       if (first)
-        report_.error("unmet-pre-condition", file_, static_cast<int>(n.at.line),
+        report_.error("unmet-pre-condition", file_, line_,
                       message + ", and no skill starts before it: the task fails as it starts");
       else
-        report_.warning("unmet-pre-condition", file_, static_cast<int>(n.at.line),
+        report_.warning("unmet-pre-condition", file_, line_,
                         message + ", and no skill the task runs before it acts on " +
                             (relation ? "both" : "that element") + ": it would fail as it starts");
     }

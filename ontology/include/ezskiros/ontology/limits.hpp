@@ -38,10 +38,11 @@ inline constexpr std::size_t configuration_traces = 64;
 /// Nodes of one tree built at start (a value with many names makes as many children).
 inline constexpr std::size_t start_tree_nodes = 100000;
 /// Pairs of elements the skills of one task act on, counted as the launch follows the task's state
-/// (unmet-pre-condition): past them, later skills are not checked. Each distinct skill node counts the pairs of the
-/// elements it and its tree's skills are bound to: a pick of the library's counts 45 (9 elements), so a task of
-/// 20,000 picks, each of its own cup, fits.
-inline constexpr std::size_t task_state_pairs = 1000000;
+/// (unmet-pre-condition): past them, later skills are not checked. Each skill that runs on elements no earlier one
+/// ran on counts the pairs of its elements: a pick of the library's of a new cup counts 9 (gripper_close on the
+/// gripper and the cup, wm_move_object on those and a location), so a task of 20,000 picks, each of its own cup,
+/// fits.
+inline constexpr std::size_t task_state_pairs = 200000;
 /// Elements in one scene.
 inline constexpr std::size_t scene_elements = 200000;
 /// Classes plus properties in one generated header.
