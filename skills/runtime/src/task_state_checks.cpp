@@ -2,7 +2,9 @@
 // scene holds and what the skills the task runs before it can have changed (task_state_checks.hpp).
 //
 // What a skill can change is read as SkiROS2's descriptions model a skill: it acts on the elements its
-// parameters are bound to, and a compound's tree on the elements of its skills' parameters. A parameter the task
+// parameters are bound to. A compound acts through its tree's skills: where the launch knows the one tree it runs,
+// that tree is followed child by child, each child's pre-conditions checked in turn; a tree built at start counts
+// as one skill acting on every element of its launch traces. A parameter the task
 // binds is that element; one without a value yet (inferred, grounded as the skill starts) is any element of its
 // class. A relation between two elements can then only have been made or broken by a skill that acts on both,
 // and a data value only by one that acts on its element. What the skill's post-conditions say is part of this:
