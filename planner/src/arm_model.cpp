@@ -472,14 +472,18 @@ std::optional<Joints> ArmModel::solve_from(const Eigen::Isometry3d& target, Join
   return on_target;
 }
 
+double ArmModel::reach() const {
+  double reach = 0;
+  for (const auto& l : links_) reach += l.origin.translation().norm();
+  return reach;
+}
+
 IkResult ArmModel::ik(const Eigen::Isometry3d& target, const Joints& seed, std::mt19937_64& rng, int attempts) const {
   IkResult r;
   // Beyond the arm's reach no seed helps: say so at once.
-  double reach = 0;
-  for (const auto& l : links_) reach += l.origin.translation().norm();
-  if (const double distance = (target.translation() - links_[0].origin.translation()).norm(); distance > reach)
+  if (const double distance = (target.translation() - base_position()).norm(); distance > reach())
     return {std::nullopt,
-            "the target is out of reach (" + number_text(distance) + " m from the base, reach " + number_text(reach) +
+            "the target is out of reach (" + number_text(distance) + " m from the base, reach " + number_text(reach()) +
                 " m)",
             0};
   Joints q = seed;

@@ -11,7 +11,7 @@ target_link_libraries(ezskiros_library_wm PUBLIC ezskiros_library ezskiros_runti
 ezskiros_warnings(ezskiros_library_wm)
 
 if(EZS_BUILD_SIM)
-  add_library(ezskiros_library_sim STATIC src/sim_environment.cpp src/primitives.cpp src/recorder.cpp src/record_scene.cpp src/robot_options.cpp src/run_session.cpp src/stop_on_signal.cpp)
+  add_library(ezskiros_library_sim STATIC src/sim_environment.cpp src/primitives.cpp src/recorder.cpp src/record_scene.cpp src/reach_checks.cpp src/robot_options.cpp src/run_session.cpp src/stop_on_signal.cpp)
   target_link_libraries(ezskiros_library_sim PUBLIC ezskiros_library ezskiros_library_wm ezskiros_runtime ezskiros_sim)
   target_compile_definitions(ezskiros_library_sim PUBLIC EZS_DEMO_DIR="${PROJECT_SOURCE_DIR}/skills/app/demo")
   find_package(nlohmann_json REQUIRED)

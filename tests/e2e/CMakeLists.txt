@@ -1,4 +1,4 @@
-add_executable(test_e2e test_demo.cpp test_signals.cpp test_many_steps.cpp test_scene_robot.cpp test_record_tree.cpp)
+add_executable(test_e2e test_demo.cpp test_signals.cpp test_many_steps.cpp test_scene_robot.cpp test_record_tree.cpp test_reach.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(test_e2e PRIVATE ezskiros_library_sim ezs_doctest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_e2e PRIVATE EZS_APP="$<TARGET_FILE:ezskiros>" EZS_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}"

@@ -9,6 +9,7 @@
 #include <ostream>
 
 #include "ezskiros/library/compiled_ontology.hpp"
+#include "ezskiros/library/reach_checks.hpp"
 #include "ezskiros/library/recorder.hpp"
 #include "ezskiros/library/stop_on_signal.hpp"
 #include "ezskiros/ontology/diagnostics.hpp"
@@ -60,6 +61,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   }
   // The trees are built once, here: the checks read them and the executor runs them.
   runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), l.config);
+  if (l.scene) check_reach(*l.scene, l.scene_file, *arm, checked.report);  // what only `run` knows: the arm
   outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
     out << (options.launch.format == "json" ? runtime::format_json(outcome.report)

@@ -114,6 +114,11 @@ class ArmModel {
   [[nodiscard]] Eigen::Isometry3d fk(const Joints& q) const;
   /// The tip's geometric Jacobian (6 x dof), in the base frame.
   [[nodiscard]] Jacobian jacobian(const Joints& q) const;
+  /// How far from the base link's origin the tip can be at most, whatever the joints: the lengths of the links'
+  /// origins summed (the chain stretched). A target farther away has no solution (ik says so at once).
+  [[nodiscard]] double reach() const;
+  /// The base link's origin, in the frame the targets are given in.
+  [[nodiscard]] Eigen::Vector3d base_position() const { return links_[0].origin.translation(); }
   /// Inverse kinematics (damped least squares from `seed`, then from random seeds until `attempts` are used),
   /// joint limits respected. Position tolerance 1e-5 m, orientation 1e-4 rad. A redundant arm (7 joints) has
   /// a joint motion left that does not move the tip; every step spends it on the null-space objective, and

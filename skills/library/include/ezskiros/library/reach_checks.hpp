@@ -1,0 +1,21 @@
+// What `run` checks of the scene against the arm it drives, before anything moves
+// (docs/launch-checks.md#the-arms-reach). `check` knows no arm; these findings join the launch report of `run` and
+// `demo`.
+#pragma once
+
+#include <string>
+
+#include <ezskiros/planner/arm_model.hpp>
+
+#include "ezskiros/runtime/report.hpp"
+#include "ezskiros/runtime/world_model.hpp"
+
+namespace ezs::library {
+
+/// Every skiros:TransformationPose of the scene that does not move with an object (no skiros:Manipulatable on
+/// its frame chain) and lies farther from the arm's base than the arm reaches: a motion to it cannot be planned
+/// (out-of-reach, a warning: the task may not move there).
+void check_reach(const runtime::WorldModel& scene, const std::string& scene_file, const planner::ArmModel& arm,
+                 runtime::Report& report);
+
+}  // namespace ezs::library
