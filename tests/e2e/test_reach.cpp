@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "ezskiros/library/reach_checks.hpp"
+#include "ezskiros/runtime/check_command.hpp"
 #include "sessions.hpp"
 
 using namespace ezs;
@@ -78,8 +80,26 @@ TEST_CASE("run: a pose that moves with an object is not judged where the scene h
       "skiros:PositionX \"3.0\"^^xsd:float ; skiros:PositionY \"0.3\"^^xsd:float ; "
       "skiros:PositionZ \"0.05\"");
   for (const auto& p : cup.r.report.problems) CHECK(p.code != "out-of-reach");
-  // The demo itself: nothing out of reach.
-  const FarRun demo(kSpotB, kSpotB);
-  CHECK(demo.r.report.problems.empty());
-  CHECK(demo.r.exit_code == 0);
+  CHECK(cup.r.exit_code == 1);
+  CHECK(cup.out.find("inverse kinematics: the target is out of reach") != std::string::npos);
+}
+
+TEST_CASE("the demo workcell's poses are all within the demo arm's reach, and the real UR5's") {
+  runtime::LaunchOptions o;
+  o.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
+  const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  std::ostringstream err;
+  runtime::Report report;
+  library::check_reach(*l.scene, o.scene, library::load_robot({}, err), report);
+  CHECK(report.problems.empty());
+  const std::string robots = std::string(EZS_SHARED_DIR) + "/../robots";
+  library::RobotOptions ur5;
+  ur5.urdf = robots + "/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf";
+  ur5.package_paths = {robots};
+  if (std::filesystem::exists(ur5.urdf)) {
+    library::check_reach(*l.scene, o.scene, library::load_robot(ur5, err), report);
+    CHECK(report.problems.empty());
+  } else {
+    MESSAGE("../shared/robots is absent: the UR5 is skipped");
+  }
 }
