@@ -11,8 +11,12 @@
 #include "ezskiros/runtime/launch_checker.hpp"
 #include "ezskiros/runtime/sequence_restarts.hpp"
 #include "stub_nodes.hpp"
+#include "take_skill.hpp"
 
 namespace {
+
+using ezs_test::kTakePreLine;
+using ezs_test::Take;
 
 std::vector<std::string> said;  // what Say was asked to say, in order
 
@@ -83,16 +87,7 @@ struct Loop : ezs::Skill<Loop> {
 // What the sibling rule lets through runs as the rule says (docs/troubleshooting.md#sibling-contradiction): the
 // second take fails as it first starts, since the first one holds the object; the release beside it, in the
 // parallel, empties the gripper before the retry starts it again.
-constexpr unsigned kTakePreLine = __LINE__ + 6;
-struct Take : ezs::Skill<Take> {
-  static constexpr std::string_view name = "take";
-  EZS_REQUIRED(rparts::GripperEffector, Gripper);
-  EZS_REQUIRED(skiros::Product, Object);
-  constexpr void description() {
-    pre += ~Gripper.contain(Object);
-    post += Gripper.contain(Object);
-  }
-};
+// (Take: take_skill.hpp.)
 struct Release : ezs::Skill<Release> {
   static constexpr std::string_view name = "release";
   EZS_REQUIRED(rparts::GripperEffector, Gripper);

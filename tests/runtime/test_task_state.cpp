@@ -5,6 +5,7 @@
 #include <ezskiros/library/pick_place.hpp>
 
 #include "launch_fixture.hpp"
+#include "take_skill.hpp"
 
 using ezs::runtime::Severity;
 using ezs_test::demo_scene;
@@ -64,18 +65,6 @@ struct PlaceThenPick : ezs::Skill<PlaceThenPick> {
   }
 };
 EZS_SKILL_CHECK(PlaceThenPick);
-
-/// A primitive that needs the gripper not to hold the object (a negated pre-condition).
-struct Grab : ezs::Skill<Grab> {
-  static constexpr std::string_view name = "grab";
-  EZS_REQUIRED(skiros::Product, Object);
-  EZS_REQUIRED(rparts::GripperEffector, Gripper);
-  constexpr void description() {
-    pre += ~Gripper.contain(Object);
-    post += Gripper.contain(Object);
-  }
-};
-EZS_SKILL_CHECK(Grab);
 
 }  // namespace
 
@@ -269,18 +258,20 @@ TEST_CASE("task state: a compound's tree is followed child by child, each report
 
 TEST_CASE("task state: a negated pre-condition the scene contradicts") {
   ezs::runtime::SkillRegistry skills = ezs::library::registry();
-  skills.add<Grab>(/*implemented=*/true);
+  skills.add<ezs_test::Take>(/*implemented=*/true);
   // The scene has the gripper already holding the cup.
   const std::string holding = demo_scene() + "\nrparts:GripperEffector-5 skiros:contain skiros:Product-9 .\n";
-  const std::string grab = "<skill type=\"grab\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>";
-  const auto r = run_checks(holding, task("sequence_star", {grab}), "grab_held", {}, &skills);
+  const std::string take = "<skill type=\"take\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/>";
+  const auto r = run_checks(holding, task("sequence_star", {take}), "take_held", {}, &skills);
   const std::string message = r.only("unmet-pre-condition").message;
-  CHECK(message.rfind("skill 'grab': pre-condition ~Gripper.skiros:contain(Object) (line ", 0) == 0);
+  CHECK(message.rfind("skill 'take': pre-condition ~Gripper.skiros:contain(Object) (line " +
+                          std::to_string(ezs_test::kTakePreLine) + ")",
+                      0) == 0);
   CHECK(message.substr(message.find(") does not hold")) ==
         ") does not hold in the scene (Gripper is rparts:GripperEffector-5, Object is skiros:Product-9), and no "
         "skill starts before it: the task fails as it starts");
   // After a place of the cup, which acts on both: clean.
   const auto placed =
-      run_checks(holding, task("sequence_star", {place("skiros:Product-9"), grab}), "grab_placed", {}, &skills);
+      run_checks(holding, task("sequence_star", {place("skiros:Product-9"), take}), "take_placed", {}, &skills);
   CHECK(count(placed, "unmet-pre-condition") == 0);
 }
