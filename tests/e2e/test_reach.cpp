@@ -103,3 +103,14 @@ TEST_CASE("the demo workcell's poses are all within the demo arm's reach, and th
     MESSAGE("../shared/robots is absent: the UR5 is skipped");
   }
 }
+
+TEST_CASE("run: a pose whose position is not a number is the scene check's, not out of reach") {
+  const FarRun nan(
+      "rdfs:label \"above_b\" ; skiros:BaseFrameId \"skiros:TableSpot-7\"^^xsd:string ;\n"
+      "    skiros:PositionX \"0.0\"",
+      "rdfs:label \"above_b\" ; skiros:BaseFrameId \"skiros:TableSpot-7\"^^xsd:string ;\n"
+      "    skiros:PositionX \"NaN\"");
+  std::string codes;
+  for (const auto& p : nan.r.report.problems) codes += p.code + " ";
+  CHECK(codes == "non-finite-number ");
+}

@@ -1,5 +1,7 @@
 #include "ezskiros/library/reach_checks.hpp"
 
+#include <cmath>
+
 #include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/frames.hpp"
 #include "ezskiros/runtime/literals.hpp"
@@ -29,7 +31,8 @@ void check_reach(const runtime::WorldModel& scene, const std::string& scene_file
   for (const runtime::Element* pose : scene.of_class(S + "TransformationPose")) {
     if (moves_with_an_object(scene, frames, *pose)) continue;
     const double distance = (element_frame(scene, frames, pose->id).translation() - arm.base_position()).norm();
-    if (distance <= reach) continue;
+    // Not a finite distance: a position that is not a number, which the scene's value checks report.
+    if (!std::isfinite(distance) || distance <= reach) continue;
     report.warning("out-of-reach", scene_file, pose->line,
                    scene.curie(pose->id) + (pose->label.empty() ? "" : " (" + pose->label + ")") + " is " +
                        runtime::number_text(distance) + " m from the arm's base, and the arm reaches " +
