@@ -10,15 +10,13 @@ namespace ezs::library {
 
 namespace {
 const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
-constexpr int kMaxFrameDepth = 64;  // the launch check refuses frame cycles (frame-cycle); this bounds the walk
 
 /// Whether `e` or a frame above it is an object a skill can move: a pose given in its frame moves with it.
 bool moves_with_an_object(const runtime::WorldModel& w, const runtime::FrameIndex& frames, const runtime::Element& e) {
   const runtime::Element* at = &e;
-  for (int depth = 0; at != nullptr && depth < kMaxFrameDepth; ++depth) {
+  for (int depth = 0; at != nullptr && depth < runtime::FrameIndex::max_depth; ++depth) {
     if (w.is_a(*at, S + "Manipulatable")) return true;
-    const runtime::BaseFrame f = frames.base_frame(*at);
-    at = f.kind == runtime::BaseFrame::Kind::element ? w.find(f.element) : nullptr;
+    at = frames.parent(w, *at);
   }
   return false;
 }

@@ -46,9 +46,7 @@ Eigen::Isometry3d local_pose(const runtime::WorldModel& w, const runtime::Elemen
   }
   return t;
 }
-constexpr int kMaxFrameDepth = 64;
-constexpr double kMoved = 0.005;  // metres: an object farther than this from its world-model pose has moved  // the
-                                  // launch check refuses cycles (frame-cycle); this only bounds the walk
+constexpr double kMoved = 0.005;  // metres: an object farther than this from its world-model pose has moved
 }  // namespace
 
 Eigen::Isometry3d element_frame(const runtime::WorldModel& w, const runtime::FrameIndex& frames,
@@ -56,10 +54,9 @@ Eigen::Isometry3d element_frame(const runtime::WorldModel& w, const runtime::Fra
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   bool oriented = false;
   const runtime::Element* e = w.find(id);
-  for (int depth = 0; e != nullptr && depth < kMaxFrameDepth; ++depth) {
+  for (int depth = 0; e != nullptr && depth < runtime::FrameIndex::max_depth; ++depth) {
     t = local_pose(w, *e, oriented) * t;
-    const runtime::BaseFrame f = frames.base_frame(*e);
-    e = f.kind == runtime::BaseFrame::Kind::element ? w.find(f.element) : nullptr;
+    e = frames.parent(w, *e);
   }
   return t;
 }

@@ -27,6 +27,14 @@ class FrameIndex {
  public:
   explicit FrameIndex(const WorldModel& world);
   [[nodiscard]] BaseFrame base_frame(const Element& e) const;
+  /// The element whose frame `e`'s pose is given in, or null (the world, or a name no element has).
+  [[nodiscard]] const Element* parent(const WorldModel& world, const Element& e) const {
+    const BaseFrame f = base_frame(e);
+    return f.kind == BaseFrame::Kind::element ? world.find(f.element) : nullptr;
+  }
+  /// How many frames a walk up the tree follows at most: the launch check refuses cycles (frame-cycle); this
+  /// only bounds the walk.
+  static constexpr int max_depth = 64;
   /// The element a frame name stands for ("" when it is the world or no element).
   [[nodiscard]] std::string element_named(const std::string& name) const;
   /// Whether `name` is one of the names of the world frame ("", "world", "map").
