@@ -381,7 +381,7 @@ void ArmModel::mount_parallel_gripper() {
     f.finger = static_cast<int>(finger_limits_.size());
     f.axis = {sign, 0, 0};
     f.shapes.push_back(box(0.01, 0.02, 0.05, {sign * 0.005, 0, 0}));
-    finger_limits_.push_back({f.name + "_joint", 0, 0.04, 0.1, kDefaultAcceleration, 40});
+    finger_limits_.push_back({f.name + "_joint", 0, kFingerOpen, 0.1, kDefaultAcceleration, 40});
   }
   add("ezs_tcp", {0, 0, 0.08}, 0).parent = palm_index;  // the palm is what holds, as the demo arm's tool0
   tip_ = static_cast<int>(links_.size()) - 1;

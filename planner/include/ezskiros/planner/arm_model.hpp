@@ -54,6 +54,10 @@ struct JointLimits {
   double effort = 0;
 };
 
+/// How far each finger of the gripper opens, in the simulation and the planner: open (as it starts, and after
+/// gripper_open); 0 is closed.
+inline constexpr double kFingerOpen = 0.04;
+
 /// Most joints an arm's chain may have: 6 or 7 revolute joints, and a prismatic one (a linear axis) along it.
 inline constexpr int kMaxJoints = 8;
 /// Joint values, one per joint of the chain from the base (its size is ArmModel::dof()), stored inline.

@@ -16,7 +16,8 @@ namespace ezs::sim {
 
 class OdeCollisionChecker : public planner::CollisionChecker {
  public:
-  OdeCollisionChecker(const planner::ArmModel& arm, const SceneSpec& scene, double finger_opening = 0.04);
+  OdeCollisionChecker(const planner::ArmModel& arm, const SceneSpec& scene,
+                      double finger_opening = planner::kFingerOpen);
   ~OdeCollisionChecker() override;
   OdeCollisionChecker(const OdeCollisionChecker&) = delete;
   OdeCollisionChecker& operator=(const OdeCollisionChecker&) = delete;
