@@ -62,13 +62,13 @@ dGeomID make_geom(dSpaceID space, const planner::Shape& shape, MeshData& meshes)
 void place_geom(dGeomID g, const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d p = pose.translation();
   dGeomSetPosition(g, p.x(), p.y(), p.z());
-  const Eigen::Matrix3d r = pose.linear();
-  dMatrix3 m;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[i * 4 + j] = r(i, j);
-    m[i * 4 + 3] = 0;
-  }
-  dGeomSetRotation(g, m);
+  // As a unit quaternion, from which ODE builds an orthogonal matrix itself (as dBodySetRotation does). ODE's
+  // box-box test takes a geom's matrix as given, and one that a product of rotations leaves a rounding off
+  // orthogonal (-3.45e-29 where a half turn about x has 0) made it miss boxes that overlap: a gripper's finger
+  // inside a block, about one orientation in a thousand near the axes (tests/sim/test_tool_clearance.cpp).
+  const Eigen::Quaterniond q = Eigen::Quaterniond(pose.linear()).normalized();
+  const dQuaternion wxyz = {q.w(), q.x(), q.y(), q.z()};
+  dGeomSetQuaternion(g, wxyz);
 }
 
 }  // namespace ezs::sim
