@@ -1,5 +1,6 @@
 // What `run` checks of the scene against the arm it drives (library/reach_checks.cpp): a pose farther from the
-// arm's base than the arm reaches is an out-of-reach warning before anything moves.
+// arm's base than the arm reaches is an out-of-reach warning before anything moves, and one where the gripper is
+// inside what is there a pose-in-collision warning.
 #include <doctest/doctest.h>
 
 #include <unistd.h>
@@ -9,7 +10,9 @@
 #include <sstream>
 
 #include "ezskiros/library/reach_checks.hpp"
+#include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/check_command.hpp"
+#include "ezskiros/sim/tool_clearance.hpp"
 #include "sessions.hpp"
 
 using namespace ezs;
@@ -18,20 +21,25 @@ using ezs_e2e::task;
 namespace {
 namespace fs = std::filesystem;
 
-/// The demo workcell with spot_b moved to x = 3 m, and its task's outcome and launch report.
+/// The demo workcell with `from` replaced by `to`, written to `scene`.
+void write_edited_workcell(const fs::path& scene, const std::string& from, const std::string& to) {
+  std::ifstream in(std::string(EZS_DEMO_DIR) + "/workcell.turtle");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const auto at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  s.replace(at, from.size(), to);
+  std::ofstream(scene) << s;
+}
+
+/// The demo task on the demo workcell edited (spot_b moved to x = 3 m, a wider cup): its outcome and launch report.
 struct FarRun {
   fs::path scene = fs::temp_directory_path() / ("ezs_reach_" + std::to_string(::getpid()) + ".turtle");
   std::string out, err;
   library::RunOutcome r;
   explicit FarRun(const std::string& from, const std::string& to) {
-    std::ifstream in(std::string(EZS_DEMO_DIR) + "/workcell.turtle");
-    std::ostringstream text;
-    text << in.rdbuf();
-    std::string s = text.str();
-    const auto at = s.find(from);
-    REQUIRE(at != std::string::npos);
-    s.replace(at, from.size(), to);
-    std::ofstream(scene) << s;
+    write_edited_workcell(scene, from, to);
     std::ostringstream o, e;
     r = library::run_session(task(scene.string(), std::string(EZS_DEMO_DIR) + "/pick_and_place.xml", 1), o, e);
     out = o.str();
@@ -45,21 +53,26 @@ struct FarRun {
 const std::string kSpotB =
     "skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ \"0.0\"";
 
+/// The findings of one code, "LINE: MESSAGE" each.
+std::string findings(const FarRun& run, const std::string& code) {
+  std::string found;
+  for (const auto& p : run.r.report.problems)
+    if (p.code == code) {
+      CHECK(p.severity == runtime::Severity::warning);
+      CHECK(p.file == run.scene.string());
+      found += std::to_string(p.line) + ": " + p.message + "\n";
+    }
+  return found;
+}
+
 }  // namespace
 
 TEST_CASE("run: the scene's poses past the arm's reach are warned about before anything moves") {
   const FarRun far(kSpotB,
                    "skiros:PositionX \"3.0\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; "
                    "skiros:PositionZ \"0.0\"");
-  std::string found;
-  for (const auto& p : far.r.report.problems)
-    if (p.code == "out-of-reach") {
-      CHECK(p.severity == runtime::Severity::warning);
-      CHECK(p.file == far.scene.string());
-      found += std::to_string(p.line) + ": " + p.message + "\n";
-    }
   // above_b and place_b (in element-id order) are given in spot_b's frame; the demo's arm reaches 1.53913 m.
-  CHECK(found ==
+  CHECK(findings(far, "out-of-reach") ==
         "70: skiros:ApproachPose-11 (above_b) is 3.02531 m from the arm's base, and the arm reaches 1.53913 m: a "
         "motion to it cannot be planned\n"
         "66: skiros:PlacingPose-10 (place_b) is 3.01578 m from the arm's base, and the arm reaches 1.53913 m: a "
@@ -113,4 +126,64 @@ TEST_CASE("run: a pose whose position is not a number is the scene check's, not 
   std::string codes;
   for (const auto& p : nan.r.report.problems) codes += p.code + " ";
   CHECK(codes == "non-finite-number ");
+}
+
+TEST_CASE("run: a cup wider than the gripper opens is a pose-in-collision warning at its grasp pose") {
+  const FarRun wide("skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"",
+                    "skiros:SizeX \"0.2\"^^xsd:float ; skiros:SizeY \"0.2\"");
+  CHECK(findings(wide, "pose-in-collision") ==
+        "74: skiros:GraspingPose-12 (grasp_cup): with the tool centre point there, finger_left touches "
+        "skiros:Product-9 whether the fingers are open or closed: a motion to it cannot be planned\n");
+  CHECK(wide.r.report.problems.size() == 1);
+  // The approach 20 cm above it is clear; the pick fails where the warning said, at the grasp.
+  CHECK(wide.r.exit_code == 1);
+  CHECK(wide.out.find("move_arm#3: cannot plan to skiros:GraspingPose-12: every inverse-kinematics solution for "
+                      "the target is in collision") != std::string::npos);
+}
+
+TEST_CASE("run: a place spot inside the wall is a pose-in-collision warning at each of its poses") {
+  const FarRun in_wall(kSpotB,
+                       "skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; "
+                       "skiros:PositionZ \"0.0\"");
+  // In element-id order, as out-of-reach.
+  CHECK(findings(in_wall, "pose-in-collision") ==
+        "70: skiros:ApproachPose-11 (above_b): with the tool centre point there, wrist_3_link touches "
+        "skiros:Obstacle-8 whether the fingers are open or closed: a motion to it cannot be planned\n"
+        "66: skiros:PlacingPose-10 (place_b): with the tool centre point there, tool0 touches skiros:Obstacle-8 "
+        "whether the fingers are open or closed: a motion to it cannot be planned\n");
+  CHECK(in_wall.r.report.problems.size() == 2);
+  CHECK(in_wall.r.exit_code == 1);
+  CHECK(in_wall.out.find("place@5/sequence_star#0/move_arm#1: cannot plan to skiros:ApproachPose-11: every "
+                         "inverse-kinematics solution for the target is in collision") != std::string::npos);
+}
+
+TEST_CASE("run: a place spot where the cup stands at launch is not in collision: the cup is picked first") {
+  // spot_b on spot_a: place_b is inside the cup, which the task picks before it places. Objects a skill can move
+  // are not what a pose fixed in the world is judged against.
+  const FarRun on_the_cup(kSpotB,
+                          "skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.3\"^^xsd:float ; "
+                          "skiros:PositionZ \"0.0\"");
+  CHECK(findings(on_the_cup, "pose-in-collision").empty());
+  CHECK(on_the_cup.r.report.problems.empty());
+}
+
+TEST_CASE("run: a contact with the fingers open only is a warning for a motion with the gripper open") {
+  // The wall moved beside place_b and above_b: the open fingers (their outer faces 5.5 cm off the tool's axis)
+  // reach 2 mm into it; the palm (5 cm) and the closed fingers do not. The place comes to place_b holding the cup,
+  // opens, and the retreat to above_b, open, cannot be planned.
+  const FarRun beside(
+      "skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; "
+      "skiros:PositionZ \"0.175\"",
+      "skiros:PositionX \"0.553\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; "
+      "skiros:PositionZ \"0.175\"");
+  const std::string open_only =
+      ": with the tool centre point there, finger_left touches skiros:Obstacle-8 with the fingers open (closed, "
+      "they clear it): a motion to it with the gripper open cannot be planned\n";
+  CHECK(findings(beside, "pose-in-collision") ==
+        "70: skiros:ApproachPose-11 (above_b)" + open_only + "66: skiros:PlacingPose-10 (place_b)" + open_only);
+  CHECK(beside.r.report.problems.size() == 2);
+  CHECK(beside.r.exit_code == 1);
+  CHECK(beside.out.find("place@5/sequence_star#0/move_arm#4: cannot plan to skiros:ApproachPose-11: every "
+                        "inverse-kinematics solution for the target is in collision (finger_left touches "
+                        "skiros:Obstacle-8)") != std::string::npos);
 }

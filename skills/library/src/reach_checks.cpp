@@ -1,6 +1,10 @@
 #include "ezskiros/library/reach_checks.hpp"
 
 #include <cmath>
+#include <functional>
+#include <map>
+
+#include <ezskiros/sim/tool_clearance.hpp>
 
 #include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/frames.hpp"
@@ -11,14 +15,20 @@ namespace ezs::library {
 namespace {
 const std::string S = "http://rvmi.aau.dk/ontologies/skiros.owl#";
 
-/// Whether `e` or a frame above it is an object a skill can move: a pose given in its frame moves with it.
-bool moves_with_an_object(const runtime::WorldModel& w, const runtime::FrameIndex& frames, const runtime::Element& e) {
+/// The object a skill can move that `e` is given in the frame of (`e` itself, or the nearest one up its frame
+/// chain): a pose in its frame moves with it. Null if none.
+const runtime::Element* carrying_object(const runtime::WorldModel& w, const runtime::FrameIndex& frames,
+                                        const runtime::Element& e) {
   const runtime::Element* at = &e;
   for (int depth = 0; at != nullptr && depth < runtime::FrameIndex::max_depth; ++depth) {
-    if (w.is_a(*at, S + "Manipulatable")) return true;
+    if (w.is_a(*at, S + "Manipulatable")) return at;
     at = frames.parent(w, *at);
   }
-  return false;
+  return nullptr;
+}
+
+std::string named(const runtime::WorldModel& w, const runtime::Element& e) {
+  return w.curie(e.id) + (e.label.empty() ? "" : " (" + e.label + ")");
 }
 }  // namespace
 
@@ -26,15 +36,43 @@ void check_reach(const runtime::WorldModel& scene, const std::string& scene_file
                  runtime::Report& report) {
   const runtime::FrameIndex frames(scene);
   const double reach = arm.reach();
+  const sim::SceneSpec objects = scene_from_world(scene);
+  const sim::ToolClearance tool(arm, objects);
+  std::map<std::string, std::size_t> object_index;
+  for (std::size_t i = 0; i < objects.objects.size(); ++i) object_index.emplace(objects.objects[i].id, i);
   for (const runtime::Element* pose : scene.of_class(S + "TransformationPose")) {
-    if (moves_with_an_object(scene, frames, *pose)) continue;
-    const double distance = (element_frame(scene, frames, pose->id).translation() - arm.base_position()).norm();
-    // Not a finite distance: a position that is not a number, which the scene's value checks report.
-    if (!std::isfinite(distance) || distance <= reach) continue;
-    report.warning("out-of-reach", scene_file, pose->line,
-                   scene.curie(pose->id) + (pose->label.empty() ? "" : " (" + pose->label + ")") + " is " +
-                       runtime::number_text(distance) + " m from the arm's base, and the arm reaches " +
-                       runtime::number_text(reach) + " m: a motion to it cannot be planned");
+    const runtime::Element* carrier = carrying_object(scene, frames, *pose);
+    const Eigen::Isometry3d target = element_pose(scene, frames, pose->id);
+    // Not a finite position: a position that is not a number, which the scene's value checks report.
+    if (!target.matrix().allFinite()) continue;
+    const double distance = (target.translation() - arm.base_position()).norm();
+    if (carrier == nullptr && distance > reach) {
+      report.warning("out-of-reach", scene_file, pose->line,
+                     named(scene, *pose) + " is " + runtime::number_text(distance) +
+                         " m from the arm's base, and the arm reaches " + runtime::number_text(reach) +
+                         " m: a motion to it cannot be planned");
+      continue;
+    }
+    // What the gripper meets with the tcp there: a pose fixed in the world, the scene's fixed parts (what a skill
+    // can move may have moved away); a pose that moves with an object, that object (the rest is elsewhere then).
+    std::function<bool(std::size_t)> among = [&](std::size_t i) { return objects.objects[i].mass <= 0; };
+    if (carrier != nullptr) {
+      const auto it = object_index.find(carrier->id);
+      if (it == object_index.end()) continue;  // the object has no shape
+      among = [i = it->second](std::size_t o) { return o == i; };
+    }
+    const std::string open = tool.touches(target, planner::kFingerOpen, among);
+    if (open.empty()) continue;
+    // Closed, the fingers may clear it: then a motion with the gripper open fails (the library's pick comes to its
+    // poses open, and its place leaves them open). A contact only closed is a grasp, and not reported.
+    const std::string closed = tool.touches(target, 0, among);
+    std::string contacts = open + " whether the fingers are open or closed: a motion to it";
+    if (closed.empty())
+      contacts = open + " with the fingers open (closed, they clear it): a motion to it with the gripper open";
+    else if (closed != open)
+      contacts = open + " with the fingers open, and " + closed + " closed: a motion to it";
+    report.warning("pose-in-collision", scene_file, pose->line,
+                   named(scene, *pose) + ": with the tool centre point there, " + contacts + " cannot be planned");
   }
 }
 
