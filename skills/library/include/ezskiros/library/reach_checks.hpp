@@ -14,7 +14,9 @@ namespace ezs::library {
 
 /// Every skiros:TransformationPose of the scene that does not move with an object (no skiros:Manipulatable on
 /// its frame chain) and lies farther from the arm's base than the arm reaches: a motion to it cannot be planned
-/// (out-of-reach, a warning: the task may not move there).
+/// (out-of-reach, a warning: the task may not move there). Every other pose where the gripper, with the tool
+/// centre point there and its fingers open, touches the scene's fixed parts, or the object the pose moves with
+/// (pose-in-collision, a warning; sim::ToolClearance): the message says whether closed it touches too.
 void check_reach(const runtime::WorldModel& scene, const std::string& scene_file, const planner::ArmModel& arm,
                  runtime::Report& report);
 
