@@ -1,6 +1,6 @@
 // What `run` checks of the scene against the arm it drives (library/reach_checks.cpp): a pose farther from the
-// arm's base than the arm reaches is an out-of-reach warning before anything moves, and one where the gripper is
-// inside what is there a pose-in-collision warning.
+// arm's base than the arm reaches is an out-of-reach warning before anything moves, one where the gripper is inside
+// what is there a pose-in-collision warning, and an object that starts inside another an overlap warning.
 #include <doctest/doctest.h>
 
 #include <unistd.h>
@@ -186,4 +186,83 @@ TEST_CASE("run: a contact with the fingers open only is a warning for a motion w
   CHECK(beside.out.find("place@5/sequence_star#0/move_arm#4: cannot plan to skiros:ApproachPose-11: every "
                         "inverse-kinematics solution for the target is in collision (finger_left touches "
                         "skiros:Obstacle-8)") != std::string::npos);
+}
+
+namespace {
+const std::string kCup =
+    "skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.3\"^^xsd:float ; skiros:PositionZ \"0.05\"";
+}  // namespace
+
+TEST_CASE("run: a cup sunk into the table is an overlap warning, and the pick fails where it said") {
+  const FarRun sunk(kCup,
+                    "skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.3\"^^xsd:float ; "
+                    "skiros:PositionZ \"0.0\"");
+  CHECK(findings(sunk, "overlap") ==
+        "59: skiros:Product-9 (cup) is 0.05 m into skiros:Workstation-1 (table) as the scene places them: the "
+        "simulation pushes it out as it starts\n");
+  CHECK(sunk.r.report.problems.size() == 1);
+  CHECK(sunk.r.exit_code == 1);
+  CHECK(sunk.out.find("gripper_close#4: the gripper closed without holding skiros:Product-9") != std::string::npos);
+}
+
+TEST_CASE("run: a cup standing inside the wall is an overlap warning by its centre") {
+  const FarRun in_wall(kCup,
+                       "skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; "
+                       "skiros:PositionZ \"0.05\"");
+  CHECK(findings(in_wall, "overlap") ==
+        "59: skiros:Product-9 (cup) has its centre inside skiros:Obstacle-8 (wall) as the scene places them: the "
+        "simulation starts with one inside the other\n");
+  // Its grasp and approach poses move with it, and are judged against it alone: the wall is the planner's.
+  CHECK(in_wall.r.report.problems.size() == 1);
+  CHECK(in_wall.r.exit_code == 1);
+}
+
+TEST_CASE("check_overlaps: 100 overlaps listed, and a note counts the rest") {
+  const fs::path scene = fs::temp_directory_path() / ("ezs_overlaps_" + std::to_string(::getpid()) + ".turtle");
+  {
+    std::ofstream out(scene);
+    out << "@prefix skiros: <http://rvmi.aau.dk/ontologies/skiros.owl#> .\n"
+           "@prefix xsd: <http://www.w3.org/2001/XMLSchema#> .\n"
+           "skiros:Workstation-1 a skiros:Workstation ; skiros:Shape \"box\" ; skiros:SizeX \"20.0\"^^xsd:float ; "
+           "skiros:SizeY \"20.0\"^^xsd:float ; skiros:SizeZ \"0.05\"^^xsd:float ; skiros:PositionX "
+           "\"5.0\"^^xsd:float ; skiros:PositionY \"5.0\"^^xsd:float ; skiros:PositionZ \"-0.025\"^^xsd:float .\n";
+    for (int i = 0; i < 103; ++i)  // each cup 3 cm into the table, on a line of its own
+      out << "skiros:Product-" << 10 + i << " a skiros:Product ; skiros:Shape \"cylinder\" ; skiros:SizeX "
+          << "\"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"^^xsd:float ; skiros:SizeZ \"0.1\"^^xsd:float ; "
+          << "skiros:PositionX \"" << 0.1 * (i % 50) << "\"^^xsd:float ; skiros:PositionY \"" << 0.2 * (i / 50)
+          << "\"^^xsd:float ; skiros:PositionZ \"0.02\"^^xsd:float .\n";
+  }
+  runtime::LaunchOptions o;
+  o.scene = scene.string();
+  const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  fs::remove(scene);
+  runtime::Report report;
+  library::check_overlaps(*l.scene, o.scene, report);
+  REQUIRE(report.problems.size() == library::kOverlapsReported);
+  CHECK(report.problems.front().line == 4);
+  CHECK(report.problems.front().message ==
+        "skiros:Product-10 is 0.03 m into skiros:Workstation-1 as the scene places them: the simulation pushes it out "
+        "as it starts");
+  REQUIRE(report.notes.size() == 1);
+  CHECK(report.notes.front() == o.scene + ": 3 more overlaps of the scene's shapes are not listed");
+}
+
+TEST_CASE("check_overlaps: a cup so large it holds the wall's centre and the table's") {
+  const fs::path scene = fs::temp_directory_path() / ("ezs_overlaps_big_" + std::to_string(::getpid()) + ".turtle");
+  write_edited_workcell(scene,
+                        "skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"^^xsd:float ; skiros:SizeZ \"0.1\"",
+                        "skiros:SizeX \"1.0\"^^xsd:float ; skiros:SizeY \"1.0\"^^xsd:float ; skiros:SizeZ \"0.5\"");
+  runtime::LaunchOptions o;
+  o.scene = scene.string();
+  const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  fs::remove(scene);
+  runtime::Report report;
+  library::check_overlaps(*l.scene, o.scene, report);
+  std::string found;
+  for (const auto& p : report.problems) found += std::to_string(p.line) + ": " + p.message + "\n";
+  CHECK(found ==
+        "59: skiros:Product-9 (cup) holds the centre of skiros:Obstacle-8 (wall) as the scene places them: the "
+        "simulation starts with one inside the other\n"
+        "59: skiros:Product-9 (cup) holds the centre of skiros:Workstation-1 (table) as the scene places them: the "
+        "simulation starts with one inside the other\n");
 }

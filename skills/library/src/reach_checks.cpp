@@ -4,6 +4,7 @@
 #include <functional>
 #include <map>
 
+#include <ezskiros/sim/scene_overlaps.hpp>
 #include <ezskiros/sim/tool_clearance.hpp>
 
 #include "ezskiros/library/sim_environment.hpp"
@@ -74,6 +75,28 @@ void check_reach(const runtime::WorldModel& scene, const std::string& scene_file
     report.warning("pose-in-collision", scene_file, pose->line,
                    named(scene, *pose) + ": with the tool centre point there, " + contacts + " cannot be planned");
   }
+}
+
+void check_overlaps(const runtime::WorldModel& scene, const std::string& scene_file, runtime::Report& report) {
+  const sim::SceneSpec objects = scene_from_world(scene);
+  const sim::Overlaps found = sim::overlaps(objects, kOverlapTolerance, kOverlapsReported);
+  for (const sim::Overlap& o : found.first) {
+    // At the line of the one that moves (of the first, where both do).
+    const bool a_moves = objects.objects[o.a].mass > 0;
+    const runtime::Element* moving = scene.find(objects.objects[a_moves ? o.a : o.b].id);
+    const runtime::Element* other = scene.find(objects.objects[a_moves ? o.b : o.a].id);
+    const std::size_t moving_index = a_moves ? o.a : o.b;
+    std::string how = " is " + runtime::number_text(o.depth) + " m into ";
+    if (o.centre_of >= 0)
+      how = static_cast<std::size_t>(o.centre_of) == moving_index ? " has its centre inside " : " holds the centre of ";
+    const std::string then = o.centre_of >= 0 ? "the simulation starts with one inside the other"
+                                              : "the simulation pushes it out as it starts";
+    report.warning("overlap", scene_file, moving->line,
+                   named(scene, *moving) + how + named(scene, *other) + " as the scene places them: " + then);
+  }
+  if (found.total > found.first.size())
+    report.notes.push_back(scene_file + ": " + std::to_string(found.total - found.first.size()) +
+                           " more overlaps of the scene's shapes are not listed");
 }
 
 }  // namespace ezs::library

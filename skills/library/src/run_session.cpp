@@ -61,7 +61,10 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   }
   // The trees are built once, here: the checks read them and the executor runs them.
   runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), l.config);
-  if (l.scene) check_reach(*l.scene, l.scene_file, *arm, checked.report);  // what only `run` knows: the arm
+  if (l.scene) {  // what only `run` knows: the arm, and the simulation
+    check_reach(*l.scene, l.scene_file, *arm, checked.report);
+    check_overlaps(*l.scene, l.scene_file, checked.report);
+  }
   outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
     out << (options.launch.format == "json" ? runtime::format_json(outcome.report)

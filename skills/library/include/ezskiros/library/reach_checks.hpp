@@ -1,8 +1,9 @@
-// What `run` checks of the scene against the arm it drives, before anything moves
-// (docs/launch-checks.md#the-arms-reach). `check` knows no arm; these findings join the launch report of `run` and
+// What `run` checks of the scene against the arm it drives and the simulation it builds, before anything moves
+// (docs/launch-checks.md#the-arms-reach). `check` knows neither; these findings join the launch report of `run` and
 // `demo`.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include <ezskiros/planner/arm_model.hpp>
@@ -19,5 +20,12 @@ namespace ezs::library {
 /// (pose-in-collision, a warning; sim::ToolClearance): the message says whether closed it touches too.
 void check_reach(const runtime::WorldModel& scene, const std::string& scene_file, const planner::ArmModel& arm,
                  runtime::Report& report);
+
+/// Every pair of the scene's shapes, one of them an object a skill can move (skiros:Manipulatable), that overlap
+/// deeper than kOverlapTolerance as the scene places them: the simulation pushes them apart as it starts (overlap,
+/// a warning, at the movable one's line; at most kOverlapsReported of them, and a note of how many more).
+void check_overlaps(const runtime::WorldModel& scene, const std::string& scene_file, runtime::Report& report);
+inline constexpr double kOverlapTolerance = 0.005;  // m: a cup set down a few millimetres into its table is fine
+inline constexpr std::size_t kOverlapsReported = 100;
 
 }  // namespace ezs::library
