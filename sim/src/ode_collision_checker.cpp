@@ -18,14 +18,8 @@ OdeCollisionChecker::OdeCollisionChecker(const planner::ArmModel& arm, const Sce
       arm_geoms_.emplace_back(g, shape);
       arm_geom_link_.push_back(static_cast<int>(l));
     }
-  for (std::size_t o = 0; o < scene_.objects.size(); ++o) {
-    dGeomID g = make_geom(space_, scene_.objects[o].shape, meshes_);
-    place_geom(g, scene_.objects[o].shape.origin);
-    owners_.push_back({GeomOwner::Kind::object, -1, static_cast<int>(o),
-                       scene_.objects[o].label.empty() ? scene_.objects[o].id : scene_.objects[o].label});
-    dGeomSetData(g, &owners_.back());
-    object_geoms_.push_back(g);
-  }
+  for (std::size_t o = 0; o < scene_.objects.size(); ++o)
+    object_geoms_.push_back(make_object_geom(space_, scene_, o, meshes_, owners_));
 }
 
 OdeCollisionChecker::~OdeCollisionChecker() {

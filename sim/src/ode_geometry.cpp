@@ -71,4 +71,14 @@ void place_geom(dGeomID g, const Eigen::Isometry3d& pose) {
   dGeomSetQuaternion(g, wxyz);
 }
 
+dGeomID make_object_geom(dSpaceID space, const SceneSpec& scene, std::size_t o, MeshData& meshes,
+                         std::deque<GeomOwner>& owners) {
+  const ObjectSpec& object = scene.objects[o];
+  dGeomID g = make_geom(space, object.shape, meshes);
+  place_geom(g, object.shape.origin);
+  owners.push_back({GeomOwner::Kind::object, -1, static_cast<int>(o), object.label.empty() ? object.id : object.label});
+  dGeomSetData(g, &owners.back());
+  return g;
+}
+
 }  // namespace ezs::sim

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <deque>
 
 #include "ezskiros/sim/ode_geometry.hpp"
 
@@ -37,13 +38,8 @@ Overlaps overlaps(const SceneSpec& scene, double tolerance, std::size_t most) {
   ensure_ode();
   MeshData meshes;  // outlives the space, as ODE needs
   dSpaceID space = dHashSpaceCreate(nullptr);
-  std::vector<std::size_t> index(scene.objects.size());
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    index[o] = o;
-    dGeomID g = make_geom(space, scene.objects[o].shape, meshes);
-    place_geom(g, scene.objects[o].shape.origin);
-    dGeomSetData(g, &index[o]);
-  }
+  std::deque<GeomOwner> owners;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) make_object_geom(space, scene, o, meshes, owners);
   struct Search {
     const SceneSpec* scene;
     double tolerance;
@@ -52,8 +48,8 @@ Overlaps overlaps(const SceneSpec& scene, double tolerance, std::size_t most) {
   } search{&scene, tolerance, most, {}};
   dSpaceCollide(space, &search, [](void* data, dGeomID ga, dGeomID gb) {
     auto* s = static_cast<Search*>(data);
-    const std::size_t a = *static_cast<const std::size_t*>(dGeomGetData(ga));
-    const std::size_t b = *static_cast<const std::size_t*>(dGeomGetData(gb));
+    const auto a = static_cast<std::size_t>(static_cast<const GeomOwner*>(dGeomGetData(ga))->object);
+    const auto b = static_cast<std::size_t>(static_cast<const GeomOwner*>(dGeomGetData(gb))->object);
     if (s->scene->objects[a].mass <= 0 && s->scene->objects[b].mass <= 0) return;
     std::array<dContactGeom, 8> contacts{};
     const int n = dCollide(ga, gb, static_cast<int>(contacts.size()), contacts.data(), sizeof(dContactGeom));

@@ -22,13 +22,7 @@ std::vector<bool> carried_by_last_joint(const planner::ArmModel& arm) {
 ToolClearance::ToolClearance(const planner::ArmModel& arm, const SceneSpec& scene) : arm_(arm) {
   ensure_ode();
   objects_ = dHashSpaceCreate(nullptr);
-  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    dGeomID g = make_geom(objects_, scene.objects[o].shape, meshes_);
-    place_geom(g, scene.objects[o].shape.origin);
-    owners_.push_back({GeomOwner::Kind::object, -1, static_cast<int>(o),
-                       scene.objects[o].label.empty() ? scene.objects[o].id : scene.objects[o].label});
-    dGeomSetData(g, &owners_.back());
-  }
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) make_object_geom(objects_, scene, o, meshes_, owners_);
   const std::vector<bool> carried = carried_by_last_joint(arm);
   for (std::size_t l = 0; l < arm.links().size(); ++l) {
     if (!carried[l]) continue;

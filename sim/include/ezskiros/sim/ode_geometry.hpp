@@ -4,11 +4,14 @@
 
 #include <ode/ode.h>
 
+#include <cstddef>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "ezskiros/planner/arm_model.hpp"
+#include "ezskiros/sim/scene_spec.hpp"
 
 namespace ezs::sim {
 
@@ -47,6 +50,11 @@ dGeomID make_geom(dSpaceID space, const planner::Shape& shape, MeshData& meshes)
 
 /// Sets a geom's world pose.
 void place_geom(dGeomID g, const Eigen::Isometry3d& pose);
+
+/// A static geom for the scene's object `o` in `space`, at the object's pose, its data an owner appended to
+/// `owners` (named by the object's label, else its id).
+dGeomID make_object_geom(dSpaceID space, const SceneSpec& scene, std::size_t o, MeshData& meshes,
+                         std::deque<GeomOwner>& owners);
 
 /// ODE needs one initialisation per process; safe to call repeatedly.
 void ensure_ode();
