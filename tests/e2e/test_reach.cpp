@@ -33,6 +33,16 @@ void write_edited_workcell(const fs::path& scene, const std::string& from, const
   std::ofstream(scene) << s;
 }
 
+/// The demo workcell with `from` replaced by `to`, loaded (from `scene`, removed after).
+runtime::LoadedLaunch load_edited_workcell(const fs::path& scene, const std::string& from, const std::string& to) {
+  write_edited_workcell(scene, from, to);
+  runtime::LaunchOptions o;
+  o.scene = scene.string();
+  runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  fs::remove(scene);
+  return l;
+}
+
 /// The demo task on the demo workcell edited (spot_b moved to x = 3 m, a wider cup): its outcome and launch report.
 struct FarRun {
   fs::path scene = fs::temp_directory_path() / ("ezs_reach_" + std::to_string(::getpid()) + ".turtle");
@@ -249,15 +259,11 @@ TEST_CASE("check_overlaps: 100 overlaps listed, and a note counts the rest") {
 
 TEST_CASE("check_overlaps: a cup so large it holds the wall's centre and the table's") {
   const fs::path scene = fs::temp_directory_path() / ("ezs_overlaps_big_" + std::to_string(::getpid()) + ".turtle");
-  write_edited_workcell(scene,
-                        "skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"^^xsd:float ; skiros:SizeZ \"0.1\"",
-                        "skiros:SizeX \"1.0\"^^xsd:float ; skiros:SizeY \"1.0\"^^xsd:float ; skiros:SizeZ \"0.5\"");
-  runtime::LaunchOptions o;
-  o.scene = scene.string();
-  const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
-  fs::remove(scene);
+  const runtime::LoadedLaunch l = load_edited_workcell(
+      scene, "skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"^^xsd:float ; skiros:SizeZ \"0.1\"",
+      "skiros:SizeX \"1.0\"^^xsd:float ; skiros:SizeY \"1.0\"^^xsd:float ; skiros:SizeZ \"0.5\"");
   runtime::Report report;
-  library::check_overlaps(*l.scene, o.scene, report);
+  library::check_overlaps(*l.scene, scene.string(), report);
   std::string found;
   for (const auto& p : report.problems) found += std::to_string(p.line) + ": " + p.message + "\n";
   CHECK(found ==
@@ -265,4 +271,27 @@ TEST_CASE("check_overlaps: a cup so large it holds the wall's centre and the tab
         "simulation starts with one inside the other\n"
         "59: skiros:Product-9 (cup) holds the centre of skiros:Workstation-1 (table) as the scene places them: the "
         "simulation starts with one inside the other\n");
+}
+
+TEST_CASE("check_reach: the real UR5, ezskiros's gripper mounted on it, finds the wide cup's grasp pose too") {
+  const std::string robots = std::string(EZS_SHARED_DIR) + "/../robots";
+  library::RobotOptions ur5;
+  ur5.urdf = robots + "/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf";
+  ur5.package_paths = {robots};
+  if (!fs::exists(ur5.urdf)) {
+    MESSAGE("../shared/robots is absent: the UR5 is skipped");
+    return;
+  }
+  const fs::path scene = fs::temp_directory_path() / ("ezs_reach_ur5_" + std::to_string(::getpid()) + ".turtle");
+  const runtime::LoadedLaunch l =
+      load_edited_workcell(scene, "skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"",
+                           "skiros:SizeX \"0.2\"^^xsd:float ; skiros:SizeY \"0.2\"");
+  std::ostringstream err;
+  runtime::Report report;
+  library::check_reach(*l.scene, scene.string(), library::load_robot(ur5, err), report);
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].line == 74);
+  CHECK(report.problems[0].message ==
+        "skiros:GraspingPose-12 (grasp_cup): with the tool centre point there, ezs_finger_left touches "
+        "skiros:Product-9 whether the fingers are open or closed: a motion to it cannot be planned");
 }
