@@ -295,3 +295,24 @@ TEST_CASE("check_reach: the real UR5, ezskiros's gripper mounted on it, finds th
         "skiros:GraspingPose-12 (grasp_cup): with the tool centre point there, ezs_finger_left touches "
         "skiros:Product-9 whether the fingers are open or closed: a motion to it cannot be planned");
 }
+
+TEST_CASE("check_reach: a contact with the fingers closed only is a grasp, and no warning") {
+  // The cup as a box: the closed fingers at its grasp pose are inside it (1 cm apart, the box 6 cm wide), the open
+  // ones clear it. (As a cylinder, ODE's cylinder-box test sees no contact for a finger whose centre is inside.)
+  const fs::path scene = fs::temp_directory_path() / ("ezs_reach_box_" + std::to_string(::getpid()) + ".turtle");
+  const runtime::LoadedLaunch l = load_edited_workcell(scene, "rdfs:label \"cup\" ;\n    skiros:Shape \"cylinder\"",
+                                                       "rdfs:label \"cup\" ;\n    skiros:Shape \"box\"");
+  std::ostringstream err;
+  const planner::ArmModel arm = library::load_robot({}, err);
+  runtime::Report report;
+  library::check_reach(*l.scene, scene.string(), arm, report);
+  CHECK(report.problems.empty());
+  // What check_reach saw at the grasp pose: the cup, closed only.
+  const sim::SceneSpec objects = library::scene_from_world(*l.scene);
+  const sim::ToolClearance tool(arm, objects);
+  const auto cup = [&](std::size_t i) { return objects.objects[i].label == "skiros:Product-9"; };
+  const Eigen::Isometry3d grasp =
+      library::element_pose(*l.scene, "http://rvmi.aau.dk/ontologies/skiros.owl#GraspingPose-12");
+  CHECK(tool.touches(grasp, planner::kFingerOpen, cup).empty());
+  CHECK(tool.touches(grasp, 0, cup) == "finger_left touches skiros:Product-9");
+}
