@@ -316,3 +316,15 @@ TEST_CASE("check_reach: a contact with the fingers closed only is a grasp, and n
   CHECK(tool.touches(grasp, planner::kFingerOpen, cup).empty());
   CHECK(tool.touches(grasp, 0, cup) == "finger_left touches skiros:Product-9");
 }
+
+TEST_CASE("run: a cup at a position that is not a number is the scene check's error, and ODE never sees it") {
+  // The overlap search once handed it to ODE's hash space, which aborted the process on its bounds.
+  const FarRun nan(kCup,
+                   "skiros:PositionX \"NaN\"^^xsd:float ; skiros:PositionY \"0.3\"^^xsd:float ; "
+                   "skiros:PositionZ \"0.05\"");
+  std::string codes;
+  for (const auto& p : nan.r.report.problems) codes += p.code + " ";
+  CHECK(codes == "non-finite-number ");
+  CHECK(nan.r.exit_code == 1);
+  CHECK_FALSE(nan.r.simulated);
+}

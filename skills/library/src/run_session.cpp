@@ -61,7 +61,9 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   }
   // The trees are built once, here: the checks read them and the executor runs them.
   runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), l.config);
-  if (l.scene) {  // what only `run` knows: the arm, and the simulation
+  // What only `run` knows: the arm, and the simulation. Only a scene the launch checks accept: ODE aborts on a
+  // shape at a position that is not a number (the scene's non-finite-number error).
+  if (l.scene && !checked.report.has_errors()) {
     check_reach(*l.scene, l.scene_file, *arm, checked.report);
     check_overlaps(*l.scene, l.scene_file, checked.report);
   }
