@@ -175,6 +175,23 @@ void check_meshes(const std::string& path, const UrdfLines& lines, const std::ve
   }
 }
 
+/// How far all fingers open together: the least travel (upper minus lower limit) among them, with a warning
+/// when they differ (each opens only as far as the least, so that no finger is driven past its limit).
+double common_finger_travel(const std::vector<JointLimits>& fingers, const std::string& path,
+                            std::vector<std::string>& warnings) {
+  if (fingers.empty()) return 0;
+  const auto travel = [](const JointLimits& f) { return f.upper - f.lower; };
+  const auto least = std::min_element(fingers.begin(), fingers.end(),
+                                      [&](const auto& a, const auto& b) { return travel(a) < travel(b); });
+  const auto most = std::max_element(fingers.begin(), fingers.end(),
+                                     [&](const auto& a, const auto& b) { return travel(a) < travel(b); });
+  if (travel(*most) - travel(*least) > 1e-9)
+    warnings.push_back(path + ": finger joint '" + most->name + "' travels " + number_text(travel(*most)) + " m and '" +
+                       least->name + "' " + number_text(travel(*least)) + " m; every finger opens " +
+                       number_text(travel(*least)) + " m");
+  return travel(*least);
+}
+
 }  // namespace
 
 ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_name,
@@ -250,6 +267,7 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
         revolute += turns;
         arm.limits_.push_back(lim);
       } else if (slides) {
+        check_finger_travel(*j, lines.joint(j->name), path);
         link.finger = static_cast<int>(arm.finger_limits_.size());
         arm.finger_limits_.push_back(lim);
       } else if (turns) {
@@ -270,6 +288,7 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
         for (const auto& grandchild : child->child_links)
           if (!index.count(grandchild->name)) add_link(grandchild, false);
       }
+  arm.finger_travel_ = common_finger_travel(arm.finger_limits_, path, arm.warnings_);
   const int sliding = arm.dof() - revolute;
   const int tip_line = lines.link(tip).link;
   if (revolute != 6 && revolute != 7)
@@ -298,7 +317,8 @@ std::vector<Eigen::Isometry3d> ArmModel::link_frames(const Joints& q, double fin
     if (l.arm_joint >= 0 && l.prismatic) motion.translation() = l.axis * q[l.arm_joint];
     if (l.arm_joint >= 0 && !l.prismatic)
       motion.linear() = Eigen::AngleAxisd(q[l.arm_joint], l.axis).toRotationMatrix();
-    if (l.finger >= 0) motion.translation() = l.axis * finger;
+    if (l.finger >= 0)
+      motion.translation() = l.axis * (finger_limits_[static_cast<std::size_t>(l.finger)].lower + finger);
     frames[i] = frames[static_cast<std::size_t>(l.parent)] * l.origin * motion;
   }
   return frames;
@@ -383,6 +403,7 @@ void ArmModel::mount_parallel_gripper() {
     f.shapes.push_back(box(0.01, 0.02, 0.05, {sign * 0.005, 0, 0}));
     finger_limits_.push_back({f.name + "_joint", 0, kFingerOpen, 0.1, kDefaultAcceleration, 40});
   }
+  finger_travel_ = kFingerOpen;
   add("ezs_tcp", {0, 0, 0.08}, 0).parent = palm_index;  // the palm is what holds, as the demo arm's tool0
   tip_ = static_cast<int>(links_.size()) - 1;
 }

@@ -139,6 +139,15 @@ void check_joint_values(const urdf::Joint& joint, bool moves, const UrdfJointLin
         who + ": limit lower=\"" + number_text(lim->lower) + "\" is above upper=\"" + number_text(lim->upper) + "\"");
 }
 
+void check_finger_travel(const urdf::Joint& joint, const UrdfJointLines& lines, const std::string& path) {
+  // check_joint_values refused a lower limit above the upper one already.
+  if (joint.limits && joint.limits->upper > joint.limits->lower) return;
+  const double v = joint.limits ? joint.limits->lower : 0;
+  refuse(path, lines.limit,
+         "joint '" + joint.name + "': limit lower=\"" + number_text(v) + "\" upper=\"" + number_text(v) +
+             "\": a finger that cannot open (a finger opens from its lower limit, closed, to its upper limit)");
+}
+
 void check_mesh_extent(double extent, const std::string& link, const std::string& filename, int line,
                        const std::string& path) {
   if (std::isfinite(extent) && extent <= range::max_size) return;

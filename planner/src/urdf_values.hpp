@@ -21,6 +21,10 @@ void check_link_values(const urdf::Link& link, const UrdfLinkLines& lines, const
 /// limits too.
 void check_joint_values(const urdf::Joint& joint, bool moves, const UrdfJointLines& lines, const std::string& path);
 
+/// A finger's joint (a sliding joint off the chain, checked by check_joint_values already): its upper limit above
+/// its lower one, or the finger could not open.
+void check_finger_travel(const urdf::Joint& joint, const UrdfJointLines& lines, const std::string& path);
+
 /// A collision mesh of `link` as read and scaled: at most the largest size across.
 void check_mesh_extent(double extent, const std::string& link, const std::string& filename, int line,
                        const std::string& path);

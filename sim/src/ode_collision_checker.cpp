@@ -2,8 +2,8 @@
 
 namespace ezs::sim {
 
-OdeCollisionChecker::OdeCollisionChecker(const planner::ArmModel& arm, const SceneSpec& scene, double finger_opening)
-    : arm_(arm), scene_(scene), finger_(finger_opening) {
+OdeCollisionChecker::OdeCollisionChecker(const planner::ArmModel& arm, const SceneSpec& scene)
+    : arm_(arm), scene_(scene), finger_(arm.finger_travel()) {
   ensure_ode();
   space_ = dSimpleSpaceCreate(nullptr);  // simple space: a deterministic pair order
   // Links no joint moves relative to the world: the base and what is bolted to it.

@@ -62,7 +62,7 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
   dGeomSetData(dCreatePlane(space_, 0, 0, 1, options_.floor_height), &floor_owner_);
 
   // The arm: a body per link that has mass, placed at q0 (the body origin is the link frame).
-  const double opening = planner::kFingerOpen;
+  const double opening = arm.finger_travel();
   const auto frames = arm.link_frames(q0, opening);
   link_body_.assign(arm.links().size(), nullptr);
   for (std::size_t l = 0; l < arm.links().size(); ++l) {
@@ -186,15 +186,15 @@ bool SimWorld::moving() const {
 }
 
 void SimWorld::set_gripper(double opening) {
-  finger_target_ = std::clamp(opening, 0.0, planner::kFingerOpen);
-  close_requested_ = finger_target_ < 0.02;
+  finger_target_ = std::clamp(opening, 0.0, arm_.finger_travel());
+  close_requested_ = finger_target_ < arm_.finger_travel() / 2;
   if (!close_requested_) grip_lost_ = false;
 }
 
 double SimWorld::gripper_opening() const {
   if (finger_joints_.empty()) return 0;
   // The slider is 0 at creation (open), negative when closing.
-  return planner::kFingerOpen + dJointGetSliderPosition(finger_joints_[0]);
+  return arm_.finger_travel() + dJointGetSliderPosition(finger_joints_[0]);
 }
 
 planner::Joints SimWorld::joints() const {
@@ -273,9 +273,9 @@ void SimWorld::drive() {
     else
       dJointSetHingeParam(j, dParamVel, v);
   }
-  // Fingers: each slider measures how far it has closed from open (0 open, -0.04 closed in its own axis).
+  // Fingers: each slider measures how far it has closed from open (0 open, minus the travel closed, in its own axis).
   for (dJointID f : finger_joints_) {
-    const double opening = planner::kFingerOpen + dJointGetSliderPosition(f);
+    const double opening = arm_.finger_travel() + dJointGetSliderPosition(f);
     dJointSetSliderParam(f, dParamVel, std::clamp(10.0 * (finger_target_ - opening), -0.1, 0.1));
   }
 }

@@ -313,7 +313,7 @@ TEST_CASE("check_reach: a contact with the fingers closed only is a grasp, and n
   const auto cup = [&](std::size_t i) { return objects.objects[i].label == "skiros:Product-9"; };
   const Eigen::Isometry3d grasp =
       library::element_pose(*l.scene, "http://rvmi.aau.dk/ontologies/skiros.owl#GraspingPose-12");
-  CHECK(tool.touches(grasp, planner::kFingerOpen, cup).empty());
+  CHECK(tool.touches(grasp, arm.finger_travel(), cup).empty());
   CHECK(tool.touches(grasp, 0, cup) == "finger_left touches skiros:Product-9");
 }
 

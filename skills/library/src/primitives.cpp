@@ -66,7 +66,7 @@ class MoveArmImpl : public PrimitiveOf<MoveArm> {
 class GripperOpenImpl : public PrimitiveOf<GripperOpen> {
  public:
   Status on_start(PrimitiveContext& c) override {
-    env(c).sim().set_gripper(planner::kFingerOpen);
+    env(c).sim().set_gripper(env(c).arm().finger_travel());
     return Status::running;
   }
   Status execute(PrimitiveContext& c) override {

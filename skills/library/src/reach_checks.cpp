@@ -62,7 +62,7 @@ void check_reach(const runtime::WorldModel& scene, const std::string& scene_file
       if (it == object_index.end()) continue;  // the object has no shape
       among = [i = it->second](std::size_t o) { return o == i; };
     }
-    const std::string open = tool.touches(target, planner::kFingerOpen, among);
+    const std::string open = tool.touches(target, arm.finger_travel(), among);
     if (open.empty()) continue;
     // Closed, the fingers may clear it: then a motion with the gripper open fails (the library's pick comes to its
     // poses open, and its place leaves them open). A contact only closed is a grasp, and not reported.

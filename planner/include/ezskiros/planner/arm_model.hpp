@@ -54,8 +54,8 @@ struct JointLimits {
   double effort = 0;
 };
 
-/// How far each finger of the gripper opens, in the simulation and the planner: open (as it starts, and after
-/// gripper_open); 0 is closed.
+/// How far each finger of ezskiros's parallel gripper (ArmModel::mount_parallel_gripper) opens. A URDF's own
+/// fingers open as far as their joints' limits allow (ArmModel::finger_travel).
 inline constexpr double kFingerOpen = 0.04;
 
 /// Most joints an arm's chain may have: 6 or 7 revolute joints, and a prismatic one (a linear axis) along it.
@@ -90,6 +90,10 @@ class ArmModel {
   [[nodiscard]] const std::vector<Link>& links() const { return links_; }
   [[nodiscard]] const std::vector<JointLimits>& limits() const { return limits_; }
   [[nodiscard]] const std::vector<JointLimits>& finger_limits() const { return finger_limits_; }
+  /// How far the fingers open, from closed (0, each finger joint at its lower limit) to open (as the simulation
+  /// starts, and after gripper_open): the least of the finger joints' upper minus lower limits, so that all move
+  /// alike and none past its limit. 0 for an arm without fingers.
+  [[nodiscard]] double finger_travel() const { return finger_travel_; }
   [[nodiscard]] int tip_link() const { return tip_; }
   /// How many joints the chain has (the size of every Joints of this arm).
   [[nodiscard]] int dof() const { return static_cast<int>(limits_.size()); }
@@ -112,7 +116,8 @@ class ArmModel {
   [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
   [[nodiscard]] bool within_limits(const Joints& q) const;
 
-  /// The frame of every link in the base frame, for joint values q and finger opening (0: closed).
+  /// The frame of every link in the base frame, for joint values q and finger opening (0: closed; each finger
+  /// joint at its lower limit plus the opening).
   [[nodiscard]] std::vector<Eigen::Isometry3d> link_frames(const Joints& q, double finger = 0) const;
   /// The tip (tcp) pose.
   [[nodiscard]] Eigen::Isometry3d fk(const Joints& q) const;
@@ -138,6 +143,7 @@ class ArmModel {
   std::vector<Link> links_;
   std::vector<JointLimits> limits_;
   std::vector<JointLimits> finger_limits_;
+  double finger_travel_ = 0;
   int tip_ = -1;
   std::string source_;
   std::vector<std::string> warnings_;

@@ -16,8 +16,8 @@ namespace ezs::sim {
 
 class OdeCollisionChecker : public planner::CollisionChecker {
  public:
-  OdeCollisionChecker(const planner::ArmModel& arm, const SceneSpec& scene,
-                      double finger_opening = planner::kFingerOpen);
+  /// The fingers start open (the arm's finger_travel(), as the simulation starts): set_finger_opening follows them.
+  OdeCollisionChecker(const planner::ArmModel& arm, const SceneSpec& scene);
   ~OdeCollisionChecker() override;
   OdeCollisionChecker(const OdeCollisionChecker&) = delete;
   OdeCollisionChecker& operator=(const OdeCollisionChecker&) = delete;

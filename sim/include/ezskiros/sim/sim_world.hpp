@@ -46,7 +46,7 @@ class SimWorld {
   /// Follow `t` from now; the arm holds its last point afterwards.
   void follow(const planner::Trajectory& t);
   [[nodiscard]] bool moving() const;
-  /// Finger opening target: planner::kFingerOpen open, 0 closed (it stops on an object).
+  /// Finger opening target: the arm's finger_travel() open, 0 closed (it stops on an object).
   void set_gripper(double opening);
   [[nodiscard]] double gripper_opening() const;
   /// The gripper was last told to close (it holds, or tries to).
@@ -84,7 +84,7 @@ class SimWorld {
   GeomOwner floor_owner_;
   planner::Trajectory trajectory_;
   double trajectory_start_ = 0;
-  double finger_target_ = planner::kFingerOpen;
+  double finger_target_ = arm_.finger_travel();
   bool close_requested_ = false;
   bool grip_lost_ = false;  // the gripper was told to close (its target then stops where it holds)
   double time_ = 0;

@@ -1,0 +1,133 @@
+// A URDF's own fingers open as far as their joints' limits allow: closed at the lower limit, open at the upper one
+// (ArmModel::finger_travel). Before, every finger opened 4 cm from its joint's zero whatever its limits said: a
+// finger limited to 1-3 cm started the simulation 1 cm past its upper limit and closed 1 cm short of its lower one.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "edited_arm.hpp"
+#include "ezskiros/planner/arm_model.hpp"
+#include "ezskiros/sim/sim_world.hpp"
+
+using ezs::planner::ArmModel;
+using ezs_test::EditedArm;
+using ezs_test::load_error;
+using ezs_test::replace;
+
+namespace {
+
+const std::string kFingerLimit = R"(<limit lower="0" upper="0.04" effort="40" velocity="0.1"/>)";
+
+/// The demo arm with the left finger's limits `left` and the right one's `right` (each found by its axis).
+EditedArm arm_with_fingers(const std::string& name, const std::string& left, const std::string& right) {
+  return EditedArm(name, [&](std::string& urdf) {
+    replace(urdf,
+            R"(<axis xyz="1 0 0"/>)"
+            "\n    " +
+                kFingerLimit,
+            R"(<axis xyz="1 0 0"/>)"
+            "\n    " +
+                left);
+    replace(urdf,
+            R"(<axis xyz="-1 0 0"/>)"
+            "\n    " +
+                kFingerLimit,
+            R"(<axis xyz="-1 0 0"/>)"
+            "\n    " +
+                right);
+  });
+}
+
+std::size_t link_named(const ArmModel& arm, const std::string& name) {
+  for (std::size_t i = 0; i < arm.links().size(); ++i)
+    if (arm.links()[i].name == name) return i;
+  FAIL("no link " << name);
+  return 0;
+}
+
+/// Where the simulation has link `name` in its parent's frame.
+Eigen::Vector3d sim_in_parent(const ezs::sim::SimWorld& world, const ArmModel& arm, const std::string& name) {
+  const std::size_t l = link_named(arm, name);
+  const auto parent = world.link_pose(static_cast<std::size_t>(arm.links()[l].parent));
+  const auto self = world.link_pose(l);
+  REQUIRE(parent.has_value());
+  REQUIRE(self.has_value());
+  return (parent->inverse() * *self).translation();
+}
+
+/// Within 1 mm: a simulated finger stops within that of its target.
+bool near(double value, double expected) {
+  return std::abs(value - expected) < 1e-3;
+}
+
+}  // namespace
+
+TEST_CASE("fingers limited to 1-3 cm open 2 cm: the planner and the simulation keep each within its limits") {
+  const EditedArm edited =
+      arm_with_fingers("fingers_1_3", R"(<limit lower="0.01" upper="0.03" effort="40" velocity="0.1"/>)",
+                       R"(<limit lower="0.01" upper="0.03" effort="40" velocity="0.1"/>)");
+  const ArmModel arm = ArmModel::from_urdf(edited.path);
+  CHECK(arm.warnings().empty());
+  CHECK(arm.finger_travel() == doctest::Approx(0.02));
+  // The planner's frames: the finger joint at its lower limit closed, at its upper one open (origin x 0.005).
+  const std::size_t left = link_named(arm, "finger_left");
+  const std::size_t tool = static_cast<std::size_t>(arm.links()[left].parent);
+  const auto in_tool = [&](double opening) {
+    const auto frames = arm.link_frames(arm.zero(), opening);
+    return (frames[tool].inverse() * frames[left]).translation().x();
+  };
+  CHECK(in_tool(0) == doctest::Approx(0.015));
+  CHECK(in_tool(0.02) == doctest::Approx(0.035));
+  // The simulation starts open, at the upper limit, and closes to the lower one.
+  ezs::sim::SimWorld world(arm, {}, arm.zero());
+  CHECK(world.gripper_opening() == doctest::Approx(0.02));
+  CHECK(near(sim_in_parent(world, arm, "finger_left").x(), 0.035));
+  CHECK(near(sim_in_parent(world, arm, "finger_right").x(), -0.035));
+  world.set_gripper(0);
+  CHECK(world.closing());
+  world.run_for(1.0);  // run_until_idle stops within 2 mm of the target
+  CHECK(near(world.gripper_opening(), 0));
+  CHECK(near(sim_in_parent(world, arm, "finger_left").x(), 0.015));
+  CHECK(near(sim_in_parent(world, arm, "finger_right").x(), -0.015));
+  // Told to open past its travel, it opens as far as the limits allow.
+  world.set_gripper(0.04);
+  CHECK_FALSE(world.closing());
+  world.run_for(1.0);
+  CHECK(near(world.gripper_opening(), 0.02));
+  CHECK(near(sim_in_parent(world, arm, "finger_left").x(), 0.035));
+}
+
+TEST_CASE("fingers of different travels open as far as the shorter one, with a warning naming both") {
+  const EditedArm edited =
+      arm_with_fingers("fingers_4_3", kFingerLimit, R"(<limit lower="0" upper="0.03" effort="40" velocity="0.1"/>)");
+  const ArmModel arm = ArmModel::from_urdf(edited.path);
+  CHECK(arm.finger_travel() == doctest::Approx(0.03));
+  REQUIRE(arm.warnings().size() == 1);
+  CHECK(arm.warnings()[0] == edited.path +
+                                 ": finger joint 'finger_left_joint' travels 0.04 m and 'finger_right_joint' 0.03 m; "
+                                 "every finger opens 0.03 m");
+}
+
+TEST_CASE("a finger whose lower and upper limits are one value cannot open: refused with the limit's line") {
+  const EditedArm edited =
+      arm_with_fingers("fingers_0_0", kFingerLimit, R"(<limit lower="0" upper="0" effort="40" velocity="0.1"/>)");
+  CHECK(load_error(edited.path) == edited.path +
+                                       ":84: error: joint 'finger_right_joint': limit lower=\"0\" upper=\"0\": a "
+                                       "finger that cannot open (a finger opens from its lower limit, closed, to its "
+                                       "upper limit)");
+}
+
+TEST_CASE("ezskiros's own gripper, mounted on an arm without fingers, opens planner::kFingerOpen") {
+  const EditedArm edited("fingerless", [](std::string& urdf) {
+    replace(urdf, R"(<joint name="finger_left_joint" type="prismatic">)",
+            R"(<joint name="finger_left_joint" type="fixed">)");
+    replace(urdf, R"(<joint name="finger_right_joint" type="prismatic">)",
+            R"(<joint name="finger_right_joint" type="fixed">)");
+  });
+  ArmModel arm = ArmModel::from_urdf(edited.path, "tcp");
+  CHECK(arm.finger_limits().empty());
+  CHECK(arm.finger_travel() == 0);
+  arm.mount_parallel_gripper();
+  CHECK(arm.finger_travel() == ezs::planner::kFingerOpen);
+}
