@@ -317,6 +317,27 @@ TEST_CASE("check_reach: a contact with the fingers closed only is a grasp, and n
   CHECK(tool.touches(grasp, 0, cup) == "finger_left touches skiros:Product-9");
 }
 
+TEST_CASE("check_reach: one finger's contact open and the other's closed are both named") {
+  // The wall made a block 8 cm wide at finger height beside place_b (x 0.38 to 0.46, the spot at 0.45): open, the
+  // right finger (x 0.395 to 0.405) is inside it and the left one (0.495 to 0.505) clears it; closed, the left
+  // one (0.455 to 0.465) reaches 5 mm into it. The palm, 1 cm above the block's top, touches nothing.
+  const fs::path scene = fs::temp_directory_path() / ("ezs_reach_both_" + std::to_string(::getpid()) + ".turtle");
+  const runtime::LoadedLaunch l = load_edited_workcell(
+      scene,
+      "skiros:SizeX \"0.1\"^^xsd:float ; skiros:SizeY \"0.05\"^^xsd:float ; skiros:SizeZ \"0.35\"^^xsd:float ;\n"
+      "    skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; skiros:PositionZ \"0.175\"",
+      "skiros:SizeX \"0.08\"^^xsd:float ; skiros:SizeY \"0.05\"^^xsd:float ; skiros:SizeZ \"0.03\"^^xsd:float ;\n"
+      "    skiros:PositionX \"0.42\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ \"0.08\"");
+  std::ostringstream err;
+  runtime::Report report;
+  library::check_reach(*l.scene, scene.string(), library::load_robot({}, err), report);
+  REQUIRE(report.problems.size() == 1);
+  CHECK(report.problems[0].line == 66);
+  CHECK(report.problems[0].message ==
+        "skiros:PlacingPose-10 (place_b): with the tool centre point there, finger_right touches skiros:Obstacle-8 "
+        "with the fingers open, and finger_left touches skiros:Obstacle-8 closed: a motion to it cannot be planned");
+}
+
 TEST_CASE("run: a cup at a position that is not a number is the scene check's error, and ODE never sees it") {
   // The overlap search once handed it to ODE's hash space, which aborted the process on its bounds.
   const FarRun nan(kCup,
