@@ -274,9 +274,11 @@ void SimWorld::drive() {
       dJointSetHingeParam(j, dParamVel, v);
   }
   // Fingers: each slider measures how far it has closed from open (0 open, minus the travel closed, in its own axis).
-  for (dJointID f : finger_joints_) {
-    const double opening = arm_.finger_travel() + dJointGetSliderPosition(f);
-    dJointSetSliderParam(f, dParamVel, std::clamp(10.0 * (finger_target_ - opening), -0.1, 0.1));
+  // Each at most as fast as its joint's velocity limit (the sliders were made in the order of the fingers).
+  for (std::size_t i = 0; i < finger_joints_.size(); ++i) {
+    const double opening = arm_.finger_travel() + dJointGetSliderPosition(finger_joints_[i]);
+    const double speed = arm_.finger_limits()[i].velocity;
+    dJointSetSliderParam(finger_joints_[i], dParamVel, std::clamp(10.0 * (finger_target_ - opening), -speed, speed));
   }
 }
 

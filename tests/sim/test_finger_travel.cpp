@@ -131,3 +131,21 @@ TEST_CASE("ezskiros's own gripper, mounted on an arm without fingers, opens plan
   arm.mount_parallel_gripper();
   CHECK(arm.finger_travel() == ezs::planner::kFingerOpen);
 }
+
+TEST_CASE("fingers move no faster than their joints' velocity limits") {
+  // 2 cm/s instead of the demo arm's 10: told to close, in 0.2 s of simulated time they close 4 mm (20 mm at 10);
+  // after 3 s, all the way. (The arm settles first: as the simulation starts, the arm's own jolt moves the fingers
+  // a few millimetres.)
+  const std::string slow = R"(<limit lower="0" upper="0.04" effort="40" velocity="0.02"/>)";
+  const EditedArm edited = arm_with_fingers("fingers_slow", slow, slow);
+  const ArmModel arm = ArmModel::from_urdf(edited.path);
+  ezs::sim::SimWorld world(arm, {}, arm.zero());
+  world.run_for(1.0);
+  const double open = world.gripper_opening();
+  CHECK(near(open, 0.04));
+  world.set_gripper(0);
+  world.run_for(0.2);
+  CHECK(std::abs(open - world.gripper_opening() - 0.004) < 4e-4);
+  world.run_for(3.0);
+  CHECK(near(world.gripper_opening(), 0));
+}
