@@ -113,14 +113,14 @@ TEST_CASE("the demo workcell's poses are all within the demo arm's reach, and th
   const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
   std::ostringstream err;
   runtime::Report report;
-  library::check_reach(*l.scene, o.scene, library::load_robot({}, err), report);
+  library::check_reach(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot({}, err), report);
   CHECK(report.problems.empty());
   const std::string robots = std::string(EZS_SHARED_DIR) + "/../robots";
   library::RobotOptions ur5;
   ur5.urdf = robots + "/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf";
   ur5.package_paths = {robots};
   if (std::filesystem::exists(ur5.urdf)) {
-    library::check_reach(*l.scene, o.scene, library::load_robot(ur5, err), report);
+    library::check_reach(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot(ur5, err), report);
     CHECK(report.problems.empty());
   } else {
     MESSAGE("../shared/robots is absent: the UR5 is skipped");
@@ -247,7 +247,7 @@ TEST_CASE("check_overlaps: 100 overlaps listed, and a note counts the rest") {
   const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
   fs::remove(scene);
   runtime::Report report;
-  library::check_overlaps(*l.scene, o.scene, report);
+  library::check_overlaps(*l.scene, library::scene_from_world(*l.scene), o.scene, report);
   REQUIRE(report.problems.size() == library::kOverlapsReported);
   CHECK(report.problems.front().line == 4);
   CHECK(report.problems.front().message ==
@@ -263,7 +263,7 @@ TEST_CASE("check_overlaps: a cup so large it holds the wall's centre and the tab
       scene, "skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"^^xsd:float ; skiros:SizeZ \"0.1\"",
       "skiros:SizeX \"1.0\"^^xsd:float ; skiros:SizeY \"1.0\"^^xsd:float ; skiros:SizeZ \"0.5\"");
   runtime::Report report;
-  library::check_overlaps(*l.scene, scene.string(), report);
+  library::check_overlaps(*l.scene, library::scene_from_world(*l.scene), scene.string(), report);
   std::string found;
   for (const auto& p : report.problems) found += std::to_string(p.line) + ": " + p.message + "\n";
   CHECK(found ==
@@ -288,7 +288,8 @@ TEST_CASE("check_reach: the real UR5, ezskiros's gripper mounted on it, finds th
                            "skiros:SizeX \"0.2\"^^xsd:float ; skiros:SizeY \"0.2\"");
   std::ostringstream err;
   runtime::Report report;
-  library::check_reach(*l.scene, scene.string(), library::load_robot(ur5, err), report);
+  library::check_reach(*l.scene, library::scene_from_world(*l.scene), scene.string(), library::load_robot(ur5, err),
+                       report);
   REQUIRE(report.problems.size() == 1);
   CHECK(report.problems[0].line == 74);
   CHECK(report.problems[0].message ==
@@ -305,7 +306,7 @@ TEST_CASE("check_reach: a contact with the fingers closed only is a grasp, and n
   std::ostringstream err;
   const planner::ArmModel arm = library::load_robot({}, err);
   runtime::Report report;
-  library::check_reach(*l.scene, scene.string(), arm, report);
+  library::check_reach(*l.scene, library::scene_from_world(*l.scene), scene.string(), arm, report);
   CHECK(report.problems.empty());
   // What check_reach saw at the grasp pose: the cup, closed only.
   const sim::SceneSpec objects = library::scene_from_world(*l.scene);
@@ -330,7 +331,8 @@ TEST_CASE("check_reach: one finger's contact open and the other's closed are bot
       "    skiros:PositionX \"0.42\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ \"0.08\"");
   std::ostringstream err;
   runtime::Report report;
-  library::check_reach(*l.scene, scene.string(), library::load_robot({}, err), report);
+  library::check_reach(*l.scene, library::scene_from_world(*l.scene), scene.string(), library::load_robot({}, err),
+                       report);
   REQUIRE(report.problems.size() == 1);
   CHECK(report.problems[0].line == 66);
   CHECK(report.problems[0].message ==

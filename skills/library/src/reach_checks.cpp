@@ -33,11 +33,10 @@ std::string named(const runtime::WorldModel& w, const runtime::Element& e) {
 }
 }  // namespace
 
-void check_reach(const runtime::WorldModel& scene, const std::string& scene_file, const planner::ArmModel& arm,
-                 runtime::Report& report) {
+void check_reach(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
+                 const planner::ArmModel& arm, runtime::Report& report) {
   const runtime::FrameIndex frames(scene);
   const double reach = arm.reach();
-  const sim::SceneSpec objects = scene_from_world(scene);
   const sim::ToolClearance tool(arm, objects);
   std::map<std::string, std::size_t> object_index;
   for (std::size_t i = 0; i < objects.objects.size(); ++i) object_index.emplace(objects.objects[i].id, i);
@@ -77,8 +76,8 @@ void check_reach(const runtime::WorldModel& scene, const std::string& scene_file
   }
 }
 
-void check_overlaps(const runtime::WorldModel& scene, const std::string& scene_file, runtime::Report& report) {
-  const sim::SceneSpec objects = scene_from_world(scene);
+void check_overlaps(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
+                    runtime::Report& report) {
   const sim::Overlaps found = sim::overlaps(objects, kOverlapTolerance, kOverlapsReported);
   for (const sim::Overlap& o : found.first) {
     // At the line of the one that moves (of the first, where both do).

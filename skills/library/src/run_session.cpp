@@ -63,9 +63,12 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), l.config);
   // What only `run` knows: the arm, and the simulation. Only a scene the launch checks accept: ODE aborts on a
   // shape at a position that is not a number (the scene's non-finite-number error).
+  // The scene's shapes, converted once: what these checks judge is what the simulation is built from.
+  sim::SceneSpec shapes;
   if (l.scene && !checked.report.has_errors()) {
-    check_reach(*l.scene, l.scene_file, *arm, checked.report);
-    check_overlaps(*l.scene, l.scene_file, checked.report);
+    shapes = scene_from_world(*l.scene);
+    check_reach(*l.scene, shapes, l.scene_file, *arm, checked.report);
+    check_overlaps(*l.scene, shapes, l.scene_file, checked.report);
   }
   outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
@@ -86,7 +89,8 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     err << ontology::one_line(l.scene_file) << ": error: the scene has no rparts:ArmDevice to drive\n";
     return outcome;
   }
-  outcome.environment = std::make_unique<SimEnvironment>(*l.scene, arms.front()->id, options.seed, std::move(*arm));
+  outcome.environment =
+      std::make_unique<SimEnvironment>(*l.scene, std::move(shapes), arms.front()->id, options.seed, std::move(*arm));
   SimEnvironment& env = *outcome.environment;
   if (options.disturbance) env.schedule(*options.disturbance);
   recorder.describe(env.arm(), env.scene());

@@ -100,9 +100,9 @@ sim::SceneSpec scene_from_world(const runtime::WorldModel& w) {
   return scene;
 }
 
-SimEnvironment::SimEnvironment(const runtime::WorldModel& world, const std::string& arm_id, std::uint64_t seed,
-                               planner::ArmModel arm)
-    : arm_(std::move(arm)), scene_(scene_from_world(world)), seed_(seed) {
+SimEnvironment::SimEnvironment(const runtime::WorldModel& world, sim::SceneSpec shapes, const std::string& arm_id,
+                               std::uint64_t seed, planner::ArmModel arm)
+    : arm_(std::move(arm)), scene_(std::move(shapes)), seed_(seed) {
   // The arm starts where the world model says it is (skiros:at a pose), solved for from a home configuration:
   // for a 6-joint arm the demo arm's (elbow up, tool down), for another every joint in the middle of its range.
   planner::Joints home = arm_.zero();

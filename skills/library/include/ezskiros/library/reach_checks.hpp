@@ -7,6 +7,7 @@
 #include <string>
 
 #include <ezskiros/planner/arm_model.hpp>
+#include <ezskiros/sim/scene_spec.hpp>
 
 #include "ezskiros/runtime/report.hpp"
 #include "ezskiros/runtime/world_model.hpp"
@@ -18,13 +19,16 @@ namespace ezs::library {
 /// (out-of-reach, a warning: the task may not move there). Every other pose where the gripper, with the tool
 /// centre point there and its fingers open, touches the scene's fixed parts, or the object the pose moves with
 /// (pose-in-collision, a warning; sim::ToolClearance): the message says whether closed it touches too.
-void check_reach(const runtime::WorldModel& scene, const std::string& scene_file, const planner::ArmModel& arm,
-                 runtime::Report& report);
+/// `objects` are the scene's shapes (scene_from_world(scene): run_session converts them once, for these checks
+/// and the simulation).
+void check_reach(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
+                 const planner::ArmModel& arm, runtime::Report& report);
 
 /// Every pair of the scene's shapes, one of them an object a skill can move (skiros:Manipulatable), that overlap
 /// deeper than kOverlapTolerance as the scene places them: the simulation pushes them apart as it starts (overlap,
 /// a warning, at the movable one's line; at most kOverlapsReported of them, and a note of how many more).
-void check_overlaps(const runtime::WorldModel& scene, const std::string& scene_file, runtime::Report& report);
+void check_overlaps(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
+                    runtime::Report& report);
 inline constexpr double kOverlapTolerance = 0.005;  // m: a cup set down a few millimetres into its table is fine
 inline constexpr std::size_t kOverlapsReported = 100;
 

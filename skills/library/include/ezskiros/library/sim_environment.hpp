@@ -39,7 +39,8 @@ struct Disturbance {
 
 class SimEnvironment : public runtime::Environment {
  public:
-  SimEnvironment(const runtime::WorldModel& world, const std::string& arm_id, std::uint64_t seed,
+  /// `shapes`: scene_from_world(world), the shapes the launch checks judged.
+  SimEnvironment(const runtime::WorldModel& world, sim::SceneSpec shapes, const std::string& arm_id, std::uint64_t seed,
                  planner::ArmModel arm);
 
   void advance() override;
