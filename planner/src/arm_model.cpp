@@ -268,6 +268,11 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
         arm.limits_.push_back(lim);
       } else if (slides) {
         check_finger_travel(*j, lines.joint(j->name), path);
+        if (arm.finger_limits_.size() == kMaxFingers)
+          throw InputError({path, lines.joint(j->name).joint},
+                           "joint '" + j->name + "': more than " + std::to_string(kMaxFingers) +
+                               " finger joints (sliding joints off the chain); ezskiros drives at most " +
+                               std::to_string(kMaxFingers));
         link.finger = static_cast<int>(arm.finger_limits_.size());
         arm.finger_limits_.push_back(lim);
       } else if (turns) {

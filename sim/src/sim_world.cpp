@@ -321,8 +321,10 @@ void SimWorld::update_grasp() {
     grasped_ = -1;
   }
   if (grasped_ < 0 && closing && !grip_lost_) {
+    // Held once every finger touches it (two for a parallel gripper; a mask of 3 took a three-finger one never).
+    const int all_fingers = (1 << finger_joints_.size()) - 1;
     for (const auto& [object, mask] : finger_touches_) {
-      if (mask != 3 || object_body_[static_cast<std::size_t>(object)] == nullptr) continue;
+      if (mask != all_fingers || object_body_[static_cast<std::size_t>(object)] == nullptr) continue;
       const int tool = arm_.links()[static_cast<std::size_t>(arm_.tip_link())].parent;
       grasp_ = dJointCreateFixed(world_, nullptr);
       dJointAttach(grasp_, object_body_[static_cast<std::size_t>(object)], link_body_[static_cast<std::size_t>(tool)]);

@@ -4,11 +4,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <optional>
+#include <random>
 #include <string>
 
 #include "edited_arm.hpp"
 #include "ezskiros/planner/arm_model.hpp"
 #include "ezskiros/sim/sim_world.hpp"
+#include "workcell.hpp"
 
 using ezs::planner::ArmModel;
 using ezs_test::EditedArm;
@@ -148,4 +151,51 @@ TEST_CASE("fingers move no faster than their joints' velocity limits") {
   CHECK(std::abs(open - world.gripper_opening() - 0.004) < 4e-4);
   world.run_for(3.0);
   CHECK(near(world.gripper_opening(), 0));
+}
+
+namespace {
+/// A finger of the demo arm's kind on tool0, 6.5 cm out, sliding along `axis` ("0 1 0"), its pad on that side.
+std::string finger(const std::string& name, const std::string& axis, const std::string& pad) {
+  return "<joint name=\"" + name + "_joint\" type=\"prismatic\"><parent link=\"tool0\"/><child link=\"" + name +
+         "\"/><origin xyz=\"" + pad + "\" rpy=\"0 0 0\"/><axis xyz=\"" + axis +
+         "\"/><limit lower=\"0\" upper=\"0.04\" effort=\"40\" velocity=\"0.1\"/></joint>\n<link name=\"" + name +
+         "\"><inertial><mass value=\"0.05\"/><inertia ixx=\"0.00001\" iyy=\"0.00001\" izz=\"0.00001\" ixy=\"0\" "
+         "ixz=\"0\" iyz=\"0\"/></inertial><collision><origin xyz=\"" +
+         pad.substr(0, pad.rfind(' ')) +
+         " 0\"/><geometry><box size=\"0.02 0.01 0.05\"/></geometry></collision></link>\n";
+}
+}  // namespace
+
+TEST_CASE("a gripper of four fingers holds the cup once all four touch it") {
+  // Two more fingers across the demo arm's two, closing along the tool's y. With the contacts of exactly two
+  // fingers asked for (a mask of 3), all four touching (15) never held anything.
+  const EditedArm edited("fingers_four", [](std::string& urdf) {
+    replace(urdf, R"(<joint name="tcp_joint")",
+            finger("finger_front", "0 1 0", "0 0.005 0.065") + finger("finger_back", "0 -1 0", "0 -0.005 0.065") +
+                R"(<joint name="tcp_joint")");
+  });
+  const ArmModel arm = ArmModel::from_urdf(edited.path);
+  REQUIRE(arm.finger_limits().size() == 4);
+  std::mt19937_64 rng(7);
+  const auto grasp = arm.ik(ezs_test::down_at(0.45, 0.3, 0.07), ezs_test::home(), rng, 40);
+  REQUIRE(grasp.q.has_value());
+  ezs::sim::SimWorld world(arm, ezs_test::workcell(), *grasp.q);
+  world.run_for(0.5);  // the cup settles between the open fingers
+  world.set_gripper(0);
+  world.run_until_idle(3.0);
+  CHECK(world.held() == std::optional<std::string>("cup"));
+  CHECK(world.gripper_opening() > 0.02);  // the fingers stopped on the cup (0.06 wide)
+}
+
+TEST_CASE("more than planner::kMaxFingers finger joints are refused at the one past the limit") {
+  // urdfdom orders a link's children by their joints' names: the seven extra_* come before finger_left and
+  // finger_right, and finger_right is the ninth.
+  const EditedArm edited("fingers_nine", [](std::string& urdf) {
+    std::string extra;
+    for (int k = 1; k <= 7; ++k) extra += finger("extra_" + std::to_string(k), "0 0 1", "0 0 0.065");
+    replace(urdf, R"(<joint name="tcp_joint")", extra + R"(<joint name="tcp_joint")");
+  });
+  CHECK(load_error(edited.path) == edited.path +
+                                       ":81: error: joint 'finger_right_joint': more than 8 finger joints (sliding "
+                                       "joints off the chain); ezskiros drives at most 8");
 }

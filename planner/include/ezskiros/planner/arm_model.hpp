@@ -58,6 +58,8 @@ struct JointLimits {
 /// fingers open as far as their joints' limits allow (ArmModel::finger_travel).
 inline constexpr double kFingerOpen = 0.04;
 
+/// Most finger joints a gripper may have (the simulation marks each finger's contacts in one bit of an int).
+inline constexpr int kMaxFingers = 8;
 /// Most joints an arm's chain may have: 6 or 7 revolute joints, and a prismatic one (a linear axis) along it.
 inline constexpr int kMaxJoints = 8;
 /// Joint values, one per joint of the chain from the base (its size is ArmModel::dof()), stored inline.
