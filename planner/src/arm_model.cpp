@@ -224,8 +224,10 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
   for (urdf::LinkConstSharedPtr l = tip_link; l; l = l->getParent()) chain.insert(chain.begin(), l);
   std::map<std::string, int> index;
   int revolute = 0;
-  // on_chain: a joint of the chain is planned; off it, a sliding joint is a finger and any other is held fixed.
-  auto add_link = [&](const urdf::LinkConstSharedPtr& l, bool on_chain) {
+  // on_chain: a joint of the chain is planned. Off it, on the tool's side (carried by the chain's last moving
+  // joint), a sliding joint is a finger and a turning one is held fixed; off it elsewhere (a torso, a mast),
+  // every joint is held fixed.
+  auto add_link = [&](const urdf::LinkConstSharedPtr& l, bool on_chain, bool on_tool) {
     Link link;
     link.name = l->name;
     const UrdfLinkLines link_lines = lines.link(l->name);
@@ -246,7 +248,8 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
       const bool turns = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;
       const bool slides = j->type == urdf::Joint::PRISMATIC;
       // A joint of the chain moves, and so does a sliding one off it (a finger); the others are held fixed.
-      check_joint_values(*j, (on_chain && turns) || slides, lines.joint(j->name), path);
+      check_joint_values(*j, (on_chain && turns) || (on_chain && slides) || (on_tool && slides), lines.joint(j->name),
+                         path);
       link.parent = index.at(j->parent_link_name);
       link.origin = to_eigen(j->parent_to_joint_origin_transform);
       // The URDF asks for a unit axis; one that is not is read as its direction, as ROS's KDL parser does.
@@ -266,7 +269,7 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
         }
         revolute += turns;
         arm.limits_.push_back(lim);
-      } else if (slides) {
+      } else if (slides && on_tool) {
         check_finger_travel(*j, lines.joint(j->name), path);
         if (arm.finger_limits_.size() == kMaxFingers)
           throw InputError({path, lines.joint(j->name).joint},
@@ -275,24 +278,38 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
                                std::to_string(kMaxFingers));
         link.finger = static_cast<int>(arm.finger_limits_.size());
         arm.finger_limits_.push_back(lim);
-      } else if (turns) {
+      } else if (turns && on_tool) {
         arm.warnings_.push_back(path + ": joint '" + j->name + "' off the chain to '" + tip +
                                 "' turns; it is held fixed (ezskiros drives sliding fingers)");
+      } else if (turns || slides) {
+        arm.warnings_.push_back(path + ": joint '" + j->name + "' off the chain to '" + tip +
+                                "' does not move with the tool; it is held fixed");
       }
     }
     index[l->name] = static_cast<int>(arm.links_.size());
     arm.links_.push_back(link);
   };
-  for (const auto& l : chain) add_link(l, true);
+  for (const auto& l : chain) add_link(l, true, false);
   arm.tip_ = index.at(tip);
-  // Side branches of the chain (gripper fingers), breadth first.
-  for (std::size_t i = 0; i < chain.size(); ++i)
-    for (const auto& child : chain[i]->child_links)
-      if (!index.count(child->name)) {
-        add_link(child, false);
-        for (const auto& grandchild : child->child_links)
-          if (!index.count(grandchild->name)) add_link(grandchild, false);
-      }
+  // The chain's links the last moving joint carries (the flange, what is bolted to it, the tip).
+  std::size_t tool_from = 0;
+  for (std::size_t i = 1; i < chain.size(); ++i)
+    if (const int type = chain[i]->parent_joint->type;
+        type == urdf::Joint::REVOLUTE || type == urdf::Joint::CONTINUOUS || type == urdf::Joint::PRISMATIC)
+      tool_from = i;
+  // Side branches of the chain, breadth first, all of each: a gripper's fingers may hang off an adapter plate and
+  // a gripper base (three links below the flange, they were dropped, and the gripper with them); a camera on a
+  // mast beside the base is an obstacle like the rest.
+  for (std::size_t i = 0; i < chain.size(); ++i) {
+    const bool on_tool = i >= tool_from;
+    std::vector<urdf::LinkConstSharedPtr> branch(chain[i]->child_links.begin(), chain[i]->child_links.end());
+    for (std::size_t b = 0; b < branch.size(); ++b) {
+      const urdf::LinkConstSharedPtr link = branch[b];  // a copy: the insert below may move the vector
+      if (index.count(link->name)) continue;
+      add_link(link, false, on_tool);
+      branch.insert(branch.end(), link->child_links.begin(), link->child_links.end());
+    }
+  }
   arm.finger_travel_ = common_finger_travel(arm.finger_limits_, path, arm.warnings_);
   const int sliding = arm.dof() - revolute;
   const int tip_line = lines.link(tip).link;

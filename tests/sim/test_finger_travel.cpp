@@ -199,3 +199,49 @@ TEST_CASE("more than planner::kMaxFingers finger joints are refused at the one p
                                        ":81: error: joint 'finger_right_joint': more than 8 finger joints (sliding "
                                        "joints off the chain); ezskiros drives at most 8");
 }
+
+TEST_CASE("fingers three links below the flange (an adapter plate, a gripper base) are the gripper") {
+  // tool0 -> adapter -> hand -> the two fingers, the plate and the base at the flange: the same frames as the
+  // demo arm's. Only two links below the chain were read, and the fingers were dropped (and ezskiros's own
+  // gripper mounted instead).
+  const EditedArm edited("fingers_deep", [](std::string& urdf) {
+    replace(urdf, R"(<parent link="tool0"/><child link="finger_left"/>)",
+            R"(<parent link="hand"/><child link="finger_left"/>)");
+    replace(urdf, R"(<parent link="tool0"/><child link="finger_right"/>)",
+            R"(<parent link="hand"/><child link="finger_right"/>)");
+    replace(urdf, R"(<joint name="tcp_joint")",
+            "<joint name=\"adapter_joint\" type=\"fixed\"><parent link=\"tool0\"/><child link=\"adapter\"/></joint>\n"
+            "<link name=\"adapter\"/>\n"
+            "<joint name=\"hand_joint\" type=\"fixed\"><parent link=\"adapter\"/><child link=\"hand\"/></joint>\n"
+            "<link name=\"hand\"/>\n"
+            R"(<joint name="tcp_joint")");
+  });
+  const ArmModel demo = ArmModel::from_urdf(EZS_ARM_URDF);
+  const ArmModel deep = ArmModel::from_urdf(edited.path, "tcp");
+  REQUIRE(deep.finger_limits().size() == 2);
+  CHECK(deep.finger_limits()[0].name == "finger_left_joint");
+  CHECK(deep.finger_limits()[1].name == "finger_right_joint");
+  CHECK(deep.warnings().empty());
+  const auto frames = deep.link_frames(deep.zero(), 0.03);
+  const auto demo_frames = demo.link_frames(demo.zero(), 0.03);
+  for (const std::string name : {"finger_left", "finger_right"})
+    CHECK(frames[link_named(deep, name)].isApprox(demo_frames[link_named(demo, name)], 1e-12));
+}
+
+TEST_CASE("a sliding joint off the chain that the tool does not carry is held fixed, not a finger") {
+  // A lift beside the arm's base, sliding up: it is no finger of the gripper.
+  const EditedArm edited("lift_at_base", [](std::string& urdf) {
+    replace(urdf, R"(<joint name="tcp_joint")",
+            "<joint name=\"lift_joint\" type=\"prismatic\"><parent link=\"base_link\"/><child link=\"lift\"/>"
+            "<origin xyz=\"-0.3 0 0\"/><axis xyz=\"0 0 1\"/>"
+            "<limit lower=\"0\" upper=\"0.5\" effort=\"100\" velocity=\"0.1\"/></joint>\n"
+            "<link name=\"lift\"><collision><geometry><box size=\"0.1 0.1 0.1\"/></geometry></collision></link>\n"
+            R"(<joint name="tcp_joint")");
+  });
+  const ArmModel arm = ArmModel::from_urdf(edited.path, "tcp");
+  CHECK(arm.finger_limits().size() == 2);
+  CHECK(arm.links()[link_named(arm, "lift")].finger == -1);
+  REQUIRE(arm.warnings().size() == 1);
+  CHECK(arm.warnings()[0] ==
+        edited.path + ": joint 'lift_joint' off the chain to 'tcp' does not move with the tool; it is held fixed");
+}

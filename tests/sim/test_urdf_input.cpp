@@ -230,3 +230,31 @@ TEST_CASE("COLLADA collision meshes: the UR5 with its visual .dae meshes as coll
     }
   CHECK(meshes == 7);
 }
+
+TEST_CASE("a link three below the chain (a camera on a mast's mount) is read: the planner's checker collides it") {
+  // base_link -> mast -> mount -> camera, a 12 cm box about the tcp with every joint at 0. Only two
+  // links below the chain were read: the checker did not know the camera.
+  const ArmModel demo = ArmModel::from_urdf(EZS_ARM_URDF);
+  const Eigen::Vector3d tcp = demo.fk(demo.zero()).translation();
+  const auto number = [](double v) { return std::to_string(v); };
+  const ezs_test::EditedArm edited("camera_mast", [&](std::string& urdf) {
+    ezs_test::replace(
+        urdf, R"(<joint name="tcp_joint")",
+        "<joint name=\"mast_joint\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"mast\"/>"
+        "<origin xyz=\"" +
+            number(tcp.x()) + " " + number(tcp.y()) +
+            " 0\"/></joint>\n<link name=\"mast\"/>\n"
+            "<joint name=\"mount_joint\" type=\"fixed\"><parent link=\"mast\"/><child link=\"mount\"/>"
+            "<origin xyz=\"0 0 " +
+            number(tcp.z()) +
+            "\"/></joint>\n<link name=\"mount\"/>\n"
+            "<joint name=\"camera_joint\" type=\"fixed\"><parent link=\"mount\"/><child link=\"camera\"/></joint>\n"
+            "<link name=\"camera\"><collision><geometry><box size=\"0.12 0.12 0.12\"/></geometry></collision></link>\n"
+            R"(<joint name="tcp_joint")");
+  });
+  const ArmModel arm = ArmModel::from_urdf(edited.path, "tcp");
+  CHECK(arm.warnings().empty());
+  const ezs::sim::OdeCollisionChecker checker(arm, {});
+  CHECK(checker.in_collision(arm.zero()));
+  CHECK(checker.describe(arm.zero()) == "finger_right touches camera");
+}
