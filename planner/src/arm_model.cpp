@@ -97,12 +97,15 @@ std::optional<Shape> to_shape(const urdf::Collision& c, MeshFiles& files, const 
 
 struct ChainScore {
   int revolute = 0, prismatic = 0, links = 0;
-  [[nodiscard]] auto key() const { return std::tuple(revolute, -prismatic, links); }
+  /// A chain ezskiros can plan for first: a gripper whose fingers turn (a Robotiq's, two or three revolute joints
+  /// each) made its fingertip's chain the longest, of 8 or 9 revolute joints, and the URDF was refused.
+  [[nodiscard]] bool plannable() const { return (revolute == 6 || revolute == 7) && prismatic <= 1; }
+  [[nodiscard]] auto key() const { return std::tuple(plannable(), revolute, -prismatic, links); }
 };
 
-/// The leaf whose chain from the root has the most revolute joints, then the fewest prismatic ones (a finger is
-/// no tip), then the most links. Several equally long chains: tool0, else the first by name, and a warning
-/// naming them.
+/// The leaf whose chain from the root is one ezskiros plans for (6 or 7 revolute joints, at most one prismatic), then
+/// has the most revolute joints, then the fewest prismatic ones (a finger is no tip), then the most links. Several
+/// equally long chains: tool0, else the first by name, and a warning naming them.
 std::string longest_chain_tip(const urdf::ModelInterface& model, const std::string& path, int robot_line,
                               std::vector<std::string>& warnings) {
   std::vector<std::pair<ChainScore, std::string>> leaves;

@@ -258,3 +258,26 @@ TEST_CASE("a link three below the chain (a camera on a mast's mount) is read: th
   CHECK(checker.in_collision(arm.zero()));
   CHECK(checker.describe(arm.zero()) == "finger_right touches camera");
 }
+
+TEST_CASE("without --tip, a fingertip of turning finger joints is no tip: the chain of 6 revolute joints is") {
+  // A finger of two revolute joints off tool0 (as a Robotiq's): its tip's chain has 8 revolute joints, the most,
+  // and the URDF was refused ("has 8 revolute joints; ezskiros plans for 6 or 7").
+  const auto joint = [](const std::string& name, const std::string& parent) {
+    return "<joint name=\"" + name + "_joint\" type=\"revolute\"><parent link=\"" + parent + "\"/><child link=\"" +
+           name +
+           "\"/><origin xyz=\"0 0.03 0.05\"/><axis xyz=\"1 0 0\"/>"
+           "<limit lower=\"0\" upper=\"0.8\" effort=\"10\" velocity=\"1\"/></joint>\n<link name=\"" +
+           name + "\"/>\n";
+  };
+  const ezs_test::EditedArm edited("turning_finger", [&](std::string& urdf) {
+    ezs_test::replace(urdf, R"(<joint name="tcp_joint")",
+                      joint("knuckle", "tool0") + joint("fingertip", "knuckle") + R"(<joint name="tcp_joint")");
+  });
+  const ArmModel arm = ArmModel::from_urdf(edited.path);
+  CHECK(arm.links()[static_cast<std::size_t>(arm.tip_link())].name == "tcp");
+  CHECK(arm.dof() == 6);
+  REQUIRE(arm.warnings().size() == 2);
+  CHECK(arm.warnings()[0] == edited.path +
+                                 ": joint 'knuckle_joint' off the chain to 'tcp' turns; it is held fixed (ezskiros "
+                                 "drives sliding fingers)");
+}
