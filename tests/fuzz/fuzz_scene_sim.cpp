@@ -1,13 +1,16 @@
 // libFuzzer: a scene that passes the launch checks reaches the simulation. The input is Turtle appended to the
 // demo workcell (so most inputs keep an arm and a table and add or override elements); when the checks
-// report no error, the ODE world is built from it and stepped. Whatever the checks let through must simulate
-// without a signal: the simulation asserts nothing a launch check could have refused.
+// report no error, run's own checks of the arm and the scene (check_reach, check_overlaps, which hand the
+// scene's shapes to ODE) run on it, and the ODE world is built from it and stepped. Whatever the checks let through
+// must simulate without a signal: the simulation asserts nothing a launch check could have refused.
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
+#include "ezskiros/library/reach_checks.hpp"
 #include "ezskiros/library/run_session.hpp"
 #include "ezskiros/library/sim_environment.hpp"
 #include "fuzz_launch_support.hpp"
@@ -34,7 +37,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const auto arms = c.world->of_class("http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice");
     // The demo's own arm, read once: the input is the scene, not the robot.
     static const ezs::planner::ArmModel arm = ezs::planner::ArmModel::from_urdf(ezs::library::demo_arm_urdf());
-    ezs::library::SimEnvironment env(*c.world, arms.front()->id, 1, arm);
+    // As run_session does: the shapes converted once, for the checks and the simulation.
+    ezs::sim::SceneSpec shapes = ezs::library::scene_from_world(*c.world);
+    ezs::runtime::Report report;
+    ezs::library::check_reach(*c.world, shapes, "scene", arm, report);
+    ezs::library::check_overlaps(*c.world, shapes, "scene", report);
+    ezs::library::SimEnvironment env(*c.world, std::move(shapes), arms.front()->id, 1, arm);
     for (int i = 0; i < 20; ++i) env.advance();
   } catch (const ezs::ontology::InputError&) {
   }
