@@ -250,9 +250,9 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
     if (const urdf::JointConstSharedPtr j = l->parent_joint) {
       const bool turns = j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS;
       const bool slides = j->type == urdf::Joint::PRISMATIC;
-      // A joint of the chain moves, and so does a sliding one off it (a finger); the others are held fixed.
-      check_joint_values(*j, (on_chain && turns) || (on_chain && slides) || (on_tool && slides), lines.joint(j->name),
-                         path);
+      // A joint of the chain moves, and so does a sliding one on the tool's side (a finger); the others are held
+      // fixed, and only their origins are read.
+      check_joint_values(*j, (on_chain && (turns || slides)) || (on_tool && slides), lines.joint(j->name), path);
       link.parent = index.at(j->parent_link_name);
       link.origin = to_eigen(j->parent_to_joint_origin_transform);
       // The URDF asks for a unit axis; one that is not is read as its direction, as ROS's KDL parser does.
