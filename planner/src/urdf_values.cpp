@@ -140,11 +140,12 @@ void check_joint_values(const urdf::Joint& joint, bool moves, const UrdfJointLin
 }
 
 void check_finger_travel(const urdf::Joint& joint, const UrdfJointLines& lines, const std::string& path) {
-  // check_joint_values refused a lower limit above the upper one already.
-  if (joint.limits && joint.limits->upper > joint.limits->lower) return;
-  const double v = joint.limits ? joint.limits->lower : 0;
+  // check_joint_values refused a finger without <limit>, and a lower limit above the upper one, already.
+  const auto& lim = *joint.limits;
+  if (lim.upper > lim.lower) return;
   refuse(path, lines.limit,
-         "joint '" + joint.name + "': limit lower=\"" + number_text(v) + "\" upper=\"" + number_text(v) +
+         "joint '" + joint.name + "': limit lower=\"" + number_text(lim.lower) + "\" upper=\"" +
+             number_text(lim.upper) +
              "\": a finger that cannot open (a finger opens from its lower limit, closed, to its upper limit)");
 }
 

@@ -43,6 +43,25 @@ runtime::LoadedLaunch load_edited_workcell(const fs::path& scene, const std::str
   return l;
 }
 
+/// check_reach on the demo workcell with `from` replaced by `to`, for `robot` (the demo arm without one): what it
+/// was given, and what it found.
+struct EditedReach {
+  runtime::LoadedLaunch launch;
+  sim::SceneSpec objects;
+  planner::ArmModel arm;
+  runtime::Report report;
+};
+EditedReach check_reach_edited(const std::string& name, const std::string& from, const std::string& to,
+                               const library::RobotOptions& robot = {}) {
+  const fs::path scene =
+      fs::temp_directory_path() / ("ezs_reach_" + name + "_" + std::to_string(::getpid()) + ".turtle");
+  std::ostringstream err;
+  EditedReach r{load_edited_workcell(scene, from, to), {}, library::load_robot(robot, err), {}};
+  r.objects = library::scene_from_world(*r.launch.scene);
+  library::check_reach(*r.launch.scene, r.objects, scene.string(), r.arm, r.report);
+  return r;
+}
+
 /// The demo task on the demo workcell edited (spot_b moved to x = 3 m, a wider cup): its outcome and launch report.
 struct FarRun {
   fs::path scene = fs::temp_directory_path() / ("ezs_reach_" + std::to_string(::getpid()) + ".turtle");
@@ -282,14 +301,9 @@ TEST_CASE("check_reach: the real UR5, ezskiros's gripper mounted on it, finds th
     MESSAGE("../shared/robots is absent: the UR5 is skipped");
     return;
   }
-  const fs::path scene = fs::temp_directory_path() / ("ezs_reach_ur5_" + std::to_string(::getpid()) + ".turtle");
-  const runtime::LoadedLaunch l =
-      load_edited_workcell(scene, "skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"",
-                           "skiros:SizeX \"0.2\"^^xsd:float ; skiros:SizeY \"0.2\"");
-  std::ostringstream err;
-  runtime::Report report;
-  library::check_reach(*l.scene, library::scene_from_world(*l.scene), scene.string(), library::load_robot(ur5, err),
-                       report);
+  const runtime::Report report = check_reach_edited("ur5", "skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"",
+                                                    "skiros:SizeX \"0.2\"^^xsd:float ; skiros:SizeY \"0.2\"", ur5)
+                                     .report;
   REQUIRE(report.problems.size() == 1);
   CHECK(report.problems[0].line == 74);
   CHECK(report.problems[0].message ==
@@ -300,21 +314,15 @@ TEST_CASE("check_reach: the real UR5, ezskiros's gripper mounted on it, finds th
 TEST_CASE("check_reach: a contact with the fingers closed only is a grasp, and no warning") {
   // The cup as a box: the closed fingers at its grasp pose are inside it (1 cm apart, the box 6 cm wide), the open
   // ones clear it. (As a cylinder, ODE's cylinder-box test sees no contact for a finger whose centre is inside.)
-  const fs::path scene = fs::temp_directory_path() / ("ezs_reach_box_" + std::to_string(::getpid()) + ".turtle");
-  const runtime::LoadedLaunch l = load_edited_workcell(scene, "rdfs:label \"cup\" ;\n    skiros:Shape \"cylinder\"",
-                                                       "rdfs:label \"cup\" ;\n    skiros:Shape \"box\"");
-  std::ostringstream err;
-  const planner::ArmModel arm = library::load_robot({}, err);
-  runtime::Report report;
-  library::check_reach(*l.scene, library::scene_from_world(*l.scene), scene.string(), arm, report);
-  CHECK(report.problems.empty());
+  const EditedReach r = check_reach_edited("box", "rdfs:label \"cup\" ;\n    skiros:Shape \"cylinder\"",
+                                           "rdfs:label \"cup\" ;\n    skiros:Shape \"box\"");
+  CHECK(r.report.problems.empty());
   // What check_reach saw at the grasp pose: the cup, closed only.
-  const sim::SceneSpec objects = library::scene_from_world(*l.scene);
-  const sim::ToolClearance tool(arm, objects);
-  const auto cup = [&](std::size_t i) { return objects.objects[i].label == "skiros:Product-9"; };
+  const sim::ToolClearance tool(r.arm, r.objects);
+  const auto cup = [&](std::size_t i) { return r.objects.objects[i].label == "skiros:Product-9"; };
   const Eigen::Isometry3d grasp =
-      library::element_pose(*l.scene, "http://rvmi.aau.dk/ontologies/skiros.owl#GraspingPose-12");
-  CHECK(tool.touches(grasp, arm.finger_travel(), cup).empty());
+      library::element_pose(*r.launch.scene, "http://rvmi.aau.dk/ontologies/skiros.owl#GraspingPose-12");
+  CHECK(tool.touches(grasp, r.arm.finger_travel(), cup).empty());
   CHECK(tool.touches(grasp, 0, cup) == "finger_left touches skiros:Product-9");
 }
 
@@ -322,17 +330,14 @@ TEST_CASE("check_reach: one finger's contact open and the other's closed are bot
   // The wall made a block 8 cm wide at finger height beside place_b (x 0.38 to 0.46, the spot at 0.45): open, the
   // right finger (x 0.395 to 0.405) is inside it and the left one (0.495 to 0.505) clears it; closed, the left
   // one (0.455 to 0.465) reaches 5 mm into it. The palm, 1 cm above the block's top, touches nothing.
-  const fs::path scene = fs::temp_directory_path() / ("ezs_reach_both_" + std::to_string(::getpid()) + ".turtle");
-  const runtime::LoadedLaunch l = load_edited_workcell(
-      scene,
-      "skiros:SizeX \"0.1\"^^xsd:float ; skiros:SizeY \"0.05\"^^xsd:float ; skiros:SizeZ \"0.35\"^^xsd:float ;\n"
-      "    skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; skiros:PositionZ \"0.175\"",
-      "skiros:SizeX \"0.08\"^^xsd:float ; skiros:SizeY \"0.05\"^^xsd:float ; skiros:SizeZ \"0.03\"^^xsd:float ;\n"
-      "    skiros:PositionX \"0.42\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ \"0.08\"");
-  std::ostringstream err;
-  runtime::Report report;
-  library::check_reach(*l.scene, library::scene_from_world(*l.scene), scene.string(), library::load_robot({}, err),
-                       report);
+  const runtime::Report report =
+      check_reach_edited(
+          "both",
+          "skiros:SizeX \"0.1\"^^xsd:float ; skiros:SizeY \"0.05\"^^xsd:float ; skiros:SizeZ \"0.35\"^^xsd:float ;\n"
+          "    skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; skiros:PositionZ \"0.175\"",
+          "skiros:SizeX \"0.08\"^^xsd:float ; skiros:SizeY \"0.05\"^^xsd:float ; skiros:SizeZ \"0.03\"^^xsd:float ;\n"
+          "    skiros:PositionX \"0.42\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ \"0.08\"")
+          .report;
   REQUIRE(report.problems.size() == 1);
   CHECK(report.problems[0].line == 66);
   CHECK(report.problems[0].message ==

@@ -29,6 +29,12 @@ inline void replace(std::string& text, const std::string& from, const std::strin
   text.replace(at, from.size(), to);
 }
 
+/// Adds `elements` (joints and links) to the demo arm's URDF, before its tcp joint.
+inline void add_before_tcp_joint(std::string& urdf, const std::string& elements) {
+  const std::string tcp = R"(<joint name="tcp_joint")";
+  replace(urdf, tcp, elements + tcp);
+}
+
 /// The demo arm's URDF edited by `edit`, written to a temporary file of its own: the name and the process's id
 /// (ctest runs test cases in parallel processes, and two that wrote one file read each other's).
 struct EditedArm {

@@ -14,6 +14,7 @@
 #include "workcell.hpp"
 
 using ezs::planner::ArmModel;
+using ezs_test::add_before_tcp_joint;
 using ezs_test::EditedArm;
 using ezs_test::load_error;
 using ezs_test::replace;
@@ -170,9 +171,8 @@ TEST_CASE("a gripper of four fingers holds the cup once all four touch it") {
   // Two more fingers across the demo arm's two, closing along the tool's y. With the contacts of exactly two
   // fingers asked for (a mask of 3), all four touching (15) never held anything.
   const EditedArm edited("fingers_four", [](std::string& urdf) {
-    replace(urdf, R"(<joint name="tcp_joint")",
-            finger("finger_front", "0 1 0", "0 0.005 0.065") + finger("finger_back", "0 -1 0", "0 -0.005 0.065") +
-                R"(<joint name="tcp_joint")");
+    add_before_tcp_joint(
+        urdf, finger("finger_front", "0 1 0", "0 0.005 0.065") + finger("finger_back", "0 -1 0", "0 -0.005 0.065"));
   });
   const ArmModel arm = ArmModel::from_urdf(edited.path);
   REQUIRE(arm.finger_limits().size() == 4);
@@ -193,7 +193,7 @@ TEST_CASE("more than planner::kMaxFingers finger joints are refused at the one p
   const EditedArm edited("fingers_nine", [](std::string& urdf) {
     std::string extra;
     for (int k = 1; k <= 7; ++k) extra += finger("extra_" + std::to_string(k), "0 0 1", "0 0 0.065");
-    replace(urdf, R"(<joint name="tcp_joint")", extra + R"(<joint name="tcp_joint")");
+    add_before_tcp_joint(urdf, extra);
   });
   CHECK(load_error(edited.path) == edited.path +
                                        ":81: error: joint 'finger_right_joint': more than 8 finger joints (sliding "
@@ -209,12 +209,12 @@ TEST_CASE("fingers three links below the flange (an adapter plate, a gripper bas
             R"(<parent link="hand"/><child link="finger_left"/>)");
     replace(urdf, R"(<parent link="tool0"/><child link="finger_right"/>)",
             R"(<parent link="hand"/><child link="finger_right"/>)");
-    replace(urdf, R"(<joint name="tcp_joint")",
-            "<joint name=\"adapter_joint\" type=\"fixed\"><parent link=\"tool0\"/><child link=\"adapter\"/></joint>\n"
-            "<link name=\"adapter\"/>\n"
-            "<joint name=\"hand_joint\" type=\"fixed\"><parent link=\"adapter\"/><child link=\"hand\"/></joint>\n"
-            "<link name=\"hand\"/>\n"
-            R"(<joint name="tcp_joint")");
+    add_before_tcp_joint(
+        urdf,
+        "<joint name=\"adapter_joint\" type=\"fixed\"><parent link=\"tool0\"/><child link=\"adapter\"/></joint>\n"
+        "<link name=\"adapter\"/>\n"
+        "<joint name=\"hand_joint\" type=\"fixed\"><parent link=\"adapter\"/><child link=\"hand\"/></joint>\n"
+        "<link name=\"hand\"/>\n");
   });
   const ArmModel demo = ArmModel::from_urdf(EZS_ARM_URDF);
   const ArmModel deep = ArmModel::from_urdf(edited.path, "tcp");
@@ -231,12 +231,12 @@ TEST_CASE("fingers three links below the flange (an adapter plate, a gripper bas
 TEST_CASE("a sliding joint off the chain that the tool does not carry is held fixed, not a finger") {
   // A lift beside the arm's base, sliding up: it is no finger of the gripper.
   const EditedArm edited("lift_at_base", [](std::string& urdf) {
-    replace(urdf, R"(<joint name="tcp_joint")",
-            "<joint name=\"lift_joint\" type=\"prismatic\"><parent link=\"base_link\"/><child link=\"lift\"/>"
-            "<origin xyz=\"-0.3 0 0\"/><axis xyz=\"0 0 1\"/>"
-            "<limit lower=\"0\" upper=\"0.5\" effort=\"100\" velocity=\"0.1\"/></joint>\n"
-            "<link name=\"lift\"><collision><geometry><box size=\"0.1 0.1 0.1\"/></geometry></collision></link>\n"
-            R"(<joint name="tcp_joint")");
+    add_before_tcp_joint(
+        urdf,
+        "<joint name=\"lift_joint\" type=\"prismatic\"><parent link=\"base_link\"/><child link=\"lift\"/>"
+        "<origin xyz=\"-0.3 0 0\"/><axis xyz=\"0 0 1\"/>"
+        "<limit lower=\"0\" upper=\"0.5\" effort=\"100\" velocity=\"0.1\"/></joint>\n"
+        "<link name=\"lift\"><collision><geometry><box size=\"0.1 0.1 0.1\"/></geometry></collision></link>\n");
   });
   const ArmModel arm = ArmModel::from_urdf(edited.path, "tcp");
   CHECK(arm.finger_limits().size() == 2);

@@ -238,8 +238,8 @@ TEST_CASE("a link three below the chain (a camera on a mast's mount) is read: th
   const Eigen::Vector3d tcp = demo.fk(demo.zero()).translation();
   const auto number = [](double v) { return std::to_string(v); };
   const ezs_test::EditedArm edited("camera_mast", [&](std::string& urdf) {
-    ezs_test::replace(
-        urdf, R"(<joint name="tcp_joint")",
+    ezs_test::add_before_tcp_joint(
+        urdf,
         "<joint name=\"mast_joint\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"mast\"/>"
         "<origin xyz=\"" +
             number(tcp.x()) + " " + number(tcp.y()) +
@@ -249,8 +249,8 @@ TEST_CASE("a link three below the chain (a camera on a mast's mount) is read: th
             number(tcp.z()) +
             "\"/></joint>\n<link name=\"mount\"/>\n"
             "<joint name=\"camera_joint\" type=\"fixed\"><parent link=\"mount\"/><child link=\"camera\"/></joint>\n"
-            "<link name=\"camera\"><collision><geometry><box size=\"0.12 0.12 0.12\"/></geometry></collision></link>\n"
-            R"(<joint name="tcp_joint")");
+            "<link name=\"camera\"><collision><geometry><box size=\"0.12 0.12 "
+            "0.12\"/></geometry></collision></link>\n");
   });
   const ArmModel arm = ArmModel::from_urdf(edited.path, "tcp");
   CHECK(arm.warnings().empty());
@@ -270,8 +270,7 @@ TEST_CASE("without --tip, a fingertip of turning finger joints is no tip: the ch
            name + "\"/>\n";
   };
   const ezs_test::EditedArm edited("turning_finger", [&](std::string& urdf) {
-    ezs_test::replace(urdf, R"(<joint name="tcp_joint")",
-                      joint("knuckle", "tool0") + joint("fingertip", "knuckle") + R"(<joint name="tcp_joint")");
+    ezs_test::add_before_tcp_joint(urdf, joint("knuckle", "tool0") + joint("fingertip", "knuckle"));
   });
   const ArmModel arm = ArmModel::from_urdf(edited.path);
   CHECK(arm.links()[static_cast<std::size_t>(arm.tip_link())].name == "tcp");

@@ -62,8 +62,8 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   // The trees are built once, here: the checks read them and the executor runs them.
   runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, compiled_ontology(), l.config);
   // What only `run` knows: the arm, and the simulation. Only a scene the launch checks accept: ODE aborts on a
-  // shape at a position that is not a number (the scene's non-finite-number error).
-  // The scene's shapes, converted once: what these checks judge is what the simulation is built from.
+  // shape at a position that is not a number (the scene's non-finite-number error). The scene's shapes are
+  // converted once: what these checks judge is what the simulation is built from.
   sim::SceneSpec shapes;
   if (l.scene && !checked.report.has_errors()) {
     shapes = scene_from_world(*l.scene);
