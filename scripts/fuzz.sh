@@ -6,7 +6,7 @@ set -eu
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-600}
 [ $# -gt 0 ] && shift
-TARGETS=${*:-"rdf_xml owl_functional turtle task config launch record scene_sim mesh urdf"}
+TARGETS=${*:-"rdf_xml owl_functional turtle task config launch record scene_sim mesh urdf srdf"}
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEZS_BUILD_FUZZ=ON \
   -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_SIM=ON > /dev/null
 cmake --build build-fuzz --parallel 2 --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done)
@@ -30,6 +30,8 @@ seed() {
     mesh) cp tests/fuzz/seeds/mesh/* "$d"/ ;;
     # Robots of primitive shapes (a mesh is not found here: its file is fuzz_mesh's).
     urdf) cp sim/data/ezs_ur5.urdf tests/sim/data/ezs_arm7.urdf "$d"/ ;;
+    # The demo arm's rules of each kind.
+    srdf) cp tests/fuzz/seeds/srdf/*.srdf "$d"/ ;;
   esac
   echo "$d"
 }

@@ -215,6 +215,7 @@ ArmModel ArmModel::from_urdf(const std::string& path, const std::string& tip_nam
   }
   ArmModel arm;
   arm.source_ = path;
+  arm.robot_name_ = model->getName();
   for (const std::string& w : parser_log.warnings) arm.warnings_.push_back(path + ": " + w);
   const std::string tip = tip_name.empty() ? longest_chain_tip(*model, path, lines.robot, arm.warnings_) : tip_name;
   urdf::LinkConstSharedPtr tip_link = model->getLink(tip);
@@ -455,19 +456,6 @@ void ArmModel::use_convex_hulls() {
       s.mesh = hull;
       s.origin = s.origin * Eigen::Translation3d(centre);
     }
-}
-
-bool ArmModel::adjacent(int a, int b) const {
-  if (a == b) return true;
-  const Link& la = links_[static_cast<std::size_t>(a)];
-  const Link& lb = links_[static_cast<std::size_t>(b)];
-  if (la.parent == b || lb.parent == a) return true;
-  if (la.parent >= 0 && la.parent == lb.parent) return true;  // siblings (the two fingers)
-  // Links joined by a fixed joint are one body: their neighbours are neighbours too.
-  auto fixed_parent = [&](const Link& l) { return l.arm_joint < 0 && l.finger < 0 ? l.parent : -1; };
-  if (fixed_parent(la) >= 0 && adjacent(fixed_parent(la), b)) return true;
-  if (fixed_parent(lb) >= 0 && adjacent(a, fixed_parent(lb))) return true;
-  return false;
 }
 
 Joints ArmModel::null_space_step(const Jacobian& j, const Eigen::Matrix<double, 6, 6>& jjt, const Joints& q) const {

@@ -97,7 +97,7 @@ std::pair<const GeomOwner*, const GeomOwner*> OdeCollisionChecker::first_contact
     const int held = s->self->held_;
     const bool held_a = !arm_a && oa->object == held, held_b = !arm_b && ob->object == held;
     if (!arm_a && !arm_b && !held_a && !held_b) return;  // the world against itself
-    if (arm_a && arm_b && s->self->arm_.adjacent(oa->link, ob->link)) return;
+    if (arm_a && arm_b && s->self->arm_.self_collision_ignored(oa->link, ob->link)) return;
     // The held object against the gripper holding it.
     auto gripper = [&](const GeomOwner* o) {
       const auto& l = s->self->arm_.links()[static_cast<std::size_t>(o->link)];
@@ -128,6 +128,12 @@ std::string OdeCollisionChecker::describe(const planner::Joints& q) const {
   const auto [a, b] = first_contact(q);
   if (a == nullptr) return {};
   return a->name + " touches " + b->name;
+}
+
+std::optional<std::pair<int, int>> OdeCollisionChecker::self_contact(const planner::Joints& q) const {
+  const auto [a, b] = first_contact(q);
+  if (a == nullptr || a->kind != GeomOwner::Kind::arm || b->kind != GeomOwner::Kind::arm) return std::nullopt;
+  return std::pair{a->link, b->link};
 }
 
 }  // namespace ezs::sim

@@ -1,6 +1,8 @@
-add_executable(test_e2e test_demo.cpp test_signals.cpp test_many_steps.cpp test_scene_robot.cpp test_record_tree.cpp test_reach.cpp)
+add_executable(test_e2e test_demo.cpp test_signals.cpp test_many_steps.cpp test_scene_robot.cpp test_record_tree.cpp test_reach.cpp test_start_collision.cpp)
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(test_e2e PRIVATE ezskiros_library_sim ezs_doctest_main nlohmann_json::nlohmann_json)
+# The tests of a user's own robot edit the demo arm's URDF as the simulation's tests do (tests/sim/edited_arm.hpp).
+target_include_directories(test_e2e PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim)
 target_compile_definitions(test_e2e PRIVATE EZS_APP="$<TARGET_FILE:ezskiros>" EZS_E2E_WORK="${CMAKE_CURRENT_BINARY_DIR}"
   EZS_ARM7_URDF="${PROJECT_SOURCE_DIR}/tests/sim/data/ezs_arm7.urdf"
   EZS_PROJECT_ONTOLOGY="${PROJECT_SOURCE_DIR}/ontologies/ezskiros.ttl" EZS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -174,7 +174,7 @@ TEST_CASE("the demo on the real UR5 (../shared/robots): its collision meshes, th
   // The same with the meshes as their convex hulls (--convex-hulls).
   library::RunOptions o =
       task(std::string(EZS_DEMO_DIR) + "/workcell.turtle", std::string(EZS_DEMO_DIR) + "/pick_and_place.xml", 1);
-  o.robot = {urdf, "", {robots}, true};
+  o.robot = {urdf, "", {robots}, true, ""};
   std::ostringstream out, err;
   const auto r = library::run_session(o, out, err);
   REQUIRE_MESSAGE(r.exit_code == 0, (out.str() + err.str()));

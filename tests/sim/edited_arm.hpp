@@ -35,6 +35,16 @@ inline void add_before_tcp_joint(std::string& urdf, const std::string& elements)
   replace(urdf, tcp, elements + tcp);
 }
 
+/// A cable guide on the demo arm's forearm, a 6 cm box about the point of the wrist_1 axis where wrist_2_link is
+/// mounted: wrist_2_link's cylinder, 2.5 cm off that axis, is inside it whatever the joints (a contact by design,
+/// which only an SRDF's disable_collisions allows). The elements add_before_tcp_joint adds.
+inline const std::string kCableGuide =
+    R"(<joint name="cable_guide_joint" type="fixed"><parent link="forearm_link"/><child link="cable_guide"/>)"
+    R"(<origin xyz="0 0.093 0.39225"/></joint>)"
+    "\n"
+    R"(<link name="cable_guide"><collision><geometry><box size="0.06 0.06 0.06"/></geometry></collision></link>)"
+    "\n";
+
 /// The demo arm's URDF edited by `edit`, written to a temporary file of its own: the name and the process's id
 /// (ctest runs test cases in parallel processes, and two that wrote one file read each other's).
 struct EditedArm {

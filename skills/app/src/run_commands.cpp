@@ -21,6 +21,8 @@ void add_run_options(CLI::App& sub, RunArgs& a) {
   sub.add_option("--robot", a.options.robot.urdf, "the robot to drive: a URDF file (default: the demo's own arm)");
   sub.add_option("--tip", a.options.robot.tip,
                  "the robot's tool centre point link (default: the tip of its longest serial chain)");
+  sub.add_option("--srdf", a.options.robot.srdf,
+                 "the robot's SRDF: its <disable_collisions> pairs of links are never checked against each other");
   sub.add_option("--package-path", a.options.robot.package_paths,
                  "where package:// files of the URDF are (repeatable; then ROS_PACKAGE_PATH)")
       ->expected(1)

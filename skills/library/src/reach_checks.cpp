@@ -10,6 +10,7 @@
 #include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/frames.hpp"
 #include "ezskiros/runtime/literals.hpp"
+#include "ezskiros/sim/ode_collision_checker.hpp"
 
 namespace ezs::library {
 
@@ -96,6 +97,26 @@ void check_overlaps(const runtime::WorldModel& scene, const sim::SceneSpec& obje
   if (found.total > found.first.size())
     report.notes.push_back(scene_file + ": " + std::to_string(found.total - found.first.size()) +
                            " more overlaps of the scene's shapes are not listed");
+}
+
+void check_start(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
+                 const planner::ArmModel& arm, const runtime::Element& arm_device, std::uint64_t seed,
+                 runtime::Report& report) {
+  const planner::Joints q0 = start_configuration(arm, scene, arm_device.id, seed);
+  const sim::OdeCollisionChecker checker(arm, objects);
+  const std::string contact = checker.describe(q0);
+  if (contact.empty()) return;
+  std::string by_design;
+  if (const auto links = checker.self_contact(q0)) {
+    const auto name = [&](int l) { return arm.links()[static_cast<std::size_t>(l)].name; };
+    by_design =
+        "; if the two links touch by design, the robot's SRDF (--srdf) allows the pair: "
+        "<disable_collisions link1=\"" +
+        name(links->first) + "\" link2=\"" + name(links->second) + "\"/>";
+  }
+  report.error("start-in-collision", scene_file, arm_device.line,
+               named(scene, arm_device) + " at its start configuration, the fingers open: " + contact +
+                   ", and no motion can be planned from there" + by_design);
 }
 
 }  // namespace ezs::library

@@ -8,7 +8,6 @@
 namespace ezs::library {
 
 namespace {
-const std::string kArmDevice = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice";
 const std::string kRobotPart = "http://www.inf.ufrgs.br/phi-group/ontologies/cora.owl#robotPart";
 
 /// A scene's string as it is shown in a message: quoted, its control characters escaped (a value cannot forge

@@ -13,6 +13,7 @@
 #include "ezskiros/library/recorder.hpp"
 #include "ezskiros/library/stop_on_signal.hpp"
 #include "ezskiros/ontology/diagnostics.hpp"
+#include "ezskiros/planner/srdf.hpp"
 #include "ezskiros/planner/urdf_resources.hpp"
 
 namespace ezs::library {
@@ -69,6 +70,8 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     shapes = scene_from_world(*l.scene);
     check_reach(*l.scene, shapes, l.scene_file, *arm, checked.report);
     check_overlaps(*l.scene, shapes, l.scene_file, checked.report);
+    if (const auto arms = l.scene->of_class(kArmDevice); !arms.empty())
+      check_start(*l.scene, shapes, l.scene_file, *arm, *arms.front(), options.seed, checked.report);
   }
   outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
@@ -84,7 +87,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   }
 
   // The arm the task drives: the scene's arm device.
-  const auto arms = l.scene->of_class("http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice");
+  const auto arms = l.scene->of_class(kArmDevice);
   if (arms.empty()) {
     err << ontology::one_line(l.scene_file) << ": error: the scene has no rparts:ArmDevice to drive\n";
     return outcome;
@@ -142,7 +145,6 @@ planner::ArmModel load_robot(const RobotOptions& robot, std::ostream& err) {
   const std::vector<std::string> paths = package_search_path(robot);
   const std::string urdf = robot.urdf.empty() ? demo_arm_urdf() : robot.urdf;
   planner::ArmModel arm = planner::ArmModel::from_urdf(urdf, robot.tip, paths);
-  for (const auto& w : arm.warnings()) err << "warning: " << ontology::one_line(w) << "\n";
   if (robot.convex_hulls) arm.use_convex_hulls();
   if (arm.finger_limits().empty()) {
     err << "note: "
@@ -151,6 +153,9 @@ planner::ArmModel load_robot(const RobotOptions& robot, std::ostream& err) {
         << ": mounted ezskiros's parallel gripper there (docs/sim-planner.md)\n";
     arm.mount_parallel_gripper();
   }
+  // After the gripper is mounted: the SRDF may name its links too.
+  if (!robot.srdf.empty()) arm.ignore_collisions(planner::read_srdf(robot.srdf));
+  for (const auto& w : arm.warnings()) err << "warning: " << ontology::one_line(w) << "\n";
   return arm;
 }
 

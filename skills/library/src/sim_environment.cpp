@@ -100,22 +100,26 @@ sim::SceneSpec scene_from_world(const runtime::WorldModel& w) {
   return scene;
 }
 
-SimEnvironment::SimEnvironment(const runtime::WorldModel& world, sim::SceneSpec shapes, const std::string& arm_id,
-                               std::uint64_t seed, planner::ArmModel arm)
-    : arm_(std::move(arm)), scene_(std::move(shapes)), seed_(seed) {
-  // The arm starts where the world model says it is (skiros:at a pose), solved for from a home configuration:
-  // for a 6-joint arm the demo arm's (elbow up, tool down), for another every joint in the middle of its range.
-  planner::Joints home = arm_.zero();
-  if (arm_.dof() == 6) home << 0.0, -1.2, 1.6, -1.97, -1.57, 0.0;
-  for (int i = 0; i < arm_.dof() && arm_.dof() != 6; ++i)
-    home[i] = (arm_.limits()[static_cast<std::size_t>(i)].lower + arm_.limits()[static_cast<std::size_t>(i)].upper) / 2;
-  planner::Joints q0 = home;
+planner::Joints start_configuration(const planner::ArmModel& arm, const runtime::WorldModel& world,
+                                    const std::string& arm_id, std::uint64_t seed) {
+  // Solved for from a home configuration: for a 6-joint arm the demo arm's (elbow up, tool down), for another
+  // every joint in the middle of its range.
+  planner::Joints home = arm.zero();
+  if (arm.dof() == 6) home << 0.0, -1.2, 1.6, -1.97, -1.57, 0.0;
+  for (int i = 0; i < arm.dof() && arm.dof() != 6; ++i)
+    home[i] = (arm.limits()[static_cast<std::size_t>(i)].lower + arm.limits()[static_cast<std::size_t>(i)].upper) / 2;
   const auto at = world.objects(arm_id, S + "at");
   if (!at.empty()) {
     std::mt19937_64 rng(seed);
-    if (auto ik = arm_.ik(element_pose(world, at.front()), home, rng, 40); ik.q) q0 = *ik.q;
+    if (auto ik = arm.ik(element_pose(world, at.front()), home, rng, 40); ik.q) return *ik.q;
   }
-  sim_ = std::make_unique<sim::SimWorld>(arm_, scene_, q0);
+  return home;
+}
+
+SimEnvironment::SimEnvironment(const runtime::WorldModel& world, sim::SceneSpec shapes, const std::string& arm_id,
+                               std::uint64_t seed, planner::ArmModel arm)
+    : arm_(std::move(arm)), scene_(std::move(shapes)), seed_(seed) {
+  sim_ = std::make_unique<sim::SimWorld>(arm_, scene_, start_configuration(arm_, world, arm_id, seed));
   checker_ = std::make_unique<sim::OdeCollisionChecker>(arm_, scene_);
   planner_ = std::make_unique<planner::MotionPlanner>(arm_, *checker_);
 }

@@ -6,13 +6,17 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ezs::planner {
+
+struct Srdf;
 
 /// A collision mesh: triangles over vertices, in the shape's frame (the URDF's scale applied).
 struct TriangleMesh {
@@ -140,6 +144,14 @@ class ArmModel {
                             int attempts = 20) const;
   /// Adjacent links (parent and child, or both children of one link) do not collide with each other.
   [[nodiscard]] bool adjacent(int a, int b) const;
+  /// Takes the robot's SRDF collision rules (srdf.hpp): the pairs it disables are never checked against each
+  /// other, nor a link it disables by default against any other, except the pairs it enables (a later rule for a
+  /// pair replaces an earlier one, as MoveIt reads them). Adjacent links stay unchecked whatever it says. Throws
+  /// ontology::InputError naming the SRDF and the rule's line for a link this arm does not have; warns when the
+  /// SRDF is for a robot of another name.
+  void ignore_collisions(const Srdf& srdf);
+  /// Whether the collision checker skips links `a` and `b` against each other: adjacent, or the SRDF says so.
+  [[nodiscard]] bool self_collision_ignored(int a, int b) const;
 
  private:
   std::vector<Link> links_;
@@ -148,7 +160,10 @@ class ArmModel {
   double finger_travel_ = 0;
   int tip_ = -1;
   std::string source_;
+  std::string robot_name_;  // the URDF's <robot name>
   std::vector<std::string> warnings_;
+  std::map<std::pair<int, int>, bool> pair_ignored_;  // the SRDF's rules per pair (lower index first): ignored?
+  std::vector<bool> default_ignored_;                 // the SRDF's disable_default_collisions, by link
   std::optional<Joints> solve_from(const Eigen::Isometry3d& target, Joints q) const;
   /// One step toward the null-space objective (see ik()), for a redundant arm.
   static constexpr double kNullSpaceGain = 0.1;

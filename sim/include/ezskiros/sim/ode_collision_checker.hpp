@@ -24,6 +24,9 @@ class OdeCollisionChecker : public planner::CollisionChecker {
 
   [[nodiscard]] bool in_collision(const planner::Joints& q) const override;
   [[nodiscard]] std::string describe(const planner::Joints& q) const override;
+  /// The two links of the arm the first contact at q is between (describe's), when it is between two of them;
+  /// else nothing.
+  [[nodiscard]] std::optional<std::pair<int, int>> self_contact(const planner::Joints& q) const;
 
   /// Moves scene object `id` (it moved in the simulation); ignores it entirely when `present` is false.
   void update_object(const std::string& id, const Eigen::Isometry3d& pose, bool present = true);

@@ -24,6 +24,14 @@ namespace ezs::library {
 void check_reach(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
                  const planner::ArmModel& arm, runtime::Report& report);
 
+/// The arm at its start configuration (start_configuration, the fingers open as the simulation starts), checked as
+/// the planner checks it: touching the scene, or two of its own links touching (neither adjacent nor a pair its
+/// SRDF disables), no motion can be planned from there (start-in-collision, an error at the arm device's line;
+/// for two links the message writes the SRDF rule that would allow them).
+void check_start(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
+                 const planner::ArmModel& arm, const runtime::Element& arm_device, std::uint64_t seed,
+                 runtime::Report& report);
+
 /// Every pair of the scene's shapes, one of them an object a skill can move (skiros:Manipulatable), that overlap
 /// deeper than kOverlapTolerance as the scene places them: the simulation pushes them apart as it starts (overlap,
 /// a warning, at the movable one's line; at most kOverlapsReported of them, and a note of how many more).

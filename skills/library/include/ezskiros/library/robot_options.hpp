@@ -11,17 +11,21 @@ namespace ezs::library {
 
 /// The robot the simulation drives: a URDF (empty: the demo's own arm, demo_arm_urdf()), its tool centre point
 /// link (empty: the tip of its longest serial chain) and where its package:// meshes are (then ROS_PACKAGE_PATH);
-/// its collision meshes as triangle meshes, or as their convex hulls (docs/sim-planner.md#the-arm).
+/// its collision meshes as triangle meshes, or as their convex hulls (docs/sim-planner.md#the-arm); its SRDF, whose
+/// collision rules say which of its links touch by design (empty: none).
 struct RobotOptions {
   std::string urdf;
   std::string tip;
   std::vector<std::string> package_paths;
   bool convex_hulls = false;
+  std::string srdf;
 };
 
 /// Where package:// URIs are looked for: the given directories, then ROS_PACKAGE_PATH's.
 std::vector<std::string> package_search_path(const RobotOptions& robot);
 
+/// The scene element `run` drives: the scene's first arm device.
+inline constexpr const char* kArmDevice = "http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice";
 inline constexpr const char* kRobotDescription = "http://rvmi.aau.dk/ontologies/skiros.owl#RobotDescription";
 inline constexpr const char* kTipLink = "http://rvmi.aau.dk/ontologies/skiros.owl#TipLink";
 

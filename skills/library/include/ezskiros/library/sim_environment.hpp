@@ -32,6 +32,12 @@ Eigen::Isometry3d element_pose(const runtime::WorldModel& world, const runtime::
 Eigen::Isometry3d element_frame(const runtime::WorldModel& world, const runtime::FrameIndex& frames,
                                 const std::string& id);
 
+/// Where the arm `arm_id` starts: where the world model says it is (its skiros:at pose), solved for by inverse
+/// kinematics from a home configuration, else that home configuration. The simulation starts there and `run`'s
+/// launch check judges it (check_start).
+planner::Joints start_configuration(const planner::ArmModel& arm, const runtime::WorldModel& world,
+                                    const std::string& arm_id, std::uint64_t seed);
+
 struct Disturbance {
   double at = 0;  // simulated seconds
   Eigen::Vector3d impulse = Eigen::Vector3d(0, 0.4, 0);
