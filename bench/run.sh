@@ -139,6 +139,14 @@ echo "(surrogate calls, param_tag.hpp), not hidden friends. The friends of all s
 echo "overload set, which both compilers compare every new friend with: a cost quadratic in the parameters of a"
 echo "translation unit, most of the last row's time before (docs/benchmarks.md of 2026-12-21, in git)."
 echo
+echo "## The series against a program that registers its skills"
+echo
+echo "The points of both series (the 20 skills at each N, the worst case, each K x M) with the fixed points' two"
+echo "baselines ([Two baselines](#fixed-points)): ratio is checked over EZS_NO_CHECKS as written, the second ratio the"
+echo "same with each skill's record taken as a launcher's registry takes it."
+echo
+sh bench/compile/registered_series.sh "$BUILD" "$R" --print
+echo
 echo "## Fixed points"
 echo
 echo '```text'
