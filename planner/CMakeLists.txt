@@ -7,7 +7,7 @@ find_package(LibXml2 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(Qhull REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization filesystem system)
-add_library(ezskiros_planner STATIC src/arm_model.cpp src/convex_hull.cpp src/urdf_as_written.cpp src/mesh_loader.cpp src/urdf_lines.cpp src/urdf_resources.cpp src/urdf_values.cpp src/trajectory.cpp src/motion_planner.cpp src/srdf.cpp src/self_collisions.cpp)
+add_library(ezskiros_planner STATIC src/arm_model.cpp src/convex_hull.cpp src/urdf_as_written.cpp src/mesh_loader.cpp src/urdf_lines.cpp src/urdf_resources.cpp src/urdf_values.cpp src/trajectory.cpp src/motion_planner.cpp src/goal_configurations.cpp src/srdf.cpp src/self_collisions.cpp)
 add_library(ezskiros::planner ALIAS ezskiros_planner)
 target_include_directories(ezskiros_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # OMPL 1.5's package gives variables, not targets.

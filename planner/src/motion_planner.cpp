@@ -1,5 +1,7 @@
 #include "ezskiros/planner/motion_planner.hpp"
 
+#include "ezskiros/planner/goal_configurations.hpp"
+
 #include "number_text.hpp"
 
 #include <ompl/base/ScopedState.h>
@@ -146,36 +148,22 @@ PlanResult MotionPlanner::plan(const Joints& start, const Joints& goal, const Pl
 
 PlanResult MotionPlanner::plan_to_pose(const Joints& start, const Eigen::Isometry3d& target,
                                        const PlanOptions& options) const {
-  std::mt19937_64 rng(options.seed);
-  std::string last;
-  Joints seed = start;
+  GoalConfigurations goals(arm_, checker_, target, start, options.seed);
   int planned = 0;
   PlanResult failed;
-  for (int tries = 0; tries < 8; ++tries) {
-    const IkResult ik = arm_.ik(target, seed, rng, 20);
-    if (!ik.q) {
-      if (planned > 0) break;
-      PlanResult r;
-      r.reason = "inverse kinematics: " + ik.reason;
-      return r;
-    }
-    if (!checker_.in_collision(*ik.q)) {
-      // A goal configuration the start cannot reach (another component of the free space): try another.
-      PlanResult r = plan(start, *ik.q, options);
-      if (r.ok) return r;
-      failed = std::move(r);
-      if (++planned == kGoalConfigurations) break;
-    } else {
-      last = checker_.describe(*ik.q);
-    }
-    for (int i = 0; i < arm_.dof(); ++i)
-      seed[i] = std::uniform_real_distribution<double>(arm_.limits()[static_cast<std::size_t>(i)].lower,
-                                                       arm_.limits()[static_cast<std::size_t>(i)].upper)(rng);
+  while (const std::optional<Joints> goal = goals.next()) {
+    // A goal configuration the start cannot reach (another component of the free space): try another.
+    PlanResult r = plan(start, *goal, options);
+    if (r.ok) return r;
+    failed = std::move(r);
+    if (++planned == kGoalConfigurations) break;
   }
   if (planned > 1) failed.reason += " (to each of " + std::to_string(planned) + " goal configurations)";
   if (planned > 0) return failed;
   PlanResult r;
-  r.reason = "every inverse-kinematics solution for the target is in collision (" + last + ")";
+  r.reason = !goals.ik_failure().empty()
+                 ? "inverse kinematics: " + goals.ik_failure()
+                 : "every inverse-kinematics solution for the target is in collision (" + goals.last_contact() + ")";
   return r;
 }
 

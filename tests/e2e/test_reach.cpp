@@ -58,7 +58,7 @@ EditedReach check_reach_edited(const std::string& name, const std::string& from,
   std::ostringstream err;
   EditedReach r{load_edited_workcell(scene, from, to), {}, library::load_robot(robot, err), {}};
   r.objects = library::scene_from_world(*r.launch.scene);
-  library::check_reach(*r.launch.scene, r.objects, scene.string(), r.arm, r.report);
+  library::check_arm_and_scene(*r.launch.scene, r.objects, scene.string(), r.arm, 1, r.report);
   return r;
 }
 
@@ -114,6 +114,51 @@ TEST_CASE("run: the scene's poses past the arm's reach are warned about before a
         std::string::npos);
 }
 
+TEST_CASE("run: a pose nearer than the arm's reach that no joint values reach is out-of-reach too") {
+  // spot_b 1.3 m out: nearer than the chain stretched (1.54 m, the bound the distance check has), farther than the
+  // arm can put its tool pointing down. The launch said nothing; the pick ran, and the place failed.
+  const FarRun far(kSpotB,
+                   "skiros:PositionX \"1.3\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ "
+                   "\"0.0\"");
+  CHECK(findings(far, "out-of-reach") ==
+        "70: skiros:ApproachPose-11 (above_b): the arm cannot put its tool centre point there (inverse kinematics: no "
+        "joint configuration within the limits reaches the target (20 seeds tried)): a motion to it cannot be "
+        "planned\n"
+        "66: skiros:PlacingPose-10 (place_b): the arm cannot put its tool centre point there (inverse kinematics: no "
+        "joint configuration within the limits reaches the target (20 seeds tried)): a motion to it cannot be "
+        "planned\n");
+  CHECK(far.r.report.problems.size() == 2);
+  CHECK(far.r.exit_code == 1);
+  CHECK(far.out.find("cannot plan to skiros:ApproachPose-11: inverse kinematics: no joint configuration within the "
+                     "limits reaches the target") != std::string::npos);
+}
+
+TEST_CASE(
+    "run: a board over spot_b that the wrist meets at above_b is a pose-in-collision warning, and the place "
+    "fails there") {
+  // The board's underside 42 cm up, over spot_b: the tool is clear of it at above_b (its centre point 25 cm up),
+  // and every joint configuration that puts it there has the wrist in the board. The launch said nothing; the pick
+  // ran, and the place failed to plan with the cup in the gripper.
+  const std::string last = "skiros:PositionZ \"0.2\"^^xsd:float .";
+  const FarRun board(last,
+                     last +
+                         "\nskiros:Obstacle-20 a skiros:Obstacle, owl:NamedIndividual ;\n    rdfs:label \"board\" "
+                         ";\n    skiros:Shape \"box\" ; skiros:SizeX \"0.5\"^^xsd:float ; skiros:SizeY "
+                         "\"0.3\"^^xsd:float ; skiros:SizeZ \"0.05\"^^xsd:float ;\n    skiros:PositionX "
+                         "\"0.45\"^^xsd:float ; skiros:PositionY \"-0.35\"^^xsd:float ; skiros:PositionZ "
+                         "\"0.445\"^^xsd:float .\n");
+  CHECK(findings(board, "pose-in-collision") ==
+        "70: skiros:ApproachPose-11 (above_b): with the tool centre point there, the arm is in the scene's fixed parts "
+        "at each of the 8 joint configurations the planner tries (the last: wrist_2_link touches skiros:Obstacle-20): "
+        "a motion to it cannot be planned\n");
+  CHECK(board.r.report.problems.size() == 1);
+  // A warning: the task runs, and fails where it said.
+  CHECK(board.r.exit_code == 1);
+  CHECK(board.out.find("place@5/sequence_star#0/move_arm#1: cannot plan to skiros:ApproachPose-11: every "
+                       "inverse-kinematics solution for the target is in collision (wrist_2_link touches "
+                       "skiros:Obstacle-20)") != std::string::npos);
+}
+
 TEST_CASE("run: a pose that moves with an object is not judged where the scene has it") {
   // The cup 3 m away: its grasp and approach poses, in its frame, move with it; the pick fails at run time.
   const FarRun cup(
@@ -132,14 +177,16 @@ TEST_CASE("the demo workcell's poses are all within the demo arm's reach, and th
   const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
   std::ostringstream err;
   runtime::Report report;
-  library::check_reach(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot({}, err), report);
+  library::check_arm_and_scene(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot({}, err), 1,
+                               report);
   CHECK(report.problems.empty());
   const std::string robots = std::string(EZS_SHARED_DIR) + "/../robots";
   library::RobotOptions ur5;
   ur5.urdf = robots + "/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf";
   ur5.package_paths = {robots};
   if (std::filesystem::exists(ur5.urdf)) {
-    library::check_reach(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot(ur5, err), report);
+    library::check_arm_and_scene(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot(ur5, err),
+                                 1, report);
     CHECK(report.problems.empty());
   } else {
     MESSAGE("../shared/robots is absent: the UR5 is skipped");

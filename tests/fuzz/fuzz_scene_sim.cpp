@@ -40,8 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // As run_session does: the shapes converted once, for the checks and the simulation.
     ezs::sim::SceneSpec shapes = ezs::library::scene_from_world(*c.world);
     ezs::runtime::Report report;
-    ezs::library::check_reach(*c.world, shapes, "scene", arm, report);
-    ezs::library::check_overlaps(*c.world, shapes, "scene", report);
+    ezs::library::check_arm_and_scene(*c.world, shapes, "scene", arm, 1, report);
     ezs::library::SimEnvironment env(*c.world, std::move(shapes), arms.front()->id, 1, arm);
     for (int i = 0; i < 20; ++i) env.advance();
   } catch (const ezs::ontology::InputError&) {

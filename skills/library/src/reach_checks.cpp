@@ -4,9 +4,11 @@
 #include <functional>
 #include <map>
 
+#include <ezskiros/planner/goal_configurations.hpp>
 #include <ezskiros/sim/scene_overlaps.hpp>
 #include <ezskiros/sim/tool_clearance.hpp>
 
+#include "ezskiros/library/robot_options.hpp"
 #include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/frames.hpp"
 #include "ezskiros/runtime/literals.hpp"
@@ -32,13 +34,40 @@ const runtime::Element* carrying_object(const runtime::WorldModel& w, const runt
 std::string named(const runtime::WorldModel& w, const runtime::Element& e) {
   return w.curie(e.id) + (e.label.empty() ? "" : " (" + e.label + ")");
 }
+
+/// With the tool clear at `target`, the joint values the planner would try to put it there (GoalConfigurations,
+/// from where the arm starts): none within the joints' limits is out-of-reach, all with the arm in the scene's
+/// fixed parts pose-in-collision.
+void check_goals(const runtime::WorldModel& scene, const runtime::Element& pose, const Eigen::Isometry3d& target,
+                 const std::string& scene_file, const planner::ArmModel& arm,
+                 const sim::OdeCollisionChecker& fixed_parts, const planner::Joints& start, std::uint64_t seed,
+                 runtime::Report& report) {
+  planner::GoalConfigurations goals(arm, fixed_parts, target, start, seed);
+  if (goals.next()) return;
+  if (!goals.ik_failure().empty())
+    report.warning("out-of-reach", scene_file, pose.line,
+                   named(scene, pose) + ": the arm cannot put its tool centre point there (inverse kinematics: " +
+                       goals.ik_failure() + "): a motion to it cannot be planned");
+  else
+    report.warning("pose-in-collision", scene_file, pose.line,
+                   named(scene, pose) + ": with the tool centre point there, the arm is in the scene's fixed parts " +
+                       "at each of the " + std::to_string(planner::GoalConfigurations::kTries) +
+                       " joint configurations the planner tries (the last: " + goals.last_contact() +
+                       "): a motion to it cannot be planned");
+}
 }  // namespace
 
 void check_reach(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
-                 const planner::ArmModel& arm, runtime::Report& report) {
+                 const planner::ArmModel& arm, const planner::Joints& start, std::uint64_t seed,
+                 runtime::Report& report) {
   const runtime::FrameIndex frames(scene);
   const double reach = arm.reach();
   const sim::ToolClearance tool(arm, objects);
+  // The whole arm against the scene's fixed parts: what a skill can move may have moved away when the task gets
+  // to a pose.
+  sim::OdeCollisionChecker fixed_parts(arm, objects);
+  for (const auto& o : objects.objects)
+    if (o.mass > 0) fixed_parts.update_object(o.id, o.shape.origin, false);
   std::map<std::string, std::size_t> object_index;
   for (std::size_t i = 0; i < objects.objects.size(); ++i) object_index.emplace(objects.objects[i].id, i);
   for (const runtime::Element* pose : scene.of_class(S + "TransformationPose")) {
@@ -63,7 +92,11 @@ void check_reach(const runtime::WorldModel& scene, const sim::SceneSpec& objects
       among = [i = it->second](std::size_t o) { return o == i; };
     }
     const std::string open = tool.touches(target, arm.finger_travel(), among);
-    if (open.empty()) continue;
+    if (open.empty()) {
+      // The whole arm only where the pose is fixed: one that moves with an object is where the object will be.
+      if (carrier == nullptr) check_goals(scene, *pose, target, scene_file, arm, fixed_parts, start, seed, report);
+      continue;
+    }
     // Closed, the fingers may clear it: then a motion with the gripper open fails (the library's pick comes to its
     // poses open, and its place leaves them open). A contact only closed is a grasp, and not reported.
     const std::string closed = tool.touches(target, 0, among);
@@ -100,9 +133,8 @@ void check_overlaps(const runtime::WorldModel& scene, const sim::SceneSpec& obje
 }
 
 void check_start(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
-                 const planner::ArmModel& arm, const runtime::Element& arm_device, std::uint64_t seed,
+                 const planner::ArmModel& arm, const runtime::Element& arm_device, const planner::Joints& q0,
                  runtime::Report& report) {
-  const planner::Joints q0 = start_configuration(arm, scene, arm_device.id, seed);
   const sim::OdeCollisionChecker checker(arm, objects);
   const std::string contact = checker.describe(q0);
   if (contact.empty()) return;
@@ -117,6 +149,16 @@ void check_start(const runtime::WorldModel& scene, const sim::SceneSpec& objects
   report.error("start-in-collision", scene_file, arm_device.line,
                named(scene, arm_device) + " at its start configuration, the fingers open: " + contact +
                    ", and no motion can be planned from there" + by_design);
+}
+
+void check_arm_and_scene(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
+                         const planner::ArmModel& arm, std::uint64_t seed, runtime::Report& report) {
+  // Where the simulation will start the arm; without an arm device its home (run stops there: nothing to drive).
+  const auto arms = scene.of_class(kArmDevice);
+  const planner::Joints start = start_configuration(arm, scene, arms.empty() ? std::string() : arms.front()->id, seed);
+  check_reach(scene, objects, scene_file, arm, start, seed, report);
+  check_overlaps(scene, objects, scene_file, report);
+  if (!arms.empty()) check_start(scene, objects, scene_file, arm, *arms.front(), start, report);
 }
 
 }  // namespace ezs::library

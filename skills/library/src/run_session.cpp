@@ -68,10 +68,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   sim::SceneSpec shapes;
   if (l.scene && !checked.report.has_errors()) {
     shapes = scene_from_world(*l.scene);
-    check_reach(*l.scene, shapes, l.scene_file, *arm, checked.report);
-    check_overlaps(*l.scene, shapes, l.scene_file, checked.report);
-    if (const auto arms = l.scene->of_class(kArmDevice); !arms.empty())
-      check_start(*l.scene, shapes, l.scene_file, *arm, *arms.front(), options.seed, checked.report);
+    check_arm_and_scene(*l.scene, shapes, l.scene_file, *arm, options.seed, checked.report);
   }
   outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
