@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <numbers>
 
 namespace ezs::sim {
 
@@ -102,6 +103,8 @@ SimWorld::SimWorld(const planner::ArmModel& arm, const SceneSpec& scene, const p
   }
   arm_joints_.assign(static_cast<std::size_t>(arm.dof()), nullptr);
   joint_offset_.assign(static_cast<std::size_t>(arm.dof()), 0.0);
+  hinge_last_.assign(static_cast<std::size_t>(arm.dof()), 0.0);
+  hinge_turns_.assign(static_cast<std::size_t>(arm.dof()), 0);
   for (std::size_t l = 0; l < arm.links().size(); ++l) {
     const planner::Link& link = arm.links()[l];
     if (link_body_[l] == nullptr) continue;
@@ -201,8 +204,11 @@ planner::Joints SimWorld::joints() const {
   planner::Joints q(arm_.dof());
   for (int i = 0; i < arm_.dof(); ++i) {
     dJointID j = arm_joints_[static_cast<std::size_t>(i)];
-    const double travel = dJointGetType(j) == dJointTypeSlider ? dJointGetSliderPosition(j) : dJointGetHingeAngle(j);
-    q[i] = joint_offset_[static_cast<std::size_t>(i)] + travel;
+    const auto k = static_cast<std::size_t>(i);
+    const double travel = dJointGetType(j) == dJointTypeSlider
+                              ? dJointGetSliderPosition(j)
+                              : dJointGetHingeAngle(j) + 2 * std::numbers::pi * hinge_turns_[k];
+    q[i] = joint_offset_[k] + travel;
   }
   return q;
 }
@@ -342,7 +348,20 @@ void SimWorld::step() {
   update_grasp();
   dWorldStep(world_, options_.dt);
   dJointGroupEmpty(contacts_);
+  count_turns();
   time_ += options_.dt;
+}
+
+void SimWorld::count_turns() {
+  // A step turns a joint by far less than pi (at most its velocity limit times dt): a jump of more than pi is the
+  // wrap.
+  for (std::size_t k = 0; k < arm_joints_.size(); ++k) {
+    if (dJointGetType(arm_joints_[k]) == dJointTypeSlider) continue;
+    const double angle = dJointGetHingeAngle(arm_joints_[k]);
+    if (angle - hinge_last_[k] > std::numbers::pi) --hinge_turns_[k];
+    if (angle - hinge_last_[k] < -std::numbers::pi) ++hinge_turns_[k];
+    hinge_last_[k] = angle;
+  }
 }
 
 void SimWorld::run_for(double seconds) {

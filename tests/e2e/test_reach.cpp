@@ -114,6 +114,23 @@ TEST_CASE("run: the scene's poses past the arm's reach are warned about before a
         std::string::npos);
 }
 
+TEST_CASE("run: a board over spot_b high enough for the wrist, and the place runs under it") {
+  // The board's underside 46 cm up: the goals are clear, and the launch says nothing. The approach turns the elbow
+  // 3.5 rad from where the simulation started it: ODE's hinge angle read 2 pi off past pi, its motor turned the
+  // elbow back, and the arm stopped against the board 32 cm from above_b (sim_world.cpp counts the turns now).
+  const std::string last = "skiros:PositionZ \"0.2\"^^xsd:float .";
+  const FarRun board(last,
+                     last +
+                         "\nskiros:Obstacle-20 a skiros:Obstacle, owl:NamedIndividual ;\n    rdfs:label \"board\" "
+                         ";\n    skiros:Shape \"box\" ; skiros:SizeX \"0.5\"^^xsd:float ; skiros:SizeY "
+                         "\"0.3\"^^xsd:float ; skiros:SizeZ \"0.05\"^^xsd:float ;\n    skiros:PositionX "
+                         "\"0.45\"^^xsd:float ; skiros:PositionY \"-0.35\"^^xsd:float ; skiros:PositionZ "
+                         "\"0.485\"^^xsd:float .\n");
+  CHECK(board.r.report.problems.empty());
+  REQUIRE_MESSAGE(board.r.exit_code == 0, board.out);
+  CHECK(ezs_e2e::miss(board.r, "Product-9", "TableSpot-7") < 0.02);
+}
+
 TEST_CASE("run: a pose nearer than the arm's reach that no joint values reach is out-of-reach too") {
   // spot_b 1.3 m out: nearer than the chain stretched (1.54 m, the bound the distance check has), farther than the
   // arm can put its tool pointing down. The launch said nothing; the pick ran, and the place failed.

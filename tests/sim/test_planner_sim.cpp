@@ -147,3 +147,26 @@ TEST_CASE("planning to a pose tries another goal configuration when the first li
   CHECK(r.path.back()[0] < 0.5);
   CHECK((arm.fk(r.path.back()).translation() - target.translation()).norm() < 1e-4);
 }
+
+TEST_CASE("a joint driven more than pi from where the simulation started it is read, and driven, where it is") {
+  // ODE's hinge angle is wrapped to (-pi, pi] about the pose the joint was made in: the elbow started at 1.6 and
+  // driven to -1.9 (3.5 rad) read 2 pi off past -1.54, and its motor turned it back the wrong way. A place under a
+  // board (docs/launch-checks.md) whose approach turned the elbow so was planned clear, and the arm stopped against
+  // the board 32 cm from the target.
+  const planner::ArmModel arm = planner::ArmModel::from_urdf(EZS_ARM_URDF);
+  Joints from(arm.dof()), to(arm.dof());
+  from << 0.4, -1.4, 1.6, -1.8, -1.57, -1.2;
+  to << 0.6, -2.3, -1.9, -0.8, 1.5, 0.0;
+  sim::SimWorld world(arm, {}, from);
+  const planner::Trajectory t({from, to}, arm.limits());
+  world.follow(t);
+  double worst = 0;  // the largest distance from the trajectory, over every joint and step
+  while (world.time() < t.duration()) {
+    world.step();
+    worst = std::max(worst, (world.joints() - t.at(world.time()).q).cwiseAbs().maxCoeff());
+  }
+  world.run_for(0.5);
+  CHECK(worst < 0.01);
+  CHECK((world.joints() - to).cwiseAbs().maxCoeff() < 1e-3);
+  CHECK((world.tcp_pose().translation() - arm.fk(to).translation()).norm() < 1e-3);
+}

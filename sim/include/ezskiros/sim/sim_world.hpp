@@ -73,9 +73,14 @@ class SimWorld {
   MeshData meshes_;  // destroyed after the space (its destructor runs first), as ODE needs
   dSpaceID space_ = nullptr;
   dJointGroupID contacts_ = nullptr;
-  std::vector<dBodyID> link_body_;       // per link (nullptr: no body, e.g. the tcp frame)
-  std::vector<dJointID> arm_joints_;     // per arm joint: a hinge, or a slider for a linear axis
-  std::vector<double> joint_offset_;     // q at creation (ODE measures from there)
+  std::vector<dBodyID> link_body_;    // per link (nullptr: no body, e.g. the tcp frame)
+  std::vector<dJointID> arm_joints_;  // per arm joint: a hinge, or a slider for a linear axis
+  std::vector<double> joint_offset_;  // q at creation (ODE measures from there)
+  // ODE's hinge angle is wrapped to (-pi, pi] about the creation pose: a joint more than pi from where it started
+  // read 2 pi off, and its motor drove it the wrong way. The whole turns it has made, counted every step.
+  std::vector<double> hinge_last_;  // the angle ODE gave at the last step
+  std::vector<int> hinge_turns_;
+  void count_turns();
   std::vector<dJointID> finger_joints_;  // slider per finger
   std::vector<dBodyID> object_body_;     // per scene object (nullptr: static)
   std::vector<dGeomID> object_geom_;
