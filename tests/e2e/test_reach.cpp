@@ -82,6 +82,25 @@ struct FarRun {
 const std::string kSpotB =
     "skiros:PositionX \"0.45\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ \"0.0\"";
 
+/// The demo task on the workcell with spot_b moved to x = `x` m.
+FarRun spot_b_at(const std::string& x) {
+  return FarRun(kSpotB, "skiros:PositionX \"" + x +
+                            "\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ \"0.0\"");
+}
+
+/// The demo task on the workcell with a 50 x 30 x 5 cm board over spot_b, its centre `z` m up (added after the
+/// file's last element).
+FarRun board_over_spot_b(const std::string& z) {
+  const std::string last = "skiros:PositionZ \"0.2\"^^xsd:float .";
+  return FarRun(last,
+                last +
+                    "\nskiros:Obstacle-20 a skiros:Obstacle, owl:NamedIndividual ;\n    rdfs:label \"board\" ;\n"
+                    "    skiros:Shape \"box\" ; skiros:SizeX \"0.5\"^^xsd:float ; skiros:SizeY \"0.3\"^^xsd:float ; "
+                    "skiros:SizeZ \"0.05\"^^xsd:float ;\n    skiros:PositionX \"0.45\"^^xsd:float ; "
+                    "skiros:PositionY \"-0.35\"^^xsd:float ; skiros:PositionZ \"" +
+                    z + "\"^^xsd:float .\n");
+}
+
 /// The findings of one code, "LINE: MESSAGE" each.
 std::string findings(const FarRun& run, const std::string& code) {
   std::string found;
@@ -97,9 +116,7 @@ std::string findings(const FarRun& run, const std::string& code) {
 }  // namespace
 
 TEST_CASE("run: the scene's poses past the arm's reach are warned about before anything moves") {
-  const FarRun far(kSpotB,
-                   "skiros:PositionX \"3.0\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; "
-                   "skiros:PositionZ \"0.0\"");
+  const FarRun far = spot_b_at("3.0");
   // above_b and place_b (in element-id order) are given in spot_b's frame; the demo's arm reaches 1.53913 m.
   CHECK(findings(far, "out-of-reach") ==
         "70: skiros:ApproachPose-11 (above_b) is 3.02531 m from the arm's base, and the arm reaches 1.53913 m: a "
@@ -118,14 +135,7 @@ TEST_CASE("run: a board over spot_b high enough for the wrist, and the place run
   // The board's underside 46 cm up: the goals are clear, and the launch says nothing. The approach turns the elbow
   // 3.5 rad from where the simulation started it: ODE's hinge angle read 2 pi off past pi, its motor turned the
   // elbow back, and the arm stopped against the board 32 cm from above_b (sim_world.cpp counts the turns now).
-  const std::string last = "skiros:PositionZ \"0.2\"^^xsd:float .";
-  const FarRun board(last,
-                     last +
-                         "\nskiros:Obstacle-20 a skiros:Obstacle, owl:NamedIndividual ;\n    rdfs:label \"board\" "
-                         ";\n    skiros:Shape \"box\" ; skiros:SizeX \"0.5\"^^xsd:float ; skiros:SizeY "
-                         "\"0.3\"^^xsd:float ; skiros:SizeZ \"0.05\"^^xsd:float ;\n    skiros:PositionX "
-                         "\"0.45\"^^xsd:float ; skiros:PositionY \"-0.35\"^^xsd:float ; skiros:PositionZ "
-                         "\"0.485\"^^xsd:float .\n");
+  const FarRun board = board_over_spot_b("0.485");
   CHECK(board.r.report.problems.empty());
   REQUIRE_MESSAGE(board.r.exit_code == 0, board.out);
   CHECK(ezs_e2e::miss(board.r, "Product-9", "TableSpot-7") < 0.02);
@@ -134,9 +144,7 @@ TEST_CASE("run: a board over spot_b high enough for the wrist, and the place run
 TEST_CASE("run: a pose nearer than the arm's reach that no joint values reach is out-of-reach too") {
   // spot_b 1.3 m out: nearer than the chain stretched (1.54 m, the bound the distance check has), farther than the
   // arm can put its tool pointing down. The launch said nothing; the pick ran, and the place failed.
-  const FarRun far(kSpotB,
-                   "skiros:PositionX \"1.3\"^^xsd:float ; skiros:PositionY \"-0.3\"^^xsd:float ; skiros:PositionZ "
-                   "\"0.0\"");
+  const FarRun far = spot_b_at("1.3");
   CHECK(findings(far, "out-of-reach") ==
         "70: skiros:ApproachPose-11 (above_b): the arm cannot put its tool centre point there (inverse kinematics: no "
         "joint configuration within the limits reaches the target (20 seeds tried)): a motion to it cannot be "
@@ -156,14 +164,7 @@ TEST_CASE(
   // The board's underside 42 cm up, over spot_b: the tool is clear of it at above_b (its centre point 25 cm up),
   // and every joint configuration that puts it there has the wrist in the board. The launch said nothing; the pick
   // ran, and the place failed to plan with the cup in the gripper.
-  const std::string last = "skiros:PositionZ \"0.2\"^^xsd:float .";
-  const FarRun board(last,
-                     last +
-                         "\nskiros:Obstacle-20 a skiros:Obstacle, owl:NamedIndividual ;\n    rdfs:label \"board\" "
-                         ";\n    skiros:Shape \"box\" ; skiros:SizeX \"0.5\"^^xsd:float ; skiros:SizeY "
-                         "\"0.3\"^^xsd:float ; skiros:SizeZ \"0.05\"^^xsd:float ;\n    skiros:PositionX "
-                         "\"0.45\"^^xsd:float ; skiros:PositionY \"-0.35\"^^xsd:float ; skiros:PositionZ "
-                         "\"0.445\"^^xsd:float .\n");
+  const FarRun board = board_over_spot_b("0.445");
   CHECK(findings(board, "pose-in-collision") ==
         "70: skiros:ApproachPose-11 (above_b): with the tool centre point there, the arm is in the scene's fixed parts "
         "at each of the 8 joint configurations the planner tries (the last: wrist_2_link touches skiros:Obstacle-20): "
