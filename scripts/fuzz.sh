@@ -2,17 +2,23 @@
 # Builds the libFuzzer targets (clang++, ASan + UBSan) and runs each for SECONDS (default 600), two at a time,
 # from seed corpora of the project's own files; a crash leaves its input in build-fuzz/findings/.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
+# EZS_FUZZ_BUILD names another build tree configured with -DEZS_BUILD_FUZZ=ON (scripts/test.sh passes its
+# clang++ test tree): the targets are built and run there, and the tree's other options are left as they are.
 set -eu
 cd "$(dirname "$0")/.."
 SECONDS_EACH=${1:-600}
 [ $# -gt 0 ] && shift
 TARGETS=${*:-"rdf_xml owl_functional turtle task config launch record scene_sim mesh urdf srdf"}
-cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEZS_BUILD_FUZZ=ON \
-  -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_SIM=ON > /dev/null
-cmake --build build-fuzz --parallel 2 --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done)
-mkdir -p build-fuzz/findings
+BUILD=${EZS_FUZZ_BUILD:-build-fuzz}
+case $BUILD in /*) ;; *) BUILD=$PWD/$BUILD ;; esac  # the targets run from findings/, so every path is absolute
+if ! grep -qs '^EZS_BUILD_FUZZ:BOOL=ON$' "$BUILD/CMakeCache.txt"; then
+  cmake -S . -B "$BUILD" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEZS_BUILD_FUZZ=ON \
+    -DEZS_BUILD_TESTS=OFF -DEZS_BUILD_SIM=ON > /dev/null
+fi
+cmake --build "$BUILD" --parallel 2 --target $(for t in $TARGETS; do printf 'fuzz_%s ' "$t"; done)
+mkdir -p "$BUILD/findings"
 seed() {
-  d=build-fuzz/corpus/$1
+  d=$BUILD/corpus/$1
   mkdir -p "$d"
   case $1 in
     rdf_xml) cp tests/ontology/data/*.owl tests/ontology/data/search/*.owl tests/ontology/data/owl2/*.owx "$d"/ ;;
@@ -38,20 +44,20 @@ seed() {
 pids=""
 for t in $TARGETS; do
   corpus=$(seed "$t")
-  ( cd build-fuzz/findings && ../tests/fuzz/fuzz_"$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 -timeout=10 \
-      -print_final_stats=1 "../../$corpus" > "../fuzz_$t.log" 2>&1; echo "fuzz_$t exit $?" >> "../fuzz_$t.log" ) &
+  ( cd "$BUILD/findings" && "$BUILD/tests/fuzz/fuzz_$t" -max_total_time="$SECONDS_EACH" -rss_limit_mb=2048 \
+      -timeout=10 -print_final_stats=1 "$corpus" > "$BUILD/fuzz_$t.log" 2>&1; echo "fuzz_$t exit $?" >> "$BUILD/fuzz_$t.log" ) &
   pids="$pids $!"
   if [ "$(echo $pids | wc -w)" -ge 2 ]; then wait $pids; pids=""; fi
 done
 wait $pids 2>/dev/null || true
 status=0
 for t in $TARGETS; do
-  log=build-fuzz/fuzz_$t.log
+  log=$BUILD/fuzz_$t.log
   runs=$(grep -E "stat::number_of_executed_units" "$log" | awk '{print $2}')
   rate=$(grep -E "stat::average_exec_per_sec" "$log" | awk '{print $2}')
   cov=$(grep -E "^#[0-9]+" "$log" | tail -n 1 | grep -oE "cov: [0-9]+ ft: [0-9]+" || true)
   if grep -qE "ERROR: |deadly signal" "$log"; then
-    echo "fuzz_$t: FOUND A PROBLEM (see $log and build-fuzz/findings/)"
+    echo "fuzz_$t: FOUND A PROBLEM (see $log and $BUILD/findings/)"
     grep -E "ERROR: " "$log" | head -3
     status=1
   else
