@@ -1,4 +1,5 @@
-# libFuzzer targets (clang++ only): configure a separate build with -DEZS_BUILD_FUZZ=ON (scripts/fuzz.sh does).
+# libFuzzer targets (clang++ only), in a build configured with -DEZS_BUILD_FUZZ=ON: scripts/fuzz.sh makes one
+# (build-fuzz), and scripts/test.sh builds them in its clang++ test tree.
 foreach(target rdf_xml owl_functional turtle task config)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(fuzz_${target} PRIVATE ezskiros_codegen ezskiros_runtime)
