@@ -2,9 +2,6 @@
 // at its first motion ("the start configuration is in collision"), after the launch had accepted it. A robot's
 // links that touch by design are allowed by its SRDF (--srdf), and then the task runs.
 #include <doctest/doctest.h>
-#include <unistd.h>
-
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -12,7 +9,6 @@
 #include "edited_arm.hpp"
 #include "sessions.hpp"
 
-namespace fs = std::filesystem;
 using ezs_e2e::task;
 
 namespace {
@@ -29,18 +25,6 @@ struct Run {
     out = a.str();
     err = b.str();
   }
-};
-
-/// A file of its own (the test's name and the process's id) holding `text`, removed after.
-struct TempFile {
-  fs::path path;
-  TempFile(const std::string& name, const std::string& text)
-      : path(fs::temp_directory_path() / ("ezs_start_" + std::to_string(::getpid()) + "_" + name)) {
-    std::ofstream(path) << text;
-  }
-  ~TempFile() { fs::remove(path); }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
 };
 
 }  // namespace
@@ -61,11 +45,12 @@ TEST_CASE("run: a cable guide touching the wrist is refused at launch, and the S
   CHECK(refused.out.find("ezskiros run: refused: problems found at launch; nothing moved") != std::string::npos);
 
   // The rule the message writes, in an SRDF as MoveIt's setup assistant writes one.
-  const TempFile srdf("guide.srdf",
-                      "<?xml version=\"1.0\"?>\n<robot name=\"ezs_ur5\">\n  <group name=\"manipulator\">\n    <chain "
-                      "base_link=\"base_link\" tip_link=\"tcp\"/>\n  </group>\n  <disable_collisions "
-                      "link1=\"cable_guide\" link2=\"wrist_2_link\" reason=\"Always\"/>\n</robot>\n");
-  o.robot.srdf = srdf.path.string();
+  const ezs_test::TempFile srdf(
+      "guide.srdf",
+      "<?xml version=\"1.0\"?>\n<robot name=\"ezs_ur5\">\n  <group name=\"manipulator\">\n    <chain "
+      "base_link=\"base_link\" tip_link=\"tcp\"/>\n  </group>\n  <disable_collisions "
+      "link1=\"cable_guide\" link2=\"wrist_2_link\" reason=\"Always\"/>\n</robot>\n");
+  o.robot.srdf = srdf.path;
   const Run ran(o);
   REQUIRE_MESSAGE(ran.r.exit_code == 0, (ran.out + ran.err));
   CHECK(ran.err.empty());
@@ -73,15 +58,15 @@ TEST_CASE("run: a cable guide touching the wrist is refused at launch, and the S
 }
 
 TEST_CASE("run: an SRDF naming a link the robot lacks is the SRDF's error at its line, and nothing runs") {
-  const TempFile srdf("typo.srdf",
-                      "<?xml version=\"1.0\"?>\n<robot name=\"ezs_ur5\">\n  <disable_collisions "
-                      "link1=\"cable_guide\" link2=\"wrist_2_link\"/>\n</robot>\n");
+  const ezs_test::TempFile srdf("typo.srdf",
+                                "<?xml version=\"1.0\"?>\n<robot name=\"ezs_ur5\">\n  <disable_collisions "
+                                "link1=\"cable_guide\" link2=\"wrist_2_link\"/>\n</robot>\n");
   ezs::library::RunOptions o = task(kWorkcell, kTask, 1);
-  o.robot.srdf = srdf.path.string();
+  o.robot.srdf = srdf.path;
   const Run r(o);
   CHECK(r.r.exit_code == 2);
   CHECK_FALSE(r.r.simulated);
-  CHECK(r.err == srdf.path.string() + ":3: error: no link 'cable_guide' in " + ezs::library::demo_arm_urdf() +
+  CHECK(r.err == srdf.path + ":3: error: no link 'cable_guide' in " + ezs::library::demo_arm_urdf() +
                      " (an SRDF's collision rules name the URDF's links)\n");
 }
 
@@ -98,12 +83,11 @@ TEST_CASE("run: an arm that starts inside the wall is refused at launch, naming 
   scene.replace(at, wall.size(),
                 R"(skiros:PositionX "0.3"^^xsd:float ; skiros:PositionY "0.0"^^xsd:float ; )"
                 R"(skiros:PositionZ "0.5"^^xsd:float)");
-  const TempFile edited("wall.turtle", scene);
-  const Run r(task(edited.path.string(), kTask, 1));
+  const ezs_test::TempFile edited("wall.turtle", scene);
+  const Run r(task(edited.path, kTask, 1));
   CHECK(r.r.exit_code == 1);
   CHECK_FALSE(r.r.simulated);
-  CHECK(r.out.find(edited.path.string() +
-                   ":26: error: rparts:ArmDevice-3 (arm) at its start configuration, the fingers open: "
-                   "skiros:Obstacle-8 touches finger_right, and no motion can be planned from there "
-                   "[start-in-collision]\n") != std::string::npos);
+  CHECK(r.out.find(edited.path + ":26: error: rparts:ArmDevice-3 (arm) at its start configuration, the fingers open: "
+                                 "skiros:Obstacle-8 touches finger_right, and no motion can be planned from there "
+                                 "[start-in-collision]\n") != std::string::npos);
 }

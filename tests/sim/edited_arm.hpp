@@ -2,15 +2,14 @@
 #pragma once
 
 #include <doctest/doctest.h>
-#include <unistd.h>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "../temp_file.hpp"
 #include "ezskiros/planner/arm_model.hpp"
 
 namespace ezs_test {
@@ -45,21 +44,18 @@ inline const std::string kCableGuide =
     R"(<link name="cable_guide"><collision><geometry><box size="0.06 0.06 0.06"/></geometry></collision></link>)"
     "\n";
 
-/// The demo arm's URDF edited by `edit`, written to a temporary file of its own: the name and the process's id
-/// (ctest runs test cases in parallel processes, and two that wrote one file read each other's).
-struct EditedArm {
-  std::string path;
+/// The demo arm's URDF edited by `edit`, in a temporary file of its own (NAME.urdf).
+struct EditedArm : TempFile {
   template <class Edit>
-  EditedArm(const std::string& name, Edit edit)
-      : path((std::filesystem::temp_directory_path() / ("ezs_" + name + "_" + std::to_string(::getpid()) + ".urdf"))
-                 .string()) {
+  EditedArm(const std::string& name, Edit edit) : TempFile(name + ".urdf", edited(edit)) {}
+
+ private:
+  template <class Edit>
+  static std::string edited(Edit& edit) {
     std::string urdf = text_of(EZS_ARM_URDF);
     edit(urdf);
-    std::ofstream(path) << urdf;
+    return urdf;
   }
-  ~EditedArm() { std::filesystem::remove(path); }
-  EditedArm(const EditedArm&) = delete;
-  EditedArm& operator=(const EditedArm&) = delete;
 };
 
 /// What ArmModel::from_urdf refuses `path` with; empty when it reads it.

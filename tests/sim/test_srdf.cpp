@@ -2,10 +2,6 @@
 // disables are never checked against each other. Without it a robot whose links touch at every configuration (a
 // cable guide, a camera bracket) was in collision everywhere, and no motion could be planned.
 #include <doctest/doctest.h>
-#include <unistd.h>
-
-#include <filesystem>
-#include <fstream>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -22,19 +18,12 @@ using ezs_test::EditedArm;
 namespace {
 
 /// An SRDF of `body` (the elements inside <robot name="ezs_ur5">, or a whole document when it starts with '<?'),
-/// written to a temporary file of its own.
-struct SrdfFile {
-  std::string path;
+/// in a temporary file of its own (NAME.srdf).
+struct SrdfFile : ezs_test::TempFile {
   SrdfFile(const std::string& name, const std::string& body)
-      : path((std::filesystem::temp_directory_path() / ("ezs_" + name + "_" + std::to_string(::getpid()) + ".srdf"))
-                 .string()) {
-    std::ofstream(path) << (body.rfind("<?", 0) == 0
-                                ? body
-                                : "<?xml version=\"1.0\"?>\n<robot name=\"ezs_ur5\">\n" + body + "</robot>\n");
-  }
-  ~SrdfFile() { std::filesystem::remove(path); }
-  SrdfFile(const SrdfFile&) = delete;
-  SrdfFile& operator=(const SrdfFile&) = delete;
+      : TempFile(name + ".srdf", body.rfind("<?", 0) == 0
+                                     ? body
+                                     : "<?xml version=\"1.0\"?>\n<robot name=\"ezs_ur5\">\n" + body + "</robot>\n") {}
 };
 
 EditedArm cable_guide_arm() {
@@ -148,14 +137,11 @@ TEST_CASE("an SRDF that cannot be used is refused with its file and line") {
 }
 
 TEST_CASE("an SRDF never loads what an entity names: the file stays unread, and the rule names no link") {
-  const std::string secret =
-      (std::filesystem::temp_directory_path() / ("ezs_srdf_secret_" + std::to_string(::getpid()) + ".txt")).string();
-  std::ofstream(secret) << "wrist_2_link";
+  const ezs_test::TempFile secret("srdf_secret.txt", "wrist_2_link");
   const std::string error =
-      srdf_error("entity", "<?xml version=\"1.0\"?>\n<!DOCTYPE robot [<!ENTITY x SYSTEM \"file://" + secret +
+      srdf_error("entity", "<?xml version=\"1.0\"?>\n<!DOCTYPE robot [<!ENTITY x SYSTEM \"file://" + secret.path +
                                "\">]>\n<robot name=\"ezs_ur5\">\n<disable_collisions link1=\"cable_guide\" "
                                "link2=\"&x;\"/>\n</robot>\n");
-  std::filesystem::remove(secret);
   CHECK(error.find("wrist_2_link") == std::string::npos);
   CHECK(error.rfind("F.srdf:", 0) == 0);
 }
