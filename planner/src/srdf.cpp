@@ -13,11 +13,8 @@ namespace {
 
 using ontology::InputError;
 using ontology::xml_attribute;
+using ontology::xml_is_element;
 using ontology::xml_line;
-
-bool named(const xmlNode* n, const char* name) {
-  return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, reinterpret_cast<const xmlChar*>(name)) == 0;
-}
 
 /// The attribute `name` of rule element `n`, refused when it is missing or empty.
 std::string required_link(const xmlNode* n, const char* name, const std::string& path) {
@@ -35,7 +32,7 @@ Srdf read_srdf(const std::string& path) {
   const std::string text = ontology::read_input_file(path, ontology::limits::urdf_bytes);
   const ontology::XmlDocument doc = ontology::read_xml(text, path);
   const xmlNode* root = xmlDocGetRootElement(doc.get());
-  if (root == nullptr || !named(root, "robot"))
+  if (root == nullptr || !xml_is_element(root, "robot"))
     throw InputError({path, root != nullptr ? xml_line(root) : 0},
                      "not an SRDF: its root element is not <robot> (MoveIt's semantic robot description)");
   Srdf srdf;
@@ -44,10 +41,10 @@ Srdf read_srdf(const std::string& path) {
   srdf.robot_line = xml_line(root);
   using Kind = SrdfCollisionRule::Kind;
   for (const xmlNode* c = root->children; c != nullptr; c = c->next) {
-    if (named(c, "disable_collisions") || named(c, "enable_collisions")) {
-      srdf.rules.push_back({named(c, "disable_collisions") ? Kind::disable : Kind::enable,
+    if (xml_is_element(c, "disable_collisions") || xml_is_element(c, "enable_collisions")) {
+      srdf.rules.push_back({xml_is_element(c, "disable_collisions") ? Kind::disable : Kind::enable,
                             required_link(c, "link1", path), required_link(c, "link2", path), xml_line(c)});
-    } else if (named(c, "disable_default_collisions")) {
+    } else if (xml_is_element(c, "disable_default_collisions")) {
       srdf.rules.push_back({Kind::disable_default, required_link(c, "link", path), {}, xml_line(c)});
     }
   }

@@ -9,15 +9,13 @@ namespace ezs::planner {
 namespace {
 
 using ontology::xml_attribute;
+using ontology::xml_is_element;
 using ontology::xml_line;
 
-bool named(const xmlNode* n, const char* name) {
-  return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, reinterpret_cast<const xmlChar*>(name)) == 0;
-}
 /// The line of `n`'s first child element called `name`, else `otherwise`.
 int child_line(const xmlNode* n, const char* name, int otherwise) {
   for (const xmlNode* c = n->children; c != nullptr; c = c->next)
-    if (named(c, name)) return xml_line(c);
+    if (xml_is_element(c, name)) return xml_line(c);
   return otherwise;
 }
 
@@ -26,10 +24,10 @@ void collect_meshes(const xmlNode* n, const std::string& link, bool collision, s
     if (c->type != XML_ELEMENT_NODE) continue;
     std::string here = link;
     bool in_collision = collision;
-    if (named(c, "link")) here = xml_attribute(c, "name");
-    if (named(c, "collision")) in_collision = true;
-    if (named(c, "visual")) in_collision = false;
-    if (named(c, "mesh")) out.push_back({here, xml_attribute(c, "filename"), xml_line(c), in_collision});
+    if (xml_is_element(c, "link")) here = xml_attribute(c, "name");
+    if (xml_is_element(c, "collision")) in_collision = true;
+    if (xml_is_element(c, "visual")) in_collision = false;
+    if (xml_is_element(c, "mesh")) out.push_back({here, xml_attribute(c, "filename"), xml_line(c), in_collision});
     collect_meshes(c->children, here, in_collision, out);
   }
 }
@@ -61,16 +59,16 @@ UrdfLinkLines link_lines(const xmlNode* link) {
   UrdfLinkLines l;
   l.link = l.mass = l.inertia = l.inertial_origin = xml_line(link);
   for (const xmlNode* c = link->children; c != nullptr; c = c->next) {
-    if (named(c, "inertial")) {
+    if (xml_is_element(c, "inertial")) {
       const int at = xml_line(c);
       l.mass = child_line(c, "mass", at);
       l.inertia = child_line(c, "inertia", at);
       l.inertial_origin = child_line(c, "origin", at);
-    } else if (named(c, "collision")) {
+    } else if (xml_is_element(c, "collision")) {
       UrdfLinkLines::Collision k{xml_line(c), xml_line(c)};
       k.origin = child_line(c, "origin", k.origin);
       for (const xmlNode* g = c->children; g != nullptr; g = g->next)
-        if (named(g, "geometry")) {
+        if (xml_is_element(g, "geometry")) {
           k.shape = xml_line(g);
           for (const xmlNode* s = g->children; s != nullptr; s = s->next)
             if (s->type == XML_ELEMENT_NODE) {
@@ -87,7 +85,7 @@ UrdfLinkLines link_lines(const xmlNode* link) {
 /// The `link` attribute of `n`'s first child element called `name`.
 std::string child_link(const xmlNode* n, const char* name) {
   for (const xmlNode* c = n->children; c != nullptr; c = c->next)
-    if (named(c, name)) return xml_attribute(c, "link");
+    if (xml_is_element(c, name)) return xml_attribute(c, "link");
   return {};
 }
 
@@ -142,8 +140,8 @@ UrdfLines read_urdf_lines(const std::string& text, const std::string& path) {
   if (root == nullptr) return lines;
   lines.robot = xml_line(root);
   for (const xmlNode* c = root->children; c != nullptr; c = c->next) {
-    if (named(c, "link")) lines.links[xml_attribute(c, "name")] = link_lines(c);
-    if (named(c, "joint")) lines.joints[xml_attribute(c, "name")] = joint_lines(c);
+    if (xml_is_element(c, "link")) lines.links[xml_attribute(c, "name")] = link_lines(c);
+    if (xml_is_element(c, "joint")) lines.joints[xml_attribute(c, "name")] = joint_lines(c);
   }
   collect_meshes(root, "", false, lines.meshes);
   find_xacro(root, lines);

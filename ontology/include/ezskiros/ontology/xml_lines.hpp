@@ -30,6 +30,12 @@ XmlDocument read_xml(const std::string& text, const std::string& name, int optio
 /// parse time past line 65,534.
 int xml_line(const xmlNode* n);
 
+/// Whether `n` is an element whose local name is `name` (whatever its namespace): the URDF and SRDF readers walk
+/// their elements by it.
+inline bool xml_is_element(const xmlNode* n, const char* name) {
+  return n->type == XML_ELEMENT_NODE && xmlStrcmp(n->name, reinterpret_cast<const xmlChar*>(name)) == 0;
+}
+
 /// The value of attribute `name` of element `n`, entities expanded, whatever its namespace (xmlGetProp); empty
 /// when `n` has none. The task reader and the URDF reader read their attributes through it.
 std::string xml_attribute(const xmlNode* n, const char* name);
