@@ -34,14 +34,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const ezs_fuzz::CheckedLaunch c = ezs_fuzz::check_texts(scene, kTask);
     if (c.report.has_errors()) return 0;
-    const auto arms = c.world->of_class("http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#ArmDevice");
     // The demo's own arm, read once: the input is the scene, not the robot.
     static const ezs::planner::ArmModel arm = ezs::planner::ArmModel::from_urdf(ezs::library::demo_arm_urdf());
     // As run_session does: the shapes converted once, for the checks and the simulation.
     ezs::sim::SceneSpec shapes = ezs::library::scene_from_world(*c.world);
     ezs::runtime::Report report;
-    ezs::library::check_arm_and_scene(*c.world, shapes, "scene", arm, 1, report);
-    ezs::library::SimEnvironment env(*c.world, std::move(shapes), arms.front()->id, 1, arm);
+    const ezs::planner::Joints start = ezs::library::check_arm_and_scene(*c.world, shapes, "scene", arm, 1, report);
+    ezs::library::SimEnvironment env(std::move(shapes), start, 1, arm);
     for (int i = 0; i < 20; ++i) env.advance();
   } catch (const ezs::ontology::InputError&) {
   }

@@ -151,14 +151,16 @@ void check_start(const runtime::WorldModel& scene, const sim::SceneSpec& objects
                    ", and no motion can be planned from there" + by_design);
 }
 
-void check_arm_and_scene(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
-                         const planner::ArmModel& arm, std::uint64_t seed, runtime::Report& report) {
+planner::Joints check_arm_and_scene(const runtime::WorldModel& scene, const sim::SceneSpec& objects,
+                                    const std::string& scene_file, const planner::ArmModel& arm, std::uint64_t seed,
+                                    runtime::Report& report) {
   // Where the simulation will start the arm; without an arm device its home (run stops there: nothing to drive).
   const auto arms = scene.of_class(kArmDevice);
   const planner::Joints start = start_configuration(arm, scene, arms.empty() ? std::string() : arms.front()->id, seed);
   check_reach(scene, objects, scene_file, arm, start, seed, report);
   check_overlaps(scene, objects, scene_file, report);
   if (!arms.empty()) check_start(scene, objects, scene_file, arm, *arms.front(), start, report);
+  return start;
 }
 
 }  // namespace ezs::library

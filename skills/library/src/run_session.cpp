@@ -66,9 +66,10 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   // shape at a position that is not a number (the scene's non-finite-number error). The scene's shapes are
   // converted once: what these checks judge is what the simulation is built from.
   sim::SceneSpec shapes;
+  planner::Joints start;
   if (l.scene && !checked.report.has_errors()) {
     shapes = scene_from_world(*l.scene);
-    check_arm_and_scene(*l.scene, shapes, l.scene_file, *arm, options.seed, checked.report);
+    start = check_arm_and_scene(*l.scene, shapes, l.scene_file, *arm, options.seed, checked.report);
   }
   outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
@@ -89,8 +90,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
     err << ontology::one_line(l.scene_file) << ": error: the scene has no rparts:ArmDevice to drive\n";
     return outcome;
   }
-  outcome.environment =
-      std::make_unique<SimEnvironment>(*l.scene, std::move(shapes), arms.front()->id, options.seed, std::move(*arm));
+  outcome.environment = std::make_unique<SimEnvironment>(std::move(shapes), start, options.seed, std::move(*arm));
   SimEnvironment& env = *outcome.environment;
   if (options.disturbance) env.schedule(*options.disturbance);
   recorder.describe(env.arm(), env.scene());

@@ -116,10 +116,10 @@ planner::Joints start_configuration(const planner::ArmModel& arm, const runtime:
   return home;
 }
 
-SimEnvironment::SimEnvironment(const runtime::WorldModel& world, sim::SceneSpec shapes, const std::string& arm_id,
-                               std::uint64_t seed, planner::ArmModel arm)
+SimEnvironment::SimEnvironment(sim::SceneSpec shapes, const planner::Joints& start, std::uint64_t seed,
+                               planner::ArmModel arm)
     : arm_(std::move(arm)), scene_(std::move(shapes)), seed_(seed) {
-  sim_ = std::make_unique<sim::SimWorld>(arm_, scene_, start_configuration(arm_, world, arm_id, seed));
+  sim_ = std::make_unique<sim::SimWorld>(arm_, scene_, start);
   checker_ = std::make_unique<sim::OdeCollisionChecker>(arm_, scene_);
   planner_ = std::make_unique<planner::MotionPlanner>(arm_, *checker_);
 }

@@ -44,9 +44,11 @@ void check_overlaps(const runtime::WorldModel& scene, const sim::SceneSpec& obje
                     runtime::Report& report);
 /// What `run` checks of the scene against its arm and simulation, each check above once: the arm's start
 /// configuration (start_configuration of the scene's first arm device, the arm's home without one) found once for
-/// check_reach and check_start. `seed` is the run's.
-void check_arm_and_scene(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
-                         const planner::ArmModel& arm, std::uint64_t seed, runtime::Report& report);
+/// check_reach and check_start, and returned: the simulation starts the arm where it was judged. `seed` is the
+/// run's.
+planner::Joints check_arm_and_scene(const runtime::WorldModel& scene, const sim::SceneSpec& objects,
+                                    const std::string& scene_file, const planner::ArmModel& arm, std::uint64_t seed,
+                                    runtime::Report& report);
 
 inline constexpr double kOverlapTolerance = 0.005;  // m: a cup set down a few millimetres into its table is fine
 inline constexpr std::size_t kOverlapsReported = 100;

@@ -33,8 +33,8 @@ Eigen::Isometry3d element_frame(const runtime::WorldModel& world, const runtime:
                                 const std::string& id);
 
 /// Where the arm `arm_id` starts: where the world model says it is (its skiros:at pose), solved for by inverse
-/// kinematics from a home configuration, else that home configuration. The simulation starts there and `run`'s
-/// launch check judges it (check_start).
+/// kinematics from a home configuration, else that home configuration. `run`'s launch check judges it
+/// (check_start) and the simulation starts there.
 planner::Joints start_configuration(const planner::ArmModel& arm, const runtime::WorldModel& world,
                                     const std::string& arm_id, std::uint64_t seed);
 
@@ -45,9 +45,9 @@ struct Disturbance {
 
 class SimEnvironment : public runtime::Environment {
  public:
-  /// `shapes`: scene_from_world(world), the shapes the launch checks judged.
-  SimEnvironment(const runtime::WorldModel& world, sim::SceneSpec shapes, const std::string& arm_id, std::uint64_t seed,
-                 planner::ArmModel arm);
+  /// `shapes`: scene_from_world of the world, the shapes the launch checks judged; `start`: the arm's start
+  /// configuration they judged (check_arm_and_scene's, start_configuration's).
+  SimEnvironment(sim::SceneSpec shapes, const planner::Joints& start, std::uint64_t seed, planner::ArmModel arm);
 
   void advance() override;
   [[nodiscard]] double time() const override { return sim_->time(); }
