@@ -37,7 +37,7 @@ CheckedLaunch check_launch_trees(const LaunchInputs& in) {
   }
   check_configured_trees(in, out.trees, report);
   check_start_trees(out.trees, report);
-  if (in.task != nullptr) check_task(in, out.trees, report);
+  if (in.task != nullptr) check_task(in, out.trees, report, &out.started);
   check_implementations(in, out.trees, report);
   return out;
 }

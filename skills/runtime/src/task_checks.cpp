@@ -22,14 +22,15 @@ namespace {
 
 class TaskChecker {
  public:
-  TaskChecker(const LaunchInputs& in, const LaunchTrees& trees, Report& report)
+  TaskChecker(const LaunchInputs& in, const LaunchTrees& trees, Report& report, std::vector<StartedSkill>* started)
       : in_(in),
         task_(*in.task),
         trees_(trees),
         tree_(*trees.task),
         report_(report),
         lattice_(*in.loaded),
-        file_(task_.file) {}
+        file_(task_.file),
+        started_(started) {}
 
   void run() {
     params();
@@ -43,7 +44,7 @@ class TaskChecker {
       const node_record& n = tree_.records.nodes[i];
       if (n.kind == node_kind::skill && n.skill != nullptr) bindings[i] = arguments(n);
     }
-    check_task_state(in_, trees_, bindings, report_);
+    check_task_state(in_, trees_, bindings, report_, started_);
   }
 
  private:
@@ -56,6 +57,7 @@ class TaskChecker {
   const std::string& file_;
   std::vector<param_record> param_records_;
   std::vector<std::string> param_values_;  // task parameter -> element IRI
+  std::vector<StartedSkill>* started_;
 
   const WorldModel& world() const { return *in_.scene; }
 
@@ -192,9 +194,9 @@ class TaskChecker {
 
 }  // namespace
 
-void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {
+void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report, std::vector<StartedSkill>* started) {
   if (in.task == nullptr || !trees.task || in.scene == nullptr || in.loaded == nullptr) return;
-  TaskChecker(in, trees, report).run();
+  TaskChecker(in, trees, report, started).run();
 }
 
 void check_implementations(const LaunchInputs& in, const LaunchTrees& trees, Report& report) {

@@ -171,13 +171,14 @@ bool fails_its_parent(node_kind k) {
 class StateWalk {
  public:
   StateWalk(const LaunchInputs& in, const LaunchTrees& trees, const std::vector<std::optional<Binding>>& bindings,
-            Report& report)
+            Report& report, std::vector<StartedSkill>* started)
       : world_(*in.scene),
         trees_(trees),
         nodes_(trees.task->records.nodes),
         file_(trees.task->file),
         bindings_(bindings),
         report_(report),
+        started_(started),
         acted_(trees, world_) {}
 
   /// Task node `i` and what is below it, in the order the task first starts them; `certain`: a failure as it
@@ -216,6 +217,7 @@ class StateWalk {
   const std::string& file_;
   const std::vector<std::optional<Binding>>& bindings_;
   Report& report_;
+  std::vector<StartedSkill>* started_;
   ActedOn acted_;
   int line_ = 0;  // the task node being followed: every finding below it is reported at its line
   int cut_line_ = 0;
@@ -225,6 +227,7 @@ class StateWalk {
   /// launch's configuration), that tree's skills one by one: a compound acts only through them.
   void follow(const skill_info& s, const Binding& known, const Binding& acting, bool certain, const std::string& who,
               int depth) {
+    if (started_ != nullptr) started_->push_back({&s, known, line_, who});
     if (certain) check(s, known, who);
     const any_tree* tree = trees_.tree_of(&s);
     if (tree == nullptr || tree->nodes.empty() || depth + 1 >= kMaxDepth) {
@@ -305,9 +308,10 @@ class StateWalk {
 }  // namespace
 
 void check_task_state(const LaunchInputs& in, const LaunchTrees& trees,
-                      const std::vector<std::optional<Binding>>& bindings, Report& report) {
+                      const std::vector<std::optional<Binding>>& bindings, Report& report,
+                      std::vector<StartedSkill>* started) {
   if (in.scene == nullptr || !trees.task || !trees.runnable || trees.task->records.nodes.empty()) return;
-  StateWalk walk(in, trees, bindings, report);
+  StateWalk walk(in, trees, bindings, report, started);
   walk.visit(0, true);
   walk.note_cut();
 }

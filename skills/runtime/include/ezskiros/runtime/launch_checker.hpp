@@ -8,6 +8,7 @@
 
 #include <ezskiros/onto/digest.hpp>
 
+#include "ezskiros/runtime/condition_eval.hpp"
 #include "ezskiros/runtime/launch_trees.hpp"
 #include "ezskiros/runtime/report.hpp"
 #include "ezskiros/runtime/skill_registry.hpp"
@@ -33,10 +34,21 @@ struct LaunchInputs {
   LaunchConfig config;
 };
 
-/// The report of a launch, and its trees as checked: what the executor runs.
+/// A skill the task starts, as the launch followed the task's state (task_state_checks.cpp): each skill of the task
+/// and, where the launch knows a compound's one tree, each skill of that tree, in the order the task first starts
+/// them.
+struct StartedSkill {
+  const skill_info* skill = nullptr;
+  Binding known;    // the values the launch knows its parameters to have; "" for one grounded as it starts
+  int line = 0;     // the task node it starts under, in the task file
+  std::string who;  // "skill 'pick_and_place', its child 'place' (line 12)", as the findings name it
+};
+
+/// The report of a launch, its trees as checked (what the executor runs), and the skills the task starts.
 struct CheckedLaunch {
   Report report;
   LaunchTrees trees;
+  std::vector<StartedSkill> started;
 };
 
 /// Builds the launch's trees once (launch_trees.hpp) and runs every check on them and on the inputs.
@@ -52,7 +64,9 @@ void check_scene(const WorldModel& scene, const std::string& file, Report& repor
 void check_scene_values(const WorldModel& scene, const std::string& file, Report& report);
 /// A task needs an arm to run with.
 void check_runnable(const WorldModel& scene, const std::string& file, Report& report);
-void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report);
+/// `started`, where given: the skills the task starts (CheckedLaunch::started).
+void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report,
+                std::vector<StartedSkill>* started = nullptr);
 void check_configured_trees(const LaunchInputs& in, const LaunchTrees& trees, Report& report);
 /// The launch traces of trees built at start (start_tree_checks.cpp).
 void check_start_trees(const LaunchTrees& trees, Report& report);

@@ -13,8 +13,9 @@
 namespace ezs::runtime {
 
 /// `bindings[i]`: the values the task binds node i's parameters to, where the node is a skill whose arguments
-/// are usable (task_checks.cpp); nothing for the others.
+/// are usable (task_checks.cpp); nothing for the others. `started`, where given, gets each skill followed.
 void check_task_state(const LaunchInputs& in, const LaunchTrees& trees,
-                      const std::vector<std::optional<Binding>>& bindings, Report& report);
+                      const std::vector<std::optional<Binding>>& bindings, Report& report,
+                      std::vector<StartedSkill>* started = nullptr);
 
 }  // namespace ezs::runtime
