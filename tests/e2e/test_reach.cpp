@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../temp_file.hpp"
 #include "ezskiros/library/reach_checks.hpp"
 #include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/check_command.hpp"
@@ -62,15 +63,18 @@ EditedReach check_reach_edited(const std::string& name, const std::string& from,
   return r;
 }
 
-/// The demo task on the demo workcell edited (spot_b moved to x = 3 m, a wider cup): its outcome and launch report.
+const std::string kDemoTask = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
+
+/// A task (the demo's without `task_file`) on the demo workcell edited (spot_b moved to x = 3 m, a wider cup): its
+/// outcome and launch report.
 struct FarRun {
   fs::path scene = fs::temp_directory_path() / ("ezs_reach_" + std::to_string(::getpid()) + ".turtle");
   std::string out, err;
   library::RunOutcome r;
-  explicit FarRun(const std::string& from, const std::string& to) {
+  explicit FarRun(const std::string& from, const std::string& to, const std::string& task_file = kDemoTask) {
     write_edited_workcell(scene, from, to);
     std::ostringstream o, e;
-    r = library::run_session(task(scene.string(), std::string(EZS_DEMO_DIR) + "/pick_and_place.xml", 1), o, e);
+    r = library::run_session(task(scene.string(), task_file, 1), o, e);
     out = o.str();
     err = e.str();
   }
@@ -175,6 +179,60 @@ TEST_CASE(
   CHECK(board.out.find("place@5/sequence_star#0/move_arm#1: cannot plan to skiros:ApproachPose-11: every "
                        "inverse-kinematics solution for the target is in collision (wrist_2_link touches "
                        "skiros:Obstacle-20)") != std::string::npos);
+}
+
+const std::string kPlaceB =
+    "skiros:PositionX \"0.0\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; skiros:PositionZ \"0.07\"";
+
+/// What the place's pose-in-collision says of place_b 4 cm low, with the cup in the gripper, for `who` (the skill
+/// that carries it there, at its task line).
+std::string cup_in_table(const std::string& who) {
+  return "66: skiros:PlacingPose-10 (place_b): with the tool centre point there and skiros:Product-9 (cup) in the "
+         "gripper, held as at skiros:GraspingPose-12 (" +
+         who +
+         " carries it there), the arm or what it holds is in the scene's fixed parts at each of the 8 joint "
+         "configurations the planner tries (the last: skiros:Product-9 touches skiros:Workstation-1): a motion to it "
+         "cannot be planned\n";
+}
+
+TEST_CASE(
+    "run: a place pose that puts the held cup into the table is a pose-in-collision warning, and the place "
+    "fails there") {
+  // place_b 3 cm above spot_b, not 7: the gripper is clear of the table there, and the cup it holds 2 cm below the
+  // tool centre point is 4 cm into it. The launch said nothing; the pick ran, and the place failed 7 s in.
+  const FarRun low(kPlaceB,
+                   "skiros:PositionX \"0.0\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; "
+                   "skiros:PositionZ \"0.03\"");
+  CHECK(findings(low, "pose-in-collision") == cup_in_table("skill 'place' at " + kDemoTask + ":5"));
+  CHECK(low.r.report.problems.size() == 1);
+  // A warning: the task runs, and fails where it said.
+  CHECK(low.r.exit_code == 1);
+  CHECK(low.out.find("place@5/sequence_star#0/move_arm#2: cannot plan to skiros:PlacingPose-10: every "
+                     "inverse-kinematics solution for the target is in collision (skiros:Product-9 touches "
+                     "skiros:Workstation-1)") != std::string::npos);
+}
+
+TEST_CASE("run: the held cup is judged where a compound's place carries it, and not where the empty gripper goes") {
+  // pick_and_place: its place is a child, bound by its remap of Target. place_b 5 cm up: the cup in the gripper is
+  // 2 cm into the table; the pick's poses (the cup not yet held) and above_b (the cup 21 cm up) are clear.
+  const ezs_test::TempFile task("pick_and_place_task.xml",
+                                "<task name=\"t\">\n  <skill type=\"pick_and_place\" Object=\"skiros:Product-9\" "
+                                "Gripper=\"rparts:GripperEffector-5\" Target=\"skiros:TableSpot-7\"/>\n</task>\n");
+  const FarRun low(kPlaceB,
+                   "skiros:PositionX \"0.0\"^^xsd:float ; skiros:PositionY \"0.0\"^^xsd:float ; "
+                   "skiros:PositionZ \"0.05\"",
+                   task.path);
+  const std::string found = findings(low, "pose-in-collision");
+  const std::string who = "skill 'pick_and_place', its child 'place' (line ";
+  const auto line = found.find(who);
+  REQUIRE_MESSAGE(line != std::string::npos, found);
+  const std::string child_line = found.substr(line + who.size(), found.find(')', line) - line - who.size());
+  CHECK(child_line.find_first_not_of("0123456789") == std::string::npos);  // child<Place>'s line in pick_place.hpp
+  CHECK(found == cup_in_table(who + child_line + ") at " + task.path + ":2"));
+  CHECK(low.r.report.problems.size() == 1);
+  CHECK(low.r.exit_code == 1);
+  CHECK(low.out.find("cannot plan to skiros:PlacingPose-10: every inverse-kinematics solution for the target is in "
+                     "collision (skiros:Product-9 touches skiros:Workstation-1)") != std::string::npos);
 }
 
 TEST_CASE("run: a pose that moves with an object is not judged where the scene has it") {

@@ -27,7 +27,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string task =
       cut == std::string::npos ? std::string("<task name=\"t\"><sequence/></task>") : input.substr(cut + 1);
   try {
-    (void)ezs::runtime::format_json(ezs_fuzz::check_texts(scene, task).report);
+    (void)ezs::runtime::format_json(ezs_fuzz::check_texts(scene, task).checked.report);
   } catch (const ezs::ontology::InputError&) {
   }
   return 0;

@@ -19,7 +19,8 @@ namespace ezs_fuzz {
 struct CheckedLaunch {
   std::unique_ptr<ezs::ontology::OntologyModel> model;
   std::unique_ptr<ezs::runtime::WorldModel> world;
-  ezs::runtime::Report report;
+  std::unique_ptr<ezs::runtime::Task> task;  // the trees point into it
+  ezs::runtime::CheckedLaunch checked;
 };
 
 /// Throws ezs::ontology::InputError for unusable input, as the commands would report it.
@@ -32,15 +33,15 @@ inline CheckedLaunch check_texts(const std::string& scene, const std::string& ta
   c.model = std::make_unique<ezs::ontology::OntologyModel>(ezs::ontology::build_model({ontology, scene_graph}, diag));
   c.world = std::make_unique<ezs::runtime::WorldModel>(*c.model);
   ezs::runtime::add_scene_graph(*c.world, scene_graph);
-  const ezs::runtime::Task t = ezs::runtime::read_task_text(task, "fuzz.xml");
+  c.task = std::make_unique<ezs::runtime::Task>(ezs::runtime::read_task_text(task, "fuzz.xml"));
   ezs::runtime::LaunchInputs in;
   in.skills = &skills;
   in.compiled = ezs::library::compiled_ontology();
   in.loaded = c.model.get();
   in.scene = c.world.get();
   in.scene_file = "fuzz.turtle";
-  in.task = &t;
-  c.report = ezs::runtime::check_launch(in);
+  in.task = c.task.get();
+  c.checked = ezs::runtime::check_launch_trees(in);
   return c;
 }
 

@@ -33,13 +33,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string scene = workcell() + "\n" + std::string(reinterpret_cast<const char*>(data), size);
   try {
     const ezs_fuzz::CheckedLaunch c = ezs_fuzz::check_texts(scene, kTask);
-    if (c.report.has_errors()) return 0;
+    if (c.checked.report.has_errors()) return 0;
     // The demo's own arm, read once: the input is the scene, not the robot.
     static const ezs::planner::ArmModel arm = ezs::planner::ArmModel::from_urdf(ezs::library::demo_arm_urdf());
     // As run_session does: the shapes converted once, for the checks and the simulation.
     ezs::sim::SceneSpec shapes = ezs::library::scene_from_world(*c.world);
     ezs::runtime::Report report;
-    const ezs::planner::Joints start = ezs::library::check_arm_and_scene(*c.world, shapes, "scene", arm, 1, report);
+    const ezs::planner::Joints start =
+        ezs::library::check_arm_and_scene(*c.world, shapes, "scene", arm, 1, report, &c.checked);
     ezs::library::SimEnvironment env(std::move(shapes), start, 1, arm);
     for (int i = 0; i < 20; ++i) env.advance();
   } catch (const ezs::ontology::InputError&) {

@@ -3,6 +3,10 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <set>
+#include <utility>
+
+#include <ezskiros/library/primitives.hpp>
 
 #include <ezskiros/planner/goal_configurations.hpp>
 #include <ezskiros/sim/scene_overlaps.hpp>
@@ -10,7 +14,9 @@
 
 #include "ezskiros/library/robot_options.hpp"
 #include "ezskiros/library/sim_environment.hpp"
+#include "ezskiros/runtime/child_binding.hpp"
 #include "ezskiros/runtime/frames.hpp"
+#include "ezskiros/runtime/grounding.hpp"
 #include "ezskiros/runtime/literals.hpp"
 #include "ezskiros/sim/ode_collision_checker.hpp"
 
@@ -55,7 +61,104 @@ void check_goals(const runtime::WorldModel& scene, const runtime::Element& pose,
                        " joint configurations the planner tries (the last: " + goals.last_contact() +
                        "): a motion to it cannot be planned");
 }
+
+/// What skill `started` holds in the gripper while it runs: the object of each hold condition
+/// G.skiros:contain(O) whose two values the launch knows (O has a shape: the scene's object index `objects`).
+std::vector<std::size_t> held_by(const runtime::StartedSkill& started,
+                                 const std::map<std::string, std::size_t>& objects) {
+  std::vector<std::size_t> held;
+  const skill_info& s = *started.skill;
+  for (std::size_t i = 0; i < s.set_sizes[1]; ++i) {
+    const condition_record& c = s.sets[1][i];
+    if (c.kind != condition_kind::relation || !c.positive || c.subject < 0 || c.object < 0 || c.property == nullptr ||
+        c.property->iri != S + "contain")
+      continue;
+    const std::string& gripper = started.known[static_cast<std::size_t>(c.subject)];
+    const auto it = objects.find(started.known[static_cast<std::size_t>(c.object)]);
+    if (!gripper.empty() && it != objects.end()) held.push_back(it->second);
+  }
+  return held;
+}
+
+/// The object's pose in the tool frame once the gripper holds it: as the pick grasps it, at the first of its
+/// skiros:GraspingPose elements (skiros:hasA, in id order, as grounding tries them). Nothing without one.
+std::optional<Eigen::Isometry3d> held_in_tcp(const runtime::WorldModel& scene, const runtime::FrameIndex& frames,
+                                             const sim::ObjectSpec& object, std::string& grasp) {
+  for (const std::string& g : scene.objects(object.id, S + "hasA")) {
+    const runtime::Element* e = scene.find(g);
+    if (e == nullptr || !scene.is_a(*e, S + "GraspingPose")) continue;
+    const Eigen::Isometry3d at = element_pose(scene, frames, g);
+    if (!at.matrix().allFinite()) return std::nullopt;
+    grasp = g;
+    return at.inverse() * object.shape.origin;
+  }
+  return std::nullopt;
+}
 }  // namespace
+
+void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpec& objects,
+                           const std::string& scene_file, const planner::ArmModel& arm, const planner::Joints& start,
+                           std::uint64_t seed, const runtime::CheckedLaunch& launch, runtime::Report& report) {
+  if (!launch.trees.task) return;
+  const runtime::FrameIndex frames(scene);
+  std::map<std::string, std::size_t> object_index;
+  for (std::size_t i = 0; i < objects.objects.size(); ++i)
+    if (objects.objects[i].mass > 0) object_index.emplace(objects.objects[i].id, i);
+  // The scene's fixed parts, as check_reach judges the empty gripper, and the held object travelling with the tool;
+  // the fingers closed on it (what the fingers themselves touch there, open or closed, check_reach said).
+  sim::OdeCollisionChecker fixed_parts(arm, objects);
+  for (const auto& [id, i] : object_index) fixed_parts.update_object(id, objects.objects[i].shape.origin, false);
+  fixed_parts.set_finger_opening(0);
+  const skill_info& move_arm = ezs::skill_info_v<MoveArm>;
+  const int target_param = 1;  // MoveArm's Target
+  static_assert(MoveArm().Target.ezs_index == target_param);
+  std::set<std::pair<std::size_t, std::string>> judged;  // (object, pose): each once, for the first skill
+  for (const runtime::StartedSkill& started : launch.started) {
+    const std::vector<std::size_t> held = held_by(started, object_index);
+    const any_tree* tree = held.empty() ? nullptr : launch.trees.tree_of(started.skill);
+    if (tree == nullptr) continue;
+    // Its inferred parameters as the skill will ground them (place's PlacingPose: the place location's).
+    const runtime::GroundingResult grounded = runtime::ground(*started.skill, scene, started.known, false);
+    if (!grounded.ok) continue;  // no-grounding's
+    const runtime::ParentValues parent{started.skill->params, started.skill->param_count, &grounded.binding, nullptr};
+    for (const node_record& n : tree->nodes) {
+      if (n.kind != node_kind::skill || n.skill != &move_arm) continue;
+      const binding_record* b =
+          n.binding_count > 0 ? &tree->bindings[static_cast<std::size_t>(n.first_binding)] : nullptr;
+      const std::string target = runtime::bind_from_parent(move_arm, b, n.binding_count, parent, scene)[target_param];
+      const runtime::Element* pose = scene.find(target);
+      // A pose that moves with an object is where that object will be; one check_reach warned of is not judged again.
+      if (pose == nullptr || carrying_object(scene, frames, *pose) != nullptr ||
+          std::any_of(report.problems.begin(), report.problems.end(),
+                      [&](const runtime::Problem& p) { return p.file == scene_file && p.line == pose->line; }))
+        continue;
+      for (const std::size_t o : held) {
+        if (!judged.emplace(o, target).second) continue;
+        const sim::ObjectSpec& object = objects.objects[o];
+        std::string grasp;
+        const std::optional<Eigen::Isometry3d> in_tcp = held_in_tcp(scene, frames, object, grasp);
+        const Eigen::Isometry3d at = element_pose(scene, frames, target);
+        if (!in_tcp || !at.matrix().allFinite()) continue;
+        fixed_parts.update_object(object.id, object.shape.origin, true);
+        fixed_parts.hold(object.id, *in_tcp);
+        planner::GoalConfigurations goals(arm, fixed_parts, at, start, seed);
+        // Inverse kinematics does not depend on what the gripper holds: a pose out of reach check_reach reported.
+        if (!goals.next() && goals.ik_failure().empty())
+          report.warning("pose-in-collision", scene_file, pose->line,
+                         named(scene, *pose) + ": with the tool centre point there and " +
+                             named(scene, *scene.find(object.id)) + " in the gripper, held as at " +
+                             scene.curie(grasp) + " (" + started.who + " at " + launch.trees.task->file + ":" +
+                             std::to_string(started.line) + " carries it there), the arm or what it holds is in the " +
+                             "scene's fixed parts at each of the " +
+                             std::to_string(planner::GoalConfigurations::kTries) +
+                             " joint configurations the planner tries (the last: " + goals.last_contact() +
+                             "): a motion to it cannot be planned");
+        fixed_parts.hold(std::nullopt);
+        fixed_parts.update_object(object.id, object.shape.origin, false);
+      }
+    }
+  }
+}
 
 void check_reach(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,
                  const planner::ArmModel& arm, const planner::Joints& start, std::uint64_t seed,
@@ -153,11 +256,12 @@ void check_start(const runtime::WorldModel& scene, const sim::SceneSpec& objects
 
 planner::Joints check_arm_and_scene(const runtime::WorldModel& scene, const sim::SceneSpec& objects,
                                     const std::string& scene_file, const planner::ArmModel& arm, std::uint64_t seed,
-                                    runtime::Report& report) {
+                                    runtime::Report& report, const runtime::CheckedLaunch* launch) {
   // Where the simulation will start the arm; without an arm device its home (run stops there: nothing to drive).
   const auto arms = scene.of_class(kArmDevice);
   const planner::Joints start = start_configuration(arm, scene, arms.empty() ? std::string() : arms.front()->id, seed);
   check_reach(scene, objects, scene_file, arm, start, seed, report);
+  if (launch != nullptr) check_carried_objects(scene, objects, scene_file, arm, start, seed, *launch, report);
   check_overlaps(scene, objects, scene_file, report);
   if (!arms.empty()) check_start(scene, objects, scene_file, arm, *arms.front(), start, report);
   return start;

@@ -69,7 +69,7 @@ RunOutcome run_session(const RunOptions& options, std::ostream& out, std::ostrea
   planner::Joints start;
   if (l.scene && !checked.report.has_errors()) {
     shapes = scene_from_world(*l.scene);
-    start = check_arm_and_scene(*l.scene, shapes, l.scene_file, *arm, options.seed, checked.report);
+    start = check_arm_and_scene(*l.scene, shapes, l.scene_file, *arm, options.seed, checked.report, &checked);
   }
   outcome.report = checked.report;
   if (!outcome.report.problems.empty() || options.launch.format == "json")
