@@ -112,11 +112,17 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
   const skill_info& move_arm = ezs::skill_info_v<MoveArm>;
   const int target_param = 1;  // MoveArm's Target
   static_assert(MoveArm().Target.ezs_index == target_param);
-  std::set<std::pair<std::size_t, std::string>> judged;  // (object, pose): each once, for the first skill
+  // The poses check_reach warned of are not judged again; each skill on the same values is grounded once (a task of
+  // many places of one cup), and each (object, pose) judged once, for the first skill that carries it there.
+  std::set<int> warned;
+  for (const runtime::Problem& p : report.problems)
+    if (p.file == scene_file) warned.insert(p.line);
+  std::set<std::pair<const skill_info*, runtime::Binding>> grounded_once;
+  std::set<std::pair<std::size_t, std::string>> judged;
   for (const runtime::StartedSkill& started : launch.started) {
     const std::vector<std::size_t> held = held_by(started, object_index);
     const any_tree* tree = held.empty() ? nullptr : launch.trees.tree_of(started.skill);
-    if (tree == nullptr) continue;
+    if (tree == nullptr || !grounded_once.emplace(started.skill, started.known).second) continue;
     // Its inferred parameters as the skill will ground them (place's PlacingPose: the place location's).
     const runtime::GroundingResult grounded = runtime::ground(*started.skill, scene, started.known, false);
     if (!grounded.ok) continue;  // no-grounding's
@@ -127,10 +133,8 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
           n.binding_count > 0 ? &tree->bindings[static_cast<std::size_t>(n.first_binding)] : nullptr;
       const std::string target = runtime::bind_from_parent(move_arm, b, n.binding_count, parent, scene)[target_param];
       const runtime::Element* pose = scene.find(target);
-      // A pose that moves with an object is where that object will be; one check_reach warned of is not judged again.
-      if (pose == nullptr || carrying_object(scene, frames, *pose) != nullptr ||
-          std::any_of(report.problems.begin(), report.problems.end(),
-                      [&](const runtime::Problem& p) { return p.file == scene_file && p.line == pose->line; }))
+      // A pose that moves with an object is where that object will be.
+      if (pose == nullptr || carrying_object(scene, frames, *pose) != nullptr || warned.count(pose->line) != 0)
         continue;
       for (const std::size_t o : held) {
         if (!judged.emplace(o, target).second) continue;
