@@ -63,8 +63,10 @@ void check_goals(const runtime::WorldModel& scene, const runtime::Element& pose,
 }
 
 /// What skill `started` holds in the gripper while it runs: the object of each hold condition
-/// G.skiros:contain(O) whose two values the launch knows (O has a shape: the scene's object index `objects`).
-std::vector<std::size_t> held_by(const runtime::StartedSkill& started,
+/// G.skiros:contain(O) whose two values the launch knows, G a gripper (rparts:GripperEffector: a box that contains
+/// the object while a skill runs does not put it in the gripper) and O an object with a shape (the scene's object
+/// index `objects`).
+std::vector<std::size_t> held_by(const runtime::WorldModel& scene, const runtime::StartedSkill& started,
                                  const std::map<std::string, std::size_t>& objects) {
   std::vector<std::size_t> held;
   const skill_info& s = *started.skill;
@@ -73,9 +75,11 @@ std::vector<std::size_t> held_by(const runtime::StartedSkill& started,
     if (c.kind != condition_kind::relation || !c.positive || c.subject < 0 || c.object < 0 || c.property == nullptr ||
         c.property->iri != S + "contain")
       continue;
-    const std::string& gripper = started.known[static_cast<std::size_t>(c.subject)];
+    const runtime::Element* gripper = scene.find(started.known[static_cast<std::size_t>(c.subject)]);
     const auto it = objects.find(started.known[static_cast<std::size_t>(c.object)]);
-    if (!gripper.empty() && it != objects.end()) held.push_back(it->second);
+    if (gripper != nullptr && scene.is_a(*gripper, std::string(ezs::iri_v<rparts::GripperEffector>)) &&
+        it != objects.end())
+      held.push_back(it->second);
   }
   return held;
 }
@@ -120,7 +124,7 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
   std::set<std::pair<const skill_info*, runtime::Binding>> grounded_once;
   std::set<std::pair<std::size_t, std::string>> judged;
   for (const runtime::StartedSkill& started : launch.started) {
-    const std::vector<std::size_t> held = held_by(started, object_index);
+    const std::vector<std::size_t> held = held_by(scene, started, object_index);
     const any_tree* tree = held.empty() ? nullptr : launch.trees.tree_of(started.skill);
     if (tree == nullptr || !grounded_once.emplace(started.skill, started.known).second) continue;
     // Its inferred parameters as the skill will ground them (place's PlacingPose: the place location's).
