@@ -1,9 +1,8 @@
 // What `run` checks of the scene against the arm it drives (library/reach_checks.cpp): a pose farther from the
 // arm's base than the arm reaches is an out-of-reach warning before anything moves, one where the gripper is inside
-// what is there a pose-in-collision warning, and an object that starts inside another an overlap warning.
+// what is there a pose-in-collision warning (and one where the object a skill carries is), and an object that starts
+// inside another an overlap warning.
 #include <doctest/doctest.h>
-
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -54,8 +53,7 @@ struct EditedReach {
 };
 EditedReach check_reach_edited(const std::string& name, const std::string& from, const std::string& to,
                                const library::RobotOptions& robot = {}) {
-  const fs::path scene =
-      fs::temp_directory_path() / ("ezs_reach_" + name + "_" + std::to_string(::getpid()) + ".turtle");
+  const fs::path scene = ezs_test::temp_path("reach_" + name + ".turtle");
   std::ostringstream err;
   EditedReach r{load_edited_workcell(scene, from, to), {}, library::load_robot(robot, err), {}};
   r.objects = library::scene_from_world(*r.launch.scene);
@@ -68,7 +66,7 @@ const std::string kDemoTask = std::string(EZS_DEMO_DIR) + "/pick_and_place.xml";
 /// A task (the demo's without `task_file`) on the demo workcell edited (spot_b moved to x = 3 m, a wider cup): its
 /// outcome and launch report.
 struct FarRun {
-  fs::path scene = fs::temp_directory_path() / ("ezs_reach_" + std::to_string(::getpid()) + ".turtle");
+  fs::path scene = ezs_test::temp_path("reach.turtle");
   std::string out, err;
   library::RunOutcome r;
   explicit FarRun(const std::string& from, const std::string& to, const std::string& task_file = kDemoTask) {
@@ -370,7 +368,7 @@ TEST_CASE("run: a cup standing inside the wall is an overlap warning by its cent
 }
 
 TEST_CASE("check_overlaps: 100 overlaps listed, and a note counts the rest") {
-  const fs::path scene = fs::temp_directory_path() / ("ezs_overlaps_" + std::to_string(::getpid()) + ".turtle");
+  const fs::path scene = ezs_test::temp_path("overlaps.turtle");
   {
     std::ofstream out(scene);
     out << "@prefix skiros: <http://rvmi.aau.dk/ontologies/skiros.owl#> .\n"
@@ -400,7 +398,7 @@ TEST_CASE("check_overlaps: 100 overlaps listed, and a note counts the rest") {
 }
 
 TEST_CASE("check_overlaps: a cup so large it holds the wall's centre and the table's") {
-  const fs::path scene = fs::temp_directory_path() / ("ezs_overlaps_big_" + std::to_string(::getpid()) + ".turtle");
+  const fs::path scene = ezs_test::temp_path("overlaps_big.turtle");
   const runtime::LoadedLaunch l = load_edited_workcell(
       scene, "skiros:SizeX \"0.06\"^^xsd:float ; skiros:SizeY \"0.06\"^^xsd:float ; skiros:SizeZ \"0.1\"",
       "skiros:SizeX \"1.0\"^^xsd:float ; skiros:SizeY \"1.0\"^^xsd:float ; skiros:SizeZ \"0.5\"");
