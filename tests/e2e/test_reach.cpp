@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "../temp_file.hpp"
+#include "ezskiros/library/compiled_ontology.hpp"
 #include "ezskiros/library/reach_checks.hpp"
+#include "ezskiros/library/registry.hpp"
 #include "ezskiros/library/sim_environment.hpp"
 #include "ezskiros/runtime/check_command.hpp"
 #include "ezskiros/sim/tool_clearance.hpp"
@@ -246,13 +248,19 @@ TEST_CASE("run: a pose that moves with an object is not judged where the scene h
 }
 
 TEST_CASE("the demo workcell's poses are all within the demo arm's reach, and the real UR5's") {
+  // With the demo task: what its place carries the cup to is judged too (check_carried_objects).
   runtime::LaunchOptions o;
   o.scene = std::string(EZS_DEMO_DIR) + "/workcell.turtle";
+  o.task = kDemoTask;
   const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
+  const runtime::SkillRegistry skills = library::registry();
+  const runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, library::compiled_ontology(), l.config);
+  REQUIRE(checked.report.problems.empty());
+  REQUIRE(checked.started.size() == 13);  // pick and place, and the children of each
   std::ostringstream err;
   runtime::Report report;
   library::check_arm_and_scene(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot({}, err), 1,
-                               report);
+                               report, &checked);
   CHECK(report.problems.empty());
   const std::string robots = std::string(EZS_SHARED_DIR) + "/../robots";
   library::RobotOptions ur5;
@@ -260,7 +268,7 @@ TEST_CASE("the demo workcell's poses are all within the demo arm's reach, and th
   ur5.package_paths = {robots};
   if (std::filesystem::exists(ur5.urdf)) {
     library::check_arm_and_scene(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot(ur5, err),
-                                 1, report);
+                                 1, report, &checked);
     CHECK(report.problems.empty());
   } else {
     MESSAGE("../shared/robots is absent: the UR5 is skipped");

@@ -48,6 +48,7 @@ inline const ezs::runtime::Problem& only_problem(const ezs::runtime::Report& rep
 
 struct LaunchRun {
   ezs::runtime::Report report;
+  std::vector<ezs::runtime::StartedSkill> started;  // CheckedLaunch::started
   std::string scene_file, task_file;
   [[nodiscard]] const ezs::runtime::Problem& only(const std::string& code) const { return only_problem(report, code); }
 };
@@ -77,7 +78,9 @@ inline LaunchRun run_checks(const std::string& scene, const std::string& task, c
   in.scene_file = r.scene_file;
   in.task = &*loaded.task;
   in.config = config;
-  r.report = ezs::runtime::check_launch(in);
+  ezs::runtime::CheckedLaunch checked = ezs::runtime::check_launch_trees(in);
+  r.report = std::move(checked.report);
+  r.started = std::move(checked.started);
   return r;
 }
 

@@ -106,6 +106,49 @@ TEST_CASE("task state: each cup picked before it is placed is clean") {
   CHECK(ezs::runtime::format_text(r.report) == "0 error(s), 0 warning(s)\n");
 }
 
+TEST_CASE("task state: the launch keeps the skills the task starts, in order, with the values it knows") {
+  const auto r =
+      run_checks(demo_scene(), task("sequence_star", {pick("skiros:Product-9"), place("skiros:Product-9")}), "started");
+  REQUIRE(r.report.problems.empty());
+  // Each at its task line, with the values the task gives (as CURIEs here); the children's lines in pick_place.hpp as
+  // L.
+  const auto curie = [](std::string iri) {
+    for (const auto& [ns, prefix] :
+         {std::pair<std::string, std::string>{"http://rvmi.aau.dk/ontologies/skiros.owl#", "skiros:"},
+          {"http://www.inf.ufrgs.br/phi-group/ontologies/RParts.owl#", "rparts:"}})
+      if (iri.rfind(ns, 0) == 0) return prefix + iri.substr(ns.size());
+    return iri;
+  };
+  std::string listed;
+  for (const ezs::runtime::StartedSkill& s : r.started) {
+    std::string who = s.who;
+    for (auto at = who.find("(line "); at != std::string::npos; at = who.find("(line ", at + 1))
+      who.replace(at + 6, who.find(')', at) - at - 6, "L");
+    listed += std::to_string(s.line) + " " + who + ":";
+    for (std::size_t p = 0; p < s.known.size(); ++p)
+      if (!s.known[p].empty()) listed += " " + std::string(s.skill->params[p].name) + "=" + curie(s.known[p]);
+    listed += "\n";
+  }
+  CHECK(listed ==
+        "3 skill 'pick': Object=skiros:Product-9 Gripper=rparts:GripperEffector-5\n"
+        "3 skill 'pick', its child 'gripper_open' (line L): Gripper=rparts:GripperEffector-5\n"
+        "3 skill 'pick', its child 'move_arm' (line L):\n"
+        "3 skill 'pick', its child 'move_arm' (line L):\n"
+        "3 skill 'pick', its child 'gripper_close' (line L): Gripper=rparts:GripperEffector-5 Object=skiros:Product-9\n"
+        "3 skill 'pick', its child 'move_arm' (line L):\n"
+        "3 skill 'pick', its child 'wm_move_object' (line L): TargetLocation=rparts:GripperEffector-5 "
+        "Object=skiros:Product-9\n"
+        "4 skill 'place': PlacingLocation=skiros:TableSpot-7 Object=skiros:Product-9 Gripper=rparts:GripperEffector-5\n"
+        "4 skill 'place', its child 'move_arm' (line L):\n"
+        "4 skill 'place', its child 'move_arm' (line L):\n"
+        "4 skill 'place', its child 'gripper_open' (line L): Gripper=rparts:GripperEffector-5\n"
+        "4 skill 'place', its child 'move_arm' (line L):\n"
+        "4 skill 'place', its child 'wm_move_object' (line L): StartLocation=rparts:GripperEffector-5 "
+        "TargetLocation=skiros:TableSpot-7 Object=skiros:Product-9\n");
+  // The records are the registry's: the first is the library's pick.
+  CHECK(r.started.front().skill == &ezs::skill_info_v<ezs::library::Pick>);
+}
+
 TEST_CASE("task state: a task parameter is the element it names") {
   const std::string t =
       "<task name=\"t\">\n<param name=\"Cup\" type=\"skiros:Product\" value=\"skiros:Product-9\"/>\n<sequence>\n" +
