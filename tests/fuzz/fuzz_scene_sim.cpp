@@ -1,8 +1,9 @@
 // libFuzzer: a scene that passes the launch checks reaches the simulation. The input is Turtle appended to the
-// demo workcell (so most inputs keep an arm and a table and add or override elements); when the checks
-// report no error, run's own checks of the arm and the scene (check_reach, check_overlaps, which hand the
-// scene's shapes to ODE) run on it, and the ODE world is built from it and stepped. Whatever the checks let through
-// must simulate without a signal: the simulation asserts nothing a launch check could have refused.
+// demo workcell (so most inputs keep an arm and a table and add or override elements); when the checks report no
+// error, run's own checks of the arm and the scene (check_arm_and_scene: check_reach, check_carried_objects for
+// the task's place, check_overlaps, check_start, which hand the scene's shapes to ODE) run on it, and the ODE world
+// is built from it and stepped. Whatever the checks let through must simulate without a signal: the simulation
+// asserts nothing a launch check could have refused.
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
@@ -25,8 +26,11 @@ const std::string& workcell() {
   }();
   return w;
 }
+// The demo's pick then place: the place is what check_carried_objects judges, the cup in the gripper.
 const std::string kTask =
-    "<task name=\"t\"><skill type=\"pick\" Object=\"skiros:Product-9\" Gripper=\"rparts:GripperEffector-5\"/></task>";
+    "<task name=\"t\"><sequence_star><skill type=\"pick\" Object=\"skiros:Product-9\" "
+    "Gripper=\"rparts:GripperEffector-5\"/><skill type=\"place\" Object=\"skiros:Product-9\" "
+    "Gripper=\"rparts:GripperEffector-5\" PlacingLocation=\"skiros:TableSpot-7\"/></sequence_star></task>";
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
