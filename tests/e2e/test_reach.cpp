@@ -254,14 +254,24 @@ TEST_CASE("the demo workcell's poses are all within the demo arm's reach, and th
   o.task = kDemoTask;
   const runtime::LoadedLaunch l = runtime::load_launch(o, EZS_PROJECT_ONTOLOGY);
   const runtime::SkillRegistry skills = library::registry();
-  const runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, library::compiled_ontology(), l.config);
+  runtime::CheckedLaunch checked = runtime::check_loaded(l, skills, library::compiled_ontology(), l.config);
   REQUIRE(checked.report.problems.empty());
-  REQUIRE(checked.started.size() == 13);  // pick and place, and the children of each
+  REQUIRE(checked.started.skills.size() == 7);  // pick and place, and their children on values of their own
   std::ostringstream err;
   runtime::Report report;
   library::check_arm_and_scene(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot({}, err), 1,
                                report, &checked);
   CHECK(report.problems.empty());
+  // Past the skills the launch keeps, a note says what is not judged.
+  checked.started.cut = true;
+  runtime::Report cut;
+  library::check_arm_and_scene(*l.scene, library::scene_from_world(*l.scene), o.scene, library::load_robot({}, err), 1,
+                               cut, &checked);
+  CHECK(cut.notes ==
+        std::vector<std::string>{kDemoTask + ": the task starts more than 10000 skills on different values: what "
+                                             "those past them carry is not judged (the limit is 10000 "
+                                             "(docs/hardening.md, \"Limits\"))"});
+  checked.started.cut = false;
   const std::string robots = std::string(EZS_SHARED_DIR) + "/../robots";
   library::RobotOptions ur5;
   ur5.urdf = robots + "/example-robot-data/robots/ur_description/urdf/ur5_robot.urdf";

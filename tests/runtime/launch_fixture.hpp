@@ -48,7 +48,7 @@ inline const ezs::runtime::Problem& only_problem(const ezs::runtime::Report& rep
 
 struct LaunchRun {
   ezs::runtime::Report report;
-  std::vector<ezs::runtime::StartedSkill> started;  // CheckedLaunch::started
+  ezs::runtime::StartedSkills started;  // CheckedLaunch::started
   std::string scene_file, task_file;
   [[nodiscard]] const ezs::runtime::Problem& only(const std::string& code) const { return only_problem(report, code); }
 };

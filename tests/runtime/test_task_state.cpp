@@ -4,6 +4,8 @@
 
 #include <ezskiros/library/pick_place.hpp>
 
+#include "ezskiros/ontology/limits.hpp"
+
 #include "launch_fixture.hpp"
 #include "take_skill.hpp"
 
@@ -120,7 +122,7 @@ TEST_CASE("task state: the launch keeps the skills the task starts, in order, wi
     return iri;
   };
   std::string listed;
-  for (const ezs::runtime::StartedSkill& s : r.started) {
+  for (const ezs::runtime::StartedSkill& s : r.started.skills) {
     std::string who = s.who;
     for (auto at = who.find("(line "); at != std::string::npos; at = who.find("(line ", at + 1))
       who.replace(at + 6, who.find(')', at) - at - 6, "L");
@@ -129,24 +131,36 @@ TEST_CASE("task state: the launch keeps the skills the task starts, in order, wi
       if (!s.known[p].empty()) listed += " " + std::string(s.skill->params[p].name) + "=" + curie(s.known[p]);
     listed += "\n";
   }
+  // Each skill on the same values once, where it first starts: the move_arm children know no value at launch (their
+  // targets are grounded as their parents start), and place opens the gripper pick opened.
   CHECK(listed ==
         "3 skill 'pick': Object=skiros:Product-9 Gripper=rparts:GripperEffector-5\n"
         "3 skill 'pick', its child 'gripper_open' (line L): Gripper=rparts:GripperEffector-5\n"
         "3 skill 'pick', its child 'move_arm' (line L):\n"
-        "3 skill 'pick', its child 'move_arm' (line L):\n"
         "3 skill 'pick', its child 'gripper_close' (line L): Gripper=rparts:GripperEffector-5 Object=skiros:Product-9\n"
-        "3 skill 'pick', its child 'move_arm' (line L):\n"
         "3 skill 'pick', its child 'wm_move_object' (line L): TargetLocation=rparts:GripperEffector-5 "
         "Object=skiros:Product-9\n"
         "4 skill 'place': PlacingLocation=skiros:TableSpot-7 Object=skiros:Product-9 Gripper=rparts:GripperEffector-5\n"
-        "4 skill 'place', its child 'move_arm' (line L):\n"
-        "4 skill 'place', its child 'move_arm' (line L):\n"
-        "4 skill 'place', its child 'gripper_open' (line L): Gripper=rparts:GripperEffector-5\n"
-        "4 skill 'place', its child 'move_arm' (line L):\n"
         "4 skill 'place', its child 'wm_move_object' (line L): StartLocation=rparts:GripperEffector-5 "
         "TargetLocation=skiros:TableSpot-7 Object=skiros:Product-9\n");
+  CHECK_FALSE(r.started.cut);
   // The records are the registry's: the first is the library's pick.
-  CHECK(r.started.front().skill == &ezs::skill_info_v<ezs::library::Pick>);
+  CHECK(r.started.skills.front().skill == &ezs::skill_info_v<ezs::library::Pick>);
+}
+
+TEST_CASE("task state: the launch keeps at most the limit of skills the task starts, and marks that it cut them") {
+  // 3,400 picks, each of its own cup: pick, its gripper_close and its wm_move_object each on values of their own.
+  constexpr int kCups = 3400;
+  std::string scene = demo_scene();
+  std::vector<std::string> picks;
+  for (int i = 0; i < kCups; ++i) {
+    scene += "skiros:Product-" + std::to_string(100000 + i) + " a skiros:Product .\n";
+    picks.push_back(pick("skiros:Product-" + std::to_string(100000 + i)));
+  }
+  const auto r = run_checks(scene, task("sequence_star", picks), "started_cut");
+  CHECK(r.started.skills.size() == ezs::ontology::limits::started_skills);
+  CHECK(r.started.cut);
+  CHECK(r.started.skills.back().line < 3 + kCups - 1);  // not the last pick's
 }
 
 TEST_CASE("task state: a task parameter is the element it names") {

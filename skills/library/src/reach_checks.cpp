@@ -14,6 +14,7 @@
 
 #include "ezskiros/library/robot_options.hpp"
 #include "ezskiros/library/sim_environment.hpp"
+#include "ezskiros/ontology/limits.hpp"
 #include "ezskiros/runtime/child_binding.hpp"
 #include "ezskiros/runtime/frames.hpp"
 #include "ezskiros/runtime/grounding.hpp"
@@ -116,17 +117,16 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
   const skill_info& move_arm = ezs::skill_info_v<MoveArm>;
   const int target_param = 1;  // MoveArm's Target
   static_assert(MoveArm().Target.ezs_index == target_param);
-  // The poses check_reach warned of are not judged again; each skill on the same values is grounded once (a task of
-  // many places of one cup), and each (object, pose) judged once, for the first skill that carries it there.
+  // The poses check_reach warned of are not judged again, and each (object, pose) once, for the first skill that
+  // carries it there (the launch keeps each skill on the same values once: a task of many places of one cup is one).
   std::set<int> warned;
   for (const runtime::Problem& p : report.problems)
     if (p.file == scene_file) warned.insert(p.line);
-  std::set<std::pair<const skill_info*, runtime::Binding>> grounded_once;
   std::set<std::pair<std::size_t, std::string>> judged;
-  for (const runtime::StartedSkill& started : launch.started) {
+  for (const runtime::StartedSkill& started : launch.started.skills) {
     const std::vector<std::size_t> held = held_by(scene, started, object_index);
     const any_tree* tree = held.empty() ? nullptr : launch.trees.tree_of(started.skill);
-    if (tree == nullptr || !grounded_once.emplace(started.skill, started.known).second) continue;
+    if (tree == nullptr) continue;
     // Its inferred parameters as the skill will ground them (place's PlacingPose: the place location's).
     const runtime::GroundingResult grounded = runtime::ground(*started.skill, scene, started.known, false);
     if (!grounded.ok) continue;  // no-grounding's
@@ -166,6 +166,11 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
       }
     }
   }
+  if (launch.started.cut)
+    report.notes.push_back(launch.trees.task->file + ": the task starts more than " +
+                           std::to_string(ontology::limits::started_skills) +
+                           " skills on different values: what those past them carry is not judged (" +
+                           ontology::limits::limit_text(ontology::limits::started_skills) + ")");
 }
 
 void check_reach(const runtime::WorldModel& scene, const sim::SceneSpec& objects, const std::string& scene_file,

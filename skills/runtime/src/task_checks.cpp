@@ -22,7 +22,7 @@ namespace {
 
 class TaskChecker {
  public:
-  TaskChecker(const LaunchInputs& in, const LaunchTrees& trees, Report& report, std::vector<StartedSkill>* started)
+  TaskChecker(const LaunchInputs& in, const LaunchTrees& trees, Report& report, StartedSkills* started)
       : in_(in),
         task_(*in.task),
         trees_(trees),
@@ -57,7 +57,7 @@ class TaskChecker {
   const std::string& file_;
   std::vector<param_record> param_records_;
   std::vector<std::string> param_values_;  // task parameter -> element IRI
-  std::vector<StartedSkill>* started_;
+  StartedSkills* started_;
 
   const WorldModel& world() const { return *in_.scene; }
 
@@ -194,7 +194,7 @@ class TaskChecker {
 
 }  // namespace
 
-void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report, std::vector<StartedSkill>* started) {
+void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report, StartedSkills* started) {
   if (in.task == nullptr || !trees.task || in.scene == nullptr || in.loaded == nullptr) return;
   TaskChecker(in, trees, report, started).run();
 }

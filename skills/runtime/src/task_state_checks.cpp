@@ -171,7 +171,7 @@ bool fails_its_parent(node_kind k) {
 class StateWalk {
  public:
   StateWalk(const LaunchInputs& in, const LaunchTrees& trees, const std::vector<std::optional<Binding>>& bindings,
-            Report& report, std::vector<StartedSkill>* started)
+            Report& report, StartedSkills* started)
       : world_(*in.scene),
         trees_(trees),
         nodes_(trees.task->records.nodes),
@@ -217,17 +217,31 @@ class StateWalk {
   const std::string& file_;
   const std::vector<std::optional<Binding>>& bindings_;
   Report& report_;
-  std::vector<StartedSkill>* started_;
+  StartedSkills* started_;
   ActedOn acted_;
   int line_ = 0;  // the task node being followed: every finding below it is reported at its line
   int cut_line_ = 0;
+  std::unordered_set<std::string> kept_;  // the skills kept in started_, with their values
+
+  /// `s` on `known` in started_, the first time it starts on them.
+  void keep(const skill_info& s, const Binding& known, const std::string& who) {
+    if (started_ == nullptr || started_->cut) return;
+    std::string key(reinterpret_cast<const char*>(&s), sizeof &s);
+    for (const std::string& v : known) key += '\0' + v;
+    if (!kept_.insert(std::move(key)).second) return;
+    if (started_->skills.size() == ontology::limits::started_skills) {
+      started_->cut = true;
+      return;
+    }
+    started_->skills.push_back({&s, known, line_, who});
+  }
 
   /// Skill `s` as it starts with `known` (the values the launch knows, "" for the others) and `acting`
   /// (acting_values), then, where the launch knows the one tree it runs (expand(), or expand(config) with the
   /// launch's configuration), that tree's skills one by one: a compound acts only through them.
   void follow(const skill_info& s, const Binding& known, const Binding& acting, bool certain, const std::string& who,
               int depth) {
-    if (started_ != nullptr) started_->push_back({&s, known, line_, who});
+    keep(s, known, who);
     if (certain) check(s, known, who);
     const any_tree* tree = trees_.tree_of(&s);
     if (tree == nullptr || tree->nodes.empty() || depth + 1 >= kMaxDepth) {
@@ -308,8 +322,7 @@ class StateWalk {
 }  // namespace
 
 void check_task_state(const LaunchInputs& in, const LaunchTrees& trees,
-                      const std::vector<std::optional<Binding>>& bindings, Report& report,
-                      std::vector<StartedSkill>* started) {
+                      const std::vector<std::optional<Binding>>& bindings, Report& report, StartedSkills* started) {
   if (in.scene == nullptr || !trees.task || !trees.runnable || trees.task->records.nodes.empty()) return;
   StateWalk walk(in, trees, bindings, report, started);
   walk.visit(0, true);

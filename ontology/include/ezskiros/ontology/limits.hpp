@@ -43,6 +43,10 @@ inline constexpr std::size_t start_tree_nodes = 100000;
 /// gripper and the cup, wm_move_object on those and a location), so a task of 20,000 picks, each of its own cup,
 /// fits.
 inline constexpr std::size_t task_state_pairs = 200000;
+/// Skills the launch keeps as the task starts them (CheckedLaunch::started, each skill on the same values once),
+/// for `run` to judge what each carries (check_carried_objects): a task names tens; a task of 80,000 picks, each of
+/// its own cup, would keep 400,000.
+inline constexpr std::size_t started_skills = 10000;
 /// Elements in one scene.
 inline constexpr std::size_t scene_elements = 200000;
 /// Classes plus properties in one generated header.

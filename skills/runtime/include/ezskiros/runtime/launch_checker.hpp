@@ -34,9 +34,7 @@ struct LaunchInputs {
   LaunchConfig config;
 };
 
-/// A skill the task starts, as the launch followed the task's state (task_state_checks.cpp): each skill of the task
-/// and, where the launch knows a compound's one tree, each skill of that tree, in the order the task first starts
-/// them.
+/// A skill the task starts, as the launch followed the task's state (task_state_checks.cpp).
 struct StartedSkill {
   const skill_info* skill = nullptr;
   Binding known;    // the values the launch knows its parameters to have; "" for one grounded as it starts
@@ -44,11 +42,19 @@ struct StartedSkill {
   std::string who;  // "skill 'pick_and_place', its child 'place' (line 12)", as the findings name it
 };
 
+/// Each skill of the task and, where the launch knows a compound's one tree, each skill of that tree, in the order
+/// the task first starts them: each skill on the same known values once, where it first starts, and at most
+/// ontology::limits::started_skills of them.
+struct StartedSkills {
+  std::vector<StartedSkill> skills;
+  bool cut = false;  // there were more: the rest are not kept
+};
+
 /// The report of a launch, its trees as checked (what the executor runs), and the skills the task starts.
 struct CheckedLaunch {
   Report report;
   LaunchTrees trees;
-  std::vector<StartedSkill> started;
+  StartedSkills started;
 };
 
 /// Builds the launch's trees once (launch_trees.hpp) and runs every check on them and on the inputs.
@@ -65,8 +71,7 @@ void check_scene_values(const WorldModel& scene, const std::string& file, Report
 /// A task needs an arm to run with.
 void check_runnable(const WorldModel& scene, const std::string& file, Report& report);
 /// `started`, where given: the skills the task starts (CheckedLaunch::started).
-void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report,
-                std::vector<StartedSkill>* started = nullptr);
+void check_task(const LaunchInputs& in, const LaunchTrees& trees, Report& report, StartedSkills* started = nullptr);
 void check_configured_trees(const LaunchInputs& in, const LaunchTrees& trees, Report& report);
 /// The launch traces of trees built at start (start_tree_checks.cpp).
 void check_start_trees(const LaunchTrees& trees, Report& report);

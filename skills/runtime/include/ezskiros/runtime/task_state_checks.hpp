@@ -16,6 +16,6 @@ namespace ezs::runtime {
 /// are usable (task_checks.cpp); nothing for the others. `started`, where given, gets each skill followed.
 void check_task_state(const LaunchInputs& in, const LaunchTrees& trees,
                       const std::vector<std::optional<Binding>>& bindings, Report& report,
-                      std::vector<StartedSkill>* started = nullptr);
+                      StartedSkills* started = nullptr);
 
 }  // namespace ezs::runtime
