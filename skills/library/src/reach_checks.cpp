@@ -121,7 +121,7 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
   // carries it there (the launch keeps each skill on the same values once: a task of many places of one cup is one).
   std::set<int> warned;
   for (const runtime::Problem& p : report.problems)
-    if (p.file == scene_file) warned.insert(p.line);
+    if (p.file == scene_file && (p.code == "out-of-reach" || p.code == "pose-in-collision")) warned.insert(p.line);
   std::set<std::pair<std::size_t, std::string>> judged;
   for (const runtime::StartedSkill& started : launch.started.skills) {
     const std::vector<std::size_t> held = held_by(scene, started, object_index);
