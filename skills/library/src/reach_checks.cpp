@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -63,6 +64,12 @@ void check_goals(const runtime::WorldModel& scene, const runtime::Element& pose,
                        "): a motion to it cannot be planned");
 }
 
+/// `checker` with what a skill can move taken out: the scene's fixed parts (the moved may have moved away by then).
+void fixed_parts_only(sim::OdeCollisionChecker& checker, const sim::SceneSpec& objects) {
+  for (const auto& o : objects.objects)
+    if (o.mass > 0) checker.update_object(o.id, o.shape.origin, false);
+}
+
 /// What skill `started` holds in the gripper while it runs: the object of each hold condition
 /// G.skiros:contain(O) whose two values the launch knows, G a gripper (rparts:GripperEffector: a box that contains
 /// the object while a skill runs does not put it in the gripper) and O an object with a shape (the scene's object
@@ -110,10 +117,9 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
   for (std::size_t i = 0; i < objects.objects.size(); ++i)
     if (objects.objects[i].mass > 0) object_index.emplace(objects.objects[i].id, i);
   // The scene's fixed parts, as check_reach judges the empty gripper, and the held object travelling with the tool;
-  // the fingers closed on it (what the fingers themselves touch there, open or closed, check_reach said).
-  sim::OdeCollisionChecker fixed_parts(arm, objects);
-  for (const auto& [id, i] : object_index) fixed_parts.update_object(id, objects.objects[i].shape.origin, false);
-  fixed_parts.set_finger_opening(0);
+  // the fingers closed on it (what the fingers themselves touch there, open or closed, check_reach said). Built for
+  // the first pose to judge: most tasks carry nothing.
+  std::optional<sim::OdeCollisionChecker> fixed_parts;
   const skill_info& move_arm = ezs::skill_info_v<MoveArm>;
   const int target_param = 1;  // MoveArm's Target
   static_assert(MoveArm().Target.ezs_index == target_param);
@@ -147,9 +153,14 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
         const std::optional<Eigen::Isometry3d> in_tcp = held_in_tcp(scene, frames, object, grasp);
         const Eigen::Isometry3d at = element_pose(scene, frames, target);
         if (!in_tcp || !at.matrix().allFinite()) continue;
-        fixed_parts.update_object(object.id, object.shape.origin, true);
-        fixed_parts.hold(object.id, *in_tcp);
-        planner::GoalConfigurations goals(arm, fixed_parts, at, start, seed);
+        if (!fixed_parts) {
+          fixed_parts.emplace(arm, objects);
+          fixed_parts_only(*fixed_parts, objects);
+          fixed_parts->set_finger_opening(0);
+        }
+        fixed_parts->update_object(object.id, object.shape.origin, true);
+        fixed_parts->hold(object.id, *in_tcp);
+        planner::GoalConfigurations goals(arm, *fixed_parts, at, start, seed);
         // Inverse kinematics does not depend on what the gripper holds: a pose out of reach check_reach reported.
         if (!goals.next() && goals.ik_failure().empty())
           report.warning("pose-in-collision", scene_file, pose->line,
@@ -161,8 +172,8 @@ void check_carried_objects(const runtime::WorldModel& scene, const sim::SceneSpe
                              std::to_string(planner::GoalConfigurations::kTries) +
                              " joint configurations the planner tries (the last: " + goals.last_contact() +
                              "): a motion to it cannot be planned");
-        fixed_parts.hold(std::nullopt);
-        fixed_parts.update_object(object.id, object.shape.origin, false);
+        fixed_parts->hold(std::nullopt);
+        fixed_parts->update_object(object.id, object.shape.origin, false);
       }
     }
   }
@@ -182,8 +193,7 @@ void check_reach(const runtime::WorldModel& scene, const sim::SceneSpec& objects
   // The whole arm against the scene's fixed parts: what a skill can move may have moved away when the task gets
   // to a pose.
   sim::OdeCollisionChecker fixed_parts(arm, objects);
-  for (const auto& o : objects.objects)
-    if (o.mass > 0) fixed_parts.update_object(o.id, o.shape.origin, false);
+  fixed_parts_only(fixed_parts, objects);
   std::map<std::string, std::size_t> object_index;
   for (std::size_t i = 0; i < objects.objects.size(); ++i) object_index.emplace(objects.objects[i].id, i);
   for (const runtime::Element* pose : scene.of_class(S + "TransformationPose")) {
